@@ -1,0 +1,57 @@
+# Edi: the two commands a fresh Debian 12 machine needs are `make demo` and `make test`.
+# Each target does its own setup: `deps` installs only the Debian packages that are missing.
+
+BUILD    ?= build
+JOBS     ?= $(shell nproc)
+WERROR   ?= $(if $(CI),ON,OFF)
+EDI      := $(BUILD)/edi
+
+DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
+  libbox2d-dev libeigen3-dev nlohmann-json3-dev libvalijson-dev libcli11-dev \
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core \
+  catch2 libbenchmark-dev libfuzzylite-dev
+
+SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
+
+.PHONY: all deps configure build test demo bench levels clean
+
+all: build
+
+deps:
+	@missing=""; \
+	for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "deps: installing$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	else echo "deps: all Debian packages present"; fi
+
+$(BUILD)/build.ninja: CMakeLists.txt | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DEDI_WERROR=$(WERROR)
+
+configure: deps $(BUILD)/build.ninja
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600
+
+# The main job: record the coffee-fetch episode. A failed level (exit 1) still leaves its
+# recording in out/; only bad input (exit 2) or a crash fails the demo.
+demo: build
+	@mkdir -p out
+	$(EDI) run levels/coffee_run.json --record out/coffee_run; rc=$$?; \
+	if [ $$rc -gt 1 ]; then exit $$rc; fi; echo "demo: recording in out/coffee_run"
+
+bench: build
+	$(BUILD)/tests/edi_bench
+
+# Every paper-figure level over seeds 1..10 (longer than CI; run it before closing an issue).
+levels: build
+	$(EDI) batch levels/*.json --seeds 1..10 --jobs $(JOBS)
+
+clean:
+	rm -rf $(BUILD) out

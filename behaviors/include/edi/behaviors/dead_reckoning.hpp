@@ -1,0 +1,19 @@
+#pragma once
+// Integrates odometry increments into a pose in the map frame.
+
+#include "edi/behaviors/geometry.hpp"
+#include "edi/behaviors/perception.hpp"
+
+namespace edi::behaviors {
+
+class DeadReckoning {
+public:
+  explicit DeadReckoning(Pose2 start = {}) : pose_(start) {}
+  void apply(const OdometryIncrement& d) { pose_ = compose(pose_, {d.dx_m, d.dy_m, d.dtheta_rad}); }
+  [[nodiscard]] const Pose2& pose() const { return pose_; }
+
+private:
+  Pose2 pose_;
+};
+
+}  // namespace edi::behaviors

@@ -1,0 +1,179 @@
+#include "commands.hpp"
+
+#include "edi/engine/atomic_file.hpp"
+#include "edi/engine/episode.hpp"
+#include "edi/engine/errors.hpp"
+#include "edi/engine/level_loader.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace edi::app {
+namespace {
+
+using engine::InputError;
+
+std::string fmt(double x, int decimals = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
+void print_summary(std::ostream& out, const engine::EpisodeResult& r) {
+  out << r.level << " seed " << r.seed << ": " << (r.passed ? "PASSED" : "FAILED") << " after "
+      << fmt(r.sim_time_s, 1) << " s simulated (" << fmt(r.wall_time_s, 2) << " s wall)\n";
+  for (const auto& c : r.checks) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  [%s] %-26s %12s   limit %s\n", c.passed ? " ok " : "FAIL", c.name.c_str(),
+                  c.value ? fmt(*c.value).c_str() : "n/a", fmt(c.limit).c_str());
+    out << line;
+  }
+}
+
+std::uint64_t parse_u64(const std::string& s, const std::string& what) {
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size())
+    throw InputError("edi", what, "found '" + s + "', expected a non-negative integer");
+  return v;
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  const auto loaded = engine::load_level(args.level);
+  for (const auto& w : loaded.warnings) std::cerr << w << "\n";
+  const engine::Level& level = loaded.level;
+  if (!args.record_dir.empty()) engine::ensure_directory(args.record_dir);
+
+  engine::EpisodeOptions opt;
+  opt.seed = args.seed.value_or(level.seed);
+  const engine::EpisodeResult r = engine::run_episode(level, opt);
+  const std::string doc = engine::to_json(r).dump(2) + "\n";
+  if (!args.record_dir.empty())
+    engine::write_file_atomic((std::filesystem::path(args.record_dir) / "episode.json").string(), doc);
+  if (args.json) std::cout << doc;
+  if (!args.quiet) print_summary(args.json ? std::cerr : std::cout, r);
+  return r.passed ? 0 : 1;
+}
+
+int check_command(const CheckArgs& args) {
+  int rc = 0;
+  for (const auto& file : args.levels) {
+    try {
+      const auto loaded = engine::load_level(file);
+      for (const auto& w : loaded.warnings) std::cout << w << "\n";
+      if (!args.quiet) std::cout << file << ": ok\n";
+    } catch (const InputError& e) {
+      std::cout << e.what() << "\n";
+      rc = 2;
+    }
+  }
+  return rc;
+}
+
+int batch_command(const BatchArgs& args) {
+  // Seeds: "A..B" inclusive, or one seed.
+  std::uint64_t first = 1, last = 1;
+  if (const auto dots = args.seeds.find(".."); dots != std::string::npos) {
+    first = parse_u64(args.seeds.substr(0, dots), "--seeds");
+    last = parse_u64(args.seeds.substr(dots + 2), "--seeds");
+    if (last < first) throw InputError("edi", "--seeds", "found '" + args.seeds + "', expected A..B with A <= B");
+  } else {
+    first = last = parse_u64(args.seeds, "--seeds");
+  }
+  if (last - first >= 1000000) throw InputError("edi", "--seeds", "found '" + args.seeds + "', expected at most a million seeds");
+  std::uint64_t shard_i = 1, shard_n = 1;
+  if (!args.shard.empty()) {
+    const auto slash = args.shard.find('/');
+    if (slash == std::string::npos) throw InputError("edi", "--shard", "found '" + args.shard + "', expected I/N such as 1/4");
+    shard_i = parse_u64(args.shard.substr(0, slash), "--shard");
+    shard_n = parse_u64(args.shard.substr(slash + 1), "--shard");
+    if (shard_n == 0 || shard_i == 0 || shard_i > shard_n)
+      throw InputError("edi", "--shard", "found '" + args.shard + "', expected I/N with 1 <= I <= N");
+  }
+  if (args.jobs < 1) throw InputError("edi", "--jobs", "found " + std::to_string(args.jobs) + ", expected at least 1");
+
+  // Load every level first: bad input fails before any work is done.
+  std::vector<engine::LoadedLevel> levels;
+  for (const auto& f : args.levels) levels.push_back(engine::load_level(f));
+  if (!args.out.empty()) {
+    const auto parent = std::filesystem::path(args.out).parent_path();
+    if (!parent.empty()) engine::ensure_directory(parent.string());
+  }
+
+  struct Job {
+    std::size_t level;
+    std::uint64_t seed;
+  };
+  std::vector<Job> jobs;
+  std::uint64_t k = 0;
+  for (std::size_t l = 0; l < levels.size(); ++l)
+    for (std::uint64_t s = first; s <= last; ++s, ++k)
+      if (k % shard_n == shard_i - 1) jobs.push_back({l, s});
+
+  std::vector<engine::EpisodeResult> results(jobs.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex progress_mutex;
+  const bool tty = ::isatty(STDERR_FILENO);
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+      engine::EpisodeOptions opt;
+      opt.seed = jobs[i].seed;
+      results[i] = engine::run_episode(levels[jobs[i].level].level, opt);
+      const std::size_t n = ++done;
+      if (tty) {
+        std::lock_guard lock(progress_mutex);
+        std::fprintf(stderr, "\r%zu/%zu episodes", n, jobs.size());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(args.jobs, static_cast<int>(std::max<std::size_t>(1, jobs.size()))); ++t)
+    pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (tty) std::fprintf(stderr, "\n");
+
+  std::string lines;
+  for (const auto& r : results) lines += engine::to_json(r).dump() + "\n";
+  if (args.out.empty()) std::cout << lines;
+  else engine::write_file_atomic(args.out, lines);
+
+  // The table: pass rate per level and the failing seeds.
+  std::ostream& table = args.out.empty() ? std::cerr : std::cout;
+  std::map<std::string, std::pair<int, std::vector<std::uint64_t>>> by_level;
+  std::vector<std::string> order;
+  for (const auto& r : results) {
+    if (!by_level.count(r.level)) order.push_back(r.level);
+    auto& e = by_level[r.level];
+    if (r.passed) ++e.first;
+    else e.second.push_back(r.seed);
+  }
+  char head[160];
+  std::snprintf(head, sizeof head, "%-24s %7s %9s  %s\n", "level", "passed", "rate", "failing seeds");
+  table << head;
+  bool all = true;
+  for (const auto& name : order) {
+    const auto& [passed, failing] = by_level[name];
+    const int total = passed + static_cast<int>(failing.size());
+    std::string seeds;
+    for (std::size_t i = 0; i < failing.size(); ++i) seeds += (i ? "," : "") + std::to_string(failing[i]);
+    char row[256];
+    std::snprintf(row, sizeof row, "%-24s %3d/%-3d %8.1f%%  %s\n", name.c_str(), passed, total, 100.0 * passed / total,
+                  seeds.empty() ? "-" : seeds.c_str());
+    table << row;
+    all = all && failing.empty();
+  }
+  return all ? 0 : 1;
+}
+
+}  // namespace edi::app

@@ -1,0 +1,37 @@
+#pragma once
+// The `edi` subcommands, free of CLI parsing so that the heavy CLI11 header stays in
+// main.cpp. Each returns the process exit code: 0 pass/valid, 1 failed level, 2 bad input.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace edi::app {
+
+struct RunArgs {
+  std::string level;
+  std::optional<std::uint64_t> seed;
+  std::string record_dir;
+  double fps = 5.0;
+  bool quiet = false;
+  bool json = false;
+};
+int run_command(const RunArgs& args);
+
+struct CheckArgs {
+  std::vector<std::string> levels;
+  bool quiet = false;
+};
+int check_command(const CheckArgs& args);
+
+struct BatchArgs {
+  std::vector<std::string> levels;
+  std::string seeds;   ///< "A..B" or "N"
+  int jobs = 1;
+  std::string shard;   ///< "I/N", 1-based
+  std::string out;     ///< JSON lines file; empty: stdout
+};
+int batch_command(const BatchArgs& args);
+
+}  // namespace edi::app

@@ -1,0 +1,65 @@
+// The `edi` command line. CLI11 lives in this one translation unit (it is slow to compile).
+#include "commands.hpp"
+
+#include "edi/engine/errors.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace edi::app;
+  CLI::App app{"Edi: a sandbox for robot control under uncertainty (Saffiotti 1997)", "edi"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "edi 0.1.0");
+
+  RunArgs run;
+  std::uint64_t seed = 0;
+  auto* run_cmd = app.add_subcommand("run", "Run one episode headless and print the pass checks");
+  run_cmd->add_option("level", run.level, "Level file (edi-level/1 JSON)")->required();
+  auto* seed_opt = run_cmd->add_option("--seed", seed, "Seed for every random stream (default: the level's)");
+  run_cmd->add_option("--record", run.record_dir, "Write episode.json (and frames) into this directory");
+  run_cmd->add_option("--fps", run.fps, "Frames per simulated second when recording")->check(CLI::Range(0.1, 60.0));
+  run_cmd->add_flag("--quiet", run.quiet, "Print nothing but errors");
+  run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");
+
+  CheckArgs check;
+  auto* check_cmd = app.add_subcommand("check", "Validate level files: FILE: /json/pointer: message per error");
+  check_cmd->add_option("levels", check.levels, "Level files")->required();
+  check_cmd->add_flag("--quiet", check.quiet, "Print only errors and warnings");
+
+  BatchArgs batch;
+  auto* batch_cmd = app.add_subcommand("batch", "Run many seeds; one JSON line per episode, then a pass-rate table");
+  batch_cmd->add_option("levels", batch.levels, "Level files")->required();
+  batch_cmd->add_option("--seeds", batch.seeds, "Seeds, A..B inclusive or one seed")->required();
+  batch_cmd->add_option("--jobs", batch.jobs, "Episodes run in parallel")->check(CLI::Range(1, 256));
+  batch_cmd->add_option("--shard", batch.shard, "Run only shard I of N (1-based), for array jobs");
+  batch_cmd->add_option("--out", batch.out, "Write the JSON lines to this file instead of stdout");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "edi: " << e.what() << " (see edi --help)\n";
+    return 2;
+  }
+
+  try {
+    if (*seed_opt) run.seed = seed;
+    if (*run_cmd) return run_command(run);
+    if (*check_cmd) return check_command(check);
+    if (*batch_cmd) return batch_command(batch);
+  } catch (const edi::engine::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "edi: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 2;
+}

@@ -1,0 +1,112 @@
+#pragma once
+// The components of the office world. Each lives in a Pool of the World.
+
+#include "edi/behaviors/mind.hpp"
+#include "edi/engine/level.hpp"
+#include "edi/engine/rng.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+class b2Body;
+class b2Joint;
+
+namespace edi::engine {
+
+enum class BodyKind { wall, door, furniture, cart, person, robot };
+
+[[nodiscard]] const char* to_string(BodyKind k);
+
+/// A Box2D body owned by the world.
+struct BodyComp {
+  b2Body* body = nullptr;
+  BodyKind kind = BodyKind::wall;
+  std::string id;  ///< the level's id, or "" for walls
+};
+
+/// The sonar ring and its pending readings.
+struct SonarComp {
+  SonarDef def;
+  Rng rng;
+  double next_fire_s = 0.0;
+  std::vector<behaviors::SonarReading> pending;  ///< fired since the mind last read them
+  std::vector<behaviors::SonarReading> latest;   ///< the last full ring, for rendering
+  int rays_per_cone = 6;
+};
+
+/// Differential drive: the velocity layer between the mind's command and the wheels.
+struct DriveComp {
+  double half_track_m = 0.16;          ///< wheel distance from the axle's centre
+  double max_speed_mps = 0.6;
+  double max_turn_rps = 1.745;
+  double max_accel_mps2 = 0.8;         ///< speed ramp
+  double max_turn_accel_rps2 = 3.5;    ///< turn-rate ramp
+  behaviors::Command command;          ///< what the mind asked for
+  double speed_mps = 0.0;              ///< ramped set point
+  double turn_rps = 0.0;
+  double wheel_left_mps = 0.0;         ///< wheel surface speeds (what encoders measure)
+  double wheel_right_mps = 0.0;
+};
+
+/// Wheel encoders, integrated between control cycles, with noise on each increment.
+struct OdometryComp {
+  OdometryDef def;
+  Rng rng;
+  double travel_left_m = 0.0;   ///< since the last control cycle
+  double travel_right_m = 0.0;
+  Pose2 pose;                   ///< pure dead-reckoned pose, for metrics
+  behaviors::OdometryIncrement increment;  ///< the last control cycle's, robot frame
+};
+
+/// The robot's mind, hosted as a component.
+struct MindComp {
+  std::unique_ptr<behaviors::Mind> mind;
+  behaviors::Perception last_perception;  ///< what it was given last cycle (for rendering)
+};
+
+/// A person who walks a path or stands and sways.
+struct WalkerComp {
+  PersonDef def;
+  std::size_t next_waypoint = 0;
+  int direction = 1;            ///< for non-looping paths walked back and forth
+  double pause_until_s = 0.0;
+  double sway_phase_rad = 0.0;
+  double sway_freq_hz = 0.2;
+  double yield_factor = 1.0;    ///< 1 walking freely, 0 waiting for the robot
+  bool finished = false;
+};
+
+struct DoorComp {
+  DoorDef def;
+  DoorState state = DoorState::open;
+  std::size_t next_event = 0;
+};
+
+struct CartComp {
+  CartDef def;
+  b2Joint* friction = nullptr;
+};
+
+struct ZoneComp {
+  ZoneDef def;
+};
+
+/// The coffee cup on Edi's head: Newton cooling and a first-mode slosh oscillator.
+struct CupComp {
+  CoffeeDef def;
+  bool filled = false;
+  double filled_at_s = 0.0;
+  double temperature_c = 0.0;
+  Vec2 slosh_m{0, 0};        ///< pendulum displacement (equivalent), meters
+  Vec2 slosh_vel_mps{0, 0};
+  double wave_m = 0.0;       ///< current wave height at the wall
+  double max_wave_m = 0.0;
+  double spilled_ml = 0.0;
+  bool spilling = false;
+  double spill_peak_m = 0.0;  ///< highest wave of the spill under way
+  Vec2 last_velocity{0, 0};  ///< the robot's, one step ago
+};
+
+}  // namespace edi::engine

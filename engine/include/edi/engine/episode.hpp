@@ -1,0 +1,47 @@
+#pragma once
+// One episode: build the world from a level, step it until the task is done or time runs
+// out, and score it against the level's pass checks.
+
+#include "edi/engine/level.hpp"
+#include "edi/engine/world.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace edi::engine {
+
+struct Check {
+  std::string name;
+  std::optional<double> value;  ///< nothing when it could not be measured (counts as failed)
+  double limit = 0.0;
+  bool passed = false;
+};
+
+struct EpisodeResult {
+  std::string level;
+  std::uint64_t seed = 0;
+  bool passed = false;
+  std::vector<Check> checks;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::vector<Event> events;
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+};
+
+struct EpisodeOptions {
+  std::uint64_t seed = 1;
+  /// Called after every physics step (recording, progress). May be empty.
+  std::function<void(const World&)> observer;
+};
+
+[[nodiscard]] EpisodeResult run_episode(const Level& level, const EpisodeOptions& options);
+
+/// The episode.json document.
+[[nodiscard]] nlohmann::ordered_json to_json(const EpisodeResult& r);
+
+}  // namespace edi::engine

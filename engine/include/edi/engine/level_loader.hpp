@@ -1,0 +1,22 @@
+#pragma once
+// Loading an `edi-level/1` file: JSON syntax, then the schema (valijson), then the semantic
+// checks of the level format. Any failure throws InputError naming the JSON Pointer.
+
+#include "edi/engine/level.hpp"
+
+#include <string>
+#include <vector>
+
+namespace edi::engine {
+
+struct LoadedLevel {
+  Level level;
+  std::vector<std::string> warnings;  ///< "FILE: /pointer: message" lines; not fatal
+};
+
+/// Loads and validates a level file. Throws InputError.
+[[nodiscard]] LoadedLevel load_level(const std::string& path);
+/// The same, from text already in memory; `file` names it in messages.
+[[nodiscard]] LoadedLevel load_level_text(const std::string& text, const std::string& file);
+
+}  // namespace edi::engine

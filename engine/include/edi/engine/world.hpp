@@ -1,0 +1,118 @@
+#pragma once
+// The simulated office: a Box2D world (zero gravity, top-down) plus the entity pools, and
+// the fixed-order systems that advance it by one physics step.
+
+#include "edi/engine/components.hpp"
+#include "edi/engine/ecs.hpp"
+#include "edi/engine/level.hpp"
+
+#include <box2d/box2d.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace edi::engine {
+
+inline constexpr double kPhysicsDt = 1.0 / 60.0;  ///< fixed physics step, s
+inline constexpr int kStepsPerControl = 6;        ///< control cycle every 6 steps: 10 Hz
+inline constexpr double kGravity = 9.81;          ///< for wheel normal forces, m/s^2
+inline constexpr double kFloorFriction = 0.8;     ///< friction off any zone
+
+struct Event {
+  double t_s = 0.0;
+  std::string what;
+};
+
+/// Ground-truth scores the mind never sees.
+struct Scoring {
+  int collisions = 0;
+  double min_clearance_people_m = INFINITY;
+  double path_length_m = 0.0;
+  Vec2 last_position{0, 0};
+};
+
+struct WorldDef {
+  std::uint64_t seed = 1;
+  /// Host a mind built from the level. Tests that drive the robot by hand turn this off.
+  bool with_mind = true;
+};
+
+class World {
+public:
+  World(const Level& level, WorldDef def);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Advances by one fixed physics step, running: doors and people, physics, sensors,
+  /// the mind (every kStepsPerControl steps), actuators.
+  void step();
+
+  [[nodiscard]] double time_s() const { return static_cast<double>(steps_) * kPhysicsDt; }
+  [[nodiscard]] std::int64_t steps() const { return steps_; }
+  [[nodiscard]] const Level& level() const { return level_; }
+  [[nodiscard]] std::uint64_t seed() const { return seed_; }
+  [[nodiscard]] Entity robot() const { return robot_; }
+  [[nodiscard]] Pose2 robot_pose() const;
+  [[nodiscard]] Vec2 robot_velocity() const;
+  [[nodiscard]] double robot_turn_rate() const;
+  /// Floor friction at a point (zones override the default, last zone wins).
+  [[nodiscard]] double friction_at(const Vec2& p) const;
+  /// The door with this level id, or nullptr.
+  [[nodiscard]] DoorComp* door(const std::string& id);
+
+  /// Drives the robot directly, bypassing the mind (tests and tools).
+  void command_robot(const behaviors::Command& cmd);
+  void log(std::string what) { events_.push_back({time_s(), std::move(what)}); }
+
+  [[nodiscard]] const std::vector<Event>& events() const { return events_; }
+  [[nodiscard]] const Scoring& scoring() const { return scoring_; }
+  Scoring& scoring() { return scoring_; }
+  [[nodiscard]] b2World& physics() { return *physics_; }
+  [[nodiscard]] const b2World& physics() const { return *physics_; }
+
+  /// A hash of every body's exact state, for determinism tests.
+  [[nodiscard]] std::uint64_t state_hash() const;
+
+  EntityRegistry entities;
+  Pool<BodyComp> bodies;
+  Pool<SonarComp> sonars;
+  Pool<DriveComp> drives;
+  Pool<OdometryComp> odometries;
+  Pool<MindComp> minds;
+  Pool<WalkerComp> walkers;
+  Pool<DoorComp> doors;
+  Pool<CartComp> carts;
+  Pool<ZoneComp> zones;
+  Pool<CupComp> cups;
+
+private:
+  class ContactListener;
+  void build();
+  Entity add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id);
+
+  Level level_;
+  std::uint64_t seed_;
+  WorldDef def_;
+  std::unique_ptr<b2World> physics_;
+  std::unique_ptr<ContactListener> contacts_;
+  b2Body* ground_ = nullptr;
+  Entity robot_;
+  std::int64_t steps_ = 0;
+  std::vector<Event> events_;
+  Scoring scoring_;
+};
+
+// The systems, in the order World::step runs them.
+void door_system(World& w);
+void people_system(World& w);
+void sonar_system(World& w);
+void odometry_system(World& w);
+void mind_system(World& w);
+void drive_system(World& w);
+void cup_system(World& w);
+void scoring_system(World& w);
+
+}  // namespace edi::engine

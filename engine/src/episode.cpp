@@ -1,0 +1,242 @@
+#include "edi/engine/episode.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace edi::engine {
+namespace {
+
+constexpr double kStoppedSpeed_mps = 0.05;
+constexpr double kStoppedTurn_rps = 0.15;
+constexpr double kCenterlineWarmup_s = 3.0;
+
+using TaskKind = behaviors::TaskSpec::Kind;
+
+bool stopped(const World& w) {
+  return w.robot_velocity().norm() < kStoppedSpeed_mps && std::abs(w.robot_turn_rate()) < kStoppedTurn_rps;
+}
+
+// Follows the task on ground truth: goto, and the fetch sequence pickup, handoff, deliver.
+struct TaskMonitor {
+  enum class Phase { to_pickup, handoff, to_deliver, done } phase = Phase::to_pickup;
+  double handoff_started_s = 0.0;
+  std::optional<double> done_at_s;
+  std::optional<double> coffee_at_delivery_c;
+
+  void update(World& w) {
+    const Level& L = w.level();
+    const auto& task = L.task.spec;
+    const Vec2 p = w.robot_pose().position();
+    const double t = w.time_s();
+    switch (task.kind) {
+      case TaskKind::wander:
+      case TaskKind::localize:
+        if (!done_at_s && t + 1e-9 >= task.duration_s) done_at_s = t;
+        return;
+      case TaskKind::go_to:
+        if (!done_at_s && L.place(task.place)->rect.contains(p) && stopped(w)) {
+          done_at_s = t;
+          w.log("arrived at " + task.place);
+        }
+        return;
+      case TaskKind::fetch: break;
+    }
+    const bool at_pickup = L.place(task.pickup)->rect.contains(p) && stopped(w);
+    CupComp* cup = w.cups.find(w.robot());
+    switch (phase) {
+      case Phase::to_pickup:
+        if (at_pickup) {
+          phase = Phase::handoff;
+          handoff_started_s = t;
+          w.log("waiting at " + task.pickup + " for the coffee");
+        }
+        break;
+      case Phase::handoff:
+        if (!L.place(task.pickup)->rect.contains(p) || !stopped(w)) {
+          phase = Phase::to_pickup;  // left before the pour finished: start over
+          w.log("left " + task.pickup + " before the coffee was poured");
+        } else if (t - handoff_started_s + 1e-9 >= task.handoff_s) {
+          phase = Phase::to_deliver;
+          cup->filled = true;
+          cup->filled_at_s = t;
+          cup->temperature_c = cup->def.poured_c;
+          w.log("coffee loaded");
+        }
+        break;
+      case Phase::to_deliver:
+        if (L.place(task.deliver)->rect.contains(p) && stopped(w)) {
+          phase = Phase::done;
+          done_at_s = t;
+          coffee_at_delivery_c = cup->temperature_c;
+          w.log("delivered to " + task.deliver);
+        }
+        break;
+      case Phase::done: break;
+    }
+  }
+};
+
+// Metrics sampled at the control rate.
+struct Metrics {
+  std::vector<std::pair<double, double>> position_error;  // (t, m)
+  double centerline_sum = 0.0;
+  int centerline_n = 0;
+  double odometry_error_max_m = 0.0;
+  double jerk_sq_sum = 0.0, turn_jerk_sq_sum = 0.0;
+  int jerk_n = 0;
+  double prev_speed = 0, prev_accel = 0, prev_turn = 0, prev_turn_accel = 0;
+  int samples = 0;
+
+  void sample(const World& w) {
+    const Level& L = w.level();
+    const Pose2 truth = w.robot_pose();
+    const double t = w.time_s();
+    if (const auto* m = w.minds.find(w.robot()); m && m->mind->view().has_estimate) {
+      const Pose2 est = m->mind->view().estimate;
+      position_error.emplace_back(t, (est.position() - truth.position()).norm());
+    }
+    const auto& odo = w.odometries.get(w.robot());
+    odometry_error_max_m = std::max(odometry_error_max_m, (odo.pose.position() - truth.position()).norm());
+    if (t > kCenterlineWarmup_s) {
+      for (const auto& pl : L.places) {
+        if (pl.kind != PlaceKind::corridor || !pl.rect.contains(truth.position())) continue;
+        const Vec2 c = pl.rect.center();
+        centerline_sum += pl.rect.width() >= pl.rect.height() ? std::abs(truth.y_m - c.y()) : std::abs(truth.x_m - c.x());
+        ++centerline_n;
+        break;
+      }
+    }
+    // Jerk from the forward speed and turn rate at the control rate.
+    const double dt = kPhysicsDt * kStepsPerControl;
+    const Vec2 fwd{std::cos(truth.theta_rad), std::sin(truth.theta_rad)};
+    const double speed = w.robot_velocity().dot(fwd), turn = w.robot_turn_rate();
+    const double accel = (speed - prev_speed) / dt, turn_accel = (turn - prev_turn) / dt;
+    if (samples >= 2) {
+      const double j = (accel - prev_accel) / dt, tj = (turn_accel - prev_turn_accel) / dt;
+      jerk_sq_sum += j * j;
+      turn_jerk_sq_sum += tj * tj;
+      ++jerk_n;
+    }
+    prev_speed = speed, prev_turn = turn, prev_accel = accel, prev_turn_accel = turn_accel;
+    ++samples;
+  }
+};
+
+Check check_max(std::string name, std::optional<double> value, double limit) {
+  return {std::move(name), value, limit, value.has_value() && *value <= limit + 1e-12};
+}
+Check check_min(std::string name, std::optional<double> value, double limit) {
+  return {std::move(name), value, limit, value.has_value() && *value >= limit - 1e-12};
+}
+
+}  // namespace
+
+EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  World world(level, {options.seed, true});
+  TaskMonitor task;
+  Metrics metrics;
+  const auto& spec = level.task.spec;
+  const bool timed_task = spec.kind == TaskKind::wander || spec.kind == TaskKind::localize;
+  const double end_s = timed_task ? std::min(spec.duration_s, level.pass.time_limit_s) : level.pass.time_limit_s;
+  const auto max_steps = static_cast<std::int64_t>(std::ceil(end_s / kPhysicsDt - 1e-9));
+
+  while (world.steps() < max_steps && !task.done_at_s) {
+    world.step();
+    task.update(world);
+    if (world.steps() % kStepsPerControl == 0) metrics.sample(world);
+    if (options.observer) options.observer(world);
+  }
+
+  EpisodeResult r;
+  r.level = level.name;
+  r.seed = options.seed;
+  r.sim_time_s = world.time_s();
+  r.events = world.events();
+  const Scoring& s = world.scoring();
+  const PassDef& pass = level.pass;
+
+  r.checks.push_back(check_max("time_limit_s", task.done_at_s, pass.time_limit_s));
+  r.checks.push_back(check_max("max_collisions", s.collisions, pass.max_collisions));
+  if (!level.people.empty())
+    r.checks.push_back(check_min("min_clearance_people_m", s.min_clearance_people_m, pass.min_clearance_people_m));
+  const CupComp* cup = world.cups.find(world.robot());
+  if (spec.kind == TaskKind::fetch) {
+    if (pass.no_spill) r.checks.push_back(check_max("no_spill", cup->spilled_ml, 0.0));
+    r.checks.push_back(check_min("min_coffee_c", task.coffee_at_delivery_c, pass.min_coffee_c));
+  }
+  if (pass.min_distance_m > 0) r.checks.push_back(check_min("min_distance_m", s.path_length_m, pass.min_distance_m));
+  std::optional<double> final_error, mean_error;
+  if (!metrics.position_error.empty()) {
+    final_error = metrics.position_error.back().second;
+    double sum = 0;
+    int n = 0;
+    for (const auto& [t, e] : metrics.position_error)
+      if (t >= r.sim_time_s / 2) sum += e, ++n;
+    if (n > 0) mean_error = sum / n;
+  }
+  if (pass.max_position_error_m) r.checks.push_back(check_max("max_position_error_m", final_error, *pass.max_position_error_m));
+  if (pass.max_mean_position_error_m)
+    r.checks.push_back(check_max("max_mean_position_error_m", mean_error, *pass.max_mean_position_error_m));
+  std::optional<double> centerline;
+  if (metrics.centerline_n > 0) centerline = metrics.centerline_sum / metrics.centerline_n;
+  if (pass.max_centerline_error_m && (spec.kind == TaskKind::go_to || spec.kind == TaskKind::wander))
+    r.checks.push_back(check_max("max_centerline_error_m", centerline, *pass.max_centerline_error_m));
+  r.passed = std::all_of(r.checks.begin(), r.checks.end(), [](const Check& c) { return c.passed; });
+
+  auto& m = r.metrics;
+  m["mind"] = world.minds.size() ? world.minds.at(0).mind->name() : "none";
+  m["task_done"] = task.done_at_s.has_value();
+  m["path_length_m"] = s.path_length_m;
+  m["collisions"] = s.collisions;
+  if (std::isfinite(s.min_clearance_people_m)) m["min_clearance_people_m"] = s.min_clearance_people_m;
+  m["mean_speed_mps"] = r.sim_time_s > 0 ? s.path_length_m / r.sim_time_s : 0.0;
+  const auto& odo = world.odometries.get(world.robot());
+  m["odometry_error_final_m"] = (odo.pose.position() - world.robot_pose().position()).norm();
+  m["odometry_error_max_m"] = metrics.odometry_error_max_m;
+  if (final_error) m["position_error_final_m"] = *final_error;
+  if (mean_error) m["position_error_mean_last_half_m"] = *mean_error;
+  if (centerline) m["centerline_error_mean_m"] = *centerline;
+  if (metrics.jerk_n > 0) {
+    m["rms_jerk_mps3"] = std::sqrt(metrics.jerk_sq_sum / metrics.jerk_n);
+    m["rms_turn_jerk_rps3"] = std::sqrt(metrics.turn_jerk_sq_sum / metrics.jerk_n);
+  }
+  if (cup) {
+    m["coffee_loaded"] = cup->filled;
+    m["coffee_temperature_c"] = cup->temperature_c;
+    m["max_wave_m"] = cup->max_wave_m;
+    m["spilled_ml"] = cup->spilled_ml;
+  }
+  m["final_pose"] = {world.robot_pose().x_m, world.robot_pose().y_m, rad_to_deg(world.robot_pose().theta_rad)};
+  char hash[20];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
+  m["state_hash"] = hash;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+nlohmann::ordered_json to_json(const EpisodeResult& r) {
+  nlohmann::ordered_json j;
+  j["level"] = r.level;
+  j["seed"] = r.seed;
+  j["passed"] = r.passed;
+  j["checks"] = nlohmann::ordered_json::array();
+  for (const auto& c : r.checks) {
+    nlohmann::ordered_json cj;
+    cj["name"] = c.name;
+    cj["value"] = c.value ? nlohmann::ordered_json(*c.value) : nlohmann::ordered_json(nullptr);
+    cj["limit"] = c.limit;
+    cj["passed"] = c.passed;
+    j["checks"].push_back(cj);
+  }
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["events"] = nlohmann::ordered_json::array();
+  for (const auto& e : r.events) j["events"].push_back({{"t", e.t_s}, {"what", e.what}});
+  j["metrics"] = r.metrics;
+  return j;
+}
+
+}  // namespace edi::engine

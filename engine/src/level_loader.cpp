@@ -1,0 +1,20 @@
+#include "edi/engine/level_loader.hpp"
+
+#include "json_source.hpp"
+#include "level_parse.hpp"
+#include "level_schema.hpp"
+#include "level_semantics.hpp"
+
+namespace edi::engine {
+
+LoadedLevel load_level_text(const std::string& text, const std::string& file) {
+  const nlohmann::json doc = parse_json_text(text, file);
+  validate_level_schema(doc, file);
+  LoadedLevel out{parse_level(doc, file), {}};
+  for (auto& w : check_level_semantics(out.level)) out.warnings.push_back(file + ": " + w);
+  return out;
+}
+
+LoadedLevel load_level(const std::string& path) { return load_level_text(read_text_file(path), path); }
+
+}  // namespace edi::engine

@@ -1,0 +1,24 @@
+// Hosting the mind: each control cycle it gets a Perception (the sonar readings fired
+// since the last cycle and the odometry increment) and returns a Command. Nothing else.
+#include "edi/engine/world.hpp"
+
+namespace edi::engine {
+
+void mind_system(World& w) {
+  for (std::size_t i = 0; i < w.minds.size(); ++i) {
+    MindComp& m = w.minds.at(i);
+    const Entity e = w.minds.owner(i);
+    behaviors::Perception p;
+    p.time_s = w.time_s();
+    if (auto* s = w.sonars.find(e)) {
+      p.sonar = std::move(s->pending);
+      s->pending.clear();
+    }
+    if (auto* o = w.odometries.find(e)) p.odometry = o->increment;
+    const behaviors::Command cmd = m.mind->step(p);
+    if (auto* d = w.drives.find(e)) d->command = cmd;
+    m.last_perception = std::move(p);
+  }
+}
+
+}  // namespace edi::engine

@@ -1,0 +1,69 @@
+// People: walkers follow their waypoints and yield to the robot; standing people sway.
+// Bodies are dynamic and driven toward a desired velocity by a bounded force, so they are
+// stopped by walls and can nudge a cart, like people.
+#include "edi/engine/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace edi::engine {
+namespace {
+
+constexpr double kVelocityTau_s = 0.25;  // how fast a person reaches the speed they want
+constexpr double kMaxForce_N = 300.0;
+constexpr double kYieldStop_m = 0.45;    // clearance to the robot at which a walker waits
+constexpr double kYieldSlow_m = 1.4;     // clearance at which it starts to slow down
+constexpr double kYieldCos = 0.35;       // the robot is "in the way" within ~70 deg of ahead
+constexpr double kArrive_m = 0.1;
+
+Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& robot, double robot_r) {
+  const double t = w.time_s();
+  if (p.finished || t < p.pause_until_s || p.def.path.empty()) return {0, 0};
+  Vec2 to = p.def.path[p.next_waypoint] - pos;
+  if (to.norm() < kArrive_m) {
+    const auto n = p.def.path.size();
+    if (p.def.loop) {
+      p.next_waypoint = (p.next_waypoint + 1) % n;
+    } else if (p.next_waypoint + 1 < n) {
+      ++p.next_waypoint;
+    } else {
+      p.finished = true;
+    }
+    p.pause_until_s = t + p.def.pause_s;
+    return {0, 0};
+  }
+  const Vec2 dir = to.normalized();
+  // Yield: slow down, then wait, while the robot is ahead and close.
+  const Vec2 rel = robot - pos;
+  const double clearance = rel.norm() - robot_r - p.def.radius_m;
+  const double ahead = rel.norm() > 1e-9 ? rel.normalized().dot(dir) : 1.0;
+  p.yield_factor = ahead > kYieldCos ? std::clamp((clearance - kYieldStop_m) / (kYieldSlow_m - kYieldStop_m), 0.0, 1.0) : 1.0;
+  return dir * (p.def.speed_mps * p.yield_factor);
+}
+
+Vec2 sway(const World& w, const WalkerComp& p, const Vec2& pos) {
+  if (p.def.sway_m <= 0) return Vec2(p.def.at - pos) / kVelocityTau_s;
+  const double ph = 2.0 * std::numbers::pi * p.sway_freq_hz * w.time_s() + p.sway_phase_rad;
+  const Vec2 target = p.def.at + p.def.sway_m * Vec2(std::sin(ph), 0.6 * std::sin(1.7 * ph + 1.0));
+  return (target - pos) / kVelocityTau_s;
+}
+
+}  // namespace
+
+void people_system(World& w) {
+  const Pose2 robot = w.robot_pose();
+  const double robot_r = w.level().robot.radius_m;
+  for (std::size_t i = 0; i < w.walkers.size(); ++i) {
+    WalkerComp& p = w.walkers.at(i);
+    b2Body* body = w.bodies.get(w.walkers.owner(i)).body;
+    const Vec2 pos{body->GetPosition().x, body->GetPosition().y};
+    const Vec2 want = p.def.path.empty() ? sway(w, p, pos) : walk(w, p, pos, robot.position(), robot_r);
+    const Vec2 v{body->GetLinearVelocity().x, body->GetLinearVelocity().y};
+    Vec2 f = body->GetMass() * (want - v) / kVelocityTau_s;
+    if (f.norm() > kMaxForce_N) f *= kMaxForce_N / f.norm();
+    body->ApplyForceToCenter({static_cast<float>(f.x()), static_cast<float>(f.y())}, true);
+  }
+}
+
+}  // namespace edi::engine

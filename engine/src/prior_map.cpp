@@ -1,0 +1,82 @@
+#include "edi/engine/prior_map.hpp"
+
+#include "edi/engine/level_geometry.hpp"
+#include "edi/engine/rng.hpp"
+
+namespace edi::engine {
+namespace {
+
+// A rigid error: rotate about `pivot`, then shift.
+struct MapError {
+  Vec2 pivot{0, 0};
+  Vec2 shift{0, 0};
+  double rotate_rad = 0.0;
+  [[nodiscard]] Vec2 apply(const Vec2& p) const { return pivot + rotate(p - pivot, rotate_rad) + shift; }
+};
+
+MapError error_for(const MapNote& note, const Vec2& pivot, const MapNoiseDef& noise, Rng& rng) {
+  MapError e{pivot, note.offset, note.rotate_rad};
+  if (noise.position_noise_m > 0) e.shift += Vec2{rng.normal(0, noise.position_noise_m), rng.normal(0, noise.position_noise_m)};
+  if (noise.heading_noise_rad > 0) e.rotate_rad += rng.normal(0, noise.heading_noise_rad);
+  return e;
+}
+
+Vec2 centroid(const std::vector<Vec2>& pts) {
+  Vec2 c{0, 0};
+  for (const auto& p : pts) c += p;
+  return pts.empty() ? c : Vec2(c / static_cast<double>(pts.size()));
+}
+
+}  // namespace
+
+behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
+  Rng rng(seed, "map");
+  behaviors::PriorMap map;
+  map.size = level.size;
+  for (const auto& w : level.walls) {
+    if (!w.map.known) continue;
+    const MapError e = error_for(w.map, centroid(w.points), level.map_noise, rng);
+    for (const auto& [a, b] : wall_segments(w)) map.walls.push_back({e.apply(a), e.apply(b), w.thickness_m});
+  }
+  for (const auto& p : level.places) {
+    if (!p.map.known) continue;
+    const MapError e = error_for(p.map, p.rect.center(), level.map_noise, rng);
+    const Vec2 a = e.apply({p.rect.x0, p.rect.y0}), b = e.apply({p.rect.x1, p.rect.y1});
+    map.places.push_back({p.id, p.kind, {std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()), std::max(a.y(), b.y())}});
+  }
+  for (const auto& d : level.doors) {
+    if (!d.map.known) continue;
+    const MapError e = error_for(d.map, d.at, level.map_noise, rng);
+    behaviors::MapDoor m;
+    m.id = d.id;
+    m.at = e.apply(d.at);
+    m.width_m = d.width_m;
+    m.wall_angle_rad = wrap_angle(d.wall_angle_rad + e.rotate_rad);
+    m.state = d.map.state.value_or(d.state);
+    m.position_known = !d.map.position_unknown;
+    if (!m.position_known && d.wall_index >= 0) {
+      // All the map has is the wall: put the door at its segment's middle.
+      const auto seg = wall_segments(level.walls[d.wall_index])[d.segment_index];
+      m.at = e.apply((seg.first + seg.second) / 2);
+    }
+    m.connects = d.connects;
+    map.doors.push_back(std::move(m));
+  }
+  for (const auto& f : level.furniture) {
+    if (!f.map.known) continue;
+    const MapError e = error_for(f.map, f.center, level.map_noise, rng);
+    map.furniture.push_back({f.id, f.circle, e.apply(f.center), f.size, f.radius_m, wrap_angle(f.angle_rad + e.rotate_rad)});
+  }
+  return map;
+}
+
+behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
+  behaviors::MindSetup s;
+  s.map = build_prior_map(level, seed);
+  s.belief = level.robot.belief;
+  s.body = {level.robot.radius_m, level.robot.max_speed_mps, level.robot.max_turn_rps};
+  s.task = level.task.spec;
+  return s;
+}
+
+}  // namespace edi::engine

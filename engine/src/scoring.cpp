@@ -1,0 +1,22 @@
+// Ground-truth scoring that the mind never sees: path length and clearance to people.
+// Collisions are counted by the world's contact listener.
+#include "edi/engine/world.hpp"
+
+#include <algorithm>
+
+namespace edi::engine {
+
+void scoring_system(World& w) {
+  Scoring& s = w.scoring();
+  const Pose2 pose = w.robot_pose();
+  s.path_length_m += (pose.position() - s.last_position).norm();
+  s.last_position = pose.position();
+  const double r = w.level().robot.radius_m;
+  for (std::size_t i = 0; i < w.walkers.size(); ++i) {
+    const b2Body* b = w.bodies.get(w.walkers.owner(i)).body;
+    const double d = (Vec2(b->GetPosition().x, b->GetPosition().y) - pose.position()).norm() - r - w.walkers.at(i).def.radius_m;
+    s.min_clearance_people_m = std::min(s.min_clearance_people_m, d);
+  }
+}
+
+}  // namespace edi::engine

@@ -1,0 +1,95 @@
+#include "edi/engine/sonar.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace edi::engine {
+namespace {
+
+class NearestHit final : public b2RayCastCallback {
+public:
+  explicit NearestHit(const b2Body* self) : self_(self) {}
+  float ReportFixture(b2Fixture* fixture, const b2Vec2& p, const b2Vec2& n, float f) override {
+    if (fixture->GetBody() == self_ || fixture->IsSensor()) return -1.0f;  // ignore, keep going
+    hit = true;
+    point = p;
+    normal = n;
+    fraction = f;
+    return f;  // clip the ray here: later reports can only be nearer
+  }
+  bool hit = false;
+  b2Vec2 point{0, 0}, normal{0, 0};
+  float fraction = 1.0f;
+
+private:
+  const b2Body* self_;
+};
+
+}  // namespace
+
+RayEcho cast_sonar_ray(const b2World& physics, const Vec2& origin, double angle_rad, double range_m,
+                       double specular_rad, const b2Body* self) {
+  const Vec2 dir{std::cos(angle_rad), std::sin(angle_rad)};
+  const Vec2 end = origin + range_m * dir;
+  NearestHit cb(self);
+  physics.RayCast(&cb, {static_cast<float>(origin.x()), static_cast<float>(origin.y())},
+                  {static_cast<float>(end.x()), static_cast<float>(end.y())});
+  RayEcho r;
+  if (!cb.hit) return r;
+  r.hit = true;
+  r.range_m = cb.fraction * range_m;
+  const double cos_inc = std::clamp(-(dir.x() * cb.normal.x + dir.y() * cb.normal.y), -1.0, 1.0);
+  r.incidence_rad = std::acos(cos_inc);
+  r.echo = r.incidence_rad <= specular_rad;
+  return r;
+}
+
+std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m) {
+  const SonarDef& def = sonar.def;
+  const Pose2 pose{robot_body->GetPosition().x, robot_body->GetPosition().y, robot_body->GetAngle()};
+  std::vector<behaviors::SonarReading> out;
+  out.reserve(def.transducers.size());
+  const int n = sonar.rays_per_cone;
+  for (const auto& t : def.transducers) {
+    const Vec2 mount_local = radius_m * Vec2(std::cos(t.mount_rad), std::sin(t.mount_rad));
+    const Vec2 origin = pose.position() + rotate(mount_local, pose.theta_rad);
+    double nearest = INFINITY;
+    for (int k = 0; k < n; ++k) {
+      const double off = def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
+      const RayEcho e = cast_sonar_ray(w.physics(), origin, pose.theta_rad + t.beam_rad + off, def.range_m,
+                                       def.specular_rad, robot_body);
+      if (e.echo) nearest = std::min(nearest, e.range_m);
+    }
+    behaviors::SonarReading r;
+    r.mount_x_m = mount_local.x();
+    r.mount_y_m = mount_local.y();
+    r.angle_rad = t.beam_rad;
+    r.max_range_m = def.range_m;
+    r.time_s = w.time_s();
+    if (std::isfinite(nearest)) {
+      const double noisy = nearest + sonar.rng.normal(0.0, def.noise_m + def.noise_rel * nearest);
+      // A reading at or past the maximum would read as "no echo"; keep echoes below it.
+      r.range_m = std::clamp(noisy, def.min_range_m, std::nextafter(def.range_m, 0.0));
+    } else {
+      r.range_m = def.range_m;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+void sonar_system(World& w) {
+  for (std::size_t i = 0; i < w.sonars.size(); ++i) {
+    SonarComp& s = w.sonars.at(i);
+    if (w.time_s() + 1e-9 < s.next_fire_s) continue;
+    s.next_fire_s += 1.0 / s.def.rate_hz;
+    const Entity e = w.sonars.owner(i);
+    s.latest = fire_sonar_ring(w, s, w.bodies.get(e).body, w.level().robot.radius_m);
+    s.pending.insert(s.pending.end(), s.latest.begin(), s.latest.end());
+    // Without a mind to read them (tools, tests) keep only the last few rings.
+    const std::size_t cap = 8 * s.def.transducers.size();
+    if (s.pending.size() > cap) s.pending.erase(s.pending.begin(), s.pending.end() - static_cast<long>(cap));
+  }
+}
+
+}  // namespace edi::engine

@@ -1,0 +1,277 @@
+#include "edi/engine/world.hpp"
+
+#include "edi/engine/level_geometry.hpp"
+#include "edi/engine/prior_map.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+namespace edi::engine {
+
+const char* to_string(BodyKind k) {
+  switch (k) {
+    case BodyKind::wall: return "wall";
+    case BodyKind::door: return "door";
+    case BodyKind::furniture: return "furniture";
+    case BodyKind::cart: return "cart";
+    case BodyKind::person: return "person";
+    case BodyKind::robot: return "robot";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kRobotMassKg = 12.0;    // a Pioneer-class base with its load
+constexpr double kPersonMassKg = 70.0;
+constexpr double kCartFloorFriction = 0.6;
+
+b2Vec2 b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+
+}  // namespace
+
+// Counts robot contacts: one per contact start, as the pass checks define a collision.
+class World::ContactListener final : public b2ContactListener {
+public:
+  explicit ContactListener(World& w) : world_(w) {}
+  void BeginContact(b2Contact* contact) override {
+    const Entity a = Entity::unpack(contact->GetFixtureA()->GetBody()->GetUserData().pointer);
+    const Entity b = Entity::unpack(contact->GetFixtureB()->GetBody()->GetUserData().pointer);
+    const Entity r = world_.robot();
+    if (a != r && b != r) return;
+    const Entity other = a == r ? b : a;
+    ++world_.scoring().collisions;
+    std::string what = "collision";
+    if (const auto* body = world_.bodies.find(other)) {
+      what += std::string(" with ") + to_string(body->kind);
+      if (!body->id.empty()) what += " " + body->id;
+    }
+    world_.log(what);
+  }
+
+private:
+  World& world_;
+};
+
+World::World(const Level& level, WorldDef def) : level_(level), seed_(def.seed), def_(def) {
+  physics_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  contacts_ = std::make_unique<ContactListener>(*this);
+  physics_->SetContactListener(contacts_.get());
+  build();
+}
+
+World::~World() = default;
+
+Entity World::add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id) {
+  const Entity e = entities.create();
+  b2BodyDef bd;
+  bd.type = b2_staticBody;
+  bd.userData.pointer = static_cast<uintptr_t>(e.packed());
+  b2Body* body = physics_->CreateBody(&bd);
+  b2PolygonShape shape;
+  const Vec2 c = (a + b) / 2, d = b - a;
+  shape.SetAsBox(static_cast<float>(d.norm() / 2), static_cast<float>(thickness / 2), b2(c),
+                 static_cast<float>(std::atan2(d.y(), d.x())));
+  b2FixtureDef fd;
+  fd.shape = &shape;
+  fd.friction = 0.3f;
+  body->CreateFixture(&fd);
+  bodies.add(e, {body, kind, id});
+  return e;
+}
+
+void World::build() {
+  b2BodyDef gd;
+  ground_ = physics_->CreateBody(&gd);
+
+  for (const auto& piece : cut_walls(level_, [](const DoorDef&) { return true; }))
+    add_static_piece(piece.a, piece.b, piece.thickness_m, BodyKind::wall, "");
+
+  for (const auto& d : level_.doors) {
+    const WallPiece leaf = door_leaf(d);
+    const Entity e = add_static_piece(leaf.a, leaf.b, leaf.thickness_m, BodyKind::door, d.id);
+    bodies.get(e).body->SetEnabled(d.state == DoorState::closed);
+    doors.add(e, {d, d.state, 0});
+  }
+
+  for (const auto& f : level_.furniture) {
+    const Entity e = entities.create();
+    b2BodyDef bd;
+    bd.type = b2_staticBody;
+    bd.position = b2(f.center);
+    bd.angle = static_cast<float>(f.angle_rad);
+    bd.userData.pointer = static_cast<uintptr_t>(e.packed());
+    b2Body* body = physics_->CreateBody(&bd);
+    b2CircleShape circle;
+    b2PolygonShape box;
+    b2FixtureDef fd;
+    if (f.circle) {
+      circle.m_radius = static_cast<float>(f.radius_m);
+      fd.shape = &circle;
+    } else {
+      box.SetAsBox(static_cast<float>(f.size.x() / 2), static_cast<float>(f.size.y() / 2));
+      fd.shape = &box;
+    }
+    fd.friction = 0.3f;
+    body->CreateFixture(&fd);
+    bodies.add(e, {body, BodyKind::furniture, f.id});
+  }
+
+  for (const auto& c : level_.carts) {
+    const Entity e = entities.create();
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position = b2(c.center);
+    bd.angle = static_cast<float>(c.angle_rad);
+    bd.userData.pointer = static_cast<uintptr_t>(e.packed());
+    b2Body* body = physics_->CreateBody(&bd);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(c.size.x() / 2), static_cast<float>(c.size.y() / 2));
+    b2FixtureDef fd;
+    fd.shape = &box;
+    fd.density = static_cast<float>(c.mass_kg / (c.size.x() * c.size.y()));
+    fd.friction = 0.4f;
+    body->CreateFixture(&fd);
+    // Top-down floor friction: a friction joint to the ground, as in Box2D's top-down samples.
+    b2FrictionJointDef jd;
+    jd.Initialize(ground_, body, body->GetWorldCenter());
+    jd.maxForce = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity);
+    jd.maxTorque = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity * c.size.norm() / 4);
+    b2Joint* joint = physics_->CreateJoint(&jd);
+    bodies.add(e, {body, BodyKind::cart, c.id});
+    carts.add(e, {c, joint});
+  }
+
+  Rng sway_rng(seed_, "people.sway");
+  for (const auto& p : level_.people) {
+    const Entity e = entities.create();
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position = b2(p.at);
+    bd.fixedRotation = true;
+    bd.userData.pointer = static_cast<uintptr_t>(e.packed());
+    b2Body* body = physics_->CreateBody(&bd);
+    b2CircleShape shape;
+    shape.m_radius = static_cast<float>(p.radius_m);
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.density = static_cast<float>(kPersonMassKg / (std::numbers::pi * p.radius_m * p.radius_m));
+    fd.friction = 0.2f;
+    body->CreateFixture(&fd);
+    bodies.add(e, {body, BodyKind::person, p.id});
+    WalkerComp w;
+    w.def = p;
+    w.sway_phase_rad = sway_rng.uniform(0.0, 2.0 * std::numbers::pi);
+    w.sway_freq_hz = sway_rng.uniform(0.12, 0.3);
+    w.pause_until_s = p.start_s;
+    walkers.add(e, std::move(w));
+  }
+
+  for (const auto& z : level_.zones) zones.add(entities.create(), {z});
+
+  // The robot.
+  const RobotDef& R = level_.robot;
+  robot_ = entities.create();
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position = b2(R.at);
+  bd.angle = static_cast<float>(R.heading_rad);
+  bd.bullet = true;
+  bd.userData.pointer = static_cast<uintptr_t>(robot_.packed());
+  b2Body* body = physics_->CreateBody(&bd);
+  b2CircleShape shape;
+  shape.m_radius = static_cast<float>(R.radius_m);
+  b2FixtureDef fd;
+  fd.shape = &shape;
+  fd.density = static_cast<float>(kRobotMassKg / (std::numbers::pi * R.radius_m * R.radius_m));
+  fd.friction = 0.3f;
+  body->CreateFixture(&fd);
+  bodies.add(robot_, {body, BodyKind::robot, "edi"});
+
+  SonarComp sonar{R.sonar, Rng(seed_, "sonar"), 0.0, {}, {}, 6};
+  sonar.rays_per_cone = std::max(3, static_cast<int>(std::ceil(rad_to_deg(R.sonar.cone_rad) / 5.0)) + 1);
+  sonars.add(robot_, std::move(sonar));
+
+  DriveComp drive;
+  drive.half_track_m = 0.65 * R.radius_m;
+  drive.max_speed_mps = R.max_speed_mps;
+  drive.max_turn_rps = R.max_turn_rps;
+  drives.add(robot_, drive);
+
+  odometries.add(robot_, {R.odometry, Rng(seed_, "odometry"), 0.0, 0.0, {R.at.x(), R.at.y(), R.heading_rad}, {}});
+
+  if (level_.task.spec.kind == behaviors::TaskSpec::Kind::fetch) {
+    CupComp cup;
+    cup.def = level_.task.coffee;
+    cup.temperature_c = cup.def.ambient_c;
+    cups.add(robot_, cup);
+  }
+  if (def_.with_mind) {
+    MindComp m;
+    m.mind = behaviors::make_mind(build_mind_setup(level_, seed_));
+    minds.add(robot_, std::move(m));
+  }
+  scoring_.last_position = R.at;
+}
+
+void World::step() {
+  door_system(*this);
+  people_system(*this);
+  physics_->Step(static_cast<float>(kPhysicsDt), 8, 3);
+  ++steps_;
+  sonar_system(*this);
+  odometry_system(*this);
+  if (steps_ % kStepsPerControl == 0) mind_system(*this);
+  drive_system(*this);
+  cup_system(*this);
+  scoring_system(*this);
+}
+
+Pose2 World::robot_pose() const {
+  const b2Body* b = bodies.get(robot_).body;
+  return {b->GetPosition().x, b->GetPosition().y, wrap_angle(b->GetAngle())};
+}
+
+Vec2 World::robot_velocity() const {
+  const b2Vec2 v = bodies.get(robot_).body->GetLinearVelocity();
+  return {v.x, v.y};
+}
+
+double World::robot_turn_rate() const { return bodies.get(robot_).body->GetAngularVelocity(); }
+
+double World::friction_at(const Vec2& p) const {
+  double mu = kFloorFriction;
+  for (const auto& z : zones)
+    if (z.def.rect.contains(p)) mu = z.def.friction;
+  return mu;
+}
+
+DoorComp* World::door(const std::string& id) {
+  for (auto& d : doors)
+    if (d.def.id == id) return &d;
+  return nullptr;
+}
+
+void World::command_robot(const behaviors::Command& cmd) { drives.get(robot_).command = cmd; }
+
+std::uint64_t World::state_hash() const {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto mix = [&h](float f) {
+    const auto bits = std::bit_cast<std::uint32_t>(f);
+    for (int i = 0; i < 4; ++i) h = (h ^ ((bits >> (8 * i)) & 0xffu)) * 0x100000001b3ULL;
+  };
+  for (const auto& b : bodies) {
+    const b2Body* body = b.body;
+    mix(body->GetPosition().x);
+    mix(body->GetPosition().y);
+    mix(body->GetAngle());
+    mix(body->GetLinearVelocity().x);
+    mix(body->GetLinearVelocity().y);
+    mix(body->GetAngularVelocity());
+  }
+  return h;
+}
+
+}  // namespace edi::engine
