@@ -28,6 +28,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # Warnings live on our targets only, never on third-party code.
 function(edi_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  # GCC 12's -Wrestrict misfires on std::string concatenation at -O2 (GCC bug 105329).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(EDI_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

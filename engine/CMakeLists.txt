@@ -37,5 +37,3 @@ target_link_libraries(edi_engine
   PUBLIC edi_behaviors box2d::box2d nlohmann_json::nlohmann_json
   PRIVATE valijson)
 edi_target_warnings(edi_engine)
-# GCC 12 warns falsely (-Wrestrict) inside valijson's json_pointer.hpp.
-set_source_files_properties(src/level_schema.cpp PROPERTIES COMPILE_OPTIONS "-Wno-restrict")

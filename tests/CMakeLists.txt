@@ -1,2 +1,41 @@
+# Tests mirror the source folders. One Catch2 executable; ctest runs each TEST_CASE on its own.
 find_package(Catch2 REQUIRED)
 include(Catch)
+
+add_executable(edi_tests
+  main.cpp
+  support/test_world.cpp
+  behaviors/reactive_wanderer_test.cpp
+  engine/cup_test.cpp
+  engine/determinism_test.cpp
+  engine/doors_test.cpp
+  engine/drive_test.cpp
+  engine/ecs_test.cpp
+  engine/episode_test.cpp
+  engine/level_loader_test.cpp
+  engine/people_test.cpp
+  engine/prior_map_test.cpp
+  engine/rng_test.cpp
+  engine/sonar_test.cpp
+  render/png_test.cpp
+  cli/cli_test.cpp
+)
+target_include_directories(edi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(edi_tests PRIVATE
+  EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EDI_BINARY="$<TARGET_FILE:edi>")
+target_link_libraries(edi_tests PRIVATE edi_engine edi_render Catch2::Catch2)
+add_dependencies(edi_tests edi)
+edi_target_warnings(edi_tests)
+catch_discover_tests(edi_tests
+  EXTRA_ARGS --warn NoTests
+  PROPERTIES TIMEOUT 300)
+
+if(EDI_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(edi_bench bench/engine_bench.cpp support/test_world.cpp)
+  target_include_directories(edi_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(edi_bench PRIVATE EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(edi_bench PRIVATE edi_engine benchmark::benchmark)
+  edi_target_warnings(edi_bench)
+endif()

@@ -69,6 +69,10 @@ int run_command(const RunArgs& args) {
 int check_command(const CheckArgs& args) {
   int rc = 0;
   for (const auto& file : args.levels) {
+    if (engine::is_json_schema_file(file)) {
+      if (!args.quiet) std::cout << file << ": skipped (a JSON Schema, not a level)\n";
+      continue;
+    }
     try {
       const auto loaded = engine::load_level(file);
       for (const auto& w : loaded.warnings) std::cout << w << "\n";
@@ -105,7 +109,9 @@ int batch_command(const BatchArgs& args) {
 
   // Load every level first: bad input fails before any work is done.
   std::vector<engine::LoadedLevel> levels;
-  for (const auto& f : args.levels) levels.push_back(engine::load_level(f));
+  for (const auto& f : args.levels)
+    if (!engine::is_json_schema_file(f)) levels.push_back(engine::load_level(f));
+  if (levels.empty()) throw InputError("edi", "batch", "no level among the files given; expected at least one level");
   if (!args.out.empty()) {
     const auto parent = std::filesystem::path(args.out).parent_path();
     if (!parent.empty()) engine::ensure_directory(parent.string());

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 int main(int argc, char** argv) {
   using namespace edi::app;
@@ -36,6 +37,13 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--shard", batch.shard, "Run only shard I of N (1-based), for array jobs");
   batch_cmd->add_option("--out", batch.out, "Write the JSON lines to this file instead of stdout");
 
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string cmd = argv[1];
+    if (cmd != "run" && cmd != "check" && cmd != "batch") {
+      std::cerr << "edi: unknown command '" << cmd << "'; expected run, check or batch (see edi --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -5,6 +5,8 @@
 // wheels: it slips, and odometry, which counts wheel turns, drifts.
 #include "edi/engine/world.hpp"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,32 +43,49 @@ void drive_system(World& w) {
     const Vec2 v{body->GetLinearVelocity().x, body->GetLinearVelocity().y};
     const double omega = body->GetAngularVelocity();
 
-    for (int side : {+1, -1}) {
-      const Vec2 arm = side * d.half_track_m * left;  // left wheel is +1
-      const Vec2 contact = center + arm;
-      const Vec2 v_contact = v + omega * Vec2(-arm.y(), arm.x());
-      const double wheel = side > 0 ? d.wheel_left_mps : d.wheel_right_mps;
-      const Vec2 slip = wheel * forward - v_contact;  // what the wheel wants minus what the floor does
-      const double slip_mps = slip.norm();
-      if (slip_mps < 1e-12) continue;
-      const Vec2 u = slip / slip_mps;
-      // The force that would cancel the slip in one step (an impulse, shared by the two
-      // wheels, so halved), bounded by the friction the floor can give at this slip.
-      const double cross = arm.x() * u.y() - arm.y() * u.x();
-      const double eff_mass = 1.0 / (1.0 / mass + cross * cross / inertia);
-      const double cancel_N = 0.5 * eff_mass * slip_mps / kPhysicsDt;
-      const double mu = w.friction_at(contact);
-      const double grip_N = mu * normal_N * std::tanh(slip_mps / kSlipScale_mps);
-      const Vec2 f = std::min(cancel_N, grip_N) * u;
+    // Rolling resistance opposes motion along the heading; the wheels must make up for it.
+    const double v_fwd = v.dot(forward);
+    Vec2 rolling_N{0, 0};
+    if (std::abs(v_fwd) > 1e-6)
+      rolling_N = -std::copysign(std::min(kRollingResistance * mass * kGravity, mass * std::abs(v_fwd) / kPhysicsDt), v_fwd) * forward;
+    body->ApplyForceToCenter({static_cast<float>(rolling_N.x()), static_cast<float>(rolling_N.y())}, true);
+    const Vec2 rolling_dv = rolling_N * (kPhysicsDt / mass);
+
+    // The two contacts, left then right, and what each wheel wants of the floor.
+    const Vec2 arm[2] = {d.half_track_m * left, -d.half_track_m * left};
+    const double wheel[2] = {d.wheel_left_mps, d.wheel_right_mps};
+    Vec2 slip[2];
+    for (int k = 0; k < 2; ++k) slip[k] = wheel[k] * forward - (v + omega * Vec2(-arm[k].y(), arm[k].x()));
+
+    // The contact forces that would cancel both slips in one step, solved together since
+    // each wheel's force moves the other's contact too. A rigid body has three degrees of
+    // freedom and the two contacts four constraints (their velocities along the axle are
+    // always equal), so the system is rank 3: take its minimum-norm solution.
+    Eigen::Matrix4d A;
+    for (int row = 0; row < 2; ++row)
+      for (int col = 0; col < 2; ++col) {
+        // d(v_contact[row]) / d(F[col]) * dt: linear part plus the rotation it causes.
+        const Vec2 r = arm[row], a = arm[col];
+        Eigen::Matrix2d block = Eigen::Matrix2d::Identity() / mass;
+        // omega gain from F: (a x F) / I; contact velocity from omega: omega * perp(r).
+        block(0, 0) += (-r.y()) * (-a.y()) / inertia;
+        block(0, 1) += (-r.y()) * (a.x()) / inertia;
+        block(1, 0) += (r.x()) * (-a.y()) / inertia;
+        block(1, 1) += (r.x()) * (a.x()) / inertia;
+        A.block<2, 2>(2 * row, 2 * col) = block * kPhysicsDt;
+      }
+    const Eigen::Vector4d b(slip[0].x() - rolling_dv.x(), slip[0].y() - rolling_dv.y(), slip[1].x() - rolling_dv.x(),
+                            slip[1].y() - rolling_dv.y());
+    const Eigen::Vector4d cancel = A.completeOrthogonalDecomposition().solve(b);
+
+    for (int k = 0; k < 2; ++k) {
+      Vec2 f(cancel(2 * k), cancel(2 * k + 1));
+      // Bounded by the grip the floor gives at this slip: a smooth friction curve.
+      const Vec2 contact = center + arm[k];
+      const double grip_N = w.friction_at(contact) * normal_N * std::tanh(slip[k].norm() / kSlipScale_mps);
+      if (f.norm() > grip_N) f *= grip_N / f.norm();
       body->ApplyForce({static_cast<float>(f.x()), static_cast<float>(f.y())},
                        {static_cast<float>(contact.x()), static_cast<float>(contact.y())}, true);
-    }
-    // Rolling resistance opposes motion along the heading.
-    const double v_fwd = v.dot(forward);
-    if (std::abs(v_fwd) > 1e-6) {
-      const double drag = std::min(kRollingResistance * mass * kGravity, mass * std::abs(v_fwd) / kPhysicsDt);
-      const Vec2 f = -std::copysign(drag, v_fwd) * forward;
-      body->ApplyForceToCenter({static_cast<float>(f.x()), static_cast<float>(f.y())}, true);
     }
   }
 }

@@ -17,4 +17,13 @@ LoadedLevel load_level_text(const std::string& text, const std::string& file) {
 
 LoadedLevel load_level(const std::string& path) { return load_level_text(read_text_file(path), path); }
 
+bool is_json_schema_file(const std::string& path) {
+  try {
+    const auto doc = nlohmann::json::parse(read_text_file(path), nullptr, false);
+    return doc.is_object() && doc.contains("$schema") && !doc.contains("format");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace edi::engine

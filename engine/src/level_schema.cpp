@@ -101,6 +101,7 @@ const json& schema_at(const json& doc, const std::vector<std::string>& tokens) {
 
 std::string number_text(double x) {
   std::ostringstream ss;
+  ss.precision(15);
   ss << x;
   return ss.str();
 }

@@ -126,16 +126,28 @@ struct Checker {
   }
 
   // How far the disc (p, r) is from everything solid at t = 0; negative means overlap.
+  // Bodies are checked in order (robot, people, carts), and each only against the static
+  // world and the bodies checked before it, so an overlap is reported on the later body.
   double clearance(const Vec2& p, double r, const std::vector<WallPiece>& solid, const void* self) const {
     double best = INFINITY;
+    const bool is_robot = self == &L.robot;
+    const bool is_person = !is_robot && self >= static_cast<const void*>(L.people.data()) &&
+                           self < static_cast<const void*>(L.people.data() + L.people.size());
     for (const auto& w : solid) best = std::min(best, distance_to_piece(p, w) - r);
     for (const auto& f : L.furniture)
       best = std::min(best, (f.circle ? (p - f.center).norm() - f.radius_m : distance_to_box(p, f.center, f.size, f.angle_rad)) - r);
-    for (const auto& c : L.carts)
-      if (&c != self) best = std::min(best, distance_to_box(p, c.center, c.size, c.angle_rad) - r);
-    for (const auto& q : L.people)
-      if (&q != self) best = std::min(best, (p - q.at).norm() - q.radius_m - r);
-    if (&L.robot != self) best = std::min(best, (p - L.robot.at).norm() - L.robot.radius_m - r);
+    if (is_robot) return best;
+    best = std::min(best, (p - L.robot.at).norm() - L.robot.radius_m - r);
+    for (const auto& q : L.people) {
+      if (&q == self) break;  // people after this one check against it
+      best = std::min(best, (p - q.at).norm() - q.radius_m - r);
+    }
+    if (is_person) return best;
+    for (const auto& q : L.people) best = std::min(best, (p - q.at).norm() - q.radius_m - r);
+    for (const auto& c : L.carts) {
+      if (&c == self) break;
+      best = std::min(best, distance_to_box(p, c.center, c.size, c.angle_rad) - r);
+    }
     return best;
   }
 

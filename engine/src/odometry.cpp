@@ -10,8 +10,11 @@ void odometry_system(World& w) {
   for (std::size_t i = 0; i < w.odometries.size(); ++i) {
     OdometryComp& o = w.odometries.at(i);
     const DriveComp& d = w.drives.get(w.odometries.owner(i));
-    o.travel_left_m += d.wheel_left_mps * kPhysicsDt;
-    o.travel_right_m += d.wheel_right_mps * kPhysicsDt;
+    // The motors ramp the wheels continuously over a step: integrate the trapezoid.
+    o.travel_left_m += 0.5 * (o.last_wheel_left_mps + d.wheel_left_mps) * kPhysicsDt;
+    o.travel_right_m += 0.5 * (o.last_wheel_right_mps + d.wheel_right_mps) * kPhysicsDt;
+    o.last_wheel_left_mps = d.wheel_left_mps;
+    o.last_wheel_right_mps = d.wheel_right_mps;
     if (w.steps() % kStepsPerControl != 0) continue;
 
     const double l = o.travel_left_m * (1.0 + o.rng.normal(0.0, o.def.noise_rel));

@@ -200,7 +200,8 @@ void World::build() {
   drive.max_turn_rps = R.max_turn_rps;
   drives.add(robot_, drive);
 
-  odometries.add(robot_, {R.odometry, Rng(seed_, "odometry"), 0.0, 0.0, {R.at.x(), R.at.y(), R.heading_rad}, {}});
+  OdometryComp odo{R.odometry, Rng(seed_, "odometry"), 0.0, 0.0, 0.0, 0.0, {R.at.x(), R.at.y(), R.heading_rad}, {}};
+  odometries.add(robot_, std::move(odo));
 
   if (level_.task.spec.kind == behaviors::TaskSpec::Kind::fetch) {
     CupComp cup;

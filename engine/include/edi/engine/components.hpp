@@ -56,6 +56,8 @@ struct OdometryComp {
   Rng rng;
   double travel_left_m = 0.0;   ///< since the last control cycle
   double travel_right_m = 0.0;
+  double last_wheel_left_mps = 0.0;   ///< wheel speeds during the previous step
+  double last_wheel_right_mps = 0.0;
   Pose2 pose;                   ///< pure dead-reckoned pose, for metrics
   behaviors::OdometryIncrement increment;  ///< the last control cycle's, robot frame
 };

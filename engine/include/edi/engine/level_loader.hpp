@@ -19,4 +19,8 @@ struct LoadedLevel {
 /// The same, from text already in memory; `file` names it in messages.
 [[nodiscard]] LoadedLevel load_level_text(const std::string& text, const std::string& file);
 
+/// True for a JSON Schema document (such as levels/level.schema.json), which sits beside
+/// the levels and is skipped by `edi check` and `edi batch` over a glob.
+[[nodiscard]] bool is_json_schema_file(const std::string& path);
+
 }  // namespace edi::engine

@@ -1,0 +1,159 @@
+// The `edi` command line, end to end: exit codes, one-line errors, --json, batch.
+#include "support/test_world.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+Result run_edi(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / ("edi-cli-" + std::to_string(::getpid()) + ".err");
+  const std::string cmd = std::string("cd '") + EDI_SOURCE_DIR + "' && '" + EDI_BINARY + "' " + args + " 2>'" + err.string() + "'";
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  fs::remove(err);
+  return r;
+}
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+nlohmann::json without_wall_time(nlohmann::json j) {
+  j.erase("wall_time_s");
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("cli: edi check levels/*.json exits 0", "[cli]") {
+  const Result r = run_edi("check levels/*.json");
+  INFO(r.out << r.err);
+  CHECK(r.code == 0);
+}
+
+TEST_CASE("cli: every bad level exits 2 with one line naming its pointer", "[cli][bad_levels]") {
+  std::ifstream in(edi::test::source_path("tests/data/bad_levels/cases.tsv"));
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::string file = line.substr(0, line.find('\t'));
+    const std::string rest = line.substr(line.find('\t') + 1);
+    const std::string where = rest.substr(0, rest.find('\t'));
+    const Result r = run_edi("run tests/data/bad_levels/" + file);
+    INFO(file << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("tests/data/bad_levels/" + file + ": " + (where.empty() ? "" : where + ": ")));
+    ++n;
+  }
+  CHECK(n >= 20);
+}
+
+TEST_CASE("cli: edi run --json prints a valid episode.json, the same for the same seed", "[cli][determinism]") {
+  const Result a = run_edi("run levels/empty_room.json --json"), b = run_edi("run levels/empty_room.json --json");
+  REQUIRE(a.code == 0);
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  CHECK(ja["level"] == "empty_room");
+  CHECK(ja["passed"] == true);
+  CHECK(without_wall_time(ja) == without_wall_time(jb));
+  const Result c = run_edi("run levels/empty_room.json --json --seed 2");
+  CHECK(without_wall_time(nlohmann::json::parse(c.out)) != without_wall_time(ja));
+}
+
+TEST_CASE("cli: empty_room passes for seeds 1 to 3", "[cli][levels]") {
+  for (int seed = 1; seed <= 3; ++seed) {
+    const Result r = run_edi("run levels/empty_room.json --quiet --seed " + std::to_string(seed));
+    INFO("seed " << seed << ": " << r.err);
+    CHECK(r.code == 0);
+  }
+}
+
+TEST_CASE("cli: a failed level exits 1 and says which checks failed", "[cli]") {
+  // The coffee run within 30 s: no mind can fetch coffee that fast.
+  const fs::path level = fs::temp_directory_path() / "edi-cli-short.json";
+  auto j = nlohmann::json::parse(std::ifstream(edi::test::source_path("levels/coffee_run.json")));
+  j["pass"]["time_limit_s"] = 30;
+  std::ofstream(level) << j.dump();
+  const Result r = run_edi("run " + level.string());
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("[FAIL] time_limit_s"));
+  fs::remove(level);
+}
+
+TEST_CASE("cli: --record writes episode.json and an unwritable directory exits 2", "[cli]") {
+  const fs::path dir = fs::temp_directory_path() / "edi-cli-record";
+  fs::remove_all(dir);
+  const Result ok = run_edi("run levels/empty_room.json --quiet --record " + dir.string());
+  CHECK(ok.code == 0);
+  CHECK(fs::exists(dir / "episode.json"));
+  CHECK_NOTHROW(nlohmann::json::parse(std::ifstream(dir / "episode.json")));
+  fs::remove_all(dir);
+
+  const fs::path file = fs::temp_directory_path() / "edi-cli-a-file";
+  std::ofstream(file) << "x";
+  const Result bad = run_edi("run levels/empty_room.json --record " + (file / "sub").string());
+  CHECK(bad.code == 2);
+  CHECK(lines(bad.err) == 1);
+  CHECK_THAT(bad.err, Catch::Contains("cannot create output directory"));
+  fs::remove(file);
+}
+
+TEST_CASE("cli: bad arguments exit 2 with one line", "[cli]") {
+  for (const char* args : {"", "frob", "run", "run levels/empty_room.json --seed abc", "run levels/empty_room.json --fps 0",
+                           "batch levels/empty_room.json --seeds 5..1", "batch levels/empty_room.json --seeds 1..2 --shard 3/2",
+                           "check /nonexistent.json"}) {
+    const Result r = run_edi(args);
+    INFO("edi " << args << " -> " << r.out << r.err);
+    CHECK(r.code == 2);
+    CHECK(lines(r.err + r.out) == 1);
+  }
+}
+
+TEST_CASE("cli: batch prints one JSON line per episode and a pass-rate table and shards partition", "[cli][batch]") {
+  const Result all = run_edi("batch levels/empty_room.json --seeds 1..4 --jobs 2");
+  CHECK(all.code == 0);
+  REQUIRE(lines(all.out) == 4);
+  std::istringstream in(all.out);
+  std::vector<int> seeds;
+  for (std::string line; std::getline(in, line);) seeds.push_back(nlohmann::json::parse(line)["seed"].get<int>());
+  CHECK(seeds == std::vector<int>{1, 2, 3, 4});
+  CHECK_THAT(all.err, Catch::Contains("empty_room") && Catch::Contains("4/4"));
+
+  const Result s1 = run_edi("batch levels/empty_room.json --seeds 1..4 --shard 1/2");
+  const Result s2 = run_edi("batch levels/empty_room.json --seeds 1..4 --shard 2/2");
+  CHECK(lines(s1.out) + lines(s2.out) == 4);
+  CHECK(lines(s1.out) == 2);
+
+  const fs::path out = fs::temp_directory_path() / "edi-batch.jsonl";
+  const Result f = run_edi("batch levels/empty_room.json --seeds 1..2 --out " + out.string());
+  CHECK(f.code == 0);
+  CHECK(f.out.find("2/2") != std::string::npos);  // the table goes to stdout when lines go to a file
+  std::ifstream lines_in(out);
+  std::string first;
+  std::getline(lines_in, first);
+  CHECK(nlohmann::json::parse(first)["level"] == "empty_room");
+  fs::remove(out);
+}

@@ -1,0 +1,64 @@
+// Episodes: the task monitor and the pass checks.
+#include "edi/engine/episode.hpp"
+#include "support/test_world.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace edi;
+using namespace edi::engine;
+
+namespace {
+const Check* find_check(const EpisodeResult& r, const std::string& name) {
+  for (const auto& c : r.checks)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+std::string with_task(std::string j, const std::string& task, const std::string& pass) {
+  const auto t = j.find(R"("task")");
+  j.replace(t, j.find('}', t) + 1 - t, task + (pass.empty() ? "" : ", " + pass));
+  return j;
+}
+}  // namespace
+
+TEST_CASE("episode: wander runs for its duration and scores collisions and distance", "[episode]") {
+  const Level L = test::level_from_json(with_task(test::room_json(8, 6, 2, 3, 0), R"("task": {"kind": "wander", "duration_s": 20})",
+                                                  R"("pass": {"min_distance_m": 100})"));
+  const EpisodeResult r = run_episode(L, {1, {}});
+  CHECK(r.sim_time_s == Approx(20.0).margin(1e-9));
+  REQUIRE(find_check(r, "min_distance_m"));
+  CHECK_FALSE(find_check(r, "min_distance_m")->passed);  // nobody drives 100 m in 20 s
+  CHECK(*find_check(r, "min_distance_m")->value > 2.0);
+  CHECK(find_check(r, "max_collisions")->passed);
+  CHECK_FALSE(r.passed);
+}
+
+TEST_CASE("episode: goto ends when the robot is inside the place and stopped", "[episode]") {
+  // The robot starts stopped inside the target; the wanderer then drives off, so the
+  // monitor must catch the very first stopped step.
+  std::string j = test::room_json(8, 6, 2, 3, 0, "", R"("places": [{"id": "Here", "kind": "spot", "rect": [1, 2, 3, 4]}])");
+  const Level L = test::level_from_json(with_task(j, R"("task": {"kind": "goto", "place": "Here"})", ""));
+  const EpisodeResult r = run_episode(L, {1, {}});
+  CHECK(r.passed);
+  CHECK(r.sim_time_s < 0.1);
+  REQUIRE_FALSE(r.events.empty());
+  CHECK(r.events.back().what == "arrived at Here");
+}
+
+TEST_CASE("episode: a goto that is never reached fails on the time limit", "[episode]") {
+  std::string j = test::room_json(8, 6, 2, 3, 0, "", R"("places": [{"id": "Far", "kind": "spot", "rect": [7, 5, 7.8, 5.8]}])");
+  const Level L = test::level_from_json(with_task(j, R"("task": {"kind": "goto", "place": "Far"})", R"("pass": {"time_limit_s": 5})"));
+  const EpisodeResult r = run_episode(L, {1, {}});
+  CHECK_FALSE(r.passed);
+  CHECK(r.sim_time_s == Approx(5.0).margin(1e-9));
+  CHECK_FALSE(find_check(r, "time_limit_s")->value.has_value());
+}
+
+TEST_CASE("episode: episode.json has the documented keys", "[episode]") {
+  const Level L = test::level_from_json(with_task(test::room_json(8, 6, 2, 3, 0), R"("task": {"kind": "wander", "duration_s": 2})", ""));
+  const auto j = to_json(run_episode(L, {5, {}}));
+  for (const char* key : {"level", "seed", "passed", "checks", "sim_time_s", "wall_time_s", "events", "metrics"})
+    CHECK(j.contains(key));
+  CHECK(j["seed"] == 5);
+  CHECK(j["checks"][0].contains("limit"));
+  CHECK(j["metrics"].contains("path_length_m"));
+}

@@ -1,0 +1,67 @@
+// People: walkers follow their waypoints and yield to the robot; standing people sway.
+#include "support/test_world.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace edi;
+using namespace edi::engine;
+
+namespace {
+Vec2 person_position(const World& w, std::size_t i) {
+  const auto* b = w.bodies.get(w.walkers.owner(i)).body;
+  return {b->GetPosition().x, b->GetPosition().y};
+}
+}  // namespace
+
+TEST_CASE("people: a walker waits for a robot standing in its way instead of walking into it", "[people]") {
+  // A 3 m wide corridor; Edi stands in the middle of the walker's path.
+  World w(test::level_from_json(test::room_json(
+              20, 3, 10, 1.5, 180, "", R"("people": [{"at": [2, 1.5], "path": [[2, 1.5], [18, 1.5]], "loop": false}])")),
+          {1, false});
+  double min_clearance = INFINITY;
+  for (int i = 0; i < 20 * 60; ++i) {
+    w.step();
+    min_clearance = std::min(min_clearance, (person_position(w, 0) - w.robot_pose().position()).norm() - 0.5);
+  }
+  CHECK(w.scoring().collisions == 0);
+  CHECK(min_clearance > 0.3);
+  CHECK(person_position(w, 0).x() < 10);
+  CHECK(person_position(w, 0).x() > 8);  // it did come close, then waited
+  CHECK(w.walkers.at(0).yield_factor == Approx(0.0).margin(0.05));
+}
+
+TEST_CASE("people: a walker whose way is clear walks its path to the end", "[people]") {
+  World w(test::level_from_json(test::room_json(
+              20, 4, 10, 0.6, 0, "", R"("people": [{"at": [2, 3], "path": [[2, 3], [18, 3]], "loop": false, "speed_mps": 1.0}])")),
+          {1, false});
+  test::drive_for(w, 20, 0, 0);
+  CHECK(person_position(w, 0).x() == Approx(18).margin(0.15));
+  CHECK(w.walkers.at(0).finished);
+  CHECK(w.scoring().min_clearance_people_m > 1.5);
+}
+
+TEST_CASE("people: a walker pauses at its waypoints and loops", "[people]") {
+  World w(test::level_from_json(test::room_json(
+              20, 4, 10, 0.6, 0, "", R"("people": [{"at": [4, 3], "path": [[4, 3], [8, 3]], "speed_mps": 1.0, "pause_s": 3}])")),
+          {1, false});
+  test::drive_for(w, 3.0, 0, 0);  // arrives at (4, 3) at once, pauses 3 s
+  CHECK(person_position(w, 0).x() < 4.2);
+  test::drive_for(w, 6.0, 0, 0);  // walks to 8 (about 4 s), pauses
+  CHECK(person_position(w, 0).x() == Approx(8).margin(0.2));
+  test::drive_for(w, 7.0, 0, 0);  // and back toward 4
+  CHECK(person_position(w, 0).x() < 5.5);
+}
+
+TEST_CASE("people: a standing person sways within sway_m of where they stand", "[people]") {
+  World w(test::level_from_json(test::room_json(10, 6, 2, 1, 0, "", R"("people": [{"at": [5, 3], "sway_m": 0.1}])")),
+          {3, false});
+  double max_off = 0;
+  for (int i = 0; i < 30 * 60; ++i) {
+    w.step();
+    max_off = std::max(max_off, (person_position(w, 0) - Vec2(5, 3)).norm());
+  }
+  CHECK(max_off > 0.03);
+  CHECK(max_off < 0.1 * std::hypot(1.0, 0.6) + 0.02);
+}
