@@ -17,6 +17,7 @@ add_executable(edi_tests
   engine/prior_map_test.cpp
   engine/rng_test.cpp
   engine/sonar_test.cpp
+  engine/world_test.cpp
   render/png_test.cpp
   cli/cli_test.cpp
 )

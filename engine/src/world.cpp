@@ -26,7 +26,7 @@ namespace {
 
 constexpr double kRobotMassKg = 12.0;    // a Pioneer-class base with its load
 constexpr double kPersonMassKg = 70.0;
-constexpr double kCartFloorFriction = 0.6;
+constexpr double kCartFloorFriction = 0.2;  // a loaded cart on stiff casters: the robot can just nudge it
 
 b2Vec2 b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 

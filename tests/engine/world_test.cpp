@@ -1,0 +1,44 @@
+// Building the world from a level: walls with door gaps, carts with floor friction.
+#include "edi/engine/level_geometry.hpp"
+#include "support/test_world.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace edi;
+using namespace edi::engine;
+
+TEST_CASE("world: each door's gap is cut out of the wall under it", "[world]") {
+  // One straight 10 m wall with two 1 m doors: three solid pieces, 8 m of wall in all.
+  std::string j = test::room_json(12, 6, 2, 3, 0, "",
+                                  R"("doors": [{"id": "A", "at": [3, 6], "width": 1}, {"id": "B", "at": [8, 6], "width": 1}])");
+  const Level L = test::level_from_json(j);
+  const auto pieces = cut_walls(L, [](const DoorDef&) { return true; });
+  int on_top = 0;
+  double length = 0;
+  for (const auto& p : pieces)
+    if (std::abs(p.a.y() - 6) < 1e-9 && std::abs(p.b.y() - 6) < 1e-9) {
+      ++on_top;
+      length += (p.b - p.a).norm();
+    }
+  CHECK(on_top == 3);
+  CHECK(length == Approx(12 - 2 + 0.15).margin(1e-9));  // corners lengthened by half the thickness each
+}
+
+TEST_CASE("world: a cart pushed by the robot moves a little and stops when let go", "[world][cart]") {
+  World w(test::level_from_json(test::room_json(12, 6, 2, 3, 0, "", R"("carts": [{"id": "c", "center": [3.0, 3], "size": [0.5, 0.9]}])")),
+          {1, false});
+  const auto* cart = w.bodies.get(w.carts.owner(0)).body;
+  test::drive_for(w, 3, 0.3, 0);
+  const double pushed = cart->GetPosition().x - 3.0;
+  CHECK(w.scoring().collisions >= 1);
+  CHECK(pushed > 0.05);  // it gives way...
+  CHECK(pushed < 0.9);   // ...but it is heavy: the robot could have gone 0.9 m
+  test::drive_for(w, 0.5, -0.2, 0);
+  test::drive_for(w, 2, 0, 0);
+  const double rest = cart->GetPosition().x;
+  test::drive_for(w, 2, 0, 0);
+  CHECK(cart->GetPosition().x == Approx(rest).margin(1e-4));
+  CHECK(cart->GetLinearVelocity().Length() < 1e-3);
+}
