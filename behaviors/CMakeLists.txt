@@ -1,7 +1,14 @@
 # edi_behaviors: the robot's mind. It may depend on Eigen and the standard library only:
 # never on Box2D, the engine or rendering.
 add_library(edi_behaviors
+  src/blending.cpp
+  src/control_space.cpp
+  src/defuzzify.cpp
+  src/formula.cpp
+  src/fuzzy_set.cpp
   src/reactive_wanderer.cpp
+  src/rule_parser.cpp
+  src/rule_set.cpp
 )
 target_include_directories(edi_behaviors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(edi_behaviors PUBLIC Eigen3::Eigen)
