@@ -5,7 +5,14 @@ include(Catch)
 add_executable(edi_tests
   main.cpp
   support/test_world.cpp
+  support/fuzzylite_bridge.cpp
+  behaviors/blending_test.cpp
+  behaviors/defuzzify_test.cpp
+  behaviors/formula_test.cpp
+  behaviors/fuzzy_set_test.cpp
+  behaviors/fuzzylite_oracle_test.cpp
   behaviors/reactive_wanderer_test.cpp
+  behaviors/rule_parser_test.cpp
   engine/cup_test.cpp
   engine/determinism_test.cpp
   engine/doors_test.cpp
@@ -25,7 +32,9 @@ target_include_directories(edi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(edi_tests PRIVATE
   EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EDI_BINARY="$<TARGET_FILE:edi>")
-target_link_libraries(edi_tests PRIVATE edi_engine edi_render Catch2::Catch2)
+# fuzzylite is GPL: it is linked into tests and benchmarks only, never into edi.
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+target_link_libraries(edi_tests PRIVATE edi_engine edi_render Catch2::Catch2 PkgConfig::FUZZYLITE)
 add_dependencies(edi_tests edi)
 edi_target_warnings(edi_tests)
 catch_discover_tests(edi_tests

@@ -32,7 +32,7 @@ void Blend::desirability(Desirability& out) {
     for (std::size_t r : rules_of_child_[k]) cxt = fuzzy_or(logic, cxt, context_.degree(r));
     act.context = cxt;
     act.des.clear();
-    if (cxt <= 0.0) continue;  // a behavior out of context costs nothing
+    if (cxt <= kFireEpsilon) continue;  // a behavior out of context costs nothing
     children_[k]->desirability(act.des);
     for (std::size_t v = 0; v < out.values.size(); ++v) {
       auto& d = out.values[v];

@@ -349,6 +349,7 @@ private:
       RuleSet::Rule r;
       r.antecedent = antecedent;
       r.line = if_tok.line;
+      if (space_.find(head.text) < 0 && peek().kind == Token::Kind::name) variable(head);  // "speeed zero": a misspelt variable
       if (space_.find(head.text) >= 0 && peek().kind == Token::Kind::name) {
         r.variable = variable(head);
         const Token& term_tok = next();

@@ -30,7 +30,7 @@ void RuleSet::desirability(Desirability& out) const {
   for (const Rule& r : rules_) {
     if (r.variable < 0) continue;
     const double a = r.antecedent.eval(predicate_values_.data(), logic_);
-    if (a <= 0.0) continue;  // contributes nothing under any of the t-norms
+    if (a <= kFireEpsilon) continue;
     const std::vector<double>& c = terms_[static_cast<std::size_t>(r.term)].samples;
     std::vector<double>& d = out.values[static_cast<std::size_t>(r.variable)];
     const std::size_t n = d.size();

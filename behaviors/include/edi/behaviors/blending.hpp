@@ -21,6 +21,18 @@ public:
   [[nodiscard]] virtual std::string name() const = 0;
 };
 
+/// A behavior given by a rule set alone: its desirability is eq. (2) over its rules.
+class RuleNode final : public BlendNode {
+public:
+  RuleNode(std::string name, RuleSet& rules) : name_(std::move(name)), rules_(rules) {}
+  void desirability(Desirability& out) override { rules_.desirability(out); }
+  [[nodiscard]] std::string name() const override { return name_; }
+
+private:
+  std::string name_;
+  RuleSet& rules_;
+};
+
 class Blend final : public BlendNode {
 public:
   /// `context` holds context rules (their consequents name behaviors); `children` are the

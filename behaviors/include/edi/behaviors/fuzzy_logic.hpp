@@ -9,6 +9,10 @@ namespace edi::behaviors {
 
 enum class Logic { min_max, product, lukasiewicz };
 
+/// A rule (or a context) fires only when its degree exceeds this: a degree of 1e-16 is
+/// rounding noise (1 - 0.9999999999999998), not a reason to act.
+inline constexpr double kFireEpsilon = 1e-12;
+
 [[nodiscard]] inline double fuzzy_and(Logic l, double a, double b) {
   switch (l) {
     case Logic::product: return a * b;
