@@ -46,8 +46,9 @@ demo: build
 	$(EDI) run levels/coffee_run.json --record out/coffee_run; rc=$$?; \
 	if [ $$rc -gt 1 ]; then exit $$rc; fi; echo "demo: recording in out/coffee_run"
 
+# Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite.
 bench: build
-	$(BUILD)/tests/edi_bench
+	$(BUILD)/tests/edi_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 # Every paper-figure level over seeds 1..10 (longer than CI; run it before closing an issue).
 levels: build

@@ -35,9 +35,16 @@ void Blend::desirability(Desirability& out) {
     if (cxt <= kFireEpsilon) continue;  // a behavior out of context costs nothing
     children_[k]->desirability(act.des);
     for (std::size_t v = 0; v < out.values.size(); ++v) {
-      auto& d = out.values[v];
-      const auto& b = act.des.values[v];
-      for (std::size_t i = 0; i < d.size(); ++i) d[i] = fuzzy_or(logic, d[i], fuzzy_and(logic, cxt, b[i]));
+      const int i0 = act.des.lo[v], i1 = act.des.hi[v] + 1;
+      if (i1 <= i0) continue;
+      out.touch(v, i0, i1 - 1);
+      double* d = out.values[v].data();
+      const double* b = act.des.values[v].data();
+      if (logic == Logic::min_max) {
+        for (int i = i0; i < i1; ++i) d[i] = std::max(d[i], std::min(cxt, b[i]));
+      } else {
+        for (int i = i0; i < i1; ++i) d[i] = fuzzy_or(logic, d[i], fuzzy_and(logic, cxt, b[i]));
+      }
     }
   }
 }

@@ -28,11 +28,19 @@ int ControlSpace::find(const std::string& name) const {
 }
 
 Desirability::Desirability(const ControlSpace& space) {
-  for (int i = 0; i < space.size(); ++i) values.emplace_back(static_cast<std::size_t>(space.var(i).resolution), 0.0);
+  for (int i = 0; i < space.size(); ++i) {
+    values.emplace_back(static_cast<std::size_t>(space.var(i).resolution), 0.0);
+    lo.push_back(space.var(i).resolution);
+    hi.push_back(-1);
+  }
 }
 
 void Desirability::clear() {
-  for (auto& v : values) std::fill(v.begin(), v.end(), 0.0);
+  for (std::size_t v = 0; v < values.size(); ++v) {
+    if (hi[v] >= lo[v]) std::fill(values[v].begin() + lo[v], values[v].begin() + hi[v] + 1, 0.0);
+    lo[v] = static_cast<int>(values[v].size());
+    hi[v] = -1;
+  }
 }
 
 }  // namespace edi::behaviors

@@ -2,6 +2,7 @@
 // error can say file:line:col, what was found, and what was expected.
 #include "edi/behaviors/rule_set.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -248,7 +249,13 @@ private:
       if (t.variable == var && t.name == name) throw RuleError(file_, at.line, at.col, "term '" + name + "' is declared twice");
     expect_symbol("=");
     const FuzzySet set = set_expression();
-    rs_.terms_.push_back({var, name, set, space_.var(var).sampled(set)});
+    RuleSet::Term t{var, name, set, space_.var(var).sampled(set)};
+    const auto nonzero = [](double y) { return y > 0.0; };
+    const auto first = std::find_if(t.samples.begin(), t.samples.end(), nonzero);
+    const auto last = std::find_if(t.samples.rbegin(), t.samples.rend(), nonzero);
+    t.first = static_cast<int>(first - t.samples.begin());
+    t.last = static_cast<int>(t.samples.rend() - last) - 1;
+    rs_.terms_.push_back(std::move(t));
   }
 
   void logic() {

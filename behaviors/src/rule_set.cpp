@@ -31,18 +31,23 @@ void RuleSet::desirability(Desirability& out) const {
     if (r.variable < 0) continue;
     const double a = r.antecedent.eval(predicate_values_.data(), logic_);
     if (a <= kFireEpsilon) continue;
-    const std::vector<double>& c = terms_[static_cast<std::size_t>(r.term)].samples;
-    std::vector<double>& d = out.values[static_cast<std::size_t>(r.variable)];
-    const std::size_t n = d.size();
+    const Term& term = terms_[static_cast<std::size_t>(r.term)];
+    if (term.last < term.first) continue;
+    const auto v = static_cast<std::size_t>(r.variable);
+    out.touch(v, term.first, term.last);
+    double* d = out.values[v].data();
+    const double* c = term.samples.data();
+    // Only the term's support can change: elsewhere it is 0 and so is its conjunction.
+    const int i0 = term.first, i1 = term.last + 1;
     switch (logic_) {
       case Logic::min_max:
-        for (std::size_t i = 0; i < n; ++i) d[i] = std::max(d[i], std::min(a, c[i]));
+        for (int i = i0; i < i1; ++i) d[i] = std::max(d[i], std::min(a, c[i]));
         break;
       case Logic::product:
-        for (std::size_t i = 0; i < n; ++i) d[i] = fuzzy_or(logic_, d[i], a * c[i]);
+        for (int i = i0; i < i1; ++i) d[i] = d[i] + a * c[i] - d[i] * a * c[i];
         break;
       case Logic::lukasiewicz:
-        for (std::size_t i = 0; i < n; ++i) d[i] = fuzzy_or(logic_, d[i], fuzzy_and(logic_, a, c[i]));
+        for (int i = i0; i < i1; ++i) d[i] = std::min(1.0, d[i] + std::max(0.0, a + c[i] - 1.0));
         break;
     }
   }

@@ -93,7 +93,7 @@ TEST_CASE("oracle: KEEP-OFF blended with CROSS equals the flattened fuzzylite en
             fl.engine->process();
             INFO("fl " << fl_m << " fr " << fr_m << " l " << l_m << " r " << r_m << " aim " << aim);
             for (int v = 0; v < space.size(); ++v)
-              expect_same(defuzzify(space.var(v), d.values[static_cast<std::size_t>(v)], Defuzzifier::centroid),
+              expect_same(defuzzify(space.var(v), d, static_cast<std::size_t>(v), Defuzzifier::centroid),
                           fl.outputs[static_cast<std::size_t>(v)]->getValue(), agreed, no_rule);
           }
   CHECK(agreed > 500);

@@ -27,4 +27,4 @@ static void BM_SonarRing16(benchmark::State& state) {
 }
 BENCHMARK(BM_SonarRing16);
 
-BENCHMARK_MAIN();
+

@@ -5,6 +5,7 @@
 
 #include "edi/behaviors/fuzzy_set.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -46,12 +47,20 @@ private:
 };
 
 /// One desirability function per control variable, sampled on its universe (eq. 2 and 4).
+/// Each also keeps the index range outside which it is known to be 0, so that rules,
+/// blends and defuzzifiers touch only the support of what fired.
 struct Desirability {
   std::vector<std::vector<double>> values;
+  std::vector<int> lo, hi;  ///< per variable: values are 0 outside [lo, hi]; empty when hi < lo
 
   explicit Desirability(const ControlSpace& space);
   Desirability() = default;
   void clear();
+  /// Widens variable v's support to cover [first, last].
+  void touch(std::size_t v, int first, int last) {
+    lo[v] = std::min(lo[v], first);
+    hi[v] = std::max(hi[v], last);
+  }
 };
 
 }  // namespace edi::behaviors

@@ -48,6 +48,7 @@ public:
     std::string name;
     FuzzySet set;
     std::vector<double> samples;
+    int first = 0, last = -1;  ///< the samples outside [first, last] are 0
   };
   struct Rule {
     Formula antecedent;
