@@ -2,6 +2,11 @@
 # never on Box2D, the engine or rendering.
 add_library(edi_behaviors
   src/blending.cpp
+  src/descriptors.cpp
+  src/features.cpp
+  src/fuzzy_behaviors.cpp
+  src/fuzzy_mind.cpp
+  src/sensing_memory.cpp
   src/control_space.cpp
   src/defuzzify.cpp
   src/formula.cpp
@@ -13,3 +18,5 @@ add_library(edi_behaviors
 target_include_directories(edi_behaviors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(edi_behaviors PUBLIC Eigen3::Eigen)
 edi_target_warnings(edi_behaviors)
+# Rule files are data loaded at start (tuning needs no rebuild); $EDI_RULES_DIR overrides.
+target_compile_definitions(edi_behaviors PRIVATE EDI_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules")

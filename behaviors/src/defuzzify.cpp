@@ -21,34 +21,44 @@ std::optional<double> centroid(const ControlVariable& var, const std::vector<dou
 
 ModeRange highest_mode(const std::vector<double>& des, int from, int to) {
   const int n = to < 0 ? static_cast<int>(des.size()) : to + 1;
-  // Split the universe into modes at local minima (and at zeros), then take the mode with
-  // the highest peak; ties go to the larger area, then to the lower end of the universe.
+  auto y = [&](int k) { return des[static_cast<std::size_t>(k)]; };
+  // Modes are the stretches between significant valleys: a local minimum separates two
+  // modes when it dips below half of the lower of the peaks on either side (zeros always
+  // separate). Shallow dips, where neighbouring terms overlap, stay inside one mode. The
+  // highest mode wins; ties go to the larger area, then to the lower end of the universe.
   ModeRange best;
   double best_peak = 0, best_area = 0;
+  auto consider = [&](int first, int last) {
+    double peak = 0, area = 0;
+    for (int k = first; k <= last; ++k) peak = std::max(peak, y(k)), area += y(k);
+    if (peak > best_peak || (peak == best_peak && area > best_area)) best = {first, last}, best_peak = peak, best_area = area;
+  };
   int i = from;
   while (i < n) {
-    while (i < n && des[static_cast<std::size_t>(i)] <= 0.0) ++i;
+    while (i < n && y(i) <= 0.0) ++i;
     if (i >= n) break;
-    const int first = i;
-    double peak = 0, area = 0;
+    const int start = i;
+    while (i < n && y(i) > 0.0) ++i;
+    const int end = i - 1;
+    // Local minima inside [start, end]: where a descent turns into an ascent.
+    std::vector<int> minima;
     bool descending = false;
-    for (; i < n; ++i) {
-      const double y = des[static_cast<std::size_t>(i)];
-      if (y <= 0.0) break;
-      if (i > first) {
-        const double prev = des[static_cast<std::size_t>(i - 1)];
-        if (y < prev) descending = true;
-        else if (y > prev && descending) break;  // a valley: the next mode starts here
+    for (int k = start + 1; k <= end; ++k) {
+      if (y(k) < y(k - 1)) descending = true;
+      else if (y(k) > y(k - 1) && descending) minima.push_back(k - 1), descending = false;
+    }
+    int first = start;
+    for (std::size_t m = 0; m < minima.size(); ++m) {
+      const int at = minima[m], next = m + 1 < minima.size() ? minima[m + 1] : end;
+      double left = 0, right = 0;
+      for (int k = first; k <= at; ++k) left = std::max(left, y(k));
+      for (int k = at; k <= next; ++k) right = std::max(right, y(k));
+      if (y(at) < 0.5 * std::min(left, right)) {
+        consider(first, at);
+        first = at + 1;
       }
-      peak = std::max(peak, y);
-      area += y;
     }
-    const int last = i - 1;
-    if (peak > best_peak || (peak == best_peak && area > best_area)) {
-      best = {first, last};
-      best_peak = peak;
-      best_area = area;
-    }
+    consider(first, end);
   }
   return best;
 }

@@ -52,8 +52,4 @@ Command ReactiveWanderer::step(const Perception& perception) {
   return cmd;
 }
 
-std::unique_ptr<Mind> make_mind(const MindSetup& setup) {
-  return std::make_unique<ReactiveWanderer>(setup);
-}
-
 }  // namespace edi::behaviors

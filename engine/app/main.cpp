@@ -1,6 +1,7 @@
 // The `edi` command line. CLI11 lives in this one translation unit (it is slow to compile).
 #include "commands.hpp"
 
+#include "edi/behaviors/rule_set.hpp"
 #include "edi/engine/errors.hpp"
 
 #include <CLI/CLI.hpp>
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
     if (*check_cmd) return check_command(check);
     if (*batch_cmd) return batch_command(batch);
   } catch (const edi::engine::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const edi::behaviors::RuleError& e) {  // a bad rule file in the rules directory
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

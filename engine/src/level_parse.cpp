@@ -87,6 +87,7 @@ TaskDef task(const json& j) {
   t.spec.handoff_s = j.value("handoff_s", 5.0);
   t.spec.duration_s = j.value("duration_s", kind == "localize" ? 120.0 : 300.0);
   for (const auto& p : j.value("route", json::array())) t.spec.route.push_back(vec(p));
+  t.spec.plan_file = j.value("plan", "");  // resolved and read by the semantic checks
   const json c = j.value("coffee", json::object());
   t.coffee.poured_c = c.value("poured_c", t.coffee.poured_c);
   t.coffee.ambient_c = c.value("ambient_c", t.coffee.ambient_c);

@@ -4,7 +4,13 @@
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_geometry.hpp"
 
+#include "edi/behaviors/mind.hpp"
+#include "edi/behaviors/rule_set.hpp"
+#include "edi/engine/prior_map.hpp"
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -242,6 +248,26 @@ struct Checker {
     if (L.robot.belief.kind == behaviors::Belief::Kind::uncertain)
       check_on_floor(L.robot.belief.pose.position(), 0, "/robot/belief/at", "the believed position");
     task();
+    plan();
+  }
+
+  // A hand-written plan: read it now and build the mind once, so that a bad plan is an
+  // input error with its line and column, not a failure halfway into a run.
+  void plan() {
+    auto& spec = L.task.spec;
+    if (spec.plan_file.empty()) return;
+    const std::string path = (std::filesystem::path(L.file).parent_path() / spec.plan_file).string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail("/task/plan", "cannot read the plan file '" + path + "'; expected a context-rule file beside the level");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    spec.plan_file = path;
+    spec.plan_text = ss.str();
+    try {
+      (void)behaviors::make_mind(build_mind_setup(L, L.seed));
+    } catch (const behaviors::RuleError& e) {
+      throw InputError(e.file(), "line " + std::to_string(e.line()) + ", column " + std::to_string(e.col()), e.message());
+    }
   }
 };
 

@@ -41,8 +41,8 @@ behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
   for (const auto& p : level.places) {
     if (!p.map.known) continue;
     const MapError e = error_for(p.map, p.rect.center(), level.map_noise, rng);
-    const Vec2 a = e.apply({p.rect.x0, p.rect.y0}), b = e.apply({p.rect.x1, p.rect.y1});
-    map.places.push_back({p.id, p.kind, {std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()), std::max(a.y(), b.y())}});
+    const Vec2 c = e.apply(p.rect.center()), h{p.rect.width() / 2, p.rect.height() / 2};
+    map.places.push_back({p.id, p.kind, {c.x() - h.x(), c.y() - h.y(), c.x() + h.x(), c.y() + h.y()}, e.rotate_rad});
   }
   for (const auto& d : level.doors) {
     if (!d.map.known) continue;

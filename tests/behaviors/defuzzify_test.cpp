@@ -28,7 +28,7 @@ TEST_CASE("defuzzify: an obstacle dead ahead: centroid goes straight on, mode-sa
 
   const auto side = defuzzify(var, des, Defuzzifier::mode_safe);
   REQUIRE(side);
-  CHECK(std::abs(*side) > 60.0);  // a real swerve, to one side
+  CHECK(std::abs(*side) > 40.0);  // a real swerve, to one side
 }
 
 TEST_CASE("defuzzify: mode-safe equals centroid on a one-peaked desirability", "[defuzzify]") {
@@ -40,14 +40,27 @@ TEST_CASE("defuzzify: mode-safe equals centroid on a one-peaked desirability", "
 }
 
 TEST_CASE("defuzzify: the higher of two modes wins, even when the valley between them is not zero", "[defuzzify]") {
+  // The valley (0.2) dips below half of the lower peak (0.6): two modes.
   const ControlSpace space;
   const auto& var = space.var(ControlSpace::kTurn);
   auto left = var.sampled(FuzzySet::triangle(20, 70, 110)), right = var.sampled(FuzzySet::triangle(-110, -70, -20));
   std::vector<double> des(left.size());
-  for (std::size_t i = 0; i < des.size(); ++i) des[i] = std::max({0.3, std::min(0.9, left[i]), std::min(0.6, right[i])});
+  for (std::size_t i = 0; i < des.size(); ++i) des[i] = std::max({0.2, std::min(0.9, left[i]), std::min(0.6, right[i])});
   const auto m = highest_mode(des);
   CHECK(var.sample(m.first) > -20);
   CHECK(*defuzzify(var, des, Defuzzifier::mode_safe) > 20);
+}
+
+TEST_CASE("defuzzify: a shallow dip between overlapping terms stays one mode", "[defuzzify]") {
+  // "zero" at 0.64 and "medium left" at 0.36 overlap: the small correction must survive.
+  const ControlSpace space;
+  const auto& var = space.var(ControlSpace::kTurn);
+  const auto zero = var.sampled(FuzzySet::triangle(-40, 0, 40)), medium = var.sampled(FuzzySet::triangle(10, 55, 100));
+  std::vector<double> des(zero.size());
+  for (std::size_t i = 0; i < des.size(); ++i) des[i] = std::max(std::min(0.64, zero[i]), std::min(0.36, medium[i]));
+  const double safe = *defuzzify(var, des, Defuzzifier::mode_safe), plain = *defuzzify(var, des, Defuzzifier::centroid);
+  CHECK(safe == Approx(plain).margin(1e-12));
+  CHECK(safe > 5.0);
 }
 
 TEST_CASE("defuzzify: when no rule fires there is no choice", "[defuzzify]") {

@@ -34,8 +34,8 @@ public:
   [[nodiscard]] virtual std::string name() const = 0;
 };
 
-/// The controller Edi runs with. Until the fuzzy behaviors land this is the reactive
-/// wanderer; the selection lives here so the engine does not need to know.
+/// The controller Edi runs with: the fuzzy behavior-based mind (FuzzyMind). Throws
+/// RuleError when a rule file or the plan is bad.
 [[nodiscard]] std::unique_ptr<Mind> make_mind(const MindSetup& setup);
 
 }  // namespace edi::behaviors

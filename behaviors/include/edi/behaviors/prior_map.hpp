@@ -20,7 +20,8 @@ enum class PlaceKind { room, corridor, spot };
 struct MapPlace {
   std::string id;
   PlaceKind kind = PlaceKind::room;
-  Rect rect;
+  Rect rect;              ///< as drawn, about its centre
+  double angle_rad = 0;   ///< how far the map has it rotated about that centre
 };
 
 enum class DoorState { open, closed };
@@ -82,6 +83,8 @@ struct TaskSpec {
   double handoff_s = 0;  ///< fetch: how long to wait at the pickup
   double duration_s = 0; ///< wander, localize
   std::vector<Vec2> route;  ///< localize (optional)
+  std::string plan_file;    ///< a hand-written plan (context rules), if the level gives one
+  std::string plan_text;
 };
 
 /// Everything the mind is given once, at the start of an episode.

@@ -26,7 +26,8 @@ class RuleError : public std::runtime_error {
 public:
   RuleError(const std::string& file, int line, int col, const std::string& message)
       : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + message),
-        file_(file), line_(line), col_(col) {}
+        file_(file), line_(line), col_(col), message_(message) {}
+  [[nodiscard]] const std::string& message() const { return message_; }
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] int line() const { return line_; }
   [[nodiscard]] int col() const { return col_; }
@@ -34,6 +35,7 @@ public:
 private:
   std::string file_;
   int line_, col_;
+  std::string message_;
 };
 
 class RuleSet {

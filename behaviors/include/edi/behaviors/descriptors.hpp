@@ -1,0 +1,83 @@
+#pragma once
+// Descriptors (paper §3, Fig. 5): what a goal-directed behavior acts on. Each starts from
+// the prior map and is anchored, every cycle, to the percept that matches it; anchored(X)
+// is 1 on a match and decays while percepts are missing. They live in the mind's own
+// frame (its dead-reckoned estimate of the map frame), so they ride along with odometry
+// between anchorings.
+
+#include "edi/behaviors/features.hpp"
+#include "edi/behaviors/prior_map.hpp"
+
+#include <string>
+#include <vector>
+
+namespace edi::behaviors {
+
+struct AnchoringDef {
+  int grace_cycles = 3;       ///< cycles without a match before the degree decays
+  double decay = 0.025;       ///< per cycle after that
+  double corridor_angle_rad = 0.44;  ///< 25 deg
+  double corridor_offset_m = 1.2;
+  double corridor_width_m = 0.8;
+  double door_distance_m = 1.0;
+  double door_angle_rad = 0.35;
+};
+
+struct Anchor {
+  double degree = 0.0;
+  int missed = 0;
+  void matched() { degree = 1.0, missed = 0; }
+  void unmatched(const AnchoringDef& d) {
+    if (++missed > d.grace_cycles) degree = std::max(0.0, degree - d.decay);
+  }
+};
+
+struct CorridorDescriptor {
+  std::string id;
+  Vec2 point;           ///< a point on the centerline
+  double axis_rad = 0;  ///< direction of the centerline (either way)
+  double width_m = 2;
+  Rect area;            ///< the map's rectangle, for "in the corridor"
+  Anchor anchor;
+};
+
+struct DoorDescriptor {
+  std::string id;
+  Vec2 center;
+  double wall_angle_rad = 0;
+  double width_m = 0.9;
+  bool position_known = true;
+  DoorState believed = DoorState::open;
+  Anchor anchor;
+};
+
+struct PlaceDescriptor {
+  std::string id;
+  PlaceKind kind = PlaceKind::room;
+  Rect rect;
+};
+
+class Descriptors {
+public:
+  Descriptors(const PriorMap& map, AnchoringDef def = {});
+
+  /// Anchors every descriptor to this cycle's percepts (robot frame) given the pose.
+  void anchor(const Percepts& percepts, const Pose2& pose);
+
+  [[nodiscard]] CorridorDescriptor* corridor(const std::string& id);
+  [[nodiscard]] DoorDescriptor* door(const std::string& id);
+  [[nodiscard]] const PlaceDescriptor* place(const std::string& id) const;
+  [[nodiscard]] const std::vector<CorridorDescriptor>& corridors() const { return corridors_; }
+  [[nodiscard]] const std::vector<DoorDescriptor>& doors() const { return doors_; }
+  [[nodiscard]] const std::vector<PlaceDescriptor>& places() const { return places_; }
+  /// anchored(X) for any descriptor id; 0 for unknown ids.
+  [[nodiscard]] double anchored(const std::string& id) const;
+
+private:
+  AnchoringDef def_;
+  std::vector<CorridorDescriptor> corridors_;
+  std::vector<DoorDescriptor> doors_;
+  std::vector<PlaceDescriptor> places_;
+};
+
+}  // namespace edi::behaviors

@@ -1,0 +1,54 @@
+#pragma once
+// Features perceived in the sensing memory, in the robot frame: wall segments (lines
+// fitted to the echoes by a Hough vote refined by least squares), corridors (two
+// parallel walls with the robot between them) and door openings (gaps in a wall).
+
+#include "edi/behaviors/geometry.hpp"
+
+#include <deque>
+#include <optional>
+#include <vector>
+
+namespace edi::behaviors {
+
+struct WallPercept {
+  Vec2 a, b;              ///< extent of the inliers along the line, robot frame
+  double angle_rad = 0;   ///< direction of the line, in [0, pi)
+  double rho_m = 0;       ///< the line is {p : p . (cos(angle + pi/2), sin(angle + pi/2)) = rho}
+  int support = 0;        ///< inlier echoes
+  std::vector<double> along;  ///< inlier positions along the line, sorted (for gaps)
+};
+
+struct CorridorPercept {
+  double axis_rad = 0;    ///< corridor direction in the robot frame, in (-pi/2, pi/2]
+  double offset_m = 0;    ///< signed distance of the centerline: positive on the robot's left
+  double width_m = 0;
+  int support = 0;
+};
+
+struct DoorPercept {
+  Vec2 center;            ///< robot frame
+  double wall_angle_rad = 0;
+  double width_m = 0;
+};
+
+struct Percepts {
+  std::vector<WallPercept> walls;
+  std::optional<CorridorPercept> corridor;
+  std::vector<DoorPercept> doors;
+};
+
+struct FeatureDef {
+  double max_range_m = 4.5;       ///< echoes farther than this are not fitted
+  double inlier_m = 0.08;         ///< distance from a line that counts as on it
+  int min_support = 10;           ///< echoes a wall needs
+  double min_length_m = 1.0;
+  int max_walls = 4;
+  double parallel_rad = 0.17;     ///< 10 deg
+  double min_corridor_m = 1.0, max_corridor_m = 4.0;
+  double min_door_m = 0.6, max_door_m = 1.6;
+};
+
+[[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {});
+
+}  // namespace edi::behaviors

@@ -1,0 +1,107 @@
+#pragma once
+// The fuzzy behaviors. Each is a rule file (behaviors/rules/NAME.rules) plus the code that
+// computes its inputs each cycle from the sensing memory or from its descriptor.
+
+#include "edi/behaviors/blending.hpp"
+#include "edi/behaviors/descriptors.hpp"
+#include "edi/behaviors/sensing_memory.hpp"
+
+#include <string>
+
+namespace edi::behaviors {
+
+/// What a behavior may look at this cycle.
+struct BehaviorInputs {
+  Pose2 pose;                     ///< the mind's pose estimate (its own frame)
+  const SensingMemory* recent;    ///< the last ~50 echoes, robot frame
+  Descriptors* descriptors;
+  double radius_m = 0.25;
+};
+
+/// Clearances (from the robot's edge) in the 40 deg arcs at +20, -20, +60 and -60 deg.
+struct Sectors {
+  double front_left_m = 5, front_right_m = 5, left_m = 5, right_m = 5;
+  [[nodiscard]] double front_m() const { return std::min(front_left_m, front_right_m); }
+};
+[[nodiscard]] Sectors sectors(const SensingMemory& memory, double radius_m);
+
+/// Where the rule files are: $EDI_RULES_DIR, else behaviors/rules in the source tree.
+[[nodiscard]] std::string default_rules_dir();
+
+class FuzzyBehavior : public BlendNode {
+public:
+  FuzzyBehavior(std::string name, RuleSet rules) : name_(std::move(name)), rules_(std::move(rules)) {}
+  /// Sets the rule set's inputs from this cycle's state and computes its predicates.
+  virtual void update(const BehaviorInputs& in) = 0;
+  void desirability(Desirability& out) override { rules_.desirability(out); }
+  [[nodiscard]] std::string name() const override { return name_; }
+  [[nodiscard]] const RuleSet& rules() const { return rules_; }
+
+protected:
+  void set(const char* input, double value);
+  RuleSet& rules_mut() { return rules_; }
+
+private:
+  std::string name_;
+  RuleSet rules_;
+};
+
+/// KEEP-OFF: reactive obstacle avoidance on the sensing memory.
+class KeepOff final : public FuzzyBehavior {
+public:
+  KeepOff(const std::string& rules_dir, const ControlSpace& space);
+  void update(const BehaviorInputs& in) override;
+};
+
+/// FOLLOW(corridor): the rules of Fig. 4 on the corridor descriptor, toward `toward`.
+class Follow final : public FuzzyBehavior {
+public:
+  Follow(const std::string& rules_dir, const ControlSpace& space, std::string corridor, Vec2 toward);
+  void update(const BehaviorInputs& in) override;
+  void set_toward(const Vec2& p) { toward_ = p; }
+
+private:
+  std::string corridor_;
+  Vec2 toward_;
+};
+
+/// CROSS(door): through the door descriptor's opening.
+class Cross final : public FuzzyBehavior {
+public:
+  Cross(const std::string& rules_dir, const ControlSpace& space, std::string door);
+  void update(const BehaviorInputs& in) override;
+
+private:
+  std::string door_;
+  int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
+};
+
+/// FACE(target): turn on the spot toward a point.
+class Face final : public FuzzyBehavior {
+public:
+  Face(const std::string& rules_dir, const ControlSpace& space, std::string target, Vec2 point);
+  void update(const BehaviorInputs& in) override;
+
+private:
+  Vec2 point_;
+};
+
+/// GO-TO/REACH(place): drive to a point and stop on it.
+class Reach final : public FuzzyBehavior {
+public:
+  Reach(const std::string& rules_dir, const ControlSpace& space, std::string place, Vec2 point);
+  void update(const BehaviorInputs& in) override;
+  [[nodiscard]] double here() const;  ///< TargetHere: the degree of goal achievement
+
+private:
+  Vec2 point_;
+};
+
+/// STILL: stop and hold.
+class Still final : public FuzzyBehavior {
+public:
+  Still(const std::string& rules_dir, const ControlSpace& space);
+  void update(const BehaviorInputs&) override { rules_mut().update_predicates(); }
+};
+
+}  // namespace edi::behaviors

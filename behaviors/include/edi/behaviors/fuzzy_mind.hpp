@@ -1,0 +1,72 @@
+#pragma once
+// Edi's mind: fuzzy behaviors blended by the context rules of a plan (paper §3-4).
+// Each cycle: carry the sensing memory along by odometry and add the new echoes, update
+// the occupancy grid, extract features, anchor the descriptors, compute each behavior's
+// inputs and the plan's predicates, blend (eq. 4), defuzzify once at the top, and pass the
+// result through a velocity layer that caps speed by the clearance ahead.
+
+#include "edi/behaviors/dead_reckoning.hpp"
+#include "edi/behaviors/defuzzify.hpp"
+#include "edi/behaviors/fuzzy_behaviors.hpp"
+#include "edi/behaviors/mind.hpp"
+
+#include <memory>
+#include <optional>
+
+namespace edi::behaviors {
+
+struct FuzzyMindDef {
+  ControlSpaceDef resolution;
+  Defuzzifier defuzzifier = Defuzzifier::mode_safe;
+  std::size_t recent_points = 50;   ///< KEEP-OFF's sensing memory (the paper's 50)
+  std::size_t trail_points = 300;   ///< side echoes, for fitting walls
+  std::string rules_dir = default_rules_dir();
+};
+
+class FuzzyMind final : public Mind {
+public:
+  /// Throws RuleError for a bad rule file or plan.
+  explicit FuzzyMind(const MindSetup& setup, FuzzyMindDef def = {});
+  Command step(const Perception& perception) override;
+  [[nodiscard]] const MindView& view() const override { return view_; }
+  [[nodiscard]] std::string name() const override { return "fuzzy"; }
+
+  // Read-only state, for pictures and tests.
+  [[nodiscard]] const Descriptors& descriptors() const { return descriptors_; }
+  [[nodiscard]] const Percepts& percepts() const { return percepts_; }
+  [[nodiscard]] const SensingMemory& recent() const { return recent_; }
+  [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
+  [[nodiscard]] const Blend& plan() const { return *plan_; }
+  [[nodiscard]] const std::string& plan_text() const { return plan_text_; }
+
+  /// The plan the mind builds for a task when the level gives none.
+  [[nodiscard]] static std::string default_plan(const TaskSpec& task);
+
+private:
+  std::unique_ptr<FuzzyBehavior> make_behavior(const std::string& name, int line);
+  [[nodiscard]] double predicate(const std::string& name) const;
+  [[nodiscard]] Vec2 place_point(const std::string& id, int line) const;
+  void update_task_phase(const Perception& p);
+
+  MindSetup setup_;
+  FuzzyMindDef def_;
+  ControlSpace space_;
+  DeadReckoning odometry_;
+  SensingMemory recent_, trail_;
+  OccupancyGrid grid_;
+  Descriptors descriptors_;
+  Percepts percepts_;
+  Sectors sectors_;
+  std::vector<std::unique_ptr<FuzzyBehavior>> behaviors_;
+  std::unique_ptr<Blend> plan_;
+  std::string plan_text_;
+  Desirability des_;
+  MindView view_;
+  Command last_;
+  // The fetch sequence: to the pickup, wait for the pour, to the delivery.
+  enum class Phase { fetching, waiting, delivering } phase_ = Phase::fetching;
+  double wait_started_s_ = 0.0;
+  int still_cycles_ = 0;
+};
+
+}  // namespace edi::behaviors

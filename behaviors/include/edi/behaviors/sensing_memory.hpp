@@ -1,0 +1,62 @@
+#pragma once
+// The sensing memory: the most recent sonar echoes as points in the robot frame, carried
+// along by odometry each cycle (the paper keeps the last 50 for KEEP-OFF; perception keeps
+// a longer trail to fit walls to).
+
+#include "edi/behaviors/geometry.hpp"
+#include "edi/behaviors/perception.hpp"
+
+#include <deque>
+
+namespace edi::behaviors {
+
+class SensingMemory {
+public:
+  /// Keeps echoes from beams whose axis is within [min_beam, max_beam] of straight ahead
+  /// (absolute angle, radians): all of them by default, the side beams for wall fitting.
+  explicit SensingMemory(std::size_t capacity, double min_beam_rad = 0.0, double max_beam_rad = 4.0)
+      : capacity_(capacity), min_beam_(min_beam_rad), max_beam_(max_beam_rad) {}
+
+  /// Moves every point by the inverse of the robot's motion, then adds the new echoes.
+  void update(const Perception& p);
+  [[nodiscard]] const std::deque<Vec2>& points() const { return points_; }
+  [[nodiscard]] std::size_t capacity() const { return capacity_; }
+
+private:
+  std::size_t capacity_;
+  double min_beam_, max_beam_;
+  std::deque<Vec2> points_;  ///< oldest first, robot frame
+};
+
+/// A robot-centred occupancy grid built from the sonar, in the odometry frame: each echo
+/// raises its cell, the beam before it lowers the cells it crosses, and everything fades.
+class OccupancyGrid {
+public:
+  struct Def {
+    double cell_m = 0.1;
+    int cells = 100;            ///< the grid is cells x cells (10 m square by default)
+    double hit = 0.35, miss = 0.08, decay = 0.01;
+  };
+  OccupancyGrid();
+  explicit OccupancyGrid(Def def);
+
+  /// `pose` is the robot's odometry pose; readings are in the robot frame.
+  void update(const Pose2& pose, const std::vector<SonarReading>& readings);
+  /// Occupancy in [0, 1] at an odometry-frame point (0 off the grid).
+  [[nodiscard]] double at(const Vec2& p) const;
+  /// The occupied cells (above `threshold`) as odometry-frame points.
+  [[nodiscard]] std::vector<Vec2> occupied(double threshold = 0.5) const;
+  [[nodiscard]] const Def& def() const { return def_; }
+  [[nodiscard]] Vec2 origin() const { return origin_; }  ///< odometry-frame corner of cell (0, 0)
+  [[nodiscard]] const std::vector<float>& cells() const { return cells_; }
+
+private:
+  void recenter(const Vec2& center);
+  [[nodiscard]] long index(const Vec2& p) const;
+  float* cell(const Vec2& p);
+  Def def_;
+  Vec2 origin_{0, 0};
+  std::vector<float> cells_;
+};
+
+}  // namespace edi::behaviors

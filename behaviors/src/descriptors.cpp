@@ -1,0 +1,95 @@
+#include "edi/behaviors/descriptors.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace edi::behaviors {
+namespace {
+// Difference of two undirected line angles, in [0, pi/2].
+double line_angle_diff(double a, double b) {
+  const double d = std::abs(std::remainder(a - b, std::numbers::pi));
+  return d;
+}
+}  // namespace
+
+Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
+  for (const auto& p : map.places) {
+    places_.push_back({p.id, p.kind, p.rect});
+    if (p.kind != PlaceKind::corridor) continue;
+    const bool along_x = p.rect.width() >= p.rect.height();
+    corridors_.push_back({p.id, p.rect.center(), (along_x ? 0.0 : std::numbers::pi / 2) + p.angle_rad,
+                          along_x ? p.rect.height() : p.rect.width(), p.rect, {}});
+  }
+  for (const auto& d : map.doors)
+    doors_.push_back({d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, {}});
+}
+
+void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
+  for (auto& c : corridors_) {
+    bool hit = false;
+    if (percepts.corridor) {
+      const auto& pc = *percepts.corridor;
+      const double axis = pose.theta_rad + pc.axis_rad;
+      const Vec2 n_robot{-std::sin(pc.axis_rad), std::cos(pc.axis_rad)};
+      const Vec2 point = pose.position() + rotate(pc.offset_m * n_robot, pose.theta_rad);
+      const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};
+      if (line_angle_diff(axis, c.axis_rad) < def_.corridor_angle_rad && std::abs((point - c.point).dot(n)) < def_.corridor_offset_m &&
+          std::abs(pc.width_m - c.width_m) < def_.corridor_width_m && c.area.distance(pose.position()) < 1.0) {
+        // Keep the descriptor's point near the robot so the area test stays meaningful.
+        c.point = point;
+        c.axis_rad = axis;
+        c.width_m = pc.width_m;
+        c.anchor.matched();
+        hit = true;
+      }
+    }
+    if (!hit) c.anchor.unmatched(def_);
+  }
+  for (auto& d : doors_) {
+    bool hit = false;
+    for (const auto& pd : percepts.doors) {
+      const Vec2 center = pose.position() + rotate(pd.center, pose.theta_rad);
+      const double angle = pose.theta_rad + pd.wall_angle_rad;
+      if (line_angle_diff(angle, d.wall_angle_rad) > def_.door_angle_rad) continue;
+      const double dist = (center - d.center).norm();
+      if (dist > def_.door_distance_m && d.position_known) continue;
+      if (!d.position_known) {
+        // Only the wall is known: the gap must lie on that wall's line.
+        const Vec2 n{-std::sin(d.wall_angle_rad), std::cos(d.wall_angle_rad)};
+        if (std::abs((center - d.center).dot(n)) > def_.door_distance_m) continue;
+      }
+      d.center = center;
+      d.wall_angle_rad = angle;
+      d.width_m = pd.width_m;
+      d.anchor.matched();
+      hit = true;
+      break;
+    }
+    if (!hit) d.anchor.unmatched(def_);
+  }
+}
+
+CorridorDescriptor* Descriptors::corridor(const std::string& id) {
+  for (auto& c : corridors_)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+DoorDescriptor* Descriptors::door(const std::string& id) {
+  for (auto& d : doors_)
+    if (d.id == id) return &d;
+  return nullptr;
+}
+const PlaceDescriptor* Descriptors::place(const std::string& id) const {
+  for (const auto& p : places_)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+double Descriptors::anchored(const std::string& id) const {
+  for (const auto& c : corridors_)
+    if (c.id == id) return c.anchor.degree;
+  for (const auto& d : doors_)
+    if (d.id == id) return d.anchor.degree;
+  return 0.0;
+}
+
+}  // namespace edi::behaviors

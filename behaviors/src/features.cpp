@@ -1,0 +1,132 @@
+#include "edi/behaviors/features.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace edi::behaviors {
+namespace {
+
+constexpr int kThetaBins = 90;   // 2 deg
+constexpr double kRhoBin = 0.05;
+
+// The normal of a line with direction `angle`.
+Vec2 normal_of(double angle) { return {-std::sin(angle), std::cos(angle)}; }
+
+std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::vector<char>& used, const FeatureDef& def) {
+  const int rho_bins = static_cast<int>(2 * def.max_range_m / kRhoBin) + 2;
+  std::vector<int> acc(static_cast<std::size_t>(kThetaBins * rho_bins), 0);
+  double cs[kThetaBins], sn[kThetaBins];
+  for (int t = 0; t < kThetaBins; ++t) {
+    const double normal = t * std::numbers::pi / kThetaBins;  // the normal's angle
+    cs[t] = std::cos(normal), sn[t] = std::sin(normal);
+  }
+  int best = 0, best_t = 0, best_r = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    if (used[k]) continue;
+    for (int t = 0; t < kThetaBins; ++t) {
+      const double rho = pts[k].x() * cs[t] + pts[k].y() * sn[t];
+      const int r = static_cast<int>(std::floor((rho + def.max_range_m) / kRhoBin));
+      if (r < 0 || r >= rho_bins) continue;
+      const int v = ++acc[static_cast<std::size_t>(t * rho_bins + r)];
+      if (v > best) best = v, best_t = t, best_r = r;
+    }
+  }
+  if (best < def.min_support / 2) return std::nullopt;
+  // Refine: total least squares on the points near the voted line, twice.
+  double normal = best_t * std::numbers::pi / kThetaBins;
+  double rho = (best_r + 0.5) * kRhoBin - def.max_range_m;
+  std::vector<Vec2> in;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
+    in.clear();
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      if (!used[k] && std::abs(pts[k].x() * std::cos(normal) + pts[k].y() * std::sin(normal) - rho) < tol) in.push_back(pts[k]);
+    if (static_cast<int>(in.size()) < def.min_support) return std::nullopt;
+    Vec2 mean{0, 0};
+    for (const auto& p : in) mean += p;
+    mean /= static_cast<double>(in.size());
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (const auto& p : in) cov += (p - mean) * (p - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+    const Vec2 n = es.eigenvectors().col(0);  // smallest eigenvalue: the normal
+    normal = std::atan2(n.y(), n.x());
+    rho = mean.dot(n);
+  }
+  WallPercept w;
+  w.angle_rad = std::fmod(normal + std::numbers::pi / 2 + 2 * std::numbers::pi, std::numbers::pi);
+  const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)};
+  const Vec2 n = normal_of(w.angle_rad);
+  w.rho_m = 0;
+  for (const auto& p : in) w.rho_m += p.dot(n);
+  w.rho_m /= static_cast<double>(in.size());
+  for (const auto& p : in) w.along.push_back(p.dot(dir));
+  std::sort(w.along.begin(), w.along.end());
+  w.a = w.rho_m * n + w.along.front() * dir;
+  w.b = w.rho_m * n + w.along.back() * dir;
+  w.support = static_cast<int>(in.size());
+  return w;
+}
+
+}  // namespace
+
+Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def) {
+  Percepts out;
+  std::vector<Vec2> pts;
+  for (const auto& p : points)
+    if (p.norm() < def.max_range_m) pts.push_back(p);
+  std::vector<char> used(pts.size(), 0);
+  for (int k = 0; k < def.max_walls; ++k) {
+    auto w = best_line(pts, used, def);
+    if (!w) break;
+    const Vec2 n = normal_of(w->angle_rad);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (std::abs(pts[i].dot(n) - w->rho_m) < def.inlier_m) used[i] = 1;
+    if ((w->b - w->a).norm() >= def.min_length_m) out.walls.push_back(std::move(*w));
+  }
+
+  // Corridor: the best-supported pair of parallel walls on either side of the robot.
+  for (std::size_t i = 0; i < out.walls.size(); ++i)
+    for (std::size_t j = i + 1; j < out.walls.size(); ++j) {
+      const auto& p = out.walls[i];
+      const auto& q = out.walls[j];
+      double diff = std::abs(p.angle_rad - q.angle_rad);
+      diff = std::min(diff, std::numbers::pi - diff);
+      if (diff > def.parallel_rad) continue;
+      // Express both in one axis direction: the one closer to the robot's heading.
+      double axis = p.angle_rad > std::numbers::pi / 2 ? p.angle_rad - std::numbers::pi : p.angle_rad;
+      const Vec2 n = normal_of(axis);
+      const double dp = ((p.a + p.b) / 2).dot(n), dq = ((q.a + q.b) / 2).dot(n);
+      if (dp * dq >= 0) continue;  // not on opposite sides
+      const double width = std::abs(dp - dq);
+      if (width < def.min_corridor_m || width > def.max_corridor_m) continue;
+      const int support = p.support + q.support;
+      if (out.corridor && out.corridor->support >= support) continue;
+      // Average the two directions for the axis.
+      double qa = q.angle_rad > std::numbers::pi / 2 ? q.angle_rad - std::numbers::pi : q.angle_rad;
+      if (qa - axis > std::numbers::pi / 2) qa -= std::numbers::pi;
+      if (axis - qa > std::numbers::pi / 2) qa += std::numbers::pi;
+      axis = (axis * p.support + qa * q.support) / support;
+      out.corridor = CorridorPercept{axis, (dp + dq) / 2, width, support};
+    }
+
+  // Doors: gaps of door width between echoes along a wall, with wall on both sides.
+  for (const auto& w : out.walls) {
+    const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)};
+    const Vec2 n = normal_of(w.angle_rad);
+    for (std::size_t k = 0; k + 1 < w.along.size(); ++k) {
+      const double gap = w.along[k + 1] - w.along[k];
+      if (gap < def.min_door_m || gap > def.max_door_m) continue;
+      const auto before = static_cast<long>(k + 1);
+      const auto after = static_cast<long>(w.along.size() - k - 1);
+      if (before < 3 || after < 3) continue;
+      const double mid = (w.along[k] + w.along[k + 1]) / 2;
+      out.doors.push_back({w.rho_m * n + mid * dir, w.angle_rad, gap});
+    }
+  }
+  return out;
+}
+
+}  // namespace edi::behaviors
