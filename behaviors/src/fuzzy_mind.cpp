@@ -142,24 +142,41 @@ Command FuzzyMind::step(const Perception& p) {
 
   des_.clear();
   plan_->desirability(des_);
-  const auto turn = defuzzify(space_.var(ControlSpace::kTurn), des_, ControlSpace::kTurn, def_.defuzzifier);
-  const auto speed = defuzzify(space_.var(ControlSpace::kSpeed), des_, ControlSpace::kSpeed, def_.defuzzifier);
+  const auto turn = defuzzify(space_.var(ControlSpace::kTurn), des_, ControlSpace::kTurn, def_.turn_defuzzifier);
+  const auto speed = defuzzify(space_.var(ControlSpace::kSpeed), des_, ControlSpace::kSpeed, def_.speed_defuzzifier);
 
-  Command cmd;
-  cmd.turn_rps = deg_to_rad(turn.value_or(space_.var(ControlSpace::kTurn).fallback));
-  cmd.speed_mps = speed.value_or(space_.var(ControlSpace::kSpeed).fallback);
-  // The velocity layer: never faster than half the clearance in a corridor ahead as wide
-  // as the robot (reference: the speed cap), nor than the body allows.
-  double ahead = 0.8;
-  for (const Vec2& q : recent_.points())
-    if (q.x() > 0 && std::abs(q.y()) < setup_.body.radius_m + 0.05) ahead = std::min(ahead, q.x() - setup_.body.radius_m);
-  if (cmd.speed_mps > 0) cmd.speed_mps = std::min(cmd.speed_mps, std::max(0.0, ahead) / 2 + 0.02);
-  cmd.speed_mps = std::clamp(cmd.speed_mps, -0.2, setup_.body.max_speed_mps);
-  cmd.turn_rps = std::clamp(cmd.turn_rps, -setup_.body.max_turn_rps, setup_.body.max_turn_rps);
+  const Command cmd = velocity_layer(speed.value_or(space_.var(ControlSpace::kSpeed).fallback),
+                                     deg_to_rad(turn.value_or(space_.var(ControlSpace::kTurn).fallback)));
 
   view_.estimate = pose;
   for (std::size_t i = 0; i < plan_->activations().size(); ++i) view_.activations[i].degree = plan_->activations()[i].context;
-  last_ = cmd;
+  return cmd;
+}
+
+double FuzzyMind::SmoothRamp::step(double target, double max_rate, double max_jerk, double dt) {
+  // Aim to close the gap in ~0.4 s, within the rate bound, changing the rate smoothly.
+  const double want = std::clamp((target - value) / 0.4, -max_rate, max_rate);
+  rate += std::clamp(want - rate, -max_jerk * dt, max_jerk * dt);
+  value += rate * dt;
+  if ((rate > 0 && value > target) || (rate < 0 && value < target)) value = target, rate = 0;
+  return value;
+}
+
+Command FuzzyMind::velocity_layer(double speed, double turn) {
+  // Never faster than half the clearance in a lane ahead as wide as the robot (reference:
+  // the speed cap), nor than the body allows. Braking for the cap is immediate.
+  double ahead = 0.8;
+  for (const Vec2& q : recent_.points())
+    if (q.x() > 0 && std::abs(q.y()) < setup_.body.radius_m + 0.05) ahead = std::min(ahead, q.x() - setup_.body.radius_m);
+  const double cap = std::max(0.0, ahead) / 2 + 0.02;
+  double target = std::clamp(speed, -0.2, setup_.body.max_speed_mps);
+  if (target > 0) target = std::min(target, cap);
+  constexpr double dt = 0.1;
+  Command cmd;
+  cmd.speed_mps = speed_ramp_.step(target, def_.max_accel_mps2, def_.max_jerk_mps3, dt);
+  if (cmd.speed_mps > cap) cmd.speed_mps = speed_ramp_.value = cap, speed_ramp_.rate = 0;
+  cmd.turn_rps = turn_ramp_.step(std::clamp(turn, -setup_.body.max_turn_rps, setup_.body.max_turn_rps), def_.max_turn_accel_rps2,
+                                 def_.max_turn_jerk_rps3, dt);
   return cmd;
 }
 

@@ -184,6 +184,9 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   if (metrics.centerline_n > 0) centerline = metrics.centerline_sum / metrics.centerline_n;
   if (pass.max_centerline_error_m && (spec.kind == TaskKind::go_to || spec.kind == TaskKind::wander))
     r.checks.push_back(check_max("max_centerline_error_m", centerline, *pass.max_centerline_error_m));
+  std::optional<double> rms_jerk;
+  if (metrics.jerk_n > 0) rms_jerk = std::sqrt(metrics.jerk_sq_sum / metrics.jerk_n);
+  if (pass.max_rms_jerk_mps3) r.checks.push_back(check_max("max_rms_jerk_mps3", rms_jerk, *pass.max_rms_jerk_mps3));
   r.passed = std::all_of(r.checks.begin(), r.checks.end(), [](const Check& c) { return c.passed; });
 
   auto& m = r.metrics;

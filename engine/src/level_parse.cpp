@@ -109,6 +109,7 @@ PassDef pass(const json& j) {
   if (j.contains("max_position_error_m")) p.max_position_error_m = j["max_position_error_m"].get<double>();
   if (j.contains("max_mean_position_error_m")) p.max_mean_position_error_m = j["max_mean_position_error_m"].get<double>();
   if (j.contains("max_centerline_error_m")) p.max_centerline_error_m = j["max_centerline_error_m"].get<double>();
+  if (j.contains("max_rms_jerk_mps3")) p.max_rms_jerk_mps3 = j["max_rms_jerk_mps3"].get<double>();
   return p;
 }
 

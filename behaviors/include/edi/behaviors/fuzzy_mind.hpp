@@ -17,8 +17,17 @@ namespace edi::behaviors {
 
 struct FuzzyMindDef {
   ControlSpaceDef resolution;
-  Defuzzifier defuzzifier = Defuzzifier::mode_safe;
-  std::size_t recent_points = 50;   ///< KEEP-OFF's sensing memory (the paper's 50)
+  Defuzzifier turn_defuzzifier = Defuzzifier::mode_safe;  ///< never average "swerve left" and "swerve right"
+  Defuzzifier speed_defuzzifier = Defuzzifier::centroid;  ///< speeds average harmlessly, and smoothly
+  /// KEEP-OFF's sensing memory. Flakey kept its last 50 readings, which at its firing rate
+  /// spanned a second or two; a ring of 16 firing at 10 Hz needs ~150 for the same span.
+  std::size_t recent_points = 150;
+  // The velocity layer: speed is ramped with bounded acceleration and jerk (smooth motion,
+  // and a cup that does not slosh), except when braking for what is ahead.
+  double max_accel_mps2 = 0.5;
+  double max_jerk_mps3 = 2.5;
+  double max_turn_accel_rps2 = 2.0;
+  double max_turn_jerk_rps3 = 20.0;
   std::size_t trail_points = 300;   ///< side echoes, for fitting walls
   std::string rules_dir = default_rules_dir();
 };
@@ -43,6 +52,7 @@ public:
   [[nodiscard]] static std::string default_plan(const TaskSpec& task);
 
 private:
+  [[nodiscard]] Command velocity_layer(double speed, double turn);
   std::unique_ptr<FuzzyBehavior> make_behavior(const std::string& name, int line);
   [[nodiscard]] double predicate(const std::string& name) const;
   [[nodiscard]] Vec2 place_point(const std::string& id, int line) const;
@@ -62,7 +72,13 @@ private:
   std::string plan_text_;
   Desirability des_;
   MindView view_;
-  Command last_;
+  /// A set point that follows its target with bounded rate of change and bounded change of
+  /// that rate (acceleration and jerk, for a speed).
+  struct SmoothRamp {
+    double value = 0.0, rate = 0.0;
+    double step(double target, double max_rate, double max_jerk, double dt);
+  };
+  SmoothRamp speed_ramp_, turn_ramp_;
   // The fetch sequence: to the pickup, wait for the pour, to the delivery.
   enum class Phase { fetching, waiting, delivering } phase_ = Phase::fetching;
   double wait_started_s_ = 0.0;

@@ -155,6 +155,7 @@ struct PassDef {
   std::optional<double> max_position_error_m;
   std::optional<double> max_mean_position_error_m;
   std::optional<double> max_centerline_error_m;
+  std::optional<double> max_rms_jerk_mps3;  ///< extension: smooth motion
 };
 
 struct Level {
