@@ -6,7 +6,10 @@ add_executable(edi_tests
   main.cpp
   support/test_world.cpp
   support/fuzzylite_bridge.cpp
+  behaviors/anchoring_test.cpp
   behaviors/blending_test.cpp
+  behaviors/features_test.cpp
+  behaviors/fuzzy_mind_test.cpp
   behaviors/defuzzify_test.cpp
   behaviors/formula_test.cpp
   behaviors/fuzzy_set_test.cpp

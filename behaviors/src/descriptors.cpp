@@ -27,7 +27,7 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
 void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
   for (auto& c : corridors_) {
     bool hit = false;
-    if (percepts.corridor) {
+    if (percepts.corridor && def_.enabled) {
       const auto& pc = *percepts.corridor;
       const double axis = pose.theta_rad + pc.axis_rad;
       const Vec2 n_robot{-std::sin(pc.axis_rad), std::cos(pc.axis_rad)};
@@ -48,6 +48,7 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
   for (auto& d : doors_) {
     bool hit = false;
     for (const auto& pd : percepts.doors) {
+      if (!def_.enabled) break;
       const Vec2 center = pose.position() + rotate(pd.center, pose.theta_rad);
       const double angle = pose.theta_rad + pd.wall_angle_rad;
       if (line_angle_diff(angle, d.wall_angle_rad) > def_.door_angle_rad) continue;

@@ -38,7 +38,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
     : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis, and would bend the wall toward the robot.
-      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map), des_(space_) {
+      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, def_.anchoring), des_(space_) {
   plan_text_ = setup.task.plan_text.empty() ? default_plan(setup.task) : setup.task.plan_text;
   const std::string plan_file = setup.task.plan_file.empty() ? "(default plan)" : setup.task.plan_file;
   RuleParseOptions opt;

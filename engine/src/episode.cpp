@@ -135,7 +135,7 @@ Check check_min(std::string name, std::optional<double> value, double limit) {
 
 EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  World world(level, {options.seed, true});
+  World world(level, {options.seed, true, options.mind_factory});
   TaskMonitor task;
   Metrics metrics;
   const auto& spec = level.task.spec;

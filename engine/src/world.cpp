@@ -211,7 +211,8 @@ void World::build() {
   }
   if (def_.with_mind) {
     MindComp m;
-    m.mind = behaviors::make_mind(build_mind_setup(level_, seed_));
+    const auto setup = build_mind_setup(level_, seed_);
+    m.mind = def_.mind_factory ? def_.mind_factory(setup) : behaviors::make_mind(setup);
     minds.add(robot_, std::move(m));
   }
   scoring_.last_position = R.at;

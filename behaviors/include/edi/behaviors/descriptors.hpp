@@ -14,6 +14,7 @@
 namespace edi::behaviors {
 
 struct AnchoringDef {
+  bool enabled = true;        ///< off: descriptors stay where the map put them (for comparison)
   int grace_cycles = 3;       ///< cycles without a match before the degree decays
   double decay = 0.025;       ///< per cycle after that
   double corridor_angle_rad = 0.44;  ///< 25 deg

@@ -30,6 +30,7 @@ struct FuzzyMindDef {
   double max_turn_jerk_rps3 = 20.0;
   std::size_t trail_points = 300;   ///< side echoes, for fitting walls
   std::string rules_dir = default_rules_dir();
+  AnchoringDef anchoring;
 };
 
 class FuzzyMind final : public Mind {

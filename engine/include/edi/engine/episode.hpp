@@ -37,6 +37,8 @@ struct EpisodeOptions {
   std::uint64_t seed = 1;
   /// Called after every physics step (recording, progress). May be empty.
   std::function<void(const World&)> observer;
+  /// The mind to run (empty: Edi's own). See WorldDef::mind_factory.
+  std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
 };
 
 [[nodiscard]] EpisodeResult run_episode(const Level& level, const EpisodeOptions& options);

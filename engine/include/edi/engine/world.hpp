@@ -9,6 +9,7 @@
 #include <box2d/box2d.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +38,8 @@ struct WorldDef {
   std::uint64_t seed = 1;
   /// Host a mind built from the level. Tests that drive the robot by hand turn this off.
   bool with_mind = true;
+  /// Builds the mind; empty means behaviors::make_mind. Tests and comparisons plug in others.
+  std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
 };
 
 class World {

@@ -1,0 +1,98 @@
+// Descriptors start from the map and are anchored to matching percepts.
+#include "edi/behaviors/descriptors.hpp"
+#include "edi/behaviors/sensing_memory.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace edi;
+using namespace edi::behaviors;
+
+namespace {
+PriorMap corridor_map() {
+  PriorMap m;
+  m.places.push_back({"Corr-1", PlaceKind::corridor, {0, 2.5, 20, 4.5}, 0.0});  // the map is 0.5 m off
+  m.doors.push_back({"D", {10, 4.5}, 0.9, 0.0, DoorState::open, true, {}});
+  return m;
+}
+}  // namespace
+
+TEST_CASE("anchoring: a matching corridor percept moves the descriptor onto it", "[anchoring]") {
+  Descriptors d(corridor_map());
+  REQUIRE(d.corridor("Corr-1"));
+  CHECK(d.anchored("Corr-1") == 0.0);
+  Percepts p;
+  p.corridor = CorridorPercept{0.0, -0.5, 2.0, 50};  // the true centerline is 0.5 m to the right
+  d.anchor(p, {5, 3.5, 0});
+  const auto* c = d.corridor("Corr-1");
+  CHECK(c->point.y() == Approx(3.0));
+  CHECK(d.anchored("Corr-1") == 1.0);
+}
+
+TEST_CASE("anchoring: anchored(X) holds for 3 cycles without percepts, then decays", "[anchoring]") {
+  Descriptors d(corridor_map());
+  Percepts seen;
+  seen.corridor = CorridorPercept{0.0, -0.5, 2.0, 50};
+  d.anchor(seen, {5, 3.5, 0});
+  for (int i = 0; i < 3; ++i) d.anchor({}, {5, 3.5, 0});
+  CHECK(d.anchored("Corr-1") == 1.0);
+  for (int i = 0; i < 10; ++i) d.anchor({}, {5, 3.5, 0});
+  CHECK(d.anchored("Corr-1") == Approx(1.0 - 10 * 0.025));
+}
+
+TEST_CASE("anchoring: a percept that does not match is ignored", "[anchoring]") {
+  Descriptors d(corridor_map());
+  Percepts p;
+  p.corridor = CorridorPercept{deg_to_rad(60), 0.0, 2.0, 50};  // a crossing corridor
+  d.anchor(p, {5, 3.5, 0});
+  CHECK(d.anchored("Corr-1") == 0.0);
+  CHECK(d.corridor("Corr-1")->point.y() == Approx(3.5));
+}
+
+TEST_CASE("anchoring: a door is anchored to the opening seen near it", "[anchoring]") {
+  Descriptors d(corridor_map());
+  Percepts p;
+  p.doors.push_back({{4.6, 1.0}, 0.0, 0.9});  // robot frame: ahead-left, 0.4 m from where the map has it
+  d.anchor(p, {5, 3.5, 0});
+  CHECK(d.anchored("D") == 1.0);
+  CHECK(d.door("D")->center.x() == Approx(9.6));
+}
+
+TEST_CASE("sensing memory: a fixed point stays fixed as the robot moves", "[memory]") {
+  SensingMemory m(50);
+  Perception p;
+  SonarReading r;
+  r.angle_rad = 0, r.mount_x_m = 0.25, r.range_m = 1.75, r.max_range_m = 5;  // a point 2 m ahead
+  p.sonar.push_back(r);
+  m.update(p);
+  Perception move;
+  move.odometry = {0.5, 0.0, std::numbers::pi / 2};  // forward 0.5 m, then facing left
+  m.update(move);
+  REQUIRE(m.points().size() == 1);
+  CHECK(m.points()[0].x() == Approx(0.0).margin(1e-9));
+  CHECK(m.points()[0].y() == Approx(-1.5));  // now on the right
+}
+
+TEST_CASE("sensing memory: keeps only the last N echoes", "[memory]") {
+  SensingMemory m(5);
+  Perception p;
+  for (int i = 0; i < 8; ++i) {
+    SonarReading r;
+    r.range_m = 1.0 + i, r.max_range_m = 10;
+    p.sonar.push_back(r);
+  }
+  m.update(p);
+  CHECK(m.points().size() == 5);
+  CHECK(m.points().front().x() == Approx(4.0));
+}
+
+TEST_CASE("occupancy grid: echoes mark cells occupied, the beam before them free", "[memory]") {
+  OccupancyGrid g;
+  std::vector<SonarReading> ring(1);
+  ring[0].range_m = 2.0, ring[0].max_range_m = 5;
+  for (int i = 0; i < 5; ++i) g.update({0, 0, 0}, ring);
+  CHECK(g.at({2.05, 0.0}) > 0.5);
+  CHECK(g.at({1.0, 0.0}) == 0.0);
+  CHECK(g.occupied().size() >= 1);
+}

@@ -1,0 +1,63 @@
+// Perception: walls, corridors and door gaps from echoes, in the robot frame.
+#include "edi/behaviors/features.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace edi;
+using namespace edi::behaviors;
+
+namespace {
+// Echo points along the line y = offset + x tan(angle), for x in [x0, x1], every 3 cm,
+// with a deterministic 1 cm zig-zag as noise; `gap` removes [g0, g1].
+void wall(std::deque<Vec2>& pts, double offset, double angle_deg, double x0, double x1, double g0 = 1e9, double g1 = 1e9) {
+  int k = 0;
+  for (double x = x0; x <= x1; x += 0.03, ++k) {
+    if (x > g0 && x < g1) continue;
+    pts.push_back({x, offset + x * std::tan(deg_to_rad(angle_deg)) + ((k % 2) ? 0.01 : -0.01)});
+  }
+}
+}  // namespace
+
+TEST_CASE("features: two parallel walls around the robot are a corridor", "[features]") {
+  //   ---------------------  y = +0.7   (5 deg askew)
+  //          robot ->
+  //   ---------------------  y = -1.1
+  std::deque<Vec2> pts;
+  wall(pts, 0.7, 5, -2, 2);
+  wall(pts, -1.1, 5, -2, 2);
+  const Percepts p = extract_features(pts);
+  REQUIRE(p.walls.size() >= 2);
+  REQUIRE(p.corridor);
+  const double c = std::cos(deg_to_rad(5));
+  CHECK(rad_to_deg(p.corridor->axis_rad) == Approx(5).margin(0.5));
+  CHECK(p.corridor->width_m == Approx(1.8 * c).margin(0.03));
+  CHECK(p.corridor->offset_m == Approx(-0.2 * c).margin(0.03));  // the centerline is on the right
+}
+
+TEST_CASE("features: one wall is not a corridor, nor are walls on the same side", "[features]") {
+  std::deque<Vec2> one;
+  wall(one, 1.0, 0, -2, 2);
+  CHECK_FALSE(extract_features(one).corridor);
+  std::deque<Vec2> same_side;
+  wall(same_side, 1.0, 0, -2, 2);
+  wall(same_side, 2.5, 0, -2, 2);
+  CHECK_FALSE(extract_features(same_side).corridor);
+}
+
+TEST_CASE("features: a gap of door width in a wall is a door opening", "[features]") {
+  std::deque<Vec2> pts;
+  wall(pts, 1.0, 0, -2.5, 2.5, 0.3, 1.2);  // a 0.9 m opening centred at x = 0.75
+  const Percepts p = extract_features(pts);
+  REQUIRE(p.doors.size() == 1);
+  CHECK(p.doors[0].center.x() == Approx(0.75).margin(0.05));
+  CHECK(p.doors[0].center.y() == Approx(1.0).margin(0.03));
+  CHECK(p.doors[0].width_m == Approx(0.9).margin(0.07));
+}
+
+TEST_CASE("features: scattered echoes give no walls", "[features]") {
+  std::deque<Vec2> pts;
+  for (int i = 0; i < 60; ++i) pts.push_back({std::cos(i * 2.4) * (1 + (i % 7) * 0.4), std::sin(i * 2.4) * (1 + (i % 5) * 0.5)});
+  CHECK(extract_features(pts).walls.empty());
+}
