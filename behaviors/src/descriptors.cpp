@@ -21,7 +21,7 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
                           along_x ? p.rect.height() : p.rect.width(), p.rect, {}});
   }
   for (const auto& d : map.doors)
-    doors_.push_back({d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, {}});
+    doors_.push_back({d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, {}, {}});
 }
 
 void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
@@ -67,7 +67,26 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
       break;
     }
     if (!hit) d.anchor.unmatched(def_);
+    if (def_.enabled && d.position_known && seen_closed(d, percepts, pose)) d.closed.matched();
+    else d.closed.unmatched(def_);
   }
+}
+
+bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts, const Pose2& pose) const {
+  // A wall percept along the door's wall, with echoes across the middle of the opening.
+  const Vec2 c = rotate(d.center - pose.position(), -pose.theta_rad);  // robot frame
+  const double wall_angle = d.wall_angle_rad - pose.theta_rad;
+  for (const auto& w : percepts.walls) {
+    if (line_angle_diff(w.angle_rad, wall_angle) > def_.door_angle_rad) continue;
+    const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)}, n{-dir.y(), dir.x()};
+    if (std::abs(c.dot(n) - w.rho_m) > 0.2) continue;
+    const double t = c.dot(dir), half = d.width_m / 2 - 0.1;
+    int across = 0;
+    for (double a : w.along)
+      if (a > t - half && a < t + half) ++across;
+    if (across >= 5) return true;
+  }
+  return false;
 }
 
 CorridorDescriptor* Descriptors::corridor(const std::string& id) {
@@ -85,6 +104,12 @@ const PlaceDescriptor* Descriptors::place(const std::string& id) const {
     if (p.id == id) return &p;
   return nullptr;
 }
+double Descriptors::closed(const std::string& id) const {
+  for (const auto& d : doors_)
+    if (d.id == id) return d.closed.degree;
+  return 0.0;
+}
+
 double Descriptors::anchored(const std::string& id) const {
   for (const auto& c : corridors_)
     if (c.id == id) return c.anchor.degree;

@@ -45,7 +45,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
   opt.external_predicate = [](const std::string& n) {
     const auto [head, arg] = split_call(n);
     if (arg.empty()) return head == "obstacle" || head == "fetching" || head == "waiting" || head == "delivering";
-    return head == "at" || head == "near" || head == "in" || head == "anchored" || head == "reached";
+    return head == "at" || head == "near" || head == "in" || head == "anchored" || head == "reached" || head == "closed";
   };
   RuleSet context = parse_rules(plan_text_, plan_file, space_, opt);
   std::vector<BlendNode*> nodes;
@@ -96,6 +96,7 @@ double FuzzyMind::predicate(const std::string& name) const {
   if (head == "waiting") return phase_ == Phase::waiting;
   if (head == "delivering") return phase_ == Phase::delivering;
   if (head == "anchored") return descriptors_.anchored(arg);
+  if (head == "closed") return descriptors_.closed(arg);
   double d = 1e9;
   if (const auto* p = descriptors_.place(arg)) d = p->rect.distance(here);
   else

@@ -96,3 +96,24 @@ TEST_CASE("occupancy grid: echoes mark cells occupied, the beam before them free
   CHECK(g.at({1.0, 0.0}) == 0.0);
   CHECK(g.occupied().size() >= 1);
 }
+
+TEST_CASE("anchoring: wall where the map has a door is a door seen closed", "[anchoring]") {
+  Descriptors d(corridor_map());
+  // The robot at (10, 3.5) facing +x: the door's wall is 1 m to the left, along x.
+  Percepts p;
+  WallPercept w;
+  w.angle_rad = 0, w.rho_m = 1.0, w.support = 40;
+  for (double a = -2; a <= 2; a += 0.05) w.along.push_back(a);
+  w.a = {-2, 1}, w.b = {2, 1};
+  p.walls.push_back(w);
+  d.anchor(p, {10, 3.5, 0});
+  CHECK(d.closed("D") == 1.0);
+  // An opening there instead: not closed.
+  Descriptors open(corridor_map());
+  w.along.clear();
+  for (double a = -2; a <= 2; a += 0.05)
+    if (std::abs(a) > 0.45) w.along.push_back(a);
+  p.walls[0] = w;
+  open.anchor(p, {10, 3.5, 0});
+  CHECK(open.closed("D") == 0.0);
+}

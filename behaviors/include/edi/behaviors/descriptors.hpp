@@ -50,6 +50,7 @@ struct DoorDescriptor {
   bool position_known = true;
   DoorState believed = DoorState::open;
   Anchor anchor;
+  Anchor closed;  ///< seen as wall where the map has this door: anchored as a closed door
 };
 
 struct PlaceDescriptor {
@@ -73,8 +74,11 @@ public:
   [[nodiscard]] const std::vector<PlaceDescriptor>& places() const { return places_; }
   /// anchored(X) for any descriptor id; 0 for unknown ids.
   [[nodiscard]] double anchored(const std::string& id) const;
+  /// closed(X): how strongly door X has been seen closed.
+  [[nodiscard]] double closed(const std::string& id) const;
 
 private:
+  [[nodiscard]] bool seen_closed(const DoorDescriptor& d, const Percepts& percepts, const Pose2& pose) const;
   AnchoringDef def_;
   std::vector<CorridorDescriptor> corridors_;
   std::vector<DoorDescriptor> doors_;

@@ -1,0 +1,104 @@
+// Each behavior alone: its inputs from the state, its recommendation by its rules.
+#include "edi/behaviors/defuzzify.hpp"
+#include "edi/behaviors/fuzzy_behaviors.hpp"
+#include "support/test_world.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace edi;
+using namespace edi::behaviors;
+
+namespace {
+const ControlSpace kSpace;
+const std::string kDir = test::source_path("behaviors/rules");
+
+struct Out {
+  double turn_dps, speed_mps;
+};
+Out recommend(FuzzyBehavior& b, const BehaviorInputs& in) {
+  b.update(in);
+  Desirability d(kSpace);
+  b.desirability(d);
+  return {defuzzify(kSpace.var(0), d, 0, Defuzzifier::mode_safe).value_or(0.0), defuzzify(kSpace.var(1), d, 1, Defuzzifier::centroid).value_or(0.0)};
+}
+SensingMemory memory_with(std::initializer_list<Vec2> pts) {
+  SensingMemory m(50);
+  Perception p;
+  for (const Vec2& q : pts) {
+    SonarReading r;
+    r.angle_rad = std::atan2(q.y(), q.x()), r.range_m = q.norm(), r.max_range_m = 5;
+    p.sonar.push_back(r);
+  }
+  m.update(p);
+  return m;
+}
+}  // namespace
+
+TEST_CASE("KEEP-OFF: an obstacle ahead-right turns the robot left and slows it", "[behaviors]") {
+  KeepOff k(kDir, kSpace);
+  PriorMap map;
+  Descriptors desc(map);
+  const SensingMemory clear = memory_with({});
+  const Out free = recommend(k, {{0, 0, 0}, &clear, &desc, 0.25});
+  CHECK(free.speed_mps > 0.25);
+  CHECK(free.turn_dps == 0.0);  // no turn rule fires: straight on
+  const SensingMemory right = memory_with({{0.9, -0.2}});
+  const Out away = recommend(k, {{0, 0, 0}, &right, &desc, 0.25});
+  CHECK(away.turn_dps > 30);
+  CHECK(away.speed_mps < free.speed_mps - 0.05);
+  const SensingMemory wall = memory_with({{0.4, 0.05}, {0.4, -0.05}});
+  CHECK(recommend(k, {{0, 0, 0}, &wall, &desc, 0.25}).speed_mps < 0.05);  // all but stopped
+}
+
+TEST_CASE("REACH: turns toward the target, drives, and stops on it", "[behaviors]") {
+  PriorMap map;
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Reach r(kDir, kSpace, "P", {3, 0});
+  const Out ahead = recommend(r, {{0, 0, 0}, &none, &desc, 0.25});
+  CHECK(std::abs(ahead.turn_dps) < 1);
+  CHECK(ahead.speed_mps > 0.25);
+  const Out left = recommend(r, {{0, 0, -1.2}, &none, &desc, 0.25});  // target 69 deg to the left
+  CHECK(left.turn_dps > 40);
+  CHECK(left.speed_mps < 0.05);  // turn first
+  const Out there = recommend(r, {{2.95, 0, 0}, &none, &desc, 0.25});
+  CHECK(there.speed_mps < 0.02);
+  CHECK(r.here() > 0.9);
+}
+
+TEST_CASE("FACE: turns on the spot toward the target", "[behaviors]") {
+  PriorMap map;
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Face f(kDir, kSpace, "P", {0, -2});
+  const Out o = recommend(f, {{0, 0, 0}, &none, &desc, 0.25});
+  CHECK(o.turn_dps < -15);
+  CHECK(std::abs(o.speed_mps) < 0.02);
+}
+
+TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[behaviors]") {
+  PriorMap map;
+  map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, 2}, 0});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Follow f(kDir, kSpace, "C", {20, 1});
+  CHECK(recommend(f, {{2, 1.6, 0}, &none, &desc, 0.25}).turn_dps < -10);  // left of the line: turn right
+  CHECK(recommend(f, {{2, 0.4, 0}, &none, &desc, 0.25}).turn_dps > 10);   // right of it: turn left
+  const Out on = recommend(f, {{2, 1.0, 0}, &none, &desc, 0.25});
+  CHECK(std::abs(on.turn_dps) < 2);
+  CHECK(on.speed_mps > 0.25);
+}
+
+TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {}});  // a door in a wall along y
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Cross c(kDir, kSpace, "D");
+  // Robot 3 m before the door, 1 m to the side, facing the wall: it must angle toward the axis.
+  const Out o = recommend(c, {{2, 1, 0}, &none, &desc, 0.25});
+  CHECK(o.turn_dps < -5);
+  const Out on_axis = recommend(c, {{4, 0, 0}, &none, &desc, 0.25});
+  CHECK(std::abs(on_axis.turn_dps) < 2);
+  CHECK(on_axis.speed_mps > 0.1);
+}
