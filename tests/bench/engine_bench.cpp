@@ -1,5 +1,7 @@
 // Engine speed: one physics step of the coffee run with its mind, and one sonar ring.
+#include "edi/behaviors/fuzzy_mind.hpp"
 #include "edi/engine/level_loader.hpp"
+#include "edi/engine/prior_map.hpp"
 #include "edi/engine/sonar.hpp"
 #include "edi/engine/world.hpp"
 #include "support/test_world.hpp"
@@ -28,3 +30,15 @@ static void BM_SonarRing16(benchmark::State& state) {
 BENCHMARK(BM_SonarRing16);
 
 
+
+// One whole control cycle of Edi's fuzzy mind in a corridor: memory, grid, features,
+// anchoring, six predicates of context, blending and the velocity layer.
+static void BM_FuzzyMindCycle_Corridor(benchmark::State& state) {
+  const Level L = load_level(test::source_path("levels/corridor_follow.json")).level;
+  World w(L, {1, true});
+  for (int i = 0; i < 10 * 60; ++i) w.step();  // 10 s in: memories full, corridor anchored
+  const behaviors::Perception p = w.minds.at(0).last_perception;
+  behaviors::FuzzyMind mind(build_mind_setup(L, 1));
+  for (auto _ : state) benchmark::DoNotOptimize(mind.step(p));
+}
+BENCHMARK(BM_FuzzyMindCycle_Corridor);
