@@ -64,21 +64,36 @@ World::World(const Level& level, WorldDef def) : level_(level), seed_(def.seed),
 
 World::~World() = default;
 
-Entity World::add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id) {
-  const Entity e = entities.create();
+b2Body* World::create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind, const std::string& id) {
   b2BodyDef bd;
-  bd.type = b2_staticBody;
+  bd.type = dynamic ? b2_dynamicBody : b2_staticBody;
+  bd.position = b2(at);
+  bd.angle = static_cast<float>(angle_rad);
   bd.userData.pointer = static_cast<uintptr_t>(e.packed());
   b2Body* body = physics_->CreateBody(&bd);
+  bodies.add(e, {body, kind, id});
+  return body;
+}
+
+namespace {
+// One fixture; for a dynamic body, with the density that gives it `mass_kg`.
+void add_fixture(b2Body* body, const b2Shape& shape, double mass_kg, double area_m2, float friction) {
+  b2FixtureDef fd;
+  fd.shape = &shape;
+  fd.friction = friction;
+  if (mass_kg > 0) fd.density = static_cast<float>(mass_kg / area_m2);
+  body->CreateFixture(&fd);
+}
+}  // namespace
+
+Entity World::add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id) {
+  const Entity e = entities.create();
+  b2Body* body = create_body(e, false, {0, 0}, 0.0, kind, id);
   b2PolygonShape shape;
   const Vec2 c = (a + b) / 2, d = b - a;
   shape.SetAsBox(static_cast<float>(d.norm() / 2), static_cast<float>(thickness / 2), b2(c),
                  static_cast<float>(std::atan2(d.y(), d.x())));
-  b2FixtureDef fd;
-  fd.shape = &shape;
-  fd.friction = 0.3f;
-  body->CreateFixture(&fd);
-  bodies.add(e, {body, kind, id});
+  add_fixture(body, shape, 0, 0, 0.3f);
   return e;
 }
 
@@ -97,70 +112,36 @@ void World::build() {
   }
 
   for (const auto& f : level_.furniture) {
-    const Entity e = entities.create();
-    b2BodyDef bd;
-    bd.type = b2_staticBody;
-    bd.position = b2(f.center);
-    bd.angle = static_cast<float>(f.angle_rad);
-    bd.userData.pointer = static_cast<uintptr_t>(e.packed());
-    b2Body* body = physics_->CreateBody(&bd);
+    b2Body* body = create_body(entities.create(), false, f.center, f.angle_rad, BodyKind::furniture, f.id);
     b2CircleShape circle;
     b2PolygonShape box;
-    b2FixtureDef fd;
-    if (f.circle) {
-      circle.m_radius = static_cast<float>(f.radius_m);
-      fd.shape = &circle;
-    } else {
-      box.SetAsBox(static_cast<float>(f.size.x() / 2), static_cast<float>(f.size.y() / 2));
-      fd.shape = &box;
-    }
-    fd.friction = 0.3f;
-    body->CreateFixture(&fd);
-    bodies.add(e, {body, BodyKind::furniture, f.id});
+    circle.m_radius = static_cast<float>(f.radius_m);
+    box.SetAsBox(static_cast<float>(f.size.x() / 2), static_cast<float>(f.size.y() / 2));
+    add_fixture(body, f.circle ? static_cast<const b2Shape&>(circle) : box, 0, 0, 0.3f);
   }
 
   for (const auto& c : level_.carts) {
     const Entity e = entities.create();
-    b2BodyDef bd;
-    bd.type = b2_dynamicBody;
-    bd.position = b2(c.center);
-    bd.angle = static_cast<float>(c.angle_rad);
-    bd.userData.pointer = static_cast<uintptr_t>(e.packed());
-    b2Body* body = physics_->CreateBody(&bd);
+    b2Body* body = create_body(e, true, c.center, c.angle_rad, BodyKind::cart, c.id);
     b2PolygonShape box;
     box.SetAsBox(static_cast<float>(c.size.x() / 2), static_cast<float>(c.size.y() / 2));
-    b2FixtureDef fd;
-    fd.shape = &box;
-    fd.density = static_cast<float>(c.mass_kg / (c.size.x() * c.size.y()));
-    fd.friction = 0.4f;
-    body->CreateFixture(&fd);
+    add_fixture(body, box, c.mass_kg, c.size.x() * c.size.y(), 0.4f);
     // Top-down floor friction: a friction joint to the ground, as in Box2D's top-down samples.
     b2FrictionJointDef jd;
     jd.Initialize(ground_, body, body->GetWorldCenter());
     jd.maxForce = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity);
     jd.maxTorque = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity * c.size.norm() / 4);
-    b2Joint* joint = physics_->CreateJoint(&jd);
-    bodies.add(e, {body, BodyKind::cart, c.id});
-    carts.add(e, {c, joint});
+    carts.add(e, {c, physics_->CreateJoint(&jd)});
   }
 
   Rng sway_rng(seed_, "people.sway");
   for (const auto& p : level_.people) {
     const Entity e = entities.create();
-    b2BodyDef bd;
-    bd.type = b2_dynamicBody;
-    bd.position = b2(p.at);
-    bd.fixedRotation = true;
-    bd.userData.pointer = static_cast<uintptr_t>(e.packed());
-    b2Body* body = physics_->CreateBody(&bd);
+    b2Body* body = create_body(e, true, p.at, 0.0, BodyKind::person, p.id);
+    body->SetFixedRotation(true);
     b2CircleShape shape;
     shape.m_radius = static_cast<float>(p.radius_m);
-    b2FixtureDef fd;
-    fd.shape = &shape;
-    fd.density = static_cast<float>(kPersonMassKg / (std::numbers::pi * p.radius_m * p.radius_m));
-    fd.friction = 0.2f;
-    body->CreateFixture(&fd);
-    bodies.add(e, {body, BodyKind::person, p.id});
+    add_fixture(body, shape, kPersonMassKg, std::numbers::pi * p.radius_m * p.radius_m, 0.2f);
     WalkerComp w;
     w.def = p;
     w.sway_phase_rad = sway_rng.uniform(0.0, 2.0 * std::numbers::pi);
@@ -174,21 +155,11 @@ void World::build() {
   // The robot.
   const RobotDef& R = level_.robot;
   robot_ = entities.create();
-  b2BodyDef bd;
-  bd.type = b2_dynamicBody;
-  bd.position = b2(R.at);
-  bd.angle = static_cast<float>(R.heading_rad);
-  bd.bullet = true;
-  bd.userData.pointer = static_cast<uintptr_t>(robot_.packed());
-  b2Body* body = physics_->CreateBody(&bd);
+  b2Body* body = create_body(robot_, true, R.at, R.heading_rad, BodyKind::robot, "edi");
+  body->SetBullet(true);
   b2CircleShape shape;
   shape.m_radius = static_cast<float>(R.radius_m);
-  b2FixtureDef fd;
-  fd.shape = &shape;
-  fd.density = static_cast<float>(kRobotMassKg / (std::numbers::pi * R.radius_m * R.radius_m));
-  fd.friction = 0.3f;
-  body->CreateFixture(&fd);
-  bodies.add(robot_, {body, BodyKind::robot, "edi"});
+  add_fixture(body, shape, kRobotMassKg, std::numbers::pi * R.radius_m * R.radius_m, 0.3f);
 
   SonarComp sonar{R.sonar, Rng(seed_, "sonar"), 0.0, {}, {}, 6};
   sonar.rays_per_cone = std::max(3, static_cast<int>(std::ceil(rad_to_deg(R.sonar.cone_rad) / 5.0)) + 1);

@@ -94,6 +94,7 @@ public:
 private:
   class ContactListener;
   void build();
+  b2Body* create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind, const std::string& id);
   Entity add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id);
 
   Level level_;
