@@ -2,8 +2,13 @@
 # state (edi_behaviors); it may use OSMesa, libpng and FreeType. Nothing depends on it but
 # the app and the tests.
 add_library(edi_render
+  src/canvas.cpp
+  src/gl_context.cpp
   src/png.cpp
+  src/recorder.cpp
+  src/scene.cpp
 )
 target_include_directories(edi_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(edi_render PUBLIC edi_engine PRIVATE PNG::PNG)
+# Link only OSMesa for GL: libOpenGL (glvnd) first makes glGetString return NULL.
+target_link_libraries(edi_render PUBLIC edi_engine PRIVATE PNG::PNG PkgConfig::OSMESA Freetype::Freetype)
 edi_target_warnings(edi_render)

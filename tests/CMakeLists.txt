@@ -30,6 +30,7 @@ add_executable(edi_tests
   engine/sonar_test.cpp
   engine/world_test.cpp
   render/png_test.cpp
+  render/scene_test.cpp
   cli/cli_test.cpp
 )
 target_include_directories(edi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

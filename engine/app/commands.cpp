@@ -4,12 +4,15 @@
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_loader.hpp"
+#include "edi/engine/prior_map.hpp"
+#include "edi/render/recorder.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -49,21 +52,104 @@ std::uint64_t parse_u64(const std::string& s, const std::string& what) {
 
 }  // namespace
 
+namespace {
+
+// Progress while recording: a bar on a terminal, a plain line every 10 % otherwise.
+class Progress {
+public:
+  Progress(double total_s, bool enabled) : total_s_(total_s), enabled_(enabled), tty_(::isatty(STDERR_FILENO)) {}
+  void update(double t) {
+    if (!enabled_) return;
+    const int pct = static_cast<int>(100 * std::min(1.0, t / total_s_));
+    if (pct == last_) return;
+    last_ = pct;
+    if (tty_) {
+      std::fprintf(stderr, "\r[%-40s] %3d%%  t = %.0f s", std::string(static_cast<std::size_t>(pct * 40 / 100), '#').c_str(), pct, t);
+    } else if (pct % 10 == 0) {
+      std::fprintf(stderr, "recording: %d%% (t = %.0f s)\n", pct, t);
+    }
+  }
+  void done() {
+    if (enabled_ && tty_) std::fprintf(stderr, "\n");
+  }
+
+private:
+  double total_s_;
+  bool enabled_, tty_;
+  int last_ = -1;
+};
+
+std::string find_in_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  for (std::size_t start = 0; start <= dirs.size();) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string candidate = dirs.substr(start, end - start) + "/" + program;
+    if (end > start && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return "";
+}
+
+void write_video(const std::string& dir, double fps, bool quiet) {
+  const std::string ffmpeg = find_in_path("ffmpeg");
+  if (ffmpeg.empty()) {
+    std::cerr << "edi: ffmpeg not found; --video skipped (the frames are in " << dir << "/frames)\n";
+    return;
+  }
+  const std::string out = dir + "/episode.mp4", tmp = dir + "/episode.tmp.mp4";
+  const std::string cmd = "'" + ffmpeg + "' -y -loglevel error -framerate " + std::to_string(fps) + " -i '" + dir +
+                          "/frames/frame_%05d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + tmp + "'";
+  if (std::system(cmd.c_str()) != 0 || std::rename(tmp.c_str(), out.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    std::cerr << "edi: ffmpeg failed; no video written (the frames are in " << dir << "/frames)\n";
+  } else if (!quiet) {
+    std::cerr << "video: " << out << "\n";
+  }
+}
+
+}  // namespace
+
 int run_command(const RunArgs& args) {
   const auto loaded = engine::load_level(args.level);
   for (const auto& w : loaded.warnings) std::cerr << w << "\n";
   const engine::Level& level = loaded.level;
-  if (!args.record_dir.empty()) engine::ensure_directory(args.record_dir);
 
   engine::EpisodeOptions opt;
   opt.seed = args.seed.value_or(level.seed);
+  std::unique_ptr<render::Recorder> recorder;
+  const bool timed = level.task.spec.kind == behaviors::TaskSpec::Kind::wander || level.task.spec.kind == behaviors::TaskSpec::Kind::localize;
+  Progress progress(timed ? std::min(level.task.spec.duration_s, level.pass.time_limit_s) : level.pass.time_limit_s,
+                    !args.record_dir.empty() && !args.quiet);
+  if (!args.record_dir.empty()) {
+    recorder = std::make_unique<render::Recorder>(level, render::RecorderDef{args.record_dir, args.fps});
+    opt.observer = [&](const engine::World& w) {
+      recorder->observe(w);
+      progress.update(w.time_s());
+    };
+  }
   const engine::EpisodeResult r = engine::run_episode(level, opt);
+  progress.done();
   const std::string doc = engine::to_json(r).dump(2) + "\n";
-  if (!args.record_dir.empty())
+  if (recorder) {
+    recorder->finish();
     engine::write_file_atomic((std::filesystem::path(args.record_dir) / "episode.json").string(), doc);
+    if (args.video) write_video(args.record_dir, args.fps, args.quiet);
+  }
   if (args.json) std::cout << doc;
   if (!args.quiet) print_summary(args.json ? std::cerr : std::cout, r);
   return r.passed ? 0 : 1;
+}
+
+int render_command(const RenderArgs& args) {
+  const auto loaded = engine::load_level(args.level);
+  const engine::Level& level = loaded.level;
+  engine::World world(level, {level.seed, false});
+  render::SceneRenderer scene(render::fit_view(level.size, 800, 0));
+  const auto parent = std::filesystem::path(args.output).parent_path();
+  if (!parent.empty()) engine::ensure_directory(parent.string());
+  render::write_png(args.output, scene.draw_level(world, engine::build_prior_map(level, level.seed)));
+  return 0;
 }
 
 int check_command(const CheckArgs& args) {

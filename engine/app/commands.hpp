@@ -16,8 +16,15 @@ struct RunArgs {
   double fps = 5.0;
   bool quiet = false;
   bool json = false;
+  bool video = false;
 };
 int run_command(const RunArgs& args);
+
+struct RenderArgs {
+  std::string level;
+  std::string output;
+};
+int render_command(const RenderArgs& args);
 
 struct CheckArgs {
   std::vector<std::string> levels;

@@ -3,6 +3,7 @@
 
 #include "edi/behaviors/rule_set.hpp"
 #include "edi/engine/errors.hpp"
+#include "edi/render/gl_context.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--fps", run.fps, "Frames per simulated second when recording")->check(CLI::Range(0.1, 60.0));
   run_cmd->add_flag("--quiet", run.quiet, "Print nothing but errors");
   run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");
+  run_cmd->add_flag("--video", run.video, "With --record and ffmpeg installed, also write episode.mp4");
+
+  RenderArgs still;
+  auto* render_cmd = app.add_subcommand("render", "A still of the level: the true world, the prior map dashed where it differs");
+  render_cmd->add_option("level", still.level, "Level file")->required();
+  render_cmd->add_option("-o,--output", still.output, "PNG file to write")->required();
 
   CheckArgs check;
   auto* check_cmd = app.add_subcommand("check", "Validate level files: FILE: /json/pointer: message per error");
@@ -40,8 +47,8 @@ int main(int argc, char** argv) {
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string cmd = argv[1];
-    if (cmd != "run" && cmd != "check" && cmd != "batch") {
-      std::cerr << "edi: unknown command '" << cmd << "'; expected run, check or batch (see edi --help)\n";
+    if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render") {
+      std::cerr << "edi: unknown command '" << cmd << "'; expected run, check, batch or render (see edi --help)\n";
       return 2;
     }
   }
@@ -63,11 +70,15 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check);
     if (*batch_cmd) return batch_command(batch);
+    if (*render_cmd) return render_command(still);
   } catch (const edi::engine::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const edi::behaviors::RuleError& e) {  // a bad rule file in the rules directory
     std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const edi::render::RenderError& e) {
+    std::cerr << "edi: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "edi: internal error: " << e.what() << "\n";

@@ -103,12 +103,28 @@ TEST_CASE("cli: a failed level exits 1 and says which checks failed", "[cli]") {
   fs::remove(level);
 }
 
+TEST_CASE("cli: edi render writes a still, and refuses an unwritable path", "[cli][render]") {
+  const fs::path out = fs::temp_directory_path() / "edi-still.png";
+  fs::remove(out);
+  const Result ok = run_edi("render levels/coffee_run.json -o " + out.string());
+  CHECK(ok.code == 0);
+  CHECK(fs::file_size(out) > 1000);
+  const fs::path file = fs::temp_directory_path() / "edi-cli-a-file2";
+  std::ofstream(file) << "x";
+  const Result bad = run_edi("render levels/coffee_run.json -o " + (file / "still.png").string());
+  CHECK(bad.code == 2);
+  CHECK(lines(bad.err) == 1);
+  fs::remove(file);
+}
+
 TEST_CASE("cli: --record writes episode.json and an unwritable directory exits 2", "[cli]") {
   const fs::path dir = fs::temp_directory_path() / "edi-cli-record";
   fs::remove_all(dir);
   const Result ok = run_edi("run levels/empty_room.json --quiet --record " + dir.string());
   CHECK(ok.code == 0);
   CHECK(fs::exists(dir / "episode.json"));
+  CHECK(fs::exists(dir / "summary.png"));
+  CHECK(fs::exists(dir / "frames" / "frame_00000.png"));
   CHECK_NOTHROW(nlohmann::json::parse(std::ifstream(dir / "episode.json")));
   fs::remove_all(dir);
 

@@ -1,0 +1,33 @@
+#pragma once
+// Drawing on an Image on the CPU, for what sits over the GL scene: text (FreeType, DejaVu
+// Sans from fonts-dejavu-core), filled rectangles and dots with alpha.
+
+#include "edi/render/png.hpp"
+
+#include <array>
+#include <memory>
+#include <string>
+
+namespace edi::render {
+
+using Rgb8 = std::array<unsigned char, 3>;
+
+void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb8 color, double alpha = 1.0);
+void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha = 1.0);
+
+class Font {
+public:
+  /// Throws RenderError if the font cannot be loaded.
+  explicit Font(const std::string& path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+  ~Font();
+  Font(const Font&) = delete;
+  Font& operator=(const Font&) = delete;
+  /// Draws `text` with its baseline at y, starting at x; returns the advance in pixels.
+  int draw(Image& img, int x, int y, const std::string& text, int size_px, Rgb8 color);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace edi::render

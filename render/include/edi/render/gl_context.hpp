@@ -1,0 +1,44 @@
+#pragma once
+// An offscreen OpenGL context on OSMesa (llvmpipe or softpipe, no X server). One context
+// per thread; the frame is read back into an Image, top row first.
+
+#include "edi/render/png.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace edi::render {
+
+/// Rendering cannot start (an unsupported GALLIUM_DRIVER, no context). The CLI reports it
+/// as bad input: one line, exit 2.
+class RenderError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws RenderError when GALLIUM_DRIVER names a driver other than llvmpipe or softpipe
+/// (an unknown one crashes inside OSMesaCreateContextExt).
+void check_gallium_driver();
+
+class GlContext {
+public:
+  GlContext(int width, int height);
+  ~GlContext();
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+  [[nodiscard]] int width() const { return width_; }
+  [[nodiscard]] int height() const { return height_; }
+  /// Makes this context current on the calling thread.
+  void make_current();
+  /// Finishes drawing and copies the frame out, flipping it so the top row comes first.
+  [[nodiscard]] Image read();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int width_, height_;
+};
+
+}  // namespace edi::render

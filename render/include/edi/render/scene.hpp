@@ -1,0 +1,62 @@
+#pragma once
+// Drawing the office from above: the true world (floor, wet zones, walls, doors,
+// furniture, carts, people, Edi), and, where the mind provides them, what it believes
+// (occupancy grid, sonar cones and echoes, descriptors, anchored walls). It only reads.
+
+#include "edi/engine/world.hpp"
+#include "edi/render/gl_context.hpp"
+
+#include <array>
+#include <vector>
+
+namespace edi::render {
+
+using Rgba = std::array<float, 4>;
+
+/// Maps world meters to pixels (y up in the world, down in the image).
+struct View {
+  double x0_m = 0, y0_m = 0;  ///< world point at the image's bottom-left corner of the map area
+  double px_per_m = 20;
+  int width = 800, height = 600;  ///< the whole image
+  int map_width = 800;            ///< pixels left of the HUD panel
+  [[nodiscard]] Vec2 to_pixel(const Vec2& p) const {
+    return {(p.x() - x0_m) * px_per_m, height - (p.y() - y0_m) * px_per_m};
+  }
+};
+
+/// A view that fits a floor of `size` meters into a `map_width`-wide map area, with a
+/// HUD panel of `hud_width` pixels on the right.
+[[nodiscard]] View fit_view(const Vec2& size_m, int map_width = 800, int hud_width = 240);
+
+/// What the recorder adds to a frame that the world does not hold.
+struct Overlay {
+  std::vector<Vec2> trail;  ///< one point per second so far
+  bool sonar = true;
+  bool mind = true;
+};
+
+class SceneRenderer {
+public:
+  explicit SceneRenderer(View view);
+  [[nodiscard]] const View& view() const { return view_; }
+  /// The world now, with the mind's state over it.
+  [[nodiscard]] Image draw(const engine::World& world, const Overlay& overlay);
+  /// A still of a level for authors: the true world at t = 0, with the robot's prior map
+  /// drawn dashed where it differs.
+  [[nodiscard]] Image draw_level(const engine::World& world, const behaviors::PriorMap& map);
+
+  // Colours, shared with tests.
+  static constexpr Rgba kFloor{0.93f, 0.92f, 0.89f, 1}, kWall{0.22f, 0.22f, 0.25f, 1}, kDoorClosed{0.55f, 0.33f, 0.14f, 1},
+      kDoorOpen{0.75f, 0.62f, 0.45f, 0.45f}, kFurniture{0.50f, 0.42f, 0.33f, 1}, kCart{0.36f, 0.47f, 0.58f, 1},
+      kPerson{0.85f, 0.55f, 0.25f, 1}, kEdi{0.50f, 0.18f, 0.70f, 1}, kWet{0.55f, 0.75f, 0.95f, 0.55f},
+      kBackground{0.16f, 0.16f, 0.18f, 1}, kMap{0.10f, 0.45f, 0.85f, 0.9f};
+
+private:
+  void begin_frame();
+  void draw_world(const engine::World& world);
+  void draw_mind(const engine::World& world, const Overlay& overlay);
+  View view_;
+  GlContext gl_;
+};
+
+}  // namespace edi::render

@@ -1,0 +1,170 @@
+#include "edi/render/recorder.hpp"
+
+#include "edi/engine/atomic_file.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace edi::render {
+namespace {
+constexpr int kStrip = 22;  // px per behavior in the activation plot
+
+std::string frame_name(int k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frame_%05d.png", k);
+  return buf;
+}
+
+const behaviors::MindView* mind_view(const engine::World& w) {
+  const auto* m = w.minds.find(w.robot());
+  return m ? &m->mind->view() : nullptr;
+}
+}  // namespace
+
+Rgb8 behavior_color(std::size_t i) {
+  static const Rgb8 palette[] = {{214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {255, 127, 14}, {148, 103, 189},
+                                 {140, 86, 75}, {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
+  return palette[i % 10];
+}
+
+Recorder::Recorder(const engine::Level& level, RecorderDef def)
+    : def_(std::move(def)), scene_(fit_view(level.size, def_.map_width)) {
+  engine::ensure_directory(def_.dir);
+  engine::ensure_directory((std::filesystem::path(def_.dir) / "frames").string());
+}
+
+void Recorder::draw_hud(Image& img, const engine::World& world) {
+  const View& v = scene_.view();
+  const int x = v.map_width + 12;
+  fill_rect(img, v.map_width, 0, v.width, v.height, {30, 30, 34});
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "t = %.1f s", world.time_s());
+  font_.draw(img, x, 28, buf, 18, {240, 240, 240});
+  int y = 60;
+  if (const auto* view = mind_view(world)) {
+    font_.draw(img, x, y, "behaviors", 13, {170, 170, 180});
+    y += 8;
+    for (std::size_t i = 0; i < view->activations.size(); ++i) {
+      const auto& a = view->activations[i];
+      y += 22;
+      fill_rect(img, x, y - 12, x + 150, y + 2, {60, 60, 66});
+      fill_rect(img, x, y - 12, x + static_cast<int>(150 * a.degree), y + 2, behavior_color(i));
+      font_.draw(img, x + 4, y, a.name, 12, {255, 255, 255});
+    }
+    // The strongest context is the rule that is "in charge" now.
+    std::size_t top = 0;
+    for (std::size_t i = 1; i < view->activations.size(); ++i)
+      if (view->activations[i].degree > view->activations[top].degree) top = i;
+    if (!view->activations.empty()) {
+      y += 32;
+      font_.draw(img, x, y, "active:", 13, {170, 170, 180});
+      font_.draw(img, x + 52, y, view->activations[top].name, 13, {255, 255, 255});
+    }
+  }
+  if (const auto* cup = world.cups.find(world.robot())) {
+    y += 40;
+    std::snprintf(buf, sizeof buf, "coffee %.1f C%s", cup->temperature_c, cup->filled ? "" : " (empty)");
+    font_.draw(img, x, y, buf, 14, {240, 240, 240});
+    y += 10;
+    const double slosh = std::min(1.0, cup->wave_m / cup->def.freeboard_m);
+    fill_rect(img, x, y, x + 150, y + 12, {60, 60, 66});
+    fill_rect(img, x, y, x + static_cast<int>(150 * slosh), y + 12, slosh > 0.8 ? Rgb8{214, 39, 40} : Rgb8{44, 160, 44});
+    y += 26;
+    font_.draw(img, x, y, "slosh / freeboard", 11, {170, 170, 180});
+    if (cup->spilled_ml > 0) {
+      std::snprintf(buf, sizeof buf, "spilled %.1f ml", cup->spilled_ml);
+      font_.draw(img, x, y + 18, buf, 13, {255, 120, 120});
+    }
+  }
+}
+
+void Recorder::observe(const engine::World& world) {
+  const double t = world.time_s();
+  const View& v = scene_.view();
+  if (!have_background_) {
+    Overlay none;
+    none.sonar = false, none.mind = false;
+    background_ = scene_.draw(world, none);
+    have_background_ = true;
+    if (const auto* view = mind_view(world))
+      for (const auto& a : view->activations) behaviors_.push_back(a.name);
+  }
+  const auto* view = mind_view(world);
+  if (view && world.steps() % engine::kStepsPerControl == 0) {
+    Sample s{t, {}};
+    for (const auto& a : view->activations) s.activation.push_back(a.degree);
+    samples_.push_back(std::move(s));
+  }
+  const Vec2 here = world.robot_pose().position();
+  for (; events_seen_ < world.events().size(); ++events_seen_) marks_.push_back({here, world.events()[events_seen_].what});
+  if (t + 1e-9 >= next_dot_s_) {
+    next_dot_s_ += 1.0;
+    int dominant = -1;
+    if (!samples_.empty()) {
+      const auto& a = samples_.back().activation;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (dominant < 0 || a[i] > a[static_cast<std::size_t>(dominant)]) dominant = static_cast<int>(i);
+    }
+    dots_.emplace_back(here, dominant);
+    trail_.push_back(here);
+  }
+  if (t + 1e-9 >= next_frame_s_) {
+    next_frame_s_ += 1.0 / def_.fps;
+    Overlay o;
+    o.trail = trail_;
+    Image img = scene_.draw(world, o);
+    draw_hud(img, world);
+    (void)v;
+    write_png((std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), img);
+  }
+}
+
+void Recorder::finish() {
+  if (!have_background_) return;
+  const View& v = scene_.view();
+  const int plot_h = static_cast<int>(behaviors_.size()) * kStrip + 40;
+  Image img(v.width, v.height + plot_h);
+  for (int y = 0; y < v.height; ++y)
+    std::copy(background_.pixel(0, y), background_.pixel(0, y) + 4 * v.width, img.pixel(0, y));
+  fill_rect(img, v.map_width, 0, v.width, v.height, {30, 30, 34});
+  fill_rect(img, 0, v.height, v.width, img.height, {250, 250, 250});
+  // The trajectory: a dot a second, coloured by the behavior with the highest context.
+  for (const auto& [p, b] : dots_) {
+    const Vec2 q = v.to_pixel(p);
+    fill_disc(img, q.x(), q.y(), 3.0, b < 0 ? Rgb8{20, 20, 20} : behavior_color(static_cast<std::size_t>(b)));
+  }
+  int legend_y = 30;
+  for (std::size_t i = 0; i < behaviors_.size(); ++i, legend_y += 20) {
+    fill_disc(img, v.map_width + 18, legend_y - 4, 5, behavior_color(i));
+    font_.draw(img, v.map_width + 30, legend_y, behaviors_[i], 12, {240, 240, 240});
+  }
+  // Events on the map: a ring and a label.
+  for (const auto& m : marks_) {
+    const Vec2 q = v.to_pixel(m.at);
+    fill_disc(img, q.x(), q.y(), 7, {0, 0, 0}, 0.8);
+    fill_disc(img, q.x(), q.y(), 4, {255, 220, 0});
+    font_.draw(img, static_cast<int>(q.x()) + 9, static_cast<int>(q.y()) - 6, m.what, 11, {10, 10, 10});
+  }
+  // Below the map: each behavior's activation over time (Fig. 10).
+  const double t_end = samples_.empty() ? 1.0 : std::max(1.0, samples_.back().t);
+  const int x0 = 150, x1 = v.width - 20;
+  for (std::size_t b = 0; b < behaviors_.size(); ++b) {
+    const int base = v.height + 20 + static_cast<int>(b + 1) * kStrip;
+    font_.draw(img, 8, base - 6, behaviors_[b], 12, {20, 20, 20});
+    fill_rect(img, x0, base - kStrip + 2, x1, base, {232, 232, 236});
+    for (const auto& s : samples_) {
+      if (b >= s.activation.size()) continue;
+      const int x = x0 + static_cast<int>((x1 - x0) * s.t / t_end);
+      const int h = static_cast<int>(std::lround((kStrip - 4) * s.activation[b]));
+      fill_rect(img, x, base - h, x + std::max(1, (x1 - x0) / std::max<int>(1, static_cast<int>(samples_.size()))), base,
+                behavior_color(b));
+    }
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "0 .. %.0f s", t_end);
+  font_.draw(img, x0, v.height + 16, buf, 11, {80, 80, 80});
+  write_png((std::filesystem::path(def_.dir) / "summary.png").string(), img);
+}
+
+}  // namespace edi::render

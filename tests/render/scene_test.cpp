@@ -1,0 +1,125 @@
+// Pictures: what a frame shows where, and that recordings are valid and reproducible.
+#include "edi/engine/episode.hpp"
+#include "edi/engine/level_loader.hpp"
+#include "edi/engine/prior_map.hpp"
+#include "edi/render/recorder.hpp"
+#include "support/test_world.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace edi;
+using namespace edi::render;
+
+namespace {
+// The colour at a world point, sampled over a 3 x 3 block (filled regions, not edges).
+std::array<int, 3> color_at(const Image& img, const View& v, const Vec2& p) {
+  const Vec2 q = v.to_pixel(p);
+  int sum[3] = {0, 0, 0};
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const auto* px = img.pixel(static_cast<int>(q.x()) + dx, static_cast<int>(q.y()) + dy);
+      for (int k = 0; k < 3; ++k) sum[k] += px[k];
+    }
+  return {sum[0] / 9, sum[1] / 9, sum[2] / 9};
+}
+bool near_color(const std::array<int, 3>& got, const Rgba& want, int tol = 12) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(got[static_cast<std::size_t>(k)] - static_cast<int>(std::lround(want[static_cast<std::size_t>(k)] * 255))) > tol) return false;
+  return true;
+}
+engine::Level split_room(const std::string& state) {
+  std::string j = test::room_json(10, 6, 2, 3, 0, "", R"("doors": [{"id": "D", "at": [5, 3], "width": 1.2, "state": ")" + state + "\"}]");
+  j.insert(j.find("\"closed\": true}") + 15, R"(, {"points": [[5, 0], [5, 6]]})");
+  return test::level_from_json(j);
+}
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+TEST_CASE("render: Edi is purple where it stands, and walls have the wall colour", "[render]") {
+  const engine::Level L = split_room("open");
+  engine::World w(L, {1, false});
+  SceneRenderer scene(fit_view(L.size));
+  Overlay o;
+  o.sonar = false;
+  const Image img = scene.draw(w, o);
+  CHECK(img.width == scene.view().width);
+  CHECK(near_color(color_at(img, scene.view(), {1.9, 3.1}), SceneRenderer::kEdi));  // beside the white heading line
+  CHECK(near_color(color_at(img, scene.view(), {5, 1}), SceneRenderer::kWall));
+  CHECK(near_color(color_at(img, scene.view(), {8, 5}), SceneRenderer::kFloor));
+}
+
+TEST_CASE("render: a closed door looks different from an open one", "[render]") {
+  Overlay o;
+  o.sonar = false;
+  const engine::Level open_level = split_room("open"), closed_level = split_room("closed");
+  engine::World open_world(open_level, {1, false}), closed_world(closed_level, {1, false});
+  SceneRenderer scene(fit_view(open_level.size));
+  const auto open_px = color_at(scene.draw(open_world, o), scene.view(), {5, 3});
+  const auto closed_px = color_at(scene.draw(closed_world, o), scene.view(), {5, 3});
+  CHECK(near_color(closed_px, SceneRenderer::kDoorClosed));
+  CHECK_FALSE(near_color(open_px, SceneRenderer::kDoorClosed, 40));
+}
+
+TEST_CASE("render: a recording's frames are PNGs of the frame size, and a recording is reproducible", "[render][recording]") {
+  const auto L = engine::load_level(test::source_path("levels/door_offset.json")).level;
+  auto record = [&](const std::string& dir) {
+    std::filesystem::remove_all(dir);
+    Recorder rec(L, {dir, 2.0});
+    engine::EpisodeOptions opt;
+    opt.seed = 3;
+    opt.observer = [&](const engine::World& w) { rec.observe(w); };
+    auto level = L;
+    level.pass.time_limit_s = 6;  // a few seconds are enough
+    (void)engine::run_episode(level, opt);
+    rec.finish();
+    return rec.frames_written();
+  };
+  const auto base = std::filesystem::temp_directory_path();
+  const int n = record((base / "edi-rec-a").string());
+  record((base / "edi-rec-b").string());
+  CHECK(n == 13);  // at the first step, then every 0.5 s up to and including 6 s
+  const View v = fit_view(L.size);
+  for (const auto& entry : std::filesystem::directory_iterator(base / "edi-rec-a" / "frames")) {
+    const Image img = decode_png(slurp(entry.path()));
+    CHECK(img.width == v.width);
+    CHECK(img.height == v.height);
+    CHECK(slurp(entry.path()) == slurp(base / "edi-rec-b" / "frames" / entry.path().filename()));
+  }
+  const Image summary = decode_png(slurp(base / "edi-rec-a" / "summary.png"));
+  CHECK(summary.height > v.height);  // the activation strips hang below the map
+  CHECK(slurp(base / "edi-rec-a" / "summary.png") == slurp(base / "edi-rec-b" / "summary.png"));
+}
+
+TEST_CASE("render: an unknown GALLIUM_DRIVER is refused before OSMesa sees it", "[render]") {
+  ::setenv("GALLIUM_DRIVER", "warp9", 1);
+  CHECK_THROWS_AS(check_gallium_driver(), RenderError);
+  CHECK_THROWS_WITH(GlContext(8, 8), Catch::Contains("GALLIUM_DRIVER=warp9"));
+  ::setenv("GALLIUM_DRIVER", "softpipe", 1);
+  CHECK_NOTHROW(check_gallium_driver());
+  ::unsetenv("GALLIUM_DRIVER");
+}
+
+TEST_CASE("render: the level still draws the prior map where it differs", "[render]") {
+  const auto L = engine::load_level(test::source_path("levels/door_offset.json")).level;
+  engine::World w(L, {1, false});
+  SceneRenderer scene(fit_view(L.size, 800, 0));
+  const Image still = scene.draw_level(w, engine::build_prior_map(L, 1));
+  // The map's door is 0.4 m up: its dashed marks stand where the true wall is solid.
+  const View& v = scene.view();
+  int blue = 0;
+  for (double y = 4.45; y <= 4.85; y += 0.02) {
+    const auto c = color_at(still, v, {6.15, y});
+    if (c[2] > c[0] + 60) ++blue;
+  }
+  CHECK(blue > 2);
+}
