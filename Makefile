@@ -13,7 +13,7 @@ DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench levels clean
+.PHONY: all deps configure build test demo bench levels pictures clean
 
 all: build
 
@@ -55,6 +55,13 @@ bench: build
 PASSING_LEVELS := levels/empty_room.json levels/corridor_follow.json levels/wander.json levels/door_offset.json
 levels: build
 	$(EDI) batch $(PASSING_LEVELS) --seeds 1..10 --jobs $(JOBS) --out $(BUILD)/levels.jsonl
+
+# The pictures in the README: one frame and the summary of door_offset (Fig. 8).
+pictures: build
+	$(EDI) run levels/door_offset.json --record $(BUILD)/pictures --quiet
+	mkdir -p assets/readme
+	cp $(BUILD)/pictures/frames/frame_00100.png assets/readme/door_offset_frame.png
+	cp $(BUILD)/pictures/summary.png assets/readme/door_offset_summary.png
 
 clean:
 	rm -rf $(BUILD) out

@@ -169,7 +169,8 @@ Command FuzzyMind::velocity_layer(double speed, double turn) {
   double ahead = 0.8;
   for (const Vec2& q : recent_.points())
     if (q.x() > 0 && std::abs(q.y()) < setup_.body.radius_m + 0.05) ahead = std::min(ahead, q.x() - setup_.body.radius_m);
-  const double cap = std::max(0.0, ahead) / 2 + 0.02;
+  // Half the clearance beyond a 5 cm stand-off: it stops short of what is ahead.
+  const double cap = std::max(0.0, ahead - 0.05) / 2;
   double target = std::clamp(speed, -0.2, setup_.body.max_speed_mps);
   if (target > 0) target = std::min(target, cap);
   constexpr double dt = 0.1;

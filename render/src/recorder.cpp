@@ -1,10 +1,13 @@
 #include "edi/render/recorder.hpp"
 
+#include "edi/behaviors/fuzzy_mind.hpp"
 #include "edi/engine/atomic_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 namespace edi::render {
 namespace {
@@ -32,6 +35,49 @@ Recorder::Recorder(const engine::Level& level, RecorderDef def)
     : def_(std::move(def)), scene_(fit_view(level.size, def_.map_width)) {
   engine::ensure_directory(def_.dir);
   engine::ensure_directory((std::filesystem::path(def_.dir) / "frames").string());
+  encoder_ = std::thread([this] { encode_loop(); });
+}
+
+Recorder::~Recorder() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (encoder_.joinable()) encoder_.join();
+}
+
+void Recorder::encode_loop() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty()) return;
+    auto job = std::move(queue_.front());
+    lock.unlock();
+    try {
+      write_png(job.first, job.second);
+    } catch (...) {
+      std::lock_guard error_lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
+    lock.lock();
+    queue_.pop_front();  // popped after writing, so drain() knows when the last one is done
+    cv_.notify_all();
+  }
+}
+
+void Recorder::enqueue(std::string path, Image img) {
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [&] { return queue_.size() < 8 || error_; });  // bound the memory in flight
+  if (error_) std::rethrow_exception(error_);
+  queue_.emplace_back(std::move(path), std::move(img));
+  cv_.notify_all();
+}
+
+void Recorder::drain() {
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [&] { return queue_.empty(); });
+  if (error_) std::rethrow_exception(error_);
 }
 
 void Recorder::draw_hud(Image& img, const engine::World& world) {
@@ -58,8 +104,27 @@ void Recorder::draw_hud(Image& img, const engine::World& world) {
       if (view->activations[i].degree > view->activations[top].degree) top = i;
     if (!view->activations.empty()) {
       y += 32;
-      font_.draw(img, x, y, "active:", 13, {170, 170, 180});
-      font_.draw(img, x + 52, y, view->activations[top].name, 13, {255, 255, 255});
+      font_.draw(img, x, y, "active context rule:", 13, {170, 170, 180});
+      // The plan's rule for that behavior, in the paper's notation, wrapped to the panel.
+      std::string rule = "... THEN " + view->activations[top].name;
+      const auto* host = world.minds.find(world.robot());
+      if (const auto* fuzzy = host ? dynamic_cast<const behaviors::FuzzyMind*>(host->mind.get()) : nullptr) {
+        const auto& cxt = fuzzy->plan().context();
+        for (const auto& r : cxt.rules())
+          if (r.behavior == view->activations[top].name) rule = "IF " + r.antecedent.to_string(cxt.predicate_names()) + " THEN " + r.behavior;
+      }
+      std::string line;
+      std::istringstream words(rule);
+      for (std::string w; words >> w;) {
+        if (line.size() + w.size() > 30) {
+          y += 16;
+          font_.draw(img, x, y, line, 12, {255, 255, 255});
+          line.clear();
+        }
+        line += (line.empty() ? "" : " ") + w;
+      }
+      y += 16;
+      font_.draw(img, x, y, line, 12, {255, 255, 255});
     }
   }
   if (const auto* cup = world.cups.find(world.robot())) {
@@ -81,7 +146,6 @@ void Recorder::draw_hud(Image& img, const engine::World& world) {
 
 void Recorder::observe(const engine::World& world) {
   const double t = world.time_s();
-  const View& v = scene_.view();
   if (!have_background_) {
     Overlay none;
     none.sonar = false, none.mind = false;
@@ -115,12 +179,12 @@ void Recorder::observe(const engine::World& world) {
     o.trail = trail_;
     Image img = scene_.draw(world, o);
     draw_hud(img, world);
-    (void)v;
-    write_png((std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), img);
+    enqueue((std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img));
   }
 }
 
 void Recorder::finish() {
+  drain();
   if (!have_background_) return;
   const View& v = scene_.view();
   const int plot_h = static_cast<int>(behaviors_.size()) * kStrip + 40;
@@ -140,10 +204,16 @@ void Recorder::finish() {
     font_.draw(img, v.map_width + 30, legend_y, behaviors_[i], 12, {240, 240, 240});
   }
   // Events on the map: a ring and a label.
+  // The same event again close by is marked, not labelled twice.
+  std::vector<std::pair<Vec2, std::string>> labelled;
   for (const auto& m : marks_) {
     const Vec2 q = v.to_pixel(m.at);
     fill_disc(img, q.x(), q.y(), 7, {0, 0, 0}, 0.8);
     fill_disc(img, q.x(), q.y(), 4, {255, 220, 0});
+    const bool repeat = std::any_of(labelled.begin(), labelled.end(),
+                                    [&](const auto& l) { return l.second == m.what && (l.first - q).norm() < 60; });
+    if (repeat) continue;
+    labelled.emplace_back(q, m.what);
     font_.draw(img, static_cast<int>(q.x()) + 9, static_cast<int>(q.y()) - 6, m.what, 11, {10, 10, 10});
   }
   // Below the map: each behavior's activation over time (Fig. 10).

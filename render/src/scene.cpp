@@ -82,6 +82,25 @@ View fit_view(const Vec2& size_m, int map_width, int hud_width) {
 
 SceneRenderer::SceneRenderer(View view) : view_(view), gl_(view.width, view.height) {}
 
+SceneRenderer::~SceneRenderer() {
+  if (grid_texture_) {
+    gl_.make_current();
+    glDeleteTextures(1, &grid_texture_);
+  }
+}
+
+unsigned SceneRenderer::grid_texture() {
+  if (!grid_texture_) {
+    glGenTextures(1, &grid_texture_);
+    glBindTexture(GL_TEXTURE_2D, grid_texture_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  return grid_texture_;
+}
+
 void SceneRenderer::begin_frame() {
   gl_.make_current();
   glViewport(0, 0, view_.width, view_.height);
@@ -121,16 +140,28 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
   const auto* host = world.minds.find(world.robot());
   const auto* fuzzy = host ? dynamic_cast<const behaviors::FuzzyMind*>(host->mind.get()) : nullptr;
   if (overlay.mind && fuzzy) {
-    // The occupancy grid, faintly, in the mind's frame (drawn as if that were the world's).
+    // The occupancy grid, faintly, in the mind's frame (drawn as if that were the world's):
+    // one texture on one quad, not a quad per cell.
     const auto& g = fuzzy->grid();
-    const double c = g.def().cell_m;
-    for (int j = 0; j < g.def().cells; ++j)
-      for (int i = 0; i < g.def().cells; ++i) {
-        const float v = g.cells()[static_cast<std::size_t>(j) * g.def().cells + i];
-        if (v < 0.15f) continue;
-        glColor4f(0.2f, 0.2f, 0.3f, 0.35f * v);
-        quad(g.origin() + Vec2((i + 0.5) * c, (j + 0.5) * c), {c, c}, 0);
-      }
+    const int n = g.def().cells;
+    std::vector<unsigned char> texels(static_cast<std::size_t>(n) * n * 4);
+    for (std::size_t k = 0; k < g.cells().size(); ++k) {
+      const float v = g.cells()[k];
+      texels[4 * k] = 51, texels[4 * k + 1] = 51, texels[4 * k + 2] = 77;
+      texels[4 * k + 3] = static_cast<unsigned char>(v < 0.15f ? 0 : std::lround(255 * 0.35f * v));
+    }
+    glBindTexture(GL_TEXTURE_2D, grid_texture());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    glEnable(GL_TEXTURE_2D);
+    glColor4f(1, 1, 1, 1);
+    const Vec2 o = g.origin(), e = o + Vec2(n * g.def().cell_m, n * g.def().cell_m);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0), glVertex2d(o.x(), o.y());
+    glTexCoord2f(1, 0), glVertex2d(e.x(), o.y());
+    glTexCoord2f(1, 1), glVertex2d(e.x(), e.y());
+    glTexCoord2f(0, 1), glVertex2d(o.x(), e.y());
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
   }
   // The trajectory, one dot a second (Fig. 6).
   glColor4f(0.1f, 0.1f, 0.1f, 0.8f);

@@ -44,6 +44,7 @@ public:
 
   /// The context rules' predicates, set by the caller each cycle.
   [[nodiscard]] RuleSet& context() { return context_; }
+  [[nodiscard]] const RuleSet& context() const { return context_; }
 
   /// What each child did this cycle: its context degree and its own desirability.
   struct Activation {

@@ -9,7 +9,12 @@
 #include "edi/render/canvas.hpp"
 #include "edi/render/scene.hpp"
 
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace edi::render {
@@ -25,9 +30,13 @@ public:
   /// Creates DIR/frames. Throws edi::engine::InputError if it cannot, RenderError if
   /// rendering cannot start.
   Recorder(const engine::Level& level, RecorderDef def);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
   /// Call after every physics step.
   void observe(const engine::World& world);
-  /// Writes summary.png.
+  /// Waits for the frames still being encoded, then writes summary.png. Rethrows an
+  /// error met while writing a frame.
   void finish();
   [[nodiscard]] int frames_written() const { return frames_; }
 
@@ -56,6 +65,17 @@ private:
   std::size_t events_seen_ = 0;
   int frames_ = 0;
   double next_frame_s_ = 0.0, next_dot_s_ = 0.0;
+
+  // PNG encoding runs on its own thread, so that zlib does not hold up the simulation.
+  void encode_loop();
+  void enqueue(std::string path, Image img);
+  void drain();
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::pair<std::string, Image>> queue_;
+  bool stopping_ = false;
+  std::exception_ptr error_;
+  std::thread encoder_;
 };
 
 /// A colour per behavior index, distinct for the first ten.

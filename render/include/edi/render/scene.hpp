@@ -38,6 +38,9 @@ struct Overlay {
 class SceneRenderer {
 public:
   explicit SceneRenderer(View view);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
   [[nodiscard]] const View& view() const { return view_; }
   /// The world now, with the mind's state over it.
   [[nodiscard]] Image draw(const engine::World& world, const Overlay& overlay);
@@ -55,8 +58,10 @@ private:
   void begin_frame();
   void draw_world(const engine::World& world);
   void draw_mind(const engine::World& world, const Overlay& overlay);
+  unsigned grid_texture();
   View view_;
   GlContext gl_;
+  unsigned grid_texture_ = 0;
 };
 
 }  // namespace edi::render
