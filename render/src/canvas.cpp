@@ -6,20 +6,29 @@
 #include FT_FREETYPE_H
 
 #include <algorithm>
+#include <map>
+#include <vector>
 #include <cmath>
 
 namespace edi::render {
 namespace {
 void blend(unsigned char* p, Rgb8 c, double a) {
-  for (int k = 0; k < 3; ++k) p[k] = static_cast<unsigned char>(std::lround(p[k] * (1 - a) + c[static_cast<std::size_t>(k)] * a));
+  const int w = static_cast<int>(a * 256 + 0.5), keep = 256 - w;  // fixed point: exact for 0 and 1
+  for (int k = 0; k < 3; ++k) p[k] = static_cast<unsigned char>((p[k] * keep + c[static_cast<std::size_t>(k)] * w) >> 8);
   p[3] = 255;
 }
 }  // namespace
 
 void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb8 color, double alpha) {
   x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(img.width, x1), y1 = std::min(img.height, y1);
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) blend(img.pixel(x, y), color, alpha);
+  for (int y = y0; y < y1; ++y) {
+    unsigned char* p = img.pixel(x0, y);
+    if (alpha >= 1.0) {
+      for (int x = x0; x < x1; ++x, p += 4) p[0] = color[0], p[1] = color[1], p[2] = color[2], p[3] = 255;
+    } else {
+      for (int x = x0; x < x1; ++x, p += 4) blend(p, color, alpha);
+    }
+  }
 }
 
 void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha) {
@@ -33,6 +42,26 @@ void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double al
 struct Font::Impl {
   FT_Library lib = nullptr;
   FT_Face face = nullptr;
+  // Rendered glyphs by (size, character): a frame draws the same few labels every time.
+  struct Glyph {
+    int left = 0, top = 0, width = 0, rows = 0, advance = 0;
+    std::vector<unsigned char> coverage;
+  };
+  std::map<std::pair<int, unsigned char>, Glyph> cache;
+  const Glyph& glyph(int size, unsigned char ch) {
+    auto it = cache.find({size, ch});
+    if (it != cache.end()) return it->second;
+    Glyph g;
+    FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(size));
+    if (!FT_Load_Char(face, ch, FT_LOAD_RENDER)) {
+      const FT_GlyphSlot s = face->glyph;
+      g.left = s->bitmap_left, g.top = s->bitmap_top, g.width = static_cast<int>(s->bitmap.width), g.rows = static_cast<int>(s->bitmap.rows);
+      g.advance = static_cast<int>(s->advance.x >> 6);
+      for (int r = 0; r < g.rows; ++r)
+        for (int c = 0; c < g.width; ++c) g.coverage.push_back(s->bitmap.buffer[r * s->bitmap.pitch + c]);
+    }
+    return cache.emplace(std::make_pair(size, ch), std::move(g)).first->second;
+  }
 };
 
 Font::Font(const std::string& path) : impl_(std::make_unique<Impl>()) {
@@ -47,19 +76,17 @@ Font::~Font() {
 }
 
 int Font::draw(Image& img, int x, int y, const std::string& text, int size_px, Rgb8 color) {
-  FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(size_px));
   int pen = x;
   for (unsigned char ch : text) {  // ASCII and Latin-1 are enough for labels
-    if (FT_Load_Char(impl_->face, ch, FT_LOAD_RENDER)) continue;
-    const FT_GlyphSlot g = impl_->face->glyph;
-    for (unsigned r = 0; r < g->bitmap.rows; ++r)
-      for (unsigned c = 0; c < g->bitmap.width; ++c) {
-        const int px = pen + g->bitmap_left + static_cast<int>(c), py = y - g->bitmap_top + static_cast<int>(r);
+    const Impl::Glyph& g = impl_->glyph(size_px, ch);
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.width; ++c) {
+        const int px = pen + g.left + c, py = y - g.top + r;
         if (px < 0 || py < 0 || px >= img.width || py >= img.height) continue;
-        const double a = g->bitmap.buffer[r * static_cast<unsigned>(g->bitmap.pitch) + c] / 255.0;
-        if (a > 0) blend(img.pixel(px, py), color, a);
+        const unsigned char a = g.coverage[static_cast<std::size_t>(r * g.width + c)];
+        if (a > 0) blend(img.pixel(px, py), color, a / 255.0);
       }
-    pen += static_cast<int>(g->advance.x >> 6);
+    pen += g.advance;
   }
   return pen - x;
 }

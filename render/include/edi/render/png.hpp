@@ -20,7 +20,7 @@ struct Image {
   [[nodiscard]] const std::uint8_t* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
-/// Encodes to PNG bytes. `zlib_level` 0..9.
+/// Encodes to an RGB PNG (the alpha channel is dropped: frames are opaque). `zlib_level` 0..9.
 [[nodiscard]] std::string encode_png(const Image& image, int zlib_level = 1);
 /// Decodes PNG bytes (tests, tools). Throws std::runtime_error on a bad stream.
 [[nodiscard]] Image decode_png(const std::string& bytes);
