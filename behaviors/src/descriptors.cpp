@@ -14,11 +14,19 @@ double line_angle_diff(double a, double b) {
 
 Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
   for (const auto& p : map.places) {
-    places_.push_back({p.id, p.kind, p.rect});
+    places_.push_back({p.id, p.kind, p.rect, "", 0.0, p.rect.center()});
     if (p.kind != PlaceKind::corridor) continue;
     const bool along_x = p.rect.width() >= p.rect.height();
     corridors_.push_back({p.id, p.rect.center(), (along_x ? 0.0 : std::numbers::pi / 2) + p.angle_rad,
                           along_x ? p.rect.height() : p.rect.width(), p.rect, {}});
+  }
+  for (auto& p : places_) {
+    if (p.kind != PlaceKind::spot) continue;
+    for (const auto& c : corridors_) {
+      // Inside the corridor as the map draws it (which may be rotated): within its width.
+      const double across = Vec2(-std::sin(c.axis_rad), std::cos(c.axis_rad)).dot(p.rect.center() - c.point);
+      if (c.area.contains(p.rect.center()) && std::abs(across) <= c.width_m / 2) p.corridor = c.id, p.across_m = across;
+    }
   }
   for (const auto& d : map.doors)
     doors_.push_back({d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, {}, {}});
@@ -41,6 +49,17 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
         c.width_m = pc.width_m;
         c.anchor.matched();
         hit = true;
+        // Spots in this corridor keep their place across it: onto the anchored centerline.
+        const Vec2 dir{std::cos(axis), std::sin(axis)}, left{-dir.y(), dir.x()};
+        for (auto& p : places_) {
+          if (p.corridor != c.id) continue;
+          // Projected from the map's position, not the last one: repeated small turns of
+          // the axis would otherwise creep the spot toward the robot.
+          const Vec2 old = p.rect.center();
+          const Vec2 moved = point + dir * dir.dot(p.map_center - point) + left * p.across_m;
+          p.rect = {p.rect.x0 + moved.x() - old.x(), p.rect.y0 + moved.y() - old.y(), p.rect.x1 + moved.x() - old.x(),
+                    p.rect.y1 + moved.y() - old.y()};
+        }
       }
     }
     if (!hit) c.anchor.unmatched(def_);

@@ -96,20 +96,28 @@ void Cross::update(const BehaviorInputs& in) {
   rules_mut().update_predicates();
 }
 
-Face::Face(const std::string& dir, const ControlSpace& space, std::string target, Vec2 point)
-    : FuzzyBehavior("FACE(" + target + ")", load(dir, "face.rules", space)), point_(point) {}
+Vec2 target_point(const Descriptors& d, const std::string& id, const Vec2& fallback) {
+  if (const auto* p = d.place(id)) return p->rect.center();
+  for (const auto& door : d.doors())
+    if (door.id == id) return door.center;
+  return fallback;
+}
+
+Face::Face(const std::string& dir, const ControlSpace& space, std::string target, Vec2 fallback)
+    : FuzzyBehavior("FACE(" + target + ")", load(dir, "face.rules", space)), target_(std::move(target)), fallback_(fallback) {}
 
 void Face::update(const BehaviorInputs& in) {
-  set("target_bearing_deg", bearing_deg(in.pose, point_));
+  set("target_bearing_deg", bearing_deg(in.pose, target_point(*in.descriptors, target_, fallback_)));
   rules_mut().update_predicates();
 }
 
-Reach::Reach(const std::string& dir, const ControlSpace& space, std::string place, Vec2 point)
-    : FuzzyBehavior("REACH(" + place + ")", load(dir, "reach.rules", space)), point_(point) {}
+Reach::Reach(const std::string& dir, const ControlSpace& space, std::string place, Vec2 fallback)
+    : FuzzyBehavior("REACH(" + place + ")", load(dir, "reach.rules", space)), place_(std::move(place)), fallback_(fallback) {}
 
 void Reach::update(const BehaviorInputs& in) {
-  set("target_bearing_deg", bearing_deg(in.pose, point_));
-  set("target_distance_m", (point_ - in.pose.position()).norm());
+  const Vec2 p = target_point(*in.descriptors, place_, fallback_);
+  set("target_bearing_deg", bearing_deg(in.pose, p));
+  set("target_distance_m", (p - in.pose.position()).norm());
   rules_mut().update_predicates();
 }
 

@@ -57,6 +57,11 @@ struct PlaceDescriptor {
   std::string id;
   PlaceKind kind = PlaceKind::room;
   Rect rect;
+  /// A spot inside a corridor is anchored with it: it keeps its offset across the
+  /// corridor's centerline (`across_m`) when the corridor is re-anchored.
+  std::string corridor;
+  double across_m = 0;
+  Vec2 map_center{0, 0};  ///< where the map put it: its place along the corridor comes from here
 };
 
 class Descriptors {

@@ -76,25 +76,31 @@ private:
   int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
 };
 
-/// FACE(target): turn on the spot toward a point.
+/// Where a target named by id is now: a place descriptor's centre, a door descriptor's
+/// centre, or else `fallback`. Descriptors move as they are anchored, so targets do too.
+[[nodiscard]] Vec2 target_point(const Descriptors& d, const std::string& id, const Vec2& fallback);
+
+/// FACE(target): turn on the spot toward a place or door.
 class Face final : public FuzzyBehavior {
 public:
-  Face(const std::string& rules_dir, const ControlSpace& space, std::string target, Vec2 point);
+  Face(const std::string& rules_dir, const ControlSpace& space, std::string target, Vec2 fallback);
   void update(const BehaviorInputs& in) override;
 
 private:
-  Vec2 point_;
+  std::string target_;
+  Vec2 fallback_;
 };
 
-/// GO-TO/REACH(place): drive to a point and stop on it.
+/// GO-TO/REACH(place): drive to the place's centre and stop on it.
 class Reach final : public FuzzyBehavior {
 public:
-  Reach(const std::string& rules_dir, const ControlSpace& space, std::string place, Vec2 point);
+  Reach(const std::string& rules_dir, const ControlSpace& space, std::string place, Vec2 fallback);
   void update(const BehaviorInputs& in) override;
   [[nodiscard]] double here() const;  ///< TargetHere: the degree of goal achievement
 
 private:
-  Vec2 point_;
+  std::string place_;
+  Vec2 fallback_;
 };
 
 /// STILL: stop and hold.
