@@ -20,9 +20,9 @@ struct Result {
   std::string out, err;
 };
 
-Result run_edi(const std::string& args) {
+Result run_edi(const std::string& args, const std::string& env = "") {
   const fs::path err = fs::temp_directory_path() / ("edi-cli-" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = std::string("cd '") + EDI_SOURCE_DIR + "' && '" + EDI_BINARY + "' " + args + " 2>'" + err.string() + "'";
+  const std::string cmd = std::string("cd '") + EDI_SOURCE_DIR + "' && " + env + "'" + EDI_BINARY + "' " + args + " 2>'" + err.string() + "'";
   Result r;
   FILE* p = ::popen(cmd.c_str(), "r");
   REQUIRE(p);
@@ -134,6 +134,23 @@ TEST_CASE("cli: --record writes episode.json and an unwritable directory exits 2
   CHECK(bad.code == 2);
   CHECK(lines(bad.err) == 1);
   CHECK_THAT(bad.err, Catch::Contains("cannot create output directory"));
+  fs::remove(file);
+}
+
+TEST_CASE("cli: --video without ffmpeg says so and does not fail", "[cli][render]") {
+  const fs::path dir = fs::temp_directory_path() / "edi-cli-video";
+  fs::remove_all(dir);
+  auto level = nlohmann::json::parse(std::ifstream(edi::test::source_path("levels/door_offset.json")));
+  level["pass"]["time_limit_s"] = 2;
+  level["task"]["plan"] = edi::test::source_path("levels/door_offset.plan");
+  const fs::path file = fs::temp_directory_path() / "edi-cli-video.json";
+  std::ofstream(file) << level.dump();
+  const Result r = run_edi("run " + file.string() + " --record " + dir.string() + " --video --quiet", "PATH=/nonexistent ");
+  CHECK(r.code == 1);  // two seconds are not enough to arrive: a failed level, not an error
+  CHECK_THAT(r.err, Catch::Contains("ffmpeg not found; --video skipped"));
+  CHECK(fs::exists(dir / "summary.png"));
+  CHECK_FALSE(fs::exists(dir / "episode.mp4"));
+  fs::remove_all(dir);
   fs::remove(file);
 }
 
