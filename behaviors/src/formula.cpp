@@ -25,21 +25,17 @@ Formula Formula::negate(Formula f) {
   return f;
 }
 
-Formula Formula::conjoin(Formula a, Formula b) {
+Formula Formula::combine(Formula a, Formula b, Op::Kind kind) {
+  // Postfix: a's ops, b's ops, then the operator; b is evaluated with a's result on the stack.
   const int depth = std::max(a.depth_, b.depth_ + 1);
   a.ops_.insert(a.ops_.end(), b.ops_.begin(), b.ops_.end());
-  a.ops_.push_back({Op::Kind::and_, -1, 0.0});
+  a.ops_.push_back({kind, -1, 0.0});
   a.depth_ = depth;
   return a;
 }
 
-Formula Formula::disjoin(Formula a, Formula b) {
-  const int depth = std::max(a.depth_, b.depth_ + 1);
-  a.ops_.insert(a.ops_.end(), b.ops_.begin(), b.ops_.end());
-  a.ops_.push_back({Op::Kind::or_, -1, 0.0});
-  a.depth_ = depth;
-  return a;
-}
+Formula Formula::conjoin(Formula a, Formula b) { return combine(std::move(a), std::move(b), Op::Kind::and_); }
+Formula Formula::disjoin(Formula a, Formula b) { return combine(std::move(a), std::move(b), Op::Kind::or_); }
 
 double Formula::eval(const double* predicates, Logic logic) const {
   assert(!ops_.empty() && "evaluating an empty formula");

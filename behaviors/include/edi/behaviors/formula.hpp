@@ -32,6 +32,7 @@ public:
   [[nodiscard]] bool empty() const { return ops_.empty(); }
 
 private:
+  static Formula combine(Formula a, Formula b, Op::Kind kind);
   std::vector<Op> ops_;
   int depth_ = 0;  ///< stack depth evaluation needs
 };
