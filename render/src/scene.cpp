@@ -74,7 +74,7 @@ View fit_view(const Vec2& size_m, int map_width, int hud_width) {
   v.px_per_m = map_width / (size_m.x() + 2 * margin_m);
   v.map_width = map_width;
   v.width = map_width + hud_width;
-  v.height = std::max(480, static_cast<int>(std::ceil((size_m.y() + 2 * margin_m) * v.px_per_m)));
+  v.height = std::max(360, static_cast<int>(std::ceil((size_m.y() + 2 * margin_m) * v.px_per_m)));
   v.x0_m = -margin_m;
   v.y0_m = -margin_m - (v.height / v.px_per_m - size_m.y() - 2 * margin_m) / 2;
   return v;

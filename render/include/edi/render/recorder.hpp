@@ -22,7 +22,7 @@ namespace edi::render {
 struct RecorderDef {
   std::string dir;
   double fps = 5.0;
-  int map_width = 800;
+  int map_width = 520;
 };
 
 class Recorder {

@@ -26,7 +26,7 @@ struct View {
 
 /// A view that fits a floor of `size` meters into a `map_width`-wide map area, with a
 /// HUD panel of `hud_width` pixels on the right.
-[[nodiscard]] View fit_view(const Vec2& size_m, int map_width = 800, int hud_width = 240);
+[[nodiscard]] View fit_view(const Vec2& size_m, int map_width = 800, int hud_width = 200);
 
 /// What the recorder adds to a frame that the world does not hold.
 struct Overlay {
