@@ -148,7 +148,7 @@ void Recorder::observe(const engine::World& world) {
   const double t = world.time_s();
   if (!have_background_) {
     Overlay none;
-    none.sonar = false, none.mind = false;
+    none.sonar = false, none.mind = false, none.robot = false;  // the summary draws its own path
     background_ = scene_.draw(world, none);
     have_background_ = true;
     if (const auto* view = mind_view(world))

@@ -209,6 +209,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     for (const auto& w : fuzzy->percepts().walls)
       segment(est.position() + rotate(w.a, est.theta_rad), est.position() + rotate(w.b, est.theta_rad), 3);
   }
+  if (!overlay.robot) return;
   // Edi: purple, with its heading.
   color(kEdi);
   disc(truth.position(), world.level().robot.radius_m);

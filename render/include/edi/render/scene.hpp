@@ -33,6 +33,7 @@ struct Overlay {
   std::vector<Vec2> trail;  ///< one point per second so far
   bool sonar = true;
   bool mind = true;
+  bool robot = true;
 };
 
 class SceneRenderer {
