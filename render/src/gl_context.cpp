@@ -25,6 +25,9 @@ void check_gallium_driver() {
 
 GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   check_gallium_driver();
+  // llvmpipe's worker threads only add synchronisation for frames this small, and the PNG
+  // encoder wants the other core: draw on the calling thread unless the user chose.
+  ::setenv("LP_NUM_THREADS", "0", 0);
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192) throw RenderError("image size out of range");
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
                          OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};

@@ -47,7 +47,7 @@ std::string encode_png(const Image& image, int zlib_level) {
   {
     png_set_write_fn(png, &out, on_write, on_flush);
     png_set_compression_level(png, zlib_level);
-    png_set_filter(png, 0, PNG_FILTER_SUB);
+    png_set_filter(png, 0, PNG_FILTER_NONE);  // flat colours: deflate finds the runs itself, faster than filtering
     // Frames are opaque: write RGB, letting libpng drop the alpha byte (a quarter less to deflate).
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
