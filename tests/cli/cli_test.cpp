@@ -154,6 +154,15 @@ TEST_CASE("cli: --video without ffmpeg says so and does not fail", "[cli][render
   fs::remove(file);
 }
 
+TEST_CASE("cli: an unsupported GALLIUM_DRIVER is bad input, not a crash", "[cli][render]") {
+  const fs::path dir = fs::temp_directory_path() / "edi-cli-gallium";
+  const Result r = run_edi("render levels/empty_room.json -o " + (dir / "x.png").string(), "GALLIUM_DRIVER=zink ");
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Contains("GALLIUM_DRIVER=zink is not supported"));
+  CHECK_FALSE(fs::exists(dir / "x.png"));
+}
+
 TEST_CASE("cli: bad arguments exit 2 with one line", "[cli]") {
   for (const char* args : {"", "frob", "run", "run levels/empty_room.json --seed abc", "run levels/empty_room.json --fps 0",
                            "batch levels/empty_room.json --seeds 5..1", "batch levels/empty_room.json --seeds 1..2 --shard 3/2",
