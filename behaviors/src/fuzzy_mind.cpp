@@ -13,7 +13,7 @@ std::pair<std::string, std::string> split_call(const std::string& s) {
   return {s.substr(0, open), s.substr(open + 1, s.size() - open - 2)};
 }
 
-double ramp_down(double x, double a, double b) { return x <= a ? 1.0 : x >= b ? 0.0 : (b - x) / (b - a); }
+double ramp_down(double x, double a, double b) { return FuzzySet::ramp_down(a, b)(x); }
 
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving
 
