@@ -1,0 +1,133 @@
+#include "edi/behaviors/topology.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace edi::behaviors {
+namespace {
+
+// Is p on (within half the thickness of) some wall of the map?
+bool walled(const PriorMap& map, const Vec2& p) {
+  for (const auto& w : map.walls)
+    if (distance_to_segment(p, w.a, w.b) <= w.thickness_m / 2 + 0.2) return true;  // map walls are only roughly placed
+  return false;
+}
+
+// Two areas are directly connected when their rectangles overlap, or share a boundary
+// with at least 0.6 m of it free of walls. Returns the middle of the opening.
+std::optional<Vec2> direct_opening(const PriorMap& map, const Rect& a, const Rect& b) {
+  const double x0 = std::max(a.x0, b.x0), x1 = std::min(a.x1, b.x1);
+  const double y0 = std::max(a.y0, b.y0), y1 = std::min(a.y1, b.y1);
+  constexpr double eps = 1e-6;
+  if (x1 < x0 - eps || y1 < y0 - eps) return std::nullopt;  // apart
+  if (x1 - x0 > eps && y1 - y0 > eps) return Vec2((x0 + x1) / 2, (y0 + y1) / 2);  // overlapping
+  // Touching along a segment: walk it and find the longest stretch without a wall.
+  const Vec2 from{x0, y0}, to{x1, y1};
+  const double len = (to - from).norm();
+  if (len < 0.6) return std::nullopt;
+  const int n = static_cast<int>(std::ceil(len / 0.05));
+  int run = 0, best = 0, best_end = 0;
+  for (int i = 0; i <= n; ++i) {
+    const Vec2 p = from + (to - from) * (static_cast<double>(i) / n);
+    run = walled(map, p) ? 0 : run + 1;
+    if (run > best) best = run, best_end = i;
+  }
+  if (best * len / n < 0.6) return std::nullopt;
+  const double mid = (best_end - best / 2.0) / n;
+  return from + (to - from) * mid;
+}
+
+}  // namespace
+
+TopologicalMap::TopologicalMap(const PriorMap& map) {
+  for (const auto& p : map.places) nodes_.push_back({p.id, p.kind, p.rect, -1});
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (nodes_[i].kind == PlaceKind::spot) nodes_[i].area = area_at(nodes_[i].rect.center());
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    for (std::size_t j = i + 1; j < nodes_.size(); ++j) {
+      if (nodes_[i].kind == PlaceKind::spot || nodes_[j].kind == PlaceKind::spot) continue;
+      if (auto at = direct_opening(map, nodes_[i].rect, nodes_[j].rect))
+        edges_.push_back({static_cast<int>(i), static_cast<int>(j), "", *at, DoorState::open});
+    }
+  for (const auto& d : map.doors) {
+    if (d.connects.size() != 2) continue;
+    const int a = node(d.connects[0]), b = node(d.connects[1]);
+    if (a < 0 || b < 0) continue;
+    // A door joins the areas on its two sides; between two areas it replaces any
+    // "direct" connection the wall gap would otherwise suggest.
+    std::erase_if(edges_, [&](const TopoEdge& e) { return e.door.empty() && ((e.a == a && e.b == b) || (e.a == b && e.b == a)); });
+    edges_.push_back({a, b, d.id, d.at, d.state});
+  }
+}
+
+int TopologicalMap::node(const std::string& id) const {
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (nodes_[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+int TopologicalMap::area_at(const Vec2& p) const {
+  int best = -1;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const auto& n = nodes_[i];
+    if (n.kind == PlaceKind::spot || !n.rect.contains(p)) continue;
+    if (best < 0 || n.rect.width() * n.rect.height() < nodes_[static_cast<std::size_t>(best)].rect.width() * nodes_[static_cast<std::size_t>(best)].rect.height())
+      best = static_cast<int>(i);
+  }
+  return best;
+}
+
+int TopologicalMap::area_of(int n) const {
+  if (n < 0) return -1;
+  const auto& node = nodes_[static_cast<std::size_t>(n)];
+  return node.kind == PlaceKind::spot ? node.area : n;
+}
+
+void TopologicalMap::set_door_state(const std::string& door, DoorState state) {
+  for (auto& e : edges_)
+    if (e.door == door) e.state = state;
+}
+
+std::optional<std::vector<Hop>> TopologicalMap::route(int from, int to) const {
+  const int goal = area_of(to);
+  if (from < 0 || goal < 0) return std::nullopt;
+  const std::size_t n = nodes_.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> via(n, -1);  // the edge we came in by
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[static_cast<std::size_t>(from)] = 0;
+  queue.push({0, from});
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    if (u == goal) break;
+    for (std::size_t k = 0; k < edges_.size(); ++k) {
+      const TopoEdge& e = edges_[k];
+      if (e.state == DoorState::closed || (e.a != u && e.b != u)) continue;
+      const int v = e.a == u ? e.b : e.a;
+      const double cost = d + (nodes_[static_cast<std::size_t>(u)].rect.center() - e.at).norm() +
+                          (e.at - nodes_[static_cast<std::size_t>(v)].rect.center()).norm();
+      if (cost < dist[static_cast<std::size_t>(v)]) {
+        dist[static_cast<std::size_t>(v)] = cost;
+        via[static_cast<std::size_t>(v)] = static_cast<int>(k);
+        queue.push({cost, v});
+      }
+    }
+  }
+  if (!std::isfinite(dist[static_cast<std::size_t>(goal)])) return std::nullopt;
+  std::vector<Hop> hops;
+  for (int v = goal; v != from;) {
+    const TopoEdge& e = edges_[static_cast<std::size_t>(via[static_cast<std::size_t>(v)])];
+    hops.push_back({v, e.door});
+    v = e.a == v ? e.b : e.a;
+  }
+  hops.push_back({from, ""});
+  std::reverse(hops.begin(), hops.end());
+  return hops;
+}
+
+}  // namespace edi::behaviors
