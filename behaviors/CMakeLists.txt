@@ -6,6 +6,7 @@ add_library(edi_behaviors
   src/features.cpp
   src/fuzzy_behaviors.cpp
   src/fuzzy_mind.cpp
+  src/planner.cpp
   src/sensing_memory.cpp
   src/topology.cpp
   src/control_space.cpp

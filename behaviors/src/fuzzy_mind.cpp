@@ -1,5 +1,7 @@
 #include "edi/behaviors/fuzzy_mind.hpp"
 
+#include "edi/behaviors/planner.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,27 +21,20 @@ constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s befor
 
 }  // namespace
 
-std::string FuzzyMind::default_plan(const TaskSpec& task) {
-  switch (task.kind) {
-    case TaskSpec::Kind::go_to:
-      return "IF obstacle THEN KEEP-OFF\nIF NOT obstacle THEN REACH(" + task.place + ")\n";
-    case TaskSpec::Kind::fetch:
-      return "IF obstacle AND NOT waiting THEN KEEP-OFF\n"
-             "IF NOT obstacle AND fetching THEN REACH(" + task.pickup + ")\n"
-             "IF waiting THEN STILL\n"
-             "IF NOT obstacle AND delivering THEN REACH(" + task.deliver + ")\n";
-    case TaskSpec::Kind::wander:
-    case TaskSpec::Kind::localize: break;
-  }
-  return "IF 1 THEN KEEP-OFF\n";  // Fig. 6: KEEP-OFF alone
-}
-
 FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
     : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis, and would bend the wall toward the robot.
       trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, def_.anchoring), des_(space_) {
-  plan_text_ = setup.task.plan_text.empty() ? default_plan(setup.task) : setup.task.plan_text;
+  if (!setup.task.plan_text.empty()) {
+    plan_text_ = setup.task.plan_text;
+  } else {
+    try {
+      plan_text_ = make_plan(setup.map, setup.belief.pose, setup.task);
+    } catch (const NoPlan&) {
+      plan_text_ = "IF 1 THEN STILL\n";  // no way on the map: wait rather than wander
+    }
+  }
   const std::string plan_file = setup.task.plan_file.empty() ? "(default plan)" : setup.task.plan_file;
   RuleParseOptions opt;
   opt.external_predicate = [](const std::string& n) {
@@ -135,6 +130,12 @@ Command FuzzyMind::step(const Perception& p) {
   sectors_ = sectors(recent_, setup_.body.radius_m);
   update_task_phase(p);
 
+  // FOLLOW goes along its corridor toward the current goal: the pickup, then the delivery.
+  if (setup_.task.kind == TaskSpec::Kind::fetch) {
+    const std::string& goal = phase_ == Phase::delivering ? setup_.task.deliver : setup_.task.pickup;
+    for (auto& b : behaviors_)
+      if (auto* f = dynamic_cast<Follow*>(b.get())) f->set_toward(target_point(descriptors_, goal, f->toward()));
+  }
   const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m};
   for (auto& b : behaviors_) b->update(in);
   RuleSet& cxt = plan_->context();

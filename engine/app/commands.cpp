@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "edi/behaviors/planner.hpp"
 #include "edi/engine/atomic_file.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
@@ -139,6 +140,17 @@ int run_command(const RunArgs& args) {
   if (args.json) std::cout << doc;
   if (!args.quiet) print_summary(args.json ? std::cerr : std::cout, r);
   return r.passed ? 0 : 1;
+}
+
+int plan_command(const PlanArgs& args) {
+  const auto loaded = engine::load_level(args.level);
+  const auto setup = engine::build_mind_setup(loaded.level, loaded.level.seed);
+  try {
+    std::cout << behaviors::make_plan(setup.map, setup.belief.pose, setup.task);
+  } catch (const behaviors::NoPlan& e) {
+    throw InputError(args.level, "/task", e.what());
+  }
+  return 0;
 }
 
 int render_command(const RenderArgs& args) {

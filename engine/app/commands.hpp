@@ -20,6 +20,12 @@ struct RunArgs {
 };
 int run_command(const RunArgs& args);
 
+struct PlanArgs {
+  std::string level;
+};
+/// Prints the context-rule plan the planner builds for the level's task.
+int plan_command(const PlanArgs& args);
+
 struct RenderArgs {
   std::string level;
   std::string output;

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");
   run_cmd->add_flag("--video", run.video, "With --record and ffmpeg installed, also write episode.mp4");
 
+  PlanArgs plan;
+  auto* plan_cmd = app.add_subcommand("plan", "Print the context-rule plan the planner builds for the level's task");
+  plan_cmd->add_option("level", plan.level, "Level file")->required();
+
   RenderArgs still;
   auto* render_cmd = app.add_subcommand("render", "A still of the level: the true world, the prior map dashed where it differs");
   render_cmd->add_option("level", still.level, "Level file")->required();
@@ -47,8 +51,8 @@ int main(int argc, char** argv) {
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string cmd = argv[1];
-    if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render") {
-      std::cerr << "edi: unknown command '" << cmd << "'; expected run, check, batch or render (see edi --help)\n";
+    if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render" && cmd != "plan") {
+      std::cerr << "edi: unknown command '" << cmd << "'; expected run, check, batch, render or plan (see edi --help)\n";
       return 2;
     }
   }
@@ -71,6 +75,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return check_command(check);
     if (*batch_cmd) return batch_command(batch);
     if (*render_cmd) return render_command(still);
+    if (*plan_cmd) return plan_command(plan);
   } catch (const edi::engine::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

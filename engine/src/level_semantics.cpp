@@ -5,6 +5,7 @@
 #include "edi/engine/level_geometry.hpp"
 
 #include "edi/behaviors/mind.hpp"
+#include "edi/behaviors/planner.hpp"
 #include "edi/behaviors/rule_set.hpp"
 #include "edi/engine/prior_map.hpp"
 
@@ -255,7 +256,18 @@ struct Checker {
   // input error with its line and column, not a failure halfway into a run.
   void plan() {
     auto& spec = L.task.spec;
-    if (spec.plan_file.empty()) return;
+    if (spec.plan_file.empty()) {
+      // The planner's plan: a goal the map offers no way to is "no plan", now.
+      // Unless a door event opens the way later (then it is the warning given above, and
+      // the robot waits for a plan).
+      try {
+        const auto setup = build_mind_setup(L, L.seed);
+        (void)behaviors::make_plan(setup.map, setup.belief.pose, spec);
+      } catch (const behaviors::NoPlan& e) {
+        if (warnings.empty()) fail(spec.kind == behaviors::TaskSpec::Kind::go_to ? "/task/place" : "/task", e.what());
+      }
+      return;
+    }
     const std::string path = (std::filesystem::path(L.file).parent_path() / spec.plan_file).string();
     std::ifstream in(path, std::ios::binary);
     if (!in) fail("/task/plan", "cannot read the plan file '" + path + "'; expected a context-rule file beside the level");

@@ -22,13 +22,18 @@ const engine::Check& check(const engine::EpisodeResult& r, const std::string& na
 }
 }  // namespace
 
-TEST_CASE("mind: default plans follow the task", "[mind]") {
-  TaskSpec go;
-  go.kind = TaskSpec::Kind::go_to;
-  go.place = "Room-5";
-  CHECK(FuzzyMind::default_plan(go) == "IF obstacle THEN KEEP-OFF\nIF NOT obstacle THEN REACH(Room-5)\n");
-  TaskSpec wander;
-  CHECK(FuzzyMind::default_plan(wander) == "IF 1 THEN KEEP-OFF\n");
+TEST_CASE("mind: without a plan in the level, the planner makes one", "[mind]") {
+  MindSetup s;
+  s.task.kind = TaskSpec::Kind::wander;
+  CHECK(FuzzyMind(s).plan_text() == "IF 1 THEN KEEP-OFF\n");
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
+  s.task.kind = TaskSpec::Kind::go_to;
+  s.task.place = "A";
+  s.belief.pose = {1, 1, 0};
+  const FuzzyMind m(s);
+  CHECK_THAT(m.plan_text(), Catch::StartsWith("IF obstacle THEN KEEP-OFF\n"));
+  CHECK_THAT(m.plan_text(), Catch::Contains("THEN REACH(A)"));
+  CHECK_THAT(m.plan_text(), Catch::Contains("(reached(A)) THEN STILL"));
 }
 
 TEST_CASE("mind: a plan naming an unknown behavior or place is a rule error with its line", "[mind]") {

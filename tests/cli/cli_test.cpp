@@ -163,6 +163,24 @@ TEST_CASE("cli: an unsupported GALLIUM_DRIVER is bad input, not a crash", "[cli]
   CHECK_FALSE(fs::exists(dir / "x.png"));
 }
 
+TEST_CASE("cli: edi plan prints the planner's context rules, or no plan", "[cli][planner]") {
+  const Result ok = run_edi("plan levels/coffee_run.json");
+  CHECK(ok.code == 0);
+  CHECK_THAT(ok.out, Catch::StartsWith("IF obstacle AND NOT waiting THEN KEEP-OFF\n"));
+  CHECK_THAT(ok.out, Catch::Contains("THEN CROSS(Door-Office)"));
+  // The map believes both ways into the cafeteria closed: no plan.
+  auto level = nlohmann::json::parse(std::ifstream(edi::test::source_path("levels/coffee_run.json")));
+  for (auto& d : level["doors"])
+    if (d["id"] == "Door-Side" || d["id"] == "Door-Main") d["map"] = {{"state", "closed"}};
+  const fs::path file = fs::temp_directory_path() / "edi-cli-noplan.json";
+  std::ofstream(file) << level.dump();
+  const Result none = run_edi("plan " + file.string());
+  CHECK(none.code == 2);
+  CHECK(lines(none.err) == 1);
+  CHECK_THAT(none.err, Catch::Contains("no plan: 'Bar' cannot be reached"));
+  fs::remove(file);
+}
+
 TEST_CASE("cli: bad arguments exit 2 with one line", "[cli]") {
   for (const char* args : {"", "frob", "run", "run levels/empty_room.json --seed abc", "run levels/empty_room.json --fps 0",
                            "batch levels/empty_room.json --seeds 5..1", "batch levels/empty_room.json --seeds 1..2 --shard 3/2",

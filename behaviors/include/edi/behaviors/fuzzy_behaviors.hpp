@@ -59,6 +59,7 @@ public:
   Follow(const std::string& rules_dir, const ControlSpace& space, std::string corridor, Vec2 toward);
   void update(const BehaviorInputs& in) override;
   void set_toward(const Vec2& p) { toward_ = p; }
+  [[nodiscard]] const Vec2& toward() const { return toward_; }
 
 private:
   std::string corridor_;

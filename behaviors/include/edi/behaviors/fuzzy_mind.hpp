@@ -35,6 +35,8 @@ struct FuzzyMindDef {
 
 class FuzzyMind final : public Mind {
 public:
+  /// Without a plan in the task, the planner makes one (planner.hpp); when the map offers
+  /// no way to the goal the mind holds still (the level check reports it as "no plan").
   /// Throws RuleError for a bad rule file or plan.
   explicit FuzzyMind(const MindSetup& setup, FuzzyMindDef def = {});
   Command step(const Perception& perception) override;
@@ -49,8 +51,6 @@ public:
   [[nodiscard]] const Blend& plan() const { return *plan_; }
   [[nodiscard]] const std::string& plan_text() const { return plan_text_; }
 
-  /// The plan the mind builds for a task when the level gives none.
-  [[nodiscard]] static std::string default_plan(const TaskSpec& task);
 
 private:
   [[nodiscard]] Command velocity_layer(double speed, double turn);
