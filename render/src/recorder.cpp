@@ -176,7 +176,7 @@ void Recorder::observe(const engine::World& world) {
   if (t + 1e-9 >= next_frame_s_) {
     next_frame_s_ += 1.0 / def_.fps;
     Overlay o;
-    o.trail = trail_;
+    o.trail = &trail_;
     Image img = scene_.draw(world, o);
     draw_hud(img, world);
     enqueue((std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img));

@@ -165,7 +165,8 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
   }
   // The trajectory, one dot a second (Fig. 6).
   glColor4f(0.1f, 0.1f, 0.1f, 0.8f);
-  for (const Vec2& p : overlay.trail) disc(p, 0.04, 8);
+  if (overlay.trail)
+    for (const Vec2& p : *overlay.trail) disc(p, 0.04, 8);
   if (overlay.sonar) {
     const auto& s = world.sonars.get(world.robot());
     for (const auto& r : s.latest) {

@@ -30,7 +30,7 @@ struct View {
 
 /// What the recorder adds to a frame that the world does not hold.
 struct Overlay {
-  std::vector<Vec2> trail;  ///< one point per second so far
+  const std::vector<Vec2>* trail = nullptr;  ///< one point per second so far (not owned)
   bool sonar = true;
   bool mind = true;
   bool robot = true;
