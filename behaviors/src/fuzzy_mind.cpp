@@ -69,12 +69,12 @@ std::unique_ptr<FuzzyBehavior> FuzzyMind::make_behavior(const std::string& name,
   const std::string& dir = def_.rules_dir;
   if (head == "KEEP-OFF" && arg.empty()) return std::make_unique<KeepOff>(dir, space_);
   if (head == "STILL" && arg.empty()) return std::make_unique<Still>(dir, space_);
-  if (head == "FOLLOW" && descriptors_.corridors().size() && const_cast<Descriptors&>(descriptors_).corridor(arg)) {
+  if (head == "FOLLOW" && descriptors_.corridor(arg)) {
     const std::string& goal = setup_.task.kind == TaskSpec::Kind::fetch ? setup_.task.pickup : setup_.task.place;
     const Vec2 toward = goal.empty() ? odometry_.pose().position() + rotate({100, 0}, odometry_.pose().theta_rad) : place_point(goal, line);
     return std::make_unique<Follow>(dir, space_, arg, toward);
   }
-  if (head == "CROSS" && const_cast<Descriptors&>(descriptors_).door(arg)) return std::make_unique<Cross>(dir, space_, arg);
+  if (head == "CROSS" && descriptors_.door(arg)) return std::make_unique<Cross>(dir, space_, arg);
   if (head == "FACE" && !arg.empty()) return std::make_unique<Face>(dir, space_, arg, place_point(arg, line));
   if ((head == "REACH" || head == "GOTO" || head == "GO-TO") && !arg.empty())
     return std::make_unique<Reach>(dir, space_, arg, place_point(arg, line));

@@ -119,9 +119,7 @@ int run_command(const RunArgs& args) {
   engine::EpisodeOptions opt;
   opt.seed = args.seed.value_or(level.seed);
   std::unique_ptr<render::Recorder> recorder;
-  const bool timed = level.task.spec.kind == behaviors::TaskSpec::Kind::wander || level.task.spec.kind == behaviors::TaskSpec::Kind::localize;
-  Progress progress(timed ? std::min(level.task.spec.duration_s, level.pass.time_limit_s) : level.pass.time_limit_s,
-                    !args.record_dir.empty() && !args.quiet);
+  Progress progress(engine::episode_end_s(level), !args.record_dir.empty() && !args.quiet);
   if (!args.record_dir.empty()) {
     recorder = std::make_unique<render::Recorder>(level, render::RecorderDef{args.record_dir, args.fps});
     opt.observer = [&](const engine::World& w) {

@@ -133,15 +133,19 @@ Check check_min(std::string name, std::optional<double> value, double limit) {
 
 }  // namespace
 
+double episode_end_s(const Level& level) {
+  const auto& spec = level.task.spec;
+  const bool timed_task = spec.kind == TaskKind::wander || spec.kind == TaskKind::localize;
+  return timed_task ? std::min(spec.duration_s, level.pass.time_limit_s) : level.pass.time_limit_s;
+}
+
 EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   World world(level, {options.seed, true, options.mind_factory});
   TaskMonitor task;
   Metrics metrics;
   const auto& spec = level.task.spec;
-  const bool timed_task = spec.kind == TaskKind::wander || spec.kind == TaskKind::localize;
-  const double end_s = timed_task ? std::min(spec.duration_s, level.pass.time_limit_s) : level.pass.time_limit_s;
-  const auto max_steps = static_cast<std::int64_t>(std::ceil(end_s / kPhysicsDt - 1e-9));
+  const auto max_steps = static_cast<std::int64_t>(std::ceil(episode_end_s(level) / kPhysicsDt - 1e-9));
 
   while (world.steps() < max_steps && !task.done_at_s) {
     world.step();

@@ -41,6 +41,10 @@ struct EpisodeOptions {
   std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
 };
 
+/// When an episode stops at the latest: the task's duration (wander, localize) or the
+/// time limit, whichever comes first.
+[[nodiscard]] double episode_end_s(const Level& level);
+
 [[nodiscard]] EpisodeResult run_episode(const Level& level, const EpisodeOptions& options);
 
 /// The episode.json document.
