@@ -7,6 +7,7 @@ add_library(edi_behaviors
   src/fuzzy_behaviors.cpp
   src/fuzzy_mind.cpp
   src/planner.cpp
+  src/schema.cpp
   src/sensing_memory.cpp
   src/topology.cpp
   src/control_space.cpp

@@ -28,6 +28,7 @@ add_library(edi_engine
   src/rng.cpp
   src/scoring.cpp
   src/sonar.cpp
+  src/trace.cpp
   src/world.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/level_schema_text.cpp
 )

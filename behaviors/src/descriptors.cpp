@@ -28,8 +28,28 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
       if (c.area.contains(p.rect.center()) && std::abs(across) <= c.width_m / 2) p.corridor = c.id, p.across_m = across;
     }
   }
-  for (const auto& d : map.doors)
-    doors_.push_back({d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, {}, {}});
+  for (const auto& d : map.doors) {
+    DoorDescriptor dd{d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, d.at, d.at, false, {}, {}};
+    const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)};
+    double lo = -d.width_m / 2, hi = d.width_m / 2;
+    if (!d.position_known) {
+      // Along the wall (about the segment's middle, which is where the map put it): the
+      // segment, cut to every area the door joins, less half an opening at each end.
+      lo = std::min(dir.dot(d.wall_a - d.at), dir.dot(d.wall_b - d.at));
+      hi = std::max(dir.dot(d.wall_a - d.at), dir.dot(d.wall_b - d.at));
+      for (const auto& id : d.connects)
+        if (const auto* p = map.place(id)) {
+          double a = 1e9, b = -1e9;
+          for (const Vec2& c : {Vec2(p->rect.x0, p->rect.y0), Vec2(p->rect.x1, p->rect.y0), Vec2(p->rect.x0, p->rect.y1), Vec2(p->rect.x1, p->rect.y1)})
+            a = std::min(a, dir.dot(c - d.at)), b = std::max(b, dir.dot(c - d.at));
+          lo = std::max(lo, a), hi = std::min(hi, b);
+        }
+      lo += d.width_m / 2, hi -= d.width_m / 2;
+      if (hi < lo) lo = hi = (lo + hi) / 2;
+    }
+    dd.span_a = d.at + lo * dir, dd.span_b = d.at + hi * dir;
+    doors_.push_back(dd);
+  }
 }
 
 void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
@@ -73,12 +93,9 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
       if (line_angle_diff(angle, d.wall_angle_rad) > def_.door_angle_rad) continue;
       const double dist = (center - d.center).norm();
       if (dist > def_.door_distance_m && d.position_known) continue;
-      if (!d.position_known) {
-        // Only the wall is known: the gap must lie on that wall's line.
-        const Vec2 n{-std::sin(d.wall_angle_rad), std::cos(d.wall_angle_rad)};
-        if (std::abs((center - d.center).dot(n)) > def_.door_distance_m) continue;
-      }
+      if (!d.position_known && distance_to_segment(center, d.span_a, d.span_b) > 0.3) continue;  // on its stretch of wall
       d.center = center;
+      d.found = true;
       d.wall_angle_rad = angle;
       d.width_m = pd.width_m;
       d.anchor.matched();
@@ -123,6 +140,12 @@ const PlaceDescriptor* Descriptors::place(const std::string& id) const {
     if (p.id == id) return &p;
   return nullptr;
 }
+std::optional<Vec2> Descriptors::door_center(const std::string& id) const {
+  for (const auto& d : doors_)
+    if (d.id == id) return d.position_known || d.found ? std::optional<Vec2>(d.center) : std::nullopt;
+  return std::nullopt;
+}
+
 double Descriptors::closed(const std::string& id) const {
   for (const auto& d : doors_)
     if (d.id == id) return d.closed.degree;

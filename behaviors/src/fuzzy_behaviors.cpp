@@ -96,6 +96,37 @@ void Cross::update(const BehaviorInputs& in) {
   rules_mut().update_predicates();
 }
 
+Sense::Sense(const std::string& dir, const ControlSpace& space, std::string corridor)
+    : FuzzyBehavior("SENSE(" + corridor + ")", load(dir, "sense.rules", space)), corridor_(std::move(corridor)) {}
+
+void Sense::update(const BehaviorInputs& in) {
+  const CorridorDescriptor* c = in.descriptors->corridor(corridor_);
+  set("corridor_distance_m", c ? c->area.distance(in.pose.position()) : 1e3);
+  const double skew = c ? std::abs(std::remainder(c->axis_rad - in.pose.theta_rad, std::numbers::pi)) : 0.0;
+  set("lane_skew_deg", rad_to_deg(skew));
+  rules_mut().update_predicates();
+}
+
+Find::Find(const std::string& dir, const ControlSpace& space, std::string door)
+    : FuzzyBehavior("FIND(" + door + ")", load(dir, "find.rules", space)), door_(std::move(door)) {}
+
+void Find::update(const BehaviorInputs& in) {
+  const DoorDescriptor* d = in.descriptors->door(door_);
+  const Vec2 p = in.pose.position();
+  if (!d) {
+    set("stretch_distance_m", 1e3), set("wall_distance_m", 1e3);
+  } else {
+    // Alongside: the distance along the wall beyond the stretch's ends.
+    const Vec2 dir = d->span_b - d->span_a;
+    const double len = dir.norm();
+    const Vec2 u = len > 1e-9 ? Vec2(dir / len) : Vec2(std::cos(d->wall_angle_rad), std::sin(d->wall_angle_rad));
+    const double t = u.dot(p - d->span_a);
+    set("stretch_distance_m", std::max({0.0, -t, t - len}));
+    set("wall_distance_m", std::abs(Vec2(-u.y(), u.x()).dot(p - d->span_a)));
+  }
+  rules_mut().update_predicates();
+}
+
 Vec2 target_point(const Descriptors& d, const std::string& id, const Vec2& fallback) {
   if (const auto* p = d.place(id)) return p->rect.center();
   for (const auto& door : d.doors())

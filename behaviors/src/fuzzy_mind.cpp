@@ -18,6 +18,7 @@ std::pair<std::string, std::string> split_call(const std::string& s) {
 double ramp_down(double x, double a, double b) { return FuzzySet::ramp_down(a, b)(x); }
 
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving
+constexpr double kNoProgress_s = 60.0;    // this long within half a metre, short of the goal: replan
 
 }  // namespace
 
@@ -25,35 +26,152 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
     : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis, and would bend the wall toward the robot.
-      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, def_.anchoring), des_(space_) {
+      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, def_.anchoring), topo_(setup.map),
+      des_(space_) {
+  view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;
+  view_.estimate = odometry_.pose();
+  progress_at_ = odometry_.pose().position();
   if (!setup.task.plan_text.empty()) {
-    plan_text_ = setup.task.plan_text;
-  } else {
-    try {
-      plan_text_ = make_plan(setup.map, setup.belief.pose, setup.task);
-    } catch (const NoPlan&) {
-      plan_text_ = "IF 1 THEN STILL\n";  // no way on the map: wait rather than wander
-    }
+    install_plan(setup.task.plan_text);
+    return;
   }
-  const std::string plan_file = setup.task.plan_file.empty() ? "(default plan)" : setup.task.plan_file;
+  planner_.emplace(Planner::from_dir(def_.rules_dir));
+  try {
+    task_plan_ = planner_->plan_task(setup.map, topo_, setup.belief.pose.position(), setup.task);
+    install_plan(task_plan_.text);
+  } catch (const NoPlan& e) {
+    note(e.what());
+    install_plan("IF 1 THEN STILL\n");  // no way on the map: wait rather than wander
+  }
+}
+
+void FuzzyMind::install_plan(const std::string& text) {
+  const std::string plan_file = setup_.task.plan_file.empty() ? "(default plan)" : setup_.task.plan_file;
   RuleParseOptions opt;
   opt.external_predicate = [](const std::string& n) {
     const auto [head, arg] = split_call(n);
     if (arg.empty()) return head == "obstacle" || head == "fetching" || head == "waiting" || head == "delivering";
     return head == "at" || head == "near" || head == "in" || head == "anchored" || head == "reached" || head == "closed";
   };
-  RuleSet context = parse_rules(plan_text_, plan_file, space_, opt);
-  std::vector<BlendNode*> nodes;
+  RuleSet context = parse_rules(text, plan_file, space_, opt);
   for (const auto& r : context.rules()) {
     const bool have = std::any_of(behaviors_.begin(), behaviors_.end(), [&](const auto& b) { return b->name() == r.behavior; });
-    if (have) continue;
-    behaviors_.push_back(make_behavior(r.behavior, r.line));
-    nodes.push_back(behaviors_.back().get());
+    if (!have) behaviors_.push_back(make_behavior(r.behavior, r.line));
   }
+  std::vector<BlendNode*> nodes;
+  for (auto& b : behaviors_) nodes.push_back(b.get());
   plan_ = std::make_unique<Blend>("plan", std::move(context), nodes, space_);
-  view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;
-  view_.estimate = odometry_.pose();
-  for (auto* n : nodes) view_.activations.push_back({n->name(), 0.0});
+  plan_text_ = text;
+  for (std::size_t i = view_.activations.size(); i < behaviors_.size(); ++i) view_.activations.push_back({behaviors_[i]->name(), 0.0});
+}
+
+const Plan* FuzzyMind::current_leg() const {
+  if (task_plan_.legs.empty()) return nullptr;
+  if (setup_.task.kind == TaskSpec::Kind::fetch && phase_ == Phase::delivering) return &task_plan_.legs.back();
+  return &task_plan_.legs.front();
+}
+
+bool FuzzyMind::believed_open(const std::string& door) const {
+  for (const auto& e : topo_.edges())
+    if (e.door == door) return e.state == DoorState::open;
+  return false;
+}
+
+Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
+  if (search_ && search_->door == s.target && !search_->sweep.empty()) return search_->sweep.front();
+  if (const auto c = descriptors_.door_center(s.target)) return *c;
+  return target_point(descriptors_, s.target, fallback);
+}
+
+void FuzzyMind::replan(double t) {
+  const Vec2 here = odometry_.pose().position();
+  const bool delivering = setup_.task.kind == TaskSpec::Kind::fetch && phase_ == Phase::delivering;
+  search_.reset();
+  progress_at_ = here, progress_since_s_ = t;
+  std::string text;
+  try {
+    task_plan_ = planner_->plan_task(setup_.map, topo_, here, setup_.task, delivering);
+    text = task_plan_.text;
+  } catch (const NoPlan&) {
+    // Every way is believed shut. Doors open and close: forget what was learned, except
+    // the doors seen closed right now, and try once more.
+    for (const auto& d : setup_.map.doors) topo_.set_door_state(d.id, descriptors_.closed(d.id) > 0.5 ? DoorState::closed : d.state);
+    try {
+      task_plan_ = planner_->plan_task(setup_.map, topo_, here, setup_.task, delivering);
+      text = task_plan_.text;
+    } catch (const NoPlan& e) {
+      task_plan_ = {};
+      note(e.what());
+      install_plan("IF 1 THEN STILL\n");
+      return;
+    }
+  }
+  std::string via;
+  if (const Plan* leg = current_leg())
+    for (const auto& d : leg->doors()) via += (via.empty() ? " via " : ", ") + d;
+  note("replan" + via);
+  install_plan(text);
+}
+
+void FuzzyMind::monitor(double t) {
+  const Plan* leg = current_leg();
+  if (!planner_ || !leg || phase_ == Phase::waiting) return;
+  // A door on the route that the map believes open is seen closed (anchored as a closed door).
+  for (const auto& d : leg->doors())
+    if (believed_open(d) && descriptors_.closed(d) > 0.5) {
+      note("door " + d + " seen closed");
+      topo_.set_door_state(d, DoorState::closed);
+      replan(t);
+      return;
+    }
+  // A door the map does not place: once alongside its stretch of wall, sweep it end to end.
+  const Vec2 here = odometry_.pose().position();
+  for (const auto& p : leg->perceptual) {
+    const DoorDescriptor* d = descriptors_.door(p.target);
+    if (!d || d->position_known) continue;
+    if (d->found) {
+      if (search_ && search_->door == d->id) search_.reset();
+      continue;
+    }
+    if (!search_ && distance_to_segment(here, d->span_a, d->span_b) < 2.0) {
+      const bool a_nearer = (here - d->span_a).norm() < (here - d->span_b).norm();
+      const Vec2 near_end = a_nearer ? d->span_a : d->span_b, far_end = a_nearer ? d->span_b : d->span_a;
+      search_ = Search{d->id, {far_end}};
+      // Starting well inside the stretch: the part behind is swept on the way back.
+      const Vec2 u = (far_end - near_end).normalized();
+      if (u.dot(here - near_end) > 1.0) search_->sweep.push_back(near_end);
+    }
+    if (search_ && search_->door == d->id) {
+      const Vec2 u = (d->span_b - d->span_a).norm() > 1e-6 ? Vec2((d->span_b - d->span_a).normalized()) : Vec2(1, 0);
+      if (std::abs(u.dot(here - search_->sweep.front())) < 0.3) search_->sweep.erase(search_->sweep.begin());
+      if (search_->sweep.empty()) {
+        note("no opening found for " + d->id + " along its wall");
+        topo_.set_door_state(d->id, DoorState::closed);
+        replan(t);
+        return;
+      }
+    }
+  }
+  // No progress: not 0.5 m from where it was for too long, short of the goal.
+  if ((here - progress_at_).norm() > 0.5 || predicate(leg->goal) > 0.5) progress_at_ = here, progress_since_s_ = t;
+  if (t - progress_since_s_ > kNoProgress_s) {
+    // Blame the door the step in charge heads for or crosses, if any.
+    std::string door;
+    double top = 0.0;
+    for (const auto& s : leg->steps) {
+      for (std::size_t i = 0; i < behaviors_.size(); ++i)
+        if (behaviors_[i]->name() == s.behavior && plan_->activations()[i].context > top) {
+          top = plan_->activations()[i].context;
+          door = !s.door.empty() ? s.door : (descriptors_.door(s.target) ? s.target : "");
+        }
+    }
+    // ... but only when stuck at it: a robot stuck elsewhere has learned nothing of doors.
+    const auto at = door.empty() ? std::nullopt : descriptors_.door_center(door);
+    if (!at || (*at - here).norm() > 2.0) door.clear();
+    note("no progress for " + std::to_string(static_cast<int>(kNoProgress_s)) + " s" + (door.empty() ? "" : " at " + door));
+    if (!door.empty()) topo_.set_door_state(door, DoorState::closed);
+    replan(t);
+  }
 }
 
 Vec2 FuzzyMind::place_point(const std::string& id, int line) const {
@@ -75,12 +193,15 @@ std::unique_ptr<FuzzyBehavior> FuzzyMind::make_behavior(const std::string& name,
     return std::make_unique<Follow>(dir, space_, arg, toward);
   }
   if (head == "CROSS" && descriptors_.door(arg)) return std::make_unique<Cross>(dir, space_, arg);
+  if (head == "SENSE" && descriptors_.corridor(arg)) return std::make_unique<Sense>(dir, space_, arg);
+  if (head == "FIND" && descriptors_.door(arg)) return std::make_unique<Find>(dir, space_, arg);
   if (head == "FACE" && !arg.empty()) return std::make_unique<Face>(dir, space_, arg, place_point(arg, line));
   if ((head == "REACH" || head == "GOTO" || head == "GO-TO") && !arg.empty())
     return std::make_unique<Reach>(dir, space_, arg, place_point(arg, line));
   throw RuleError(setup_.task.plan_file.empty() ? "(default plan)" : setup_.task.plan_file, line, 1,
                   "found behavior '" + name +
-                      "'; expected KEEP-OFF, STILL, FOLLOW(corridor), CROSS(door), FACE(place), or REACH(place) with ids from the map");
+                      "'; expected KEEP-OFF, STILL, FOLLOW(corridor), CROSS(door), SENSE(corridor), FIND(door), FACE(place), or REACH(place) "
+                      "with ids from the map");
 }
 
 double FuzzyMind::predicate(const std::string& name) const {
@@ -94,9 +215,7 @@ double FuzzyMind::predicate(const std::string& name) const {
   if (head == "closed") return descriptors_.closed(arg);
   double d = 1e9;
   if (const auto* p = descriptors_.place(arg)) d = p->rect.distance(here);
-  else
-    for (const auto& door : descriptors_.doors())
-      if (door.id == arg) d = (door.center - here).norm();
+  else if (const auto c = descriptors_.door_center(arg)) d = (*c - here).norm();  // nowhere yet for a door not found
   if (head == "at" || head == "in") return ramp_down(d, 0.0, 0.5);
   if (head == "near") return ramp_down(d, 0.75, 1.5);
   if (head == "reached") {
@@ -130,8 +249,16 @@ Command FuzzyMind::step(const Perception& p) {
   sectors_ = sectors(recent_, setup_.body.radius_m);
   update_task_phase(p);
 
-  // FOLLOW goes along its corridor toward the current goal: the pickup, then the delivery.
-  if (setup_.task.kind == TaskSpec::Kind::fetch) {
+  monitor(p.time_s);
+
+  if (const Plan* leg = current_leg()) {
+    // FOLLOW goes along its corridor toward what its step achieves: a door, an area.
+    for (auto& b : behaviors_)
+      if (auto* f = dynamic_cast<Follow*>(b.get()))
+        for (const auto& s : leg->steps)
+          if (s.behavior == f->name()) f->set_toward(step_target(s, f->toward()));
+  } else if (setup_.task.kind == TaskSpec::Kind::fetch) {
+    // A hand-written plan: FOLLOW heads for the current goal, the pickup, then the delivery.
     const std::string& goal = phase_ == Phase::delivering ? setup_.task.deliver : setup_.task.pickup;
     for (auto& b : behaviors_)
       if (auto* f = dynamic_cast<Follow*>(b.get())) f->set_toward(target_point(descriptors_, goal, f->toward()));
@@ -151,7 +278,11 @@ Command FuzzyMind::step(const Perception& p) {
                                      deg_to_rad(turn.value_or(space_.var(ControlSpace::kTurn).fallback)));
 
   view_.estimate = pose;
-  for (std::size_t i = 0; i < plan_->activations().size(); ++i) view_.activations[i].degree = plan_->activations()[i].context;
+  for (std::size_t i = 0; i < plan_->activations().size(); ++i) {
+    view_.activations[i].degree = plan_->activations()[i].context;
+    // A crossing out of context picks its side afresh next time (out and back through a door).
+    if (auto* c = dynamic_cast<Cross*>(behaviors_[i].get()); c && plan_->activations()[i].context < 0.02) c->reset_side();
+  }
   return cmd;
 }
 

@@ -6,6 +6,7 @@
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_loader.hpp"
 #include "edi/engine/prior_map.hpp"
+#include "edi/engine/trace.hpp"
 #include "edi/render/recorder.hpp"
 
 #include <unistd.h>
@@ -120,13 +121,22 @@ int run_command(const RunArgs& args) {
   opt.seed = args.seed.value_or(level.seed);
   std::unique_ptr<render::Recorder> recorder;
   Progress progress(engine::episode_end_s(level), !args.record_dir.empty() && !args.quiet);
-  if (!args.record_dir.empty()) {
-    recorder = std::make_unique<render::Recorder>(level, render::RecorderDef{args.record_dir, args.fps});
-    opt.observer = [&](const engine::World& w) {
-      recorder->observe(w);
-      progress.update(w.time_s());
-    };
+  engine::Trace trace;
+  if (!args.trace_file.empty()) {
+    // Fail before the run, not after it: the directory must take the file.
+    const auto parent = std::filesystem::path(args.trace_file).parent_path();
+    if (!parent.empty()) engine::ensure_directory(parent.string());
   }
+  if (!args.record_dir.empty())
+    recorder = std::make_unique<render::Recorder>(level, render::RecorderDef{args.record_dir, args.fps});
+  if (recorder || !args.trace_file.empty())
+    opt.observer = [&](const engine::World& w) {
+      if (!args.trace_file.empty()) trace.observe(w);
+      if (recorder) {
+        recorder->observe(w);
+        progress.update(w.time_s());
+      }
+    };
   const engine::EpisodeResult r = engine::run_episode(level, opt);
   progress.done();
   const std::string doc = engine::to_json(r).dump(2) + "\n";
@@ -135,6 +145,7 @@ int run_command(const RunArgs& args) {
     engine::write_file_atomic((std::filesystem::path(args.record_dir) / "episode.json").string(), doc);
     if (args.video) write_video(args.record_dir, args.fps, args.quiet);
   }
+  if (!args.trace_file.empty()) engine::write_file_atomic(args.trace_file, trace.csv());
   if (args.json) std::cout << doc;
   if (!args.quiet) print_summary(args.json ? std::cerr : std::cout, r);
   return r.passed ? 0 : 1;

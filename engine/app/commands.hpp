@@ -13,6 +13,7 @@ struct RunArgs {
   std::string level;
   std::optional<std::uint64_t> seed;
   std::string record_dir;
+  std::string trace_file;
   double fps = 5.0;
   bool quiet = false;
   bool json = false;

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("level", run.level, "Level file (edi-level/1 JSON)")->required();
   auto* seed_opt = run_cmd->add_option("--seed", seed, "Seed for every random stream (default: the level's)");
   run_cmd->add_option("--record", run.record_dir, "Write episode.json (and frames) into this directory");
+  run_cmd->add_option("--trace", run.trace_file, "Write a CSV row per control cycle: pose, estimate, command, behavior activations");
   run_cmd->add_option("--fps", run.fps, "Frames per simulated second when recording")->check(CLI::Range(0.1, 60.0));
   run_cmd->add_flag("--quiet", run.quiet, "Print nothing but errors");
   run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");

@@ -17,6 +17,9 @@ void mind_system(World& w) {
     if (auto* o = w.odometries.find(e)) p.odometry = o->increment;
     const behaviors::Command cmd = m.mind->step(p);
     if (auto* d = w.drives.find(e)) d->command = cmd;
+    // What the mind noticed (a door found closed, a replan) goes into the episode's log.
+    const auto& events = m.mind->view().events;
+    for (; m.events_logged < events.size(); ++m.events_logged) w.log(events[m.events_logged]);
     m.last_perception = std::move(p);
   }
 }

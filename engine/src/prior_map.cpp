@@ -54,10 +54,13 @@ behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
     m.wall_angle_rad = wrap_angle(d.wall_angle_rad + e.rotate_rad);
     m.state = d.map.state.value_or(d.state);
     m.position_known = !d.map.position_unknown;
-    if (!m.position_known && d.wall_index >= 0) {
-      // All the map has is the wall: put the door at its segment's middle.
+    if (d.wall_index >= 0) {
       const auto seg = wall_segments(level.walls[d.wall_index])[d.segment_index];
-      m.at = e.apply((seg.first + seg.second) / 2);
+      m.wall_a = e.apply(seg.first), m.wall_b = e.apply(seg.second);
+      // All the map has is the wall: put the door at its segment's middle.
+      if (!m.position_known) m.at = e.apply((seg.first + seg.second) / 2);
+    } else {
+      m.wall_a = m.wall_b = m.at;
     }
     m.connects = d.connects;
     map.doors.push_back(std::move(m));

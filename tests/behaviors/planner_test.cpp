@@ -1,5 +1,7 @@
-// The goal-regression planner on small topologies.
+// The goal-regression planner, on small topologies, with the shipped behavior schemas.
+#include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "edi/behaviors/planner.hpp"
+#include "edi/behaviors/rule_set.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -7,9 +9,15 @@ using namespace edi;
 using namespace edi::behaviors;
 
 namespace {
-// Fig. 9: from Corr-2, along it to the junction with Corr-1, along Corr-1 to Door-5, into Room-5.
+MapDoor door(const std::string& id, Vec2 at, std::vector<std::string> connects, bool placed = true) {
+  MapDoor d;
+  d.id = id, d.at = at, d.wall_a = d.wall_b = at, d.position_known = placed, d.connects = std::move(connects);
+  return d;
+}
+// Fig. 9: from Corr-2, along it to the junction with Corr-1, along Corr-1 to Door-5, into
+// Room-5. The map knows Door-5 is the doorway between Corr-1 and Room-5, not where it is.
 //
-//            Room-5          (10..16, 10..14), its door on Corr-1's wall at (10, 12)
+//            Room-5          (10..16, 10..14), its door somewhere on Corr-1's wall x = 10
 //   Corr-1 | |               (8..10, 0..14)
 //   =======+-+               Corr-2 (0..10, 0..2), overlapping Corr-1 at the junction
 PriorMap fig9() {
@@ -20,45 +28,82 @@ PriorMap fig9() {
   m.places.push_back({"Room-4", PlaceKind::room, {10, 4, 16, 8}, 0});
   m.walls.push_back({{10, 0}, {10, 14}, 0.15});
   m.walls.push_back({{10, 9}, {16, 9}, 0.15});
-  m.doors.push_back({"Door-5", {10, 12}, 0.9, 0, DoorState::open, true, {"Corr-1", "Room-5"}});
-  m.doors.push_back({"Door-4", {10, 6}, 0.9, 0, DoorState::open, true, {"Corr-1", "Room-4"}});
+  m.doors.push_back(door("Door-5", {10, 7}, {"Corr-1", "Room-5"}, false));
+  m.doors.push_back(door("Door-4", {10, 6}, {"Corr-1", "Room-4"}));
   return m;
 }
-std::vector<std::string> behaviors_of(const std::vector<PlanStep>& steps) {
+const Planner& planner() {
+  static const Planner p = Planner::from_dir(default_rules_dir());
+  return p;
+}
+std::vector<std::string> rules_of(const Plan& p) {
   std::vector<std::string> out;
-  for (const auto& s : steps) out.push_back(s.behavior);
+  for (const auto& s : p.steps) out.push_back(s.context + " -> " + s.behavior);
+  for (const auto& s : p.perceptual) out.push_back(s.context + " -> " + s.behavior);
+  return out;
+}
+std::vector<std::string> behaviors_of(const Plan& p) {
+  std::vector<std::string> out;
+  for (const auto& s : p.steps) out.push_back(s.behavior);
   return out;
 }
 }  // namespace
 
-TEST_CASE("planner: the plan for Fig. 9's map has the structure of Fig. 9", "[planner]") {
-  const TopologicalMap t(fig9());
-  const auto steps = plan_route(t, {2, 1}, "Room-5");
-  CHECK(behaviors_of(steps) == std::vector<std::string>{"STILL", "REACH(Room-5)", "CROSS(Door-5)", "FOLLOW(Corr-1)", "FOLLOW(Corr-2)"});
-  // Triangle table: each context is the step's precondition and not the next step's.
-  CHECK(steps[2].context == "near(Door-5) AND NOT in(Room-5)");
-  CHECK(steps[3].context == "in(Corr-1) AND NOT near(Door-5)");
-  CHECK(steps[4].context == "in(Corr-2) AND NOT in(Corr-1)");
-  const std::string text = "IF obstacle THEN KEEP-OFF\n" + plan_text(steps);
-  CHECK_THAT(text, Catch::Contains("IF NOT obstacle AND (near(Door-5) AND NOT in(Room-5)) THEN CROSS(Door-5)\n"));
+TEST_CASE("planner: the plan for Fig. 9's map has exactly the rule structure of Fig. 9", "[planner]") {
+  const PriorMap m = fig9();
+  const Plan p = planner().plan(m, TopologicalMap(m), {2, 1}, {"in", {"Room-5"}});
+  // Fig. 9's rules in its order (each with the goal's negation, which the figure leaves
+  // out), then the rule that holds the goal.
+  CHECK(rules_of(p) == std::vector<std::string>{
+                           "in(Corr-2) AND NOT in(Corr-1) -> FOLLOW(Corr-2)",
+                           "in(Corr-1) AND NOT near(Door-5) -> FOLLOW(Corr-1)",
+                           "near(Door-5) AND anchored(Door-5) AND NOT in(Room-5) -> CROSS(Door-5)",
+                           "in(Room-5) -> STILL",
+                           "NOT anchored(Corr-2) AND NOT in(Room-5) -> SENSE(Corr-2)",
+                           "NOT anchored(Corr-1) AND NOT in(Room-5) -> SENSE(Corr-1)",
+                           "NOT anchored(Door-5) AND NOT in(Room-5) -> FIND(Door-5)",
+                       });
+  const std::string text = "IF obstacle THEN KEEP-OFF\n" + plan_text(p);
+  CHECK_THAT(text, Catch::Contains("IF NOT obstacle AND (near(Door-5) AND anchored(Door-5) AND NOT in(Room-5)) THEN CROSS(Door-5)\n"));
+  CHECK_THAT(text, Catch::Contains("IF NOT anchored(Door-5) AND NOT in(Room-5) THEN FIND(Door-5)\n"));
+  CHECK(p.doors() == std::vector<std::string>{"Door-5"});
+  // The text parses back as context rules.
+  const ControlSpace space;
+  RuleParseOptions opt;
+  opt.external_predicate = [](const std::string&) { return true; };
+  CHECK(parse_rules(text, "fig9", space, opt).rules().size() == 8);
+}
+
+TEST_CASE("planner: a door the map places needs no FIND, and a goto ends reaching the place", "[planner]") {
+  PriorMap m = fig9();
+  m.doors[0].position_known = true;
+  const Plan p = planner().plan(m, TopologicalMap(m), {2, 1}, goal_of("Room-5"));
+  CHECK(behaviors_of(p) == std::vector<std::string>{"FOLLOW(Corr-2)", "FOLLOW(Corr-1)", "CROSS(Door-5)", "REACH(Room-5)", "STILL"});
+  CHECK(p.steps[2].context == "near(Door-5) AND NOT in(Room-5)");
+  CHECK(p.steps[3].context == "in(Room-5) AND NOT reached(Room-5)");
+  CHECK(p.perceptual.size() == 2);
 }
 
 TEST_CASE("planner: a blocked route yields a different plan, and no route no plan", "[planner]") {
   PriorMap m = fig9();
+  m.doors[0].position_known = true;
   // A second way into Room-5, from Room-4.
-  m.doors.push_back({"Door-45", {13, 9}, 0.9, 0, DoorState::open, true, {"Room-4", "Room-5"}});
+  m.doors.push_back(door("Door-45", {13, 9}, {"Room-4", "Room-5"}));
   TopologicalMap t(m);
+  CHECK(planner().plan(m, t, {2, 1}, goal_of("Room-5")).doors() == std::vector<std::string>{"Door-5"});
   t.set_door_state("Door-5", DoorState::closed);
-  const auto steps = plan_route(t, {2, 1}, "Room-5");
-  CHECK(behaviors_of(steps) ==
-        std::vector<std::string>{"STILL", "REACH(Room-5)", "CROSS(Door-45)", "REACH(Door-45)", "CROSS(Door-4)", "FOLLOW(Corr-1)", "FOLLOW(Corr-2)"});
+  const Plan p = planner().plan(m, t, {2, 1}, goal_of("Room-5"));
+  CHECK(behaviors_of(p) ==
+        std::vector<std::string>{"FOLLOW(Corr-2)", "FOLLOW(Corr-1)", "CROSS(Door-4)", "REACH(Door-45)", "CROSS(Door-45)", "REACH(Room-5)", "STILL"});
+  CHECK(p.doors() == std::vector<std::string>{"Door-4", "Door-45"});
   t.set_door_state("Door-45", DoorState::closed);
-  CHECK_THROWS_AS(plan_route(t, {2, 1}, "Room-5"), NoPlan);
-  CHECK_THROWS_WITH(plan_route(t, {2, 1}, "Room-9"), Catch::Contains("no place 'Room-9'"));
+  CHECK_THROWS_AS(planner().plan(m, t, {2, 1}, goal_of("Room-5")), NoPlan);
+  CHECK_THROWS_WITH(planner().plan(m, t, {2, 1}, goal_of("Room-9")), Catch::Contains("no place 'Room-9'"));
 }
 
 TEST_CASE("planner: fetch is there, wait, and back", "[planner]") {
   PriorMap m = fig9();
+  m.doors[0].position_known = true;
   m.places.push_back({"Bar", PlaceKind::spot, {14, 11, 15, 12}, 0});
   m.places.push_back({"Desk", PlaceKind::spot, {1, 0.5, 2, 1.5}, 0});
   TaskSpec task;
@@ -70,4 +115,28 @@ TEST_CASE("planner: fetch is there, wait, and back", "[planner]") {
   CHECK_THAT(plan, Catch::Contains("IF waiting THEN STILL"));
   CHECK_THAT(plan, Catch::Contains("delivering AND (near(Door-5) AND NOT in(Corr-1)) THEN CROSS(Door-5)"));
   CHECK_THAT(plan, Catch::Contains("delivering AND (in(Room-5) AND NOT near(Door-5)) THEN REACH(Door-5)"));
+  // Once delivering, only the way back is planned.
+  const TopologicalMap t(m);
+  CHECK(planner().plan_task(m, t, {14.5, 11.5}, task, true).legs.size() == 1);
+}
+
+TEST_CASE("schemas: parsed from text, bad ones named by file, line and column", "[planner]") {
+  const Schema s = parse_schema("# c\nbehavior CROSS(?d)\nstatic door(?d), open(?d)\nrequires near(?d)\n"
+                                "requires anchored(?d) if unplaced(?d)\nachieves in(?a) if side(?d, ?a)\n",
+                                "cross.schema");
+  CHECK(s.behavior == "CROSS");
+  CHECK(s.params == std::vector<std::string>{"?d"});
+  CHECK(s.statics.size() == 2);
+  REQUIRE(s.requires_.size() == 2);
+  CHECK(s.requires_[1].when.front().str() == "unplaced(?d)");
+  CHECK(s.achieves.front().atom.str() == "in(?a)");
+  CHECK_THROWS_WITH(parse_schema("behavior X\nrequires close(?d)\n", "x.schema"),
+                    Catch::StartsWith("x.schema:2:10: found 'close'; expected a fuzzy proposition"));
+  CHECK_THROWS_WITH(parse_schema("requires in(?a)\n", "y.schema"), Catch::StartsWith("y.schema:1:1: found 'requires'; expected 'behavior"));
+  CHECK_THROWS_WITH(parse_schema("behavior X\nachieves in(?a, ?b)\n", "z.schema"), Catch::Contains("z.schema:2:10: found in with 2 argument(s); expected 1"));
+  CHECK_THROWS_WITH(parse_schema("behavior X\nstatic side(?d ?a)\n", "w.schema"), Catch::Contains("w.schema:2:16: found '?a'; expected ')'"));
+  // A variable bound nowhere but in a conditional line.
+  CHECK_THROWS_WITH(Planner({parse_schema("behavior STILL\nachieves stopped\n", "s"), parse_schema("behavior X(?a)\nrequires near(?b) if door(?b)\n", "x")}),
+                    Catch::Contains("found ?b only in a conditional 'requires' line"));
+  CHECK_THROWS_WITH(Planner({}), Catch::Contains("found no behavior that achieves 'stopped'"));
 }

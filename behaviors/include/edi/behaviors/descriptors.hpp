@@ -8,6 +8,7 @@
 #include "edi/behaviors/features.hpp"
 #include "edi/behaviors/prior_map.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,10 @@ struct DoorDescriptor {
   double width_m = 0.9;
   bool position_known = true;
   DoorState believed = DoorState::open;
+  /// Where along its wall the door can be: the opening's width about the map's place, or
+  /// for a door the map does not place, the part of its wall the areas it joins share.
+  Vec2 span_a{0, 0}, span_b{0, 0};
+  bool found = false;  ///< anchored at least once: its centre comes from perception
   Anchor anchor;
   Anchor closed;  ///< seen as wall where the map has this door: anchored as a closed door
 };
@@ -79,6 +84,9 @@ public:
   [[nodiscard]] const std::vector<PlaceDescriptor>& places() const { return places_; }
   /// anchored(X) for any descriptor id; 0 for unknown ids.
   [[nodiscard]] double anchored(const std::string& id) const;
+  /// Where a door is believed to be, if anywhere: nothing for a door the map does not place
+  /// and perception has not found yet.
+  [[nodiscard]] std::optional<Vec2> door_center(const std::string& id) const;
   /// closed(X): how strongly door X has been seen closed.
   [[nodiscard]] double closed(const std::string& id) const;
 

@@ -75,6 +75,30 @@ public:
 private:
   std::string door_;
   int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
+
+public:
+  /// Out of context: the next crossing picks its side afresh (a door crossed out and back).
+  void reset_side() { side_ = 0; }
+};
+
+/// SENSE(corridor): perceptual; slows in the corridor while its walls are not anchored.
+class Sense final : public FuzzyBehavior {
+public:
+  Sense(const std::string& rules_dir, const ControlSpace& space, std::string corridor);
+  void update(const BehaviorInputs& in) override;
+
+private:
+  std::string corridor_;
+};
+
+/// FIND(door): perceptual; a search pace alongside the stretch of wall where the door is.
+class Find final : public FuzzyBehavior {
+public:
+  Find(const std::string& rules_dir, const ControlSpace& space, std::string door);
+  void update(const BehaviorInputs& in) override;
+
+private:
+  std::string door_;
 };
 
 /// Where a target named by id is now: a place descriptor's centre, a door descriptor's

@@ -9,6 +9,7 @@
 #include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "edi/behaviors/mind.hpp"
+#include "edi/behaviors/planner.hpp"
 
 #include <memory>
 #include <optional>
@@ -35,9 +36,11 @@ struct FuzzyMindDef {
 
 class FuzzyMind final : public Mind {
 public:
-  /// Without a plan in the task, the planner makes one (planner.hpp); when the map offers
-  /// no way to the goal the mind holds still (the level check reports it as "no plan").
-  /// Throws RuleError for a bad rule file or plan.
+  /// Without a plan in the task, the planner makes one (planner.hpp) and the executive
+  /// monitors it: a door on the route seen closed, a door not found along its wall, or no
+  /// progress for too long marks the map and replans. When the map offers no way to the
+  /// goal the mind holds still (the level check reports it as "no plan").
+  /// Throws RuleError for a bad rule file, schema or plan.
   explicit FuzzyMind(const MindSetup& setup, FuzzyMindDef def = {});
   Command step(const Perception& perception) override;
   [[nodiscard]] const MindView& view() const override { return view_; }
@@ -50,7 +53,8 @@ public:
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
   [[nodiscard]] const Blend& plan() const { return *plan_; }
   [[nodiscard]] const std::string& plan_text() const { return plan_text_; }
-
+  /// The planner's plan, by legs (empty for a hand-written plan).
+  [[nodiscard]] const TaskPlan& task_plan() const { return task_plan_; }
 
 private:
   [[nodiscard]] Command velocity_layer(double speed, double turn);
@@ -58,6 +62,17 @@ private:
   [[nodiscard]] double predicate(const std::string& name) const;
   [[nodiscard]] Vec2 place_point(const std::string& id, int line) const;
   void update_task_phase(const Perception& p);
+  /// Parses a plan's text, builds the behaviors it names that do not exist yet, and blends
+  /// them all (those out of the plan have no rule, so no context).
+  void install_plan(const std::string& text);
+  void replan(double t);
+  void monitor(double t);
+  void note(const std::string& what) { view_.events.push_back(what); }
+  [[nodiscard]] const Plan* current_leg() const;
+  [[nodiscard]] bool believed_open(const std::string& door) const;
+  /// Where a FOLLOW step heads: its door (or, while a door is searched for, the end of the
+  /// sweep), its area or its spot.
+  [[nodiscard]] Vec2 step_target(const PlanStep& s, const Vec2& fallback) const;
 
   MindSetup setup_;
   FuzzyMindDef def_;
@@ -71,6 +86,17 @@ private:
   std::vector<std::unique_ptr<FuzzyBehavior>> behaviors_;
   std::unique_ptr<Blend> plan_;
   std::string plan_text_;
+  // The executive: the planner, the map as now believed, and what it watches.
+  std::optional<Planner> planner_;
+  TopologicalMap topo_;
+  TaskPlan task_plan_;
+  Vec2 progress_at_{0, 0};
+  double progress_since_s_ = 0.0;
+  struct Search {
+    std::string door;
+    std::vector<Vec2> sweep;  ///< the ends of the stretch still to visit
+  };
+  std::optional<Search> search_;
   Desirability des_;
   MindView view_;
   /// A set point that follows its target with bounded rate of change and bounded change of

@@ -1,11 +1,16 @@
 #pragma once
-// Plans as context rules (paper §4, Fig. 9), by regression along a route of the
-// topological map. Going backwards from the goal, each step's behavior achieves the
-// precondition of the one after it: REACH(goal) needs in(goal's area), which CROSS(door)
-// achieves from near(door), which FOLLOW(corridor) — or, in a room, REACH(door) — achieves
-// from in(that area). Each step's context is its precondition and not the next step's
-// (a triangle table), and `obstacle -> KEEP-OFF` is added on top.
+// Plans as context rules (paper §4, Fig. 9), by goal regression over the behavior schemas
+// (schema.hpp) on the topological map. Going backwards from the goal, each step is a
+// behavior whose schema achieves the proposition the next step needs: REACH(goal) needs
+// in(goal's area), which CROSS(door) achieves from near(door), which FOLLOW(corridor) — or,
+// in a room, REACH(door) — achieves from in(that area), and so on back to where the robot
+// is. The cheapest such chain wins (Dijkstra on the propositions, by the distance between
+// where each is achieved). Each step's context is its preconditions and not its effect (a
+// triangle table); `obstacle -> KEEP-OFF` is added on top; for every descriptor the steps
+// need anchored, `NOT anchored(X) -> SENSE(X)` or `FIND(X)` (whichever schema achieves
+// anchored(X) from nothing) is added below.
 
+#include "edi/behaviors/schema.hpp"
 #include "edi/behaviors/topology.hpp"
 
 #include <stdexcept>
@@ -22,17 +27,58 @@ public:
 struct PlanStep {
   std::string context;   ///< a formula in the rule language
   std::string behavior;  ///< e.g. "CROSS(Door-5)"
+  std::string target;    ///< what the step heads for: its effect's object (a door, an area, a spot)
+  std::string door;      ///< the door this step crosses, if it is a crossing
 };
 
-/// The steps that take the robot from `start` (a point in its map) to `goal` (a place id),
-/// goal first. Throws NoPlan.
-[[nodiscard]] std::vector<PlanStep> plan_route(const TopologicalMap& topo, const Vec2& start, const std::string& goal);
+/// One goal's plan: the steps from the start to the goal (start first; the last one holds
+/// the goal), and the perceptual rules.
+struct Plan {
+  std::string goal;  ///< the goal proposition, e.g. "reached(Room-5)"
+  std::vector<PlanStep> steps;
+  std::vector<PlanStep> perceptual;
+  /// The doors the route goes through, in order.
+  [[nodiscard]] std::vector<std::string> doors() const;
+};
 
-/// The steps as context rules: `guard` (e.g. "fetching") is and-ed into every context.
-[[nodiscard]] std::string plan_text(const std::vector<PlanStep>& steps, const std::string& guard = "");
+/// A task's plan: one leg for goto; out and back for fetch (only back once delivering).
+struct TaskPlan {
+  std::string text;
+  std::vector<Plan> legs;
+};
 
-/// The whole plan for a task from a start pose: goto and fetch as routes, wander as
-/// KEEP-OFF alone. Throws NoPlan.
+class Planner {
+public:
+  /// Checks the schemas: some behavior achieves `stopped` (it holds the goal), and every
+  /// variable of a conditional line is bound elsewhere. Throws RuleError.
+  explicit Planner(std::vector<Schema> schemas);
+  /// The schemas in `dir` (behaviors/rules). Throws RuleError.
+  [[nodiscard]] static Planner from_dir(const std::string& dir);
+
+  /// The plan that takes the robot from `start` (a point of its map) to `goal` (a ground
+  /// proposition, e.g. in(Room-5) or reached(Desk)). Throws NoPlan.
+  [[nodiscard]] Plan plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& start, const Atom& goal) const;
+
+  /// goto and fetch as plans; wander as KEEP-OFF alone. `delivering`: a fetch whose cup is
+  /// loaded already needs only the way back. Throws NoPlan.
+  [[nodiscard]] TaskPlan plan_task(const PriorMap& map, const TopologicalMap& topo, const Vec2& start, const TaskSpec& task,
+                                   bool delivering = false) const;
+
+  [[nodiscard]] const std::vector<Schema>& schemas() const { return schemas_; }
+
+private:
+  std::vector<Schema> schemas_;
+  const Schema* holder_ = nullptr;
+};
+
+/// The goal proposition of a task's target place: reached(P).
+[[nodiscard]] Atom goal_of(const std::string& place);
+
+/// A plan's rules: `guard` (e.g. "fetching") is and-ed into every context.
+[[nodiscard]] std::string plan_text(const Plan& plan, const std::string& guard = "");
+
+/// The whole plan's text for a task, with the schemas in the default rule directory.
+/// Throws NoPlan, RuleError.
 [[nodiscard]] std::string make_plan(const PriorMap& map, const Pose2& start, const TaskSpec& task);
 
 }  // namespace edi::behaviors

@@ -33,6 +33,7 @@ struct MapDoor {
   double wall_angle_rad = 0.0;    ///< direction of the wall the door sits in
   DoorState state = DoorState::open;
   bool position_known = true;     ///< false: the map knows the door exists, not where
+  Vec2 wall_a{0, 0}, wall_b{0, 0};  ///< the stretch of wall the door is on, as mapped
   std::vector<std::string> connects;
 };
 

@@ -66,6 +66,7 @@ struct OdometryComp {
 struct MindComp {
   std::unique_ptr<behaviors::Mind> mind;
   behaviors::Perception last_perception;  ///< what it was given last cycle (for rendering)
+  std::size_t events_logged = 0;          ///< the mind's events already in the world's log
 };
 
 /// A person who walks a path or stands and sways.
