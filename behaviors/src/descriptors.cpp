@@ -92,17 +92,27 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
       const double angle = pose.theta_rad + pd.wall_angle_rad;
       if (line_angle_diff(angle, d.wall_angle_rad) > def_.door_angle_rad) continue;
       const double dist = (center - d.center).norm();
-      if (dist > def_.door_distance_m && d.position_known) continue;
-      if (!d.position_known && distance_to_segment(center, d.span_a, d.span_b) > 0.3) continue;  // on its stretch of wall
+      if (dist > def_.door_distance_m && (d.position_known || d.found)) continue;  // once found, a door stays put
+      if (!d.position_known) {
+        // On its stretch of wall: along it within the stretch, across it as near as the
+        // estimate's drift allows.
+        const Vec2 s = d.span_b - d.span_a;
+        const double len = s.norm();
+        const Vec2 u = len > 1e-9 ? Vec2(s / len) : Vec2(std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad));
+        const double t = u.dot(center - d.span_a);
+        if (t < -0.3 || t > len + 0.3 || std::abs(Vec2(-u.y(), u.x()).dot(center - d.span_a)) > def_.door_distance_m) continue;
+      }
       d.center = center;
       d.found = true;
-      d.wall_angle_rad = angle;
+      // A line's angle is only defined modulo pi: keep the descriptor's direction, which is
+      // what tells CROSS which way is through.
+      d.wall_angle_rad += std::remainder(angle - d.wall_angle_rad, std::numbers::pi);
       d.width_m = pd.width_m;
       d.anchor.matched();
       hit = true;
       break;
     }
-    if (!hit) d.anchor.unmatched(def_);
+    if (!hit) d.anchor.unmatched(def_.door_grace_cycles, def_.door_decay);
     if (def_.enabled && d.position_known && seen_closed(d, percepts, pose)) d.closed.matched();
     else d.closed.unmatched(def_);
   }
@@ -132,6 +142,11 @@ CorridorDescriptor* Descriptors::corridor(const std::string& id) {
 }
 DoorDescriptor* Descriptors::door(const std::string& id) {
   for (auto& d : doors_)
+    if (d.id == id) return &d;
+  return nullptr;
+}
+const DoorDescriptor* Descriptors::door(const std::string& id) const {
+  for (const auto& d : doors_)
     if (d.id == id) return &d;
   return nullptr;
 }

@@ -87,6 +87,7 @@ void FuzzyMind::replan(double t) {
   const Vec2 here = odometry_.pose().position();
   const bool delivering = setup_.task.kind == TaskSpec::Kind::fetch && phase_ == Phase::delivering;
   search_.reset();
+  step_reached_ = 0;
   progress_at_ = here, progress_since_s_ = t;
   std::string text;
   try {
@@ -116,16 +117,26 @@ void FuzzyMind::replan(double t) {
 void FuzzyMind::monitor(double t) {
   const Plan* leg = current_leg();
   if (!planner_ || !leg || phase_ == Phase::waiting) return;
-  // A door on the route that the map believes open is seen closed (anchored as a closed door).
-  for (const auto& d : leg->doors())
+  // How far along the plan the robot has got: the furthest step that has been in charge.
+  for (std::size_t k = 0; k < leg->steps.size(); ++k)
+    for (std::size_t i = 0; i < behaviors_.size(); ++i)
+      if (behaviors_[i]->name() == leg->steps[k].behavior && plan_->activations()[i].context > 0.5) step_reached_ = std::max(step_reached_, k);
+  // A door ahead on the route that the map believes open is seen closed (anchored as a
+  // closed door). Not one being crossed: from inside a doorway its jambs fool the test.
+  const Vec2 here = odometry_.pose().position();
+  for (std::size_t k = step_reached_; k < leg->steps.size(); ++k) {
+    const std::string& d = leg->steps[k].door;
+    if (d.empty()) continue;
+    const auto at = descriptors_.door_center(d);
+    if (k == step_reached_ && at && (*at - here).norm() < 0.8) continue;
     if (believed_open(d) && descriptors_.closed(d) > 0.5) {
       note("door " + d + " seen closed");
       topo_.set_door_state(d, DoorState::closed);
       replan(t);
       return;
     }
+  }
   // A door the map does not place: once alongside its stretch of wall, sweep it end to end.
-  const Vec2 here = odometry_.pose().position();
   for (const auto& p : leg->perceptual) {
     const DoorDescriptor* d = descriptors_.door(p.target);
     if (!d || d->position_known) continue;
@@ -216,8 +227,28 @@ double FuzzyMind::predicate(const std::string& name) const {
   double d = 1e9;
   if (const auto* p = descriptors_.place(arg)) d = p->rect.distance(here);
   else if (const auto c = descriptors_.door_center(arg)) d = (*c - here).norm();  // nowhere yet for a door not found
-  if (head == "at" || head == "in") return ramp_down(d, 0.0, 0.5);
-  if (head == "near") return ramp_down(d, 0.75, 1.5);
+  if (head == "at" || head == "in") {
+    // How deep inside the place: the estimate drifts, so a place is entered for sure only
+    // some way past its edge (and a spot is "at" as soon as the robot is on it).
+    const auto* p = descriptors_.place(arg);
+    if (!p || p->kind == PlaceKind::spot) return ramp_down(d, 0.0, 0.5);
+    const double depth = d > 0 ? -d : std::min({here.x() - p->rect.x0, p->rect.x1 - here.x(), here.y() - p->rect.y0, p->rect.y1 - here.y()});
+    const auto through = FuzzySet::ramp_up(0.1, 0.6);  // the body clear of the doorway
+    double v = through(depth);
+    // In a doorway, the door as perceived says better than the drifting estimate how far
+    // through the robot is: past its line, on the place's side.
+    for (const auto& md : setup_.map.doors) {
+      if (std::find(md.connects.begin(), md.connects.end(), arg) == md.connects.end()) continue;
+      const DoorDescriptor* dd = descriptors_.door(md.id);
+      const auto at = descriptors_.door_center(md.id);
+      if (!dd || !at || (*at - here).norm() > 1.2) continue;
+      Vec2 n{-std::sin(dd->wall_angle_rad), std::cos(dd->wall_angle_rad)};
+      if (n.dot(p->map_center - md.at) < 0) n = -n;
+      v = std::min(v, through(n.dot(here - *at)));
+    }
+    return v;
+  }
+  if (head == "near") return ramp_down(d, 1.0, 2.0);  // abreast of a door in a 2.4 m corridor is near it
   if (head == "reached") {
     for (const auto& b : behaviors_)
       if (b->name() == "REACH(" + arg + ")") return static_cast<const Reach&>(*b).here();
@@ -235,6 +266,7 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     wait_started_s_ = p.time_s;
   } else if (phase_ == Phase::waiting && p.time_s - wait_started_s_ >= setup_.task.handoff_s + kHandoffMargin_s) {
     phase_ = Phase::delivering;
+    step_reached_ = 0;
   }
 }
 

@@ -20,11 +20,16 @@ bool walled(const PriorMap& map, const Vec2& p) {
 std::optional<Vec2> direct_opening(const PriorMap& map, const Rect& a, const Rect& b) {
   const double x0 = std::max(a.x0, b.x0), x1 = std::min(a.x1, b.x1);
   const double y0 = std::max(a.y0, b.y0), y1 = std::min(a.y1, b.y1);
-  constexpr double eps = 1e-6;
-  if (x1 < x0 - eps || y1 < y0 - eps) return std::nullopt;  // apart
-  if (x1 - x0 > eps && y1 - y0 > eps) return Vec2((x0 + x1) / 2, (y0 + y1) / 2);  // overlapping
-  // Touching along a segment: walk it and find the longest stretch without a wall.
-  const Vec2 from{x0, y0}, to{x1, y1};
+  // A map's places are only roughly drawn: a sliver of overlap, or of gap, between two
+  // rectangles is a shared boundary, not a way through.
+  constexpr double sliver = 0.3;
+  if (x1 < x0 - sliver || y1 < y0 - sliver) return std::nullopt;  // apart
+  if (x1 - x0 > sliver && y1 - y0 > sliver) return Vec2((x0 + x1) / 2, (y0 + y1) / 2);  // overlapping
+  // Along a shared boundary (the middle of the sliver): walk it and find the longest
+  // stretch without a wall.
+  Vec2 from{x0, y0}, to{x1, y1};
+  if (x1 - x0 <= sliver) from.x() = to.x() = (x0 + x1) / 2;
+  else from.y() = to.y() = (y0 + y1) / 2;
   const double len = (to - from).norm();
   if (len < 0.6) return std::nullopt;
   const int n = static_cast<int>(std::ceil(len / 0.05));

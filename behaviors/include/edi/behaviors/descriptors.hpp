@@ -23,15 +23,20 @@ struct AnchoringDef {
   double corridor_width_m = 0.8;
   double door_distance_m = 1.0;
   double door_angle_rad = 0.35;
+  /// A door is seen as a gap only from the side: once the robot turns to cross it, no
+  /// percept matches. Its anchoring lasts longer, so the crossing can finish.
+  int door_grace_cycles = 20;
+  double door_decay = 0.01;
 };
 
 struct Anchor {
   double degree = 0.0;
   int missed = 0;
   void matched() { degree = 1.0, missed = 0; }
-  void unmatched(const AnchoringDef& d) {
-    if (++missed > d.grace_cycles) degree = std::max(0.0, degree - d.decay);
+  void unmatched(int grace_cycles, double decay) {
+    if (++missed > grace_cycles) degree = std::max(0.0, degree - decay);
   }
+  void unmatched(const AnchoringDef& d) { unmatched(d.grace_cycles, d.decay); }
 };
 
 struct CorridorDescriptor {
@@ -78,6 +83,7 @@ public:
 
   [[nodiscard]] CorridorDescriptor* corridor(const std::string& id);
   [[nodiscard]] DoorDescriptor* door(const std::string& id);
+  [[nodiscard]] const DoorDescriptor* door(const std::string& id) const;
   [[nodiscard]] const PlaceDescriptor* place(const std::string& id) const;
   [[nodiscard]] const std::vector<CorridorDescriptor>& corridors() const { return corridors_; }
   [[nodiscard]] const std::vector<DoorDescriptor>& doors() const { return doors_; }

@@ -46,7 +46,7 @@ struct FeatureDef {
   int max_walls = 4;
   double parallel_rad = 0.17;     ///< 10 deg
   double min_corridor_m = 1.0, max_corridor_m = 4.0;
-  double min_door_m = 0.6, max_door_m = 1.6;
+  double min_door_m = 0.45, max_door_m = 1.6;  // a cone shaves ~0.2 m off each side of a gap seen from 1 m
 };
 
 [[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {});

@@ -97,6 +97,7 @@ private:
     std::vector<Vec2> sweep;  ///< the ends of the stretch still to visit
   };
   std::optional<Search> search_;
+  std::size_t step_reached_ = 0;  ///< the furthest step of the current leg that has been in charge
   Desirability des_;
   MindView view_;
   /// A set point that follows its target with bounded rate of change and bounded change of
