@@ -151,10 +151,11 @@ void Recorder::observe(const engine::World& world) {
     none.sonar = false, none.mind = false, none.robot = false;  // the summary draws its own path
     background_ = scene_.draw(world, none);
     have_background_ = true;
-    if (const auto* view = mind_view(world))
-      for (const auto& a : view->activations) behaviors_.push_back(a.name);
   }
   const auto* view = mind_view(world);
+  // A replan may build behaviors the first plan did not have: their strips start then.
+  if (view)
+    for (std::size_t i = behaviors_.size(); i < view->activations.size(); ++i) behaviors_.push_back(view->activations[i].name);
   if (view && world.steps() % engine::kStepsPerControl == 0) {
     Sample s{t, {}};
     for (const auto& a : view->activations) s.activation.push_back(a.degree);
@@ -213,8 +214,10 @@ void Recorder::finish() {
     const bool repeat = std::any_of(labelled.begin(), labelled.end(),
                                     [&](const auto& l) { return l.second == m.what && (l.first - q).norm() < 60; });
     if (repeat) continue;
+    // Events at the same place (a door seen closed, the replan it caused) stack downwards.
+    const auto stacked = std::count_if(labelled.begin(), labelled.end(), [&](const auto& l) { return (l.first - q).norm() < 12; });
     labelled.emplace_back(q, m.what);
-    font_.draw(img, static_cast<int>(q.x()) + 9, static_cast<int>(q.y()) - 6, m.what, 11, {10, 10, 10});
+    font_.draw(img, static_cast<int>(q.x()) + 9, static_cast<int>(q.y()) - 6 + 13 * static_cast<int>(stacked), m.what, 11, {10, 10, 10});
   }
   // Below the map: each behavior's activation over time (Fig. 10).
   const double t_end = samples_.empty() ? 1.0 : std::max(1.0, samples_.back().t);
