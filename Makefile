@@ -52,16 +52,18 @@ bench: build
 
 # The levels that pass today, over seeds 1..10 (longer than CI; run it before closing an
 # issue). Levels join the list as the issues that make them pass land.
-PASSING_LEVELS := levels/empty_room.json levels/corridor_follow.json levels/wander.json levels/door_offset.json
+PASSING_LEVELS := levels/empty_room.json levels/corridor_follow.json levels/wander.json levels/door_offset.json levels/room5.json levels/closed_door.json
 levels: build
 	$(EDI) batch $(PASSING_LEVELS) --seeds 1..10 --jobs $(JOBS) --out $(BUILD)/levels.jsonl
 
-# The pictures in the README: one frame and the summary of door_offset (Fig. 8).
+# The pictures in the README: a frame and the summary of door_offset (Fig. 8), the summary of room5 (Fig. 10).
 pictures: build
 	$(EDI) run levels/door_offset.json --record $(BUILD)/pictures --quiet
 	mkdir -p assets/readme
 	cp $(BUILD)/pictures/frames/frame_00100.png assets/readme/door_offset_frame.png
 	cp $(BUILD)/pictures/summary.png assets/readme/door_offset_summary.png
+	$(EDI) run levels/room5.json --record $(BUILD)/pictures-room5 --quiet
+	cp $(BUILD)/pictures-room5/summary.png assets/readme/room5_summary.png
 
 clean:
 	rm -rf $(BUILD) out
