@@ -30,7 +30,6 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       des_(space_) {
   view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;
   view_.estimate = odometry_.pose();
-  progress_at_ = odometry_.pose().position();
   if (!setup.task.plan_text.empty()) {
     install_plan(setup.task.plan_text);
     return;
@@ -88,7 +87,7 @@ void FuzzyMind::replan(double t) {
   const bool delivering = setup_.task.kind == TaskSpec::Kind::fetch && phase_ == Phase::delivering;
   search_.reset();
   step_reached_ = 0;
-  progress_at_ = here, progress_since_s_ = t;
+  progress_best_m_ = 1e9, progress_since_s_ = t;
   std::string text;
   try {
     task_plan_ = planner_->plan_task(setup_.map, topo_, here, setup_.task, delivering);
@@ -118,17 +117,29 @@ void FuzzyMind::monitor(double t) {
   const Plan* leg = current_leg();
   if (!planner_ || !leg || phase_ == Phase::waiting) return;
   // How far along the plan the robot has got: the furthest step that has been in charge.
+  const std::size_t was = step_reached_;
   for (std::size_t k = 0; k < leg->steps.size(); ++k)
     for (std::size_t i = 0; i < behaviors_.size(); ++i)
       if (behaviors_[i]->name() == leg->steps[k].behavior && plan_->activations()[i].context > 0.5) step_reached_ = std::max(step_reached_, k);
+  if (step_reached_ != was) progress_best_m_ = 1e9;
   // A door ahead on the route that the map believes open is seen closed (anchored as a
   // closed door). Not one being crossed: from inside a doorway its jambs fool the test.
   const Vec2 here = odometry_.pose().position();
   for (std::size_t k = step_reached_; k < leg->steps.size(); ++k) {
     const std::string& d = leg->steps[k].door;
     if (d.empty()) continue;
+    // In the doorway or past it (toward the area the crossing leads to), no more.
     const auto at = descriptors_.door_center(d);
-    if (k == step_reached_ && at && (*at - here).norm() < 0.8) continue;
+    const auto* beyond = descriptors_.place(leg->steps[k].target);
+    const DoorDescriptor* dd = descriptors_.door(d);
+    if (at && beyond && dd) {
+      Vec2 n{-std::sin(dd->wall_angle_rad), std::cos(dd->wall_angle_rad)};
+      const MapDoor* md = nullptr;
+      for (const auto& m : setup_.map.doors)
+        if (m.id == d) md = &m;
+      if (md && n.dot(beyond->map_center - md->at) < 0) n = -n;
+      if (n.dot(here - *at) > -0.35) continue;
+    }
     if (believed_open(d) && descriptors_.closed(d) > 0.5) {
       note("door " + d + " seen closed");
       topo_.set_door_state(d, DoorState::closed);
@@ -164,7 +175,11 @@ void FuzzyMind::monitor(double t) {
     }
   }
   // No progress: not 0.5 m from where it was for too long, short of the goal.
-  if ((here - progress_at_).norm() > 0.5 || predicate(leg->goal) > 0.5) progress_at_ = here, progress_since_s_ = t;
+  // Progress: a further step in charge, or half a metre closer to what the furthest one
+  // heads for. Pacing up and down in front of a closed door is none.
+  const PlanStep& cur = leg->steps[std::min(step_reached_, leg->steps.size() - 1)];
+  const double to_target = (step_target(cur, here) - here).norm();
+  if (to_target < progress_best_m_ - 0.5 || predicate(leg->goal) > 0.5) progress_best_m_ = to_target, progress_since_s_ = t;
   if (t - progress_since_s_ > kNoProgress_s) {
     // Blame the door the step in charge heads for or crosses, if any.
     std::string door;
@@ -267,6 +282,7 @@ void FuzzyMind::update_task_phase(const Perception& p) {
   } else if (phase_ == Phase::waiting && p.time_s - wait_started_s_ >= setup_.task.handoff_s + kHandoffMargin_s) {
     phase_ = Phase::delivering;
     step_reached_ = 0;
+    progress_best_m_ = 1e9, progress_since_s_ = p.time_s;
   }
 }
 

@@ -90,7 +90,7 @@ private:
   std::optional<Planner> planner_;
   TopologicalMap topo_;
   TaskPlan task_plan_;
-  Vec2 progress_at_{0, 0};
+  double progress_best_m_ = 1e9;  ///< closest the robot has come to the current step's target
   double progress_since_s_ = 0.0;
   struct Search {
     std::string door;
