@@ -13,7 +13,7 @@ namespace {
 PriorMap corridor_map() {
   PriorMap m;
   m.places.push_back({"Corr-1", PlaceKind::corridor, {0, 2.5, 20, 4.5}, 0.0});  // the map is 0.5 m off
-  m.doors.push_back({"D", {10, 4.5}, 0.9, 0.0, DoorState::open, true, {}});
+  m.doors.push_back({"D", {10, 4.5}, 0.9, 0.0, DoorState::open, true, {10, 4.5}, {10, 4.5}, {}});
   return m;
 }
 }  // namespace

@@ -91,7 +91,7 @@ TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[beha
 
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
   PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {}});  // a door in a wall along y
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});  // a door in a wall along y
   Descriptors desc(map);
   const SensingMemory none = memory_with({});
   Cross c(kDir, kSpace, "D");
