@@ -24,6 +24,7 @@ find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 # Warnings live on our targets only, never on third-party code.
 function(edi_target_warnings target)

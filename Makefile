@@ -8,7 +8,7 @@ EDI      := $(BUILD)/edi
 
 DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libvalijson-dev libcli11-dev \
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core \
+  libosmesa6-dev libpng-dev libdeflate-dev libfreetype-dev fonts-dejavu-core \
   catch2 libbenchmark-dev libfuzzylite-dev
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)

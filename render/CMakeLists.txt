@@ -1,5 +1,5 @@
 # edi_render: pictures of episodes. It only reads the world (edi_engine) and the mind's
-# state (edi_behaviors); it may use OSMesa, libpng and FreeType. Nothing depends on it but
+# state (edi_behaviors); it may use OSMesa, libpng, libdeflate and FreeType. Nothing depends on it but
 # the app and the tests.
 add_library(edi_render
   src/canvas.cpp
@@ -10,5 +10,5 @@ add_library(edi_render
 )
 target_include_directories(edi_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Link only OSMesa for GL: libOpenGL (glvnd) first makes glGetString return NULL.
-target_link_libraries(edi_render PUBLIC edi_engine PRIVATE PNG::PNG PkgConfig::OSMESA Freetype::Freetype)
+target_link_libraries(edi_render PUBLIC edi_engine PRIVATE PNG::PNG PkgConfig::LIBDEFLATE PkgConfig::OSMESA Freetype::Freetype)
 edi_target_warnings(edi_render)

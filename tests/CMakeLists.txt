@@ -51,9 +51,9 @@ catch_discover_tests(edi_tests
 
 if(EDI_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(edi_bench bench/bench_main.cpp bench/engine_bench.cpp bench/fuzzy_bench.cpp support/test_world.cpp support/fuzzylite_bridge.cpp)
+  add_executable(edi_bench bench/bench_main.cpp bench/engine_bench.cpp bench/fuzzy_bench.cpp bench/render_bench.cpp support/test_world.cpp support/fuzzylite_bridge.cpp)
   target_include_directories(edi_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(edi_bench PRIVATE EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(edi_bench PRIVATE edi_engine benchmark::benchmark PkgConfig::FUZZYLITE)
+  target_link_libraries(edi_bench PRIVATE edi_engine edi_render benchmark::benchmark PkgConfig::FUZZYLITE)
   edi_target_warnings(edi_bench)
 endif()

@@ -4,6 +4,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -47,13 +48,19 @@ void GlContext::make_current() {
   if (!glGetString(GL_VERSION)) throw RenderError("OpenGL is not available through OSMesa (is libGL linked before OSMesa?)");
 }
 
-Image GlContext::read() {
+Image GlContext::read(int image_width) {
+  Image img;
+  read_into(img, image_width);
+  return img;
+}
+
+void GlContext::read_into(Image& img, int image_width) {
   glFinish();
-  Image img(width_, height_);
+  const int w = std::max(image_width, width_);
+  if (img.width != w || img.height != height_ || img.rgba.size() != static_cast<std::size_t>(w) * height_ * 4) img = Image(w, height_);
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
   for (int y = 0; y < height_; ++y)  // OSMesa's first row is the bottom of the image
     std::memcpy(img.pixel(0, y), impl_->buffer.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
-  return img;
 }
 
 }  // namespace edi::render

@@ -2,7 +2,12 @@
 
 #include "edi/engine/atomic_file.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
+
+#include <algorithm>
+#include <memory>
+#include <vector>
 
 #include <csetjmp>
 #include <cstring>
@@ -10,11 +15,6 @@
 
 namespace edi::render {
 namespace {
-
-void on_write(png_structp png, png_bytep data, png_size_t n) {
-  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), n);
-}
-void on_flush(png_structp) {}
 
 struct Reader {
   const std::string* bytes;
@@ -36,27 +36,63 @@ void on_warning(png_structp, png_const_charp) {}
 
 }  // namespace
 
+// Writing: the PNG container is four chunks around one zlib stream, and the stream is where
+// the time goes. libdeflate compresses a whole buffer two to three times faster than zlib
+// at the same level (and libpng cannot take another compressor), so frames are framed here
+// and compressed by libdeflate; reading, and checking what was written, is libpng's.
+namespace {
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<char>((v >> s) & 0xff));
+}
+void put_chunk(std::string& out, const char type[4], const std::uint8_t* data, std::size_t n) {
+  put_u32(out, static_cast<std::uint32_t>(n));
+  const std::size_t at = out.size();
+  out.append(type, 4);
+  out.append(reinterpret_cast<const char*>(data), n);
+  put_u32(out, libdeflate_crc32(0, out.data() + at, n + 4));
+}
+struct Compressor {
+  libdeflate_compressor* c;
+  int level;
+  ~Compressor() { libdeflate_free_compressor(c); }
+};
+}  // namespace
+
 std::string encode_png(const Image& image, int zlib_level) {
-  std::string out;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, on_error, on_warning);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("png: " + g_png_error);
+  if (image.width <= 0 || image.height <= 0) throw std::runtime_error("png: empty image");
+  zlib_level = std::clamp(zlib_level, 0, 12);
+  // One compressor per thread and level: allocating one costs more than a small frame.
+  thread_local std::unique_ptr<Compressor> comp;
+  if (!comp || comp->level != zlib_level) {
+    comp.reset();
+    libdeflate_compressor* c = libdeflate_alloc_compressor(zlib_level);
+    if (!c) throw std::runtime_error("png: cannot allocate a compressor");
+    comp.reset(new Compressor{c, zlib_level});
   }
-  {
-    png_set_write_fn(png, &out, on_write, on_flush);
-    png_set_compression_level(png, zlib_level);
-    png_set_filter(png, 0, PNG_FILTER_NONE);  // flat colours: deflate finds the runs itself, faster than filtering
-    // Frames are opaque: write RGB, letting libpng drop the alpha byte (a quarter less to deflate).
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    png_set_filler(png, 0, PNG_FILLER_AFTER);
-    for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.pixel(0, y)));
-    png_write_end(png, nullptr);
+  // Scanlines: a filter byte (0, none: flat colours deflate well as they are) and RGB.
+  const auto w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
+  const std::size_t line = 1 + 3 * w;
+  thread_local std::vector<std::uint8_t> raw, z;  // reused: a frame is a megabyte
+  raw.resize(line * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    std::uint8_t* o = &raw[y * line];
+    *o++ = 0;
+    const std::uint8_t* p = image.pixel(0, static_cast<int>(y));
+    // RGBA to RGB four bytes at a time: each store's fourth byte is overwritten by the next.
+    for (std::size_t x = 0; x + 1 < w; ++x, p += 4, o += 3) std::memcpy(o, p, 4);
+    o[0] = p[0], o[1] = p[1], o[2] = p[2];
   }
-  png_destroy_write_struct(&png, &info);
+  z.resize(libdeflate_zlib_compress_bound(comp->c, raw.size()));
+  const std::size_t zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), z.data(), z.size());
+  if (zn == 0) throw std::runtime_error("png: compression failed");
+  std::string out("\x89PNG\r\n\x1a\n", 8);
+  std::uint8_t ihdr[13];
+  for (int i = 0; i < 4; ++i) ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
+  ihdr[8] = 8, ihdr[9] = 2, ihdr[10] = 0, ihdr[11] = 0, ihdr[12] = 0;  // 8-bit RGB, deflate, adaptive filtering, no interlace
+  out.reserve(8 + 25 + zn + 12 + 12);
+  put_chunk(out, "IHDR", ihdr, sizeof ihdr);
+  put_chunk(out, "IDAT", z.data(), zn);
+  put_chunk(out, "IEND", nullptr, 0);
   return out;
 }
 

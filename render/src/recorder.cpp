@@ -35,7 +35,10 @@ Recorder::Recorder(const engine::Level& level, RecorderDef def)
     : def_(std::move(def)), scene_(fit_view(level.size, def_.map_width)) {
   engine::ensure_directory(def_.dir);
   engine::ensure_directory((std::filesystem::path(def_.dir) / "frames").string());
-  encoder_ = std::thread([this] { encode_loop(); });
+  // The encoder threads (one: see kEncoders), each with its own font (FreeType faces are
+  // not thread-safe).
+  for (int k = 0; k < kEncoders; ++k) hud_fonts_.push_back(std::make_unique<Font>());
+  for (int k = 0; k < kEncoders; ++k) encoders_.emplace_back([this, k] { encode_loop(*hud_fonts_[static_cast<std::size_t>(k)]); });
 }
 
 Recorder::~Recorder() {
@@ -44,102 +47,121 @@ Recorder::~Recorder() {
     stopping_ = true;
   }
   cv_.notify_all();
-  if (encoder_.joinable()) encoder_.join();
+  for (auto& e : encoders_)
+    if (e.joinable()) e.join();
 }
 
-void Recorder::encode_loop() {
+void Recorder::encode_loop(Font& font) {
   std::unique_lock lock(mutex_);
   while (true) {
     cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
     if (queue_.empty()) return;
     auto job = std::move(queue_.front());
+    queue_.pop_front();
+    ++in_flight_;
     lock.unlock();
     try {
-      write_png(job.first, job.second);
+      draw_hud(job.image, job.hud, font);
+      write_png(job.path, job.image);
     } catch (...) {
       std::lock_guard error_lock(mutex_);
       if (!error_) error_ = std::current_exception();
     }
     lock.lock();
-    queue_.pop_front();  // popped after writing, so drain() knows when the last one is done
+    spare_.push_back(std::move(job.image));
+    --in_flight_;  // after writing, so drain() knows when the last one is done
     cv_.notify_all();
   }
 }
 
-void Recorder::enqueue(std::string path, Image img) {
+void Recorder::enqueue(Job job) {
   std::unique_lock lock(mutex_);
-  cv_.wait(lock, [&] { return queue_.size() < 8 || error_; });  // bound the memory in flight
+  cv_.wait(lock, [&] { return queue_.size() + in_flight_ < 8 || error_; });  // bound the memory in flight
   if (error_) std::rethrow_exception(error_);
-  queue_.emplace_back(std::move(path), std::move(img));
+  queue_.push_back(std::move(job));
   cv_.notify_all();
 }
 
 void Recorder::drain() {
   std::unique_lock lock(mutex_);
-  cv_.wait(lock, [&] { return queue_.empty(); });
+  cv_.wait(lock, [&] { return queue_.empty() && in_flight_ == 0; });
   if (error_) std::rethrow_exception(error_);
 }
 
-void Recorder::draw_hud(Image& img, const engine::World& world) {
-  const View& v = scene_.view();
-  const int x = v.map_width + 12;
-  fill_rect(img, v.map_width, 0, v.width, v.height, {30, 30, 34});
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "t = %.1f s", world.time_s());
-  font_.draw(img, x, 28, buf, 18, {240, 240, 240});
-  int y = 60;
+Recorder::Hud Recorder::hud_of(const engine::World& world) const {
+  Hud h;
+  h.t_s = world.time_s();
   if (const auto* view = mind_view(world)) {
-    font_.draw(img, x, y, "behaviors", 13, {170, 170, 180});
-    y += 8;
-    for (std::size_t i = 0; i < view->activations.size(); ++i) {
-      const auto& a = view->activations[i];
-      y += 22;
-      fill_rect(img, x, y - 12, x + 150, y + 2, {60, 60, 66});
-      fill_rect(img, x, y - 12, x + static_cast<int>(150 * a.degree), y + 2, behavior_color(i));
-      font_.draw(img, x + 4, y, a.name, 12, {255, 255, 255});
-    }
-    // The strongest context is the rule that is "in charge" now.
+    h.activations = view->activations;
+    // The strongest context is the rule that is "in charge" now: the plan's rule for that
+    // behavior, in the paper's notation.
     std::size_t top = 0;
     for (std::size_t i = 1; i < view->activations.size(); ++i)
       if (view->activations[i].degree > view->activations[top].degree) top = i;
     if (!view->activations.empty()) {
-      y += 32;
-      font_.draw(img, x, y, "active context rule:", 13, {170, 170, 180});
-      // The plan's rule for that behavior, in the paper's notation, wrapped to the panel.
-      std::string rule = "... THEN " + view->activations[top].name;
+      h.rule = "... THEN " + view->activations[top].name;
       const auto* host = world.minds.find(world.robot());
       if (const auto* fuzzy = host ? dynamic_cast<const behaviors::FuzzyMind*>(host->mind.get()) : nullptr) {
         const auto& cxt = fuzzy->plan().context();
         for (const auto& r : cxt.rules())
-          if (r.behavior == view->activations[top].name) rule = "IF " + r.antecedent.to_string(cxt.predicate_names()) + " THEN " + r.behavior;
+          if (r.behavior == view->activations[top].name) h.rule = "IF " + r.antecedent.to_string(cxt.predicate_names()) + " THEN " + r.behavior;
       }
-      std::string line;
-      std::istringstream words(rule);
-      for (std::string w; words >> w;) {
-        if (line.size() + w.size() > 30) {
-          y += 16;
-          font_.draw(img, x, y, line, 12, {255, 255, 255});
-          line.clear();
-        }
-        line += (line.empty() ? "" : " ") + w;
-      }
-      y += 16;
-      font_.draw(img, x, y, line, 12, {255, 255, 255});
     }
   }
   if (const auto* cup = world.cups.find(world.robot())) {
+    h.cup = true;
+    h.coffee_c = cup->temperature_c, h.filled = cup->filled, h.spilled_ml = cup->spilled_ml;
+    h.slosh = std::min(1.0, cup->wave_m / cup->def.freeboard_m);
+  }
+  return h;
+}
+
+void Recorder::draw_hud(Image& img, const Hud& h, Font& font) const {
+  const View& v = scene_.view();
+  const int x = v.map_width + 12;
+  fill_rect(img, v.map_width, 0, v.width, v.height, {30, 30, 34});
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "t = %.1f s", h.t_s);
+  font.draw(img, x, 28, buf, 18, {240, 240, 240});
+  int y = 60;
+  if (!h.activations.empty()) {
+    font.draw(img, x, y, "behaviors", 13, {170, 170, 180});
+    y += 8;
+    for (std::size_t i = 0; i < h.activations.size(); ++i) {
+      const auto& a = h.activations[i];
+      y += 22;
+      fill_rect(img, x, y - 12, x + 150, y + 2, {60, 60, 66});
+      fill_rect(img, x, y - 12, x + static_cast<int>(150 * a.degree), y + 2, behavior_color(i));
+      font.draw(img, x + 4, y, a.name, 12, {255, 255, 255});
+    }
+    y += 32;
+    font.draw(img, x, y, "active context rule:", 13, {170, 170, 180});
+    // Wrapped to the panel.
+    std::string line;
+    std::istringstream words(h.rule);
+    for (std::string w; words >> w;) {
+      if (line.size() + w.size() > 26) {
+        y += 16;
+        font.draw(img, x, y, line, 12, {255, 255, 255});
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + w;
+    }
+    y += 16;
+    font.draw(img, x, y, line, 12, {255, 255, 255});
+  }
+  if (h.cup) {
     y += 40;
-    std::snprintf(buf, sizeof buf, "coffee %.1f C%s", cup->temperature_c, cup->filled ? "" : " (empty)");
-    font_.draw(img, x, y, buf, 14, {240, 240, 240});
+    std::snprintf(buf, sizeof buf, "coffee %.1f C%s", h.coffee_c, h.filled ? "" : " (empty)");
+    font.draw(img, x, y, buf, 14, {240, 240, 240});
     y += 10;
-    const double slosh = std::min(1.0, cup->wave_m / cup->def.freeboard_m);
     fill_rect(img, x, y, x + 150, y + 12, {60, 60, 66});
-    fill_rect(img, x, y, x + static_cast<int>(150 * slosh), y + 12, slosh > 0.8 ? Rgb8{214, 39, 40} : Rgb8{44, 160, 44});
+    fill_rect(img, x, y, x + static_cast<int>(150 * h.slosh), y + 12, h.slosh > 0.8 ? Rgb8{214, 39, 40} : Rgb8{44, 160, 44});
     y += 26;
-    font_.draw(img, x, y, "slosh / freeboard", 11, {170, 170, 180});
-    if (cup->spilled_ml > 0) {
-      std::snprintf(buf, sizeof buf, "spilled %.1f ml", cup->spilled_ml);
-      font_.draw(img, x, y + 18, buf, 13, {255, 120, 120});
+    font.draw(img, x, y, "slosh / freeboard", 11, {170, 170, 180});
+    if (h.spilled_ml > 0) {
+      std::snprintf(buf, sizeof buf, "spilled %.1f ml", h.spilled_ml);
+      font.draw(img, x, y + 18, buf, 13, {255, 120, 120});
     }
   }
 }
@@ -178,9 +200,14 @@ void Recorder::observe(const engine::World& world) {
     next_frame_s_ += 1.0 / def_.fps;
     Overlay o;
     o.trail = &trail_;
-    Image img = scene_.draw(world, o);
-    draw_hud(img, world);
-    enqueue((std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img));
+    Image img;
+    {
+      std::lock_guard lock(mutex_);
+      if (!spare_.empty()) img = std::move(spare_.back()), spare_.pop_back();
+    }
+    scene_.draw_into(img, world, o);
+    // The HUD is drawn on the encoder's thread, from a snapshot: the simulation goes on.
+    enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img), hud_of(world)});
   }
 }
 

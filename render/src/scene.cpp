@@ -2,6 +2,7 @@
 
 #include "edi/behaviors/fuzzy_mind.hpp"
 #include "edi/engine/level_geometry.hpp"
+#include "edi/render/canvas.hpp"
 
 #include <GL/gl.h>
 
@@ -11,7 +12,14 @@
 namespace edi::render {
 namespace {
 
-void color(const Rgba& c) { glColor4f(c[0], c[1], c[2], c[3]); }
+// Blending only what is translucent: llvmpipe blends every fragment it is asked to, and
+// opaque fills (floor, walls) are most of a frame.
+void color(const Rgba& c) {
+  if (c[3] < 1.0f) glEnable(GL_BLEND);
+  else glDisable(GL_BLEND);
+  glColor4f(c[0], c[1], c[2], c[3]);
+}
+void color(float r, float g, float b, float a) { color(Rgba{r, g, b, a}); }
 
 void quad(const Vec2& center, const Vec2& size, double angle) {
   const Vec2 hx = rotate({size.x() / 2, 0}, angle), hy = rotate({0, size.y() / 2}, angle);
@@ -80,45 +88,35 @@ View fit_view(const Vec2& size_m, int map_width, int hud_width) {
   return v;
 }
 
-SceneRenderer::SceneRenderer(View view) : view_(view), gl_(view.width, view.height) {}
+// The GL frame is the map only: the HUD panel right of it is painted on the CPU, so
+// llvmpipe neither clears nor reads it back.
+SceneRenderer::SceneRenderer(View view) : view_(view), gl_(view.map_width, view.height) {}
 
-SceneRenderer::~SceneRenderer() {
-  if (grid_texture_) {
-    gl_.make_current();
-    glDeleteTextures(1, &grid_texture_);
-  }
-}
-
-unsigned SceneRenderer::grid_texture() {
-  if (!grid_texture_) {
-    glGenTextures(1, &grid_texture_);
-    glBindTexture(GL_TEXTURE_2D, grid_texture_);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  }
-  return grid_texture_;
-}
+SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::begin_frame() {
   gl_.make_current();
-  glViewport(0, 0, view_.width, view_.height);
+  glViewport(0, 0, view_.map_width, view_.height);
   glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
-  glClear(GL_COLOR_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(view_.x0_m, view_.x0_m + view_.width / view_.px_per_m, view_.y0_m, view_.y0_m + view_.height / view_.px_per_m, -1, 1);
+  glOrtho(view_.x0_m, view_.x0_m + view_.map_width / view_.px_per_m, view_.y0_m, view_.y0_m + view_.height / view_.px_per_m, -1, 1);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
-  glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
 void SceneRenderer::draw_world(const engine::World& world) {
   const engine::Level& L = world.level();
-  color(kFloor);
-  quad(L.size / 2, L.size, 0);
+  // The floor is most of the picture: clear to it, and paint the margins around it.
+  glClearColor(kFloor[0], kFloor[1], kFloor[2], 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  color(kBackground);
+  const double w = view_.map_width / view_.px_per_m, h = view_.height / view_.px_per_m, x0 = view_.x0_m, y0 = view_.y0_m;
+  quad({(x0 + 0) / 2, y0 + h / 2}, {-x0, h}, 0);                                          // left of the floor
+  quad({(L.size.x() + x0 + w) / 2, y0 + h / 2}, {x0 + w - L.size.x(), h}, 0);              // right
+  quad({L.size.x() / 2, (y0 + 0) / 2}, {L.size.x(), -y0}, 0);                             // below
+  quad({L.size.x() / 2, (L.size.y() + y0 + h) / 2}, {L.size.x(), y0 + h - L.size.y()}, 0);  // above
   color(kWet);
   for (const auto& z : world.zones) quad(z.def.rect.center(), {z.def.rect.width(), z.def.rect.height()}, 0);
   for (std::size_t i = 0; i < world.bodies.size(); ++i) {
@@ -141,45 +139,37 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
   const auto* fuzzy = host ? dynamic_cast<const behaviors::FuzzyMind*>(host->mind.get()) : nullptr;
   if (overlay.mind && fuzzy) {
     // The occupancy grid, faintly, in the mind's frame (drawn as if that were the world's):
-    // one texture on one quad, not a quad per cell.
+    // the occupied cells, a few hundred, as one batch of quads. (A texture over the whole
+    // grid cost llvmpipe a blended fragment per pixel of 10 m square, mostly empty.)
     const auto& g = fuzzy->grid();
     const int n = g.def().cells;
-    std::vector<unsigned char> texels(static_cast<std::size_t>(n) * n * 4);
-    for (std::size_t k = 0; k < g.cells().size(); ++k) {
-      const float v = g.cells()[k];
-      texels[4 * k] = 51, texels[4 * k + 1] = 51, texels[4 * k + 2] = 77;
-      texels[4 * k + 3] = static_cast<unsigned char>(v < 0.15f ? 0 : std::lround(255 * 0.35f * v));
-    }
-    glBindTexture(GL_TEXTURE_2D, grid_texture());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-    glEnable(GL_TEXTURE_2D);
-    glColor4f(1, 1, 1, 1);
-    const Vec2 o = g.origin(), e = o + Vec2(n * g.def().cell_m, n * g.def().cell_m);
+    const double cm = g.def().cell_m;
+    const Vec2 o = g.origin();
+    glEnable(GL_BLEND);
     glBegin(GL_QUADS);
-    glTexCoord2f(0, 0), glVertex2d(o.x(), o.y());
-    glTexCoord2f(1, 0), glVertex2d(e.x(), o.y());
-    glTexCoord2f(1, 1), glVertex2d(e.x(), e.y());
-    glTexCoord2f(0, 1), glVertex2d(o.x(), e.y());
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const float v = g.cells()[static_cast<std::size_t>(j) * n + i];
+        if (v < 0.15f) continue;
+        glColor4f(0.2f, 0.2f, 0.3f, 0.35f * v);
+        const double x = o.x() + i * cm, y = o.y() + j * cm;
+        glVertex2d(x, y), glVertex2d(x + cm, y), glVertex2d(x + cm, y + cm), glVertex2d(x, y + cm);
+      }
     glEnd();
-    glDisable(GL_TEXTURE_2D);
   }
-  // The trajectory, one dot a second (Fig. 6).
-  glColor4f(0.1f, 0.1f, 0.1f, 0.8f);
-  if (overlay.trail)
-    for (const Vec2& p : *overlay.trail) disc(p, 0.04, 8);
   if (overlay.sonar) {
     const auto& s = world.sonars.get(world.robot());
     for (const auto& r : s.latest) {
       const Vec2 mount = truth.position() + rotate({r.mount_x_m, r.mount_y_m}, truth.theta_rad);
       const double a = truth.theta_rad + r.angle_rad, half = s.def.cone_rad / 2;
-      glColor4f(1.0f, 0.85f, 0.2f, r.has_echo() ? 0.18f : 0.07f);
+      color(1.0f, 0.85f, 0.2f, r.has_echo() ? 0.18f : 0.07f);
       glBegin(GL_TRIANGLES);
       glVertex2d(mount.x(), mount.y());
       glVertex2d(mount.x() + r.range_m * std::cos(a - half), mount.y() + r.range_m * std::sin(a - half));
       glVertex2d(mount.x() + r.range_m * std::cos(a + half), mount.y() + r.range_m * std::sin(a + half));
       glEnd();
       if (r.has_echo()) {
-        glColor4f(0.85f, 0.1f, 0.1f, 1);
+        color(0.85f, 0.1f, 0.1f, 1);
         disc(mount + r.range_m * Vec2(std::cos(a), std::sin(a)), 0.035, 8);
       }
     }
@@ -191,7 +181,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
       const Vec2 dir{std::cos(c.axis_rad), std::sin(c.axis_rad)}, n{-dir.y(), dir.x()};
       const double half_len = std::max(c.area.width(), c.area.height()) / 2;
       const Vec2 mid = c.point + dir * dir.dot(c.area.center() - c.point);
-      glColor4f(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(c.anchor.degree));
+      color(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(c.anchor.degree));
       for (double side : {-1.0, 1.0}) {
         const Vec2 edge = mid + side * n * (c.width_m / 2);
         segment(edge - dir * half_len, edge + dir * half_len, 2);
@@ -199,14 +189,14 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     }
     for (const auto& d : fuzzy->descriptors().doors()) {
       const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, n{-dir.y(), dir.x()};
-      glColor4f(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(d.anchor.degree));
+      color(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(d.anchor.degree));
       for (double side : {-1.0, 1.0}) {
         const Vec2 jamb = d.center + side * dir * (d.width_m / 2);
         segment(jamb - n * 0.3, jamb + n * 0.3, 2);
       }
     }
     // Walls it perceives now, placed through its own pose estimate.
-    glColor4f(0.0f, 0.6f, 0.9f, 0.9f);
+    color(0.0f, 0.6f, 0.9f, 0.9f);
     for (const auto& w : fuzzy->percepts().walls)
       segment(est.position() + rotate(w.a, est.theta_rad), est.position() + rotate(w.b, est.theta_rad), 3);
   }
@@ -214,15 +204,33 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
   // Edi: purple, with its heading.
   color(kEdi);
   disc(truth.position(), world.level().robot.radius_m);
-  glColor4f(1, 1, 1, 1);
+  color(1, 1, 1, 1);
   segment(truth.position(), truth.position() + rotate({world.level().robot.radius_m, 0}, truth.theta_rad), 3);
 }
 
 Image SceneRenderer::draw(const engine::World& world, const Overlay& overlay) {
+  Image img;
+  draw_into(img, world, overlay);
+  return img;
+}
+
+void SceneRenderer::draw_into(Image& img, const engine::World& world, const Overlay& overlay) {
   begin_frame();
   draw_world(world);
   draw_mind(world, overlay);
-  return gl_.read();
+  gl_.read_into(img, view_.width);
+  // The trajectory, one dot a second (Fig. 6), a few pixels each: painted on the read-back
+  // image, where a dot costs a few pixel writes instead of llvmpipe's setup of a primitive,
+  // which late in a long episode (900 dots) doubled the cost of a frame.
+  if (overlay.trail) {
+    const Vec2 robot = world.robot_pose().position();
+    const double r = world.level().robot.radius_m;
+    for (const Vec2& p : *overlay.trail)
+      if ((p - robot).norm() > r) {
+        const Vec2 q = view_.to_pixel(p);
+        fill_disc(img, q.x(), q.y(), std::max(1.2, 0.04 * view_.px_per_m), {26, 26, 26}, 0.8);
+      }
+  }
 }
 
 Image SceneRenderer::draw_level(const engine::World& world, const behaviors::PriorMap& map) {
@@ -231,7 +239,7 @@ Image SceneRenderer::draw_level(const engine::World& world, const behaviors::Pri
   color(kEdi);
   const Pose2 r = world.robot_pose();
   disc(r.position(), world.level().robot.radius_m);
-  glColor4f(1, 1, 1, 1);
+  color(1, 1, 1, 1);
   segment(r.position(), r.position() + rotate({world.level().robot.radius_m, 0}, r.theta_rad), 3);
   // The prior map, dashed, where it differs from the truth.
   color(kMap);
@@ -259,11 +267,11 @@ Image SceneRenderer::draw_level(const engine::World& world, const behaviors::Pri
     dashed(a - n * 0.15, b - n * 0.15, 0.1, 2);
   }
   for (const auto& f : map.furniture) {
-    glColor4f(kMap[0], kMap[1], kMap[2], 0.3f);
+    color(kMap[0], kMap[1], kMap[2], 0.3f);
     if (f.circle) disc(f.center, f.radius_m);
     else quad(f.center, f.size, f.angle_rad);
   }
-  return gl_.read();
+  return gl_.read(view_.width);
 }
 
 }  // namespace edi::render

@@ -32,8 +32,12 @@ public:
   [[nodiscard]] int height() const { return height_; }
   /// Makes this context current on the calling thread.
   void make_current();
-  /// Finishes drawing and copies the frame out, flipping it so the top row comes first.
-  [[nodiscard]] Image read();
+  /// Finishes drawing and copies the frame out, flipping it so the top row comes first,
+  /// into the left of an image `image_width` wide (0: as wide as the context; the rest
+  /// is left black, for a panel drawn on the CPU).
+  [[nodiscard]] Image read(int image_width = 0);
+  /// The same into `out`, reusing its memory when it has the size already.
+  void read_into(Image& out, int image_width = 0);
 
 private:
   struct Impl;

@@ -20,7 +20,8 @@ struct Image {
   [[nodiscard]] const std::uint8_t* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
-/// Encodes to an RGB PNG (the alpha channel is dropped: frames are opaque). `zlib_level` 0..9.
+/// Encodes to an RGB PNG (the alpha channel is dropped: frames are opaque). `zlib_level`
+/// is libdeflate's, 0..12 (1: fastest that compresses; 9 and up: smallest).
 [[nodiscard]] std::string encode_png(const Image& image, int zlib_level = 1);
 /// Decodes PNG bytes (tests, tools). Throws std::runtime_error on a bad stream.
 [[nodiscard]] Image decode_png(const std::string& bytes);

@@ -14,6 +14,7 @@
 #include <exception>
 #include <mutex>
 #include <string>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -40,10 +41,18 @@ public:
   void finish();
   [[nodiscard]] int frames_written() const { return frames_; }
 
-  /// The HUD: time, activation bars, the active context rule, the coffee.
-  void draw_hud(Image& img, const engine::World& world);
-
 private:
+  /// What the HUD shows, taken from the world on the simulation's thread.
+  struct Hud {
+    double t_s = 0;
+    std::vector<behaviors::Activation> activations;
+    std::string rule;  ///< the active context rule
+    bool cup = false, filled = false;
+    double coffee_c = 0, slosh = 0, spilled_ml = 0;
+  };
+  [[nodiscard]] Hud hud_of(const engine::World& world) const;
+  /// The HUD: time, activation bars, the active context rule, the coffee.
+  void draw_hud(Image& img, const Hud& hud, Font& font) const;
   struct Sample {
     double t;
     std::vector<double> activation;
@@ -66,16 +75,26 @@ private:
   int frames_ = 0;
   double next_frame_s_ = 0.0, next_dot_s_ = 0.0;
 
-  // PNG encoding runs on its own thread, so that zlib does not hold up the simulation.
-  void encode_loop();
-  void enqueue(std::string path, Image img);
+  // The HUD and the PNG encoding run on a thread of their own, so that they do not hold up
+  // the simulation. The font is used there only (and in finish(), once that thread idles).
+  static constexpr int kEncoders = 1;  ///< on two cores, a second encoder only thrashes (measured: 3.8x against 2.9x)
+  void encode_loop(Font& font);
+  struct Job {
+    std::string path;
+    Image image;
+    Hud hud;
+  };
+  void enqueue(Job job);
   void drain();
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::deque<std::pair<std::string, Image>> queue_;
+  std::deque<Job> queue_;
+  int in_flight_ = 0;  ///< jobs taken off the queue and not yet written
+  std::vector<Image> spare_;  ///< frames written, handed back for the next ones
   bool stopping_ = false;
   std::exception_ptr error_;
-  std::thread encoder_;
+  std::vector<std::unique_ptr<Font>> hud_fonts_;
+  std::vector<std::thread> encoders_;
 };
 
 /// A colour per behavior index, distinct for the first ten.

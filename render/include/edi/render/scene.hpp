@@ -45,6 +45,8 @@ public:
   [[nodiscard]] const View& view() const { return view_; }
   /// The world now, with the mind's state over it.
   [[nodiscard]] Image draw(const engine::World& world, const Overlay& overlay);
+  /// The same into `out` (a recycled frame: no allocation, no page faults).
+  void draw_into(Image& out, const engine::World& world, const Overlay& overlay);
   /// A still of a level for authors: the true world at t = 0, with the robot's prior map
   /// drawn dashed where it differs.
   [[nodiscard]] Image draw_level(const engine::World& world, const behaviors::PriorMap& map);
@@ -59,10 +61,8 @@ private:
   void begin_frame();
   void draw_world(const engine::World& world);
   void draw_mind(const engine::World& world, const Overlay& overlay);
-  unsigned grid_texture();
   View view_;
   GlContext gl_;
-  unsigned grid_texture_ = 0;
 };
 
 }  // namespace edi::render
