@@ -6,6 +6,7 @@ add_library(edi_behaviors
   src/features.cpp
   src/fuzzy_behaviors.cpp
   src/fuzzy_mind.cpp
+  src/localization.cpp
   src/planner.cpp
   src/schema.cpp
   src/sensing_memory.cpp

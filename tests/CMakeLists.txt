@@ -16,6 +16,7 @@ add_executable(edi_tests
   behaviors/fuzzy_set_test.cpp
   behaviors/fuzzylite_oracle_test.cpp
   behaviors/reactive_wanderer_test.cpp
+  behaviors/localization_test.cpp
   behaviors/planner_test.cpp
   behaviors/plan_levels_test.cpp
   behaviors/rule_parser_test.cpp

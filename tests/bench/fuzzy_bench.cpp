@@ -89,3 +89,86 @@ static void BM_Fuzzylite_KeepOffCross(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Fuzzylite_KeepOffCross)->Arg(100)->Arg(1000);
+
+// One fuzzy self-localization update, grid variant, on a 40 x 25 m office with 0.1 m cells:
+// dead reckoning, then three wall percepts and a door matched against the map and fused.
+#include "edi/behaviors/localization.hpp"
+
+namespace {
+edi::behaviors::PriorMap office_40x25() {
+  using namespace edi::behaviors;
+  PriorMap m;
+  m.size = {40, 25};
+  m.walls.push_back({{0, 0}, {40, 0}, 0.15});
+  m.walls.push_back({{0, 25}, {40, 25}, 0.15});
+  m.walls.push_back({{0, 0}, {0, 25}, 0.15});
+  m.walls.push_back({{40, 0}, {40, 25}, 0.15});
+  for (int k = 1; k < 5; ++k) {  // corridors every 5 m, rooms between
+    m.walls.push_back({{0, 5.0 * k}, {40, 5.0 * k}, 0.15});
+    m.walls.push_back({{0, 5.0 * k + 2.4}, {40, 5.0 * k + 2.4}, 0.15});
+  }
+  for (int k = 1; k < 8; ++k) m.walls.push_back({{5.0 * k, 0}, {5.0 * k, 25}, 0.15});
+  for (int k = 0; k < 8; ++k) {
+    MapDoor d;
+    d.id = "D" + std::to_string(k), d.at = {5.0 * k + 2.5, 7.4}, d.wall_angle_rad = 0;
+    m.doors.push_back(d);
+  }
+  return m;
+}
+// What the robot at (x, 6.2) heading +x in the corridor y 5..7.4 perceives: both walls, and
+// the door D2 (at x = 12.5) when it is within 2 m.
+edi::behaviors::Percepts corridor_percepts(double x) {
+  using namespace edi::behaviors;
+  Percepts p;
+  WallPercept right;
+  right.angle_rad = 0, right.rho_m = -1.2, right.a = {-2, -1.2}, right.b = {2, -1.2};
+  WallPercept left = right;
+  left.rho_m = 1.2, left.a = {-2, 1.2}, left.b = {2, 1.2};
+  p.walls = {right, left};
+  if (std::abs(12.5 - x) < 2) p.doors.push_back({{12.5 - x, 1.2}, 0.0, 0.9});
+  return p;
+}
+}  // namespace
+
+// A cycle of a robot driving up and down the corridor past a door: dead reckoning, two wall
+// percepts and (near the door) a door percept, matched and fused.
+static void BM_GridLocalizationUpdate(benchmark::State& state) {
+  using namespace edi::behaviors;
+  LocalizationDef def;
+  def.cell_m = 0.1;
+  Belief b;
+  b.kind = Belief::Kind::uncertain;
+  b.pose = {11, 6.2, 0}, b.sigma_x_m = 1.0, b.sigma_y_m = 0.3, b.sigma_theta_rad = 0.1;
+  GridLocation g(ApproximateMap::from(office_40x25(), 0.1), b, def);
+  double x = 11, v = 0.03;
+  for (auto _ : state) {
+    if (x > 14 || x < 10) v = -v;  // turn round (the robot reverses; heading kept)
+    x += v;
+    g.predict({v, 0, 0});
+    g.observe(corridor_percepts(x));
+    benchmark::DoNotOptimize(g.estimate());
+  }
+  state.counters["cells"] = g.nx() * g.ny();
+  state.counters["active"] = g.active_cells();
+}
+BENCHMARK(BM_GridLocalizationUpdate)->Unit(benchmark::kMicrosecond);
+
+// The worst case: the first update from total ignorance, over the whole floor.
+static void BM_GridLocalizationFromIgnorance(benchmark::State& state) {
+  using namespace edi::behaviors;
+  LocalizationDef def;
+  def.cell_m = 0.1;
+  Belief b;
+  b.kind = Belief::Kind::ignorance;
+  const ApproximateMap map = ApproximateMap::from(office_40x25(), 0.1);
+  const Percepts p = corridor_percepts(12);
+  for (auto _ : state) {
+    state.PauseTiming();
+    GridLocation g(map, b, def);
+    state.ResumeTiming();
+    g.predict({0.03, 0, 0});
+    g.observe(p);
+    benchmark::DoNotOptimize(g.estimate());
+  }
+}
+BENCHMARK(BM_GridLocalizationFromIgnorance)->Unit(benchmark::kMillisecond);

@@ -1,0 +1,481 @@
+#include "edi/behaviors/localization.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace edi::behaviors {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// 1 within `core`, falling linearly to 0.1 at core + slope, 0 beyond (the caller floors it).
+double band(double e, double core, double slope) {
+  if (e <= core) return 1.0;
+  if (e >= core + slope) return 0.0;
+  return 1.0 - 0.9 * (e - core) / slope;
+}
+
+// Heading compatibility: 1 within the core, down to 0 over the support.
+double heading_fit(double diff, double core, double support) {
+  diff = std::abs(diff);
+  if (diff <= core) return 1.0;
+  if (diff >= core + support) return 0.0;
+  return 1.0 - (diff - core) / support;
+}
+
+}  // namespace
+
+ApproximateMap ApproximateMap::from(const PriorMap& map, double uncertainty_m) {
+  ApproximateMap m;
+  m.size = map.size;
+  m.uncertainty_m = uncertainty_m;
+  for (const auto& w : map.walls) {
+    const Vec2 d = w.b - w.a;
+    if (d.norm() < 0.3) continue;
+    m.walls.push_back({w.a, w.b, std::atan2(d.y(), d.x())});
+  }
+  for (const auto& d : map.doors)
+    if (d.position_known) m.doors.push_back({d.id, d.at, d.wall_angle_rad});
+  return m;
+}
+
+std::unique_ptr<FuzzyLocation> make_location(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def) {
+  switch (def.kind) {
+    case LocalizationDef::Kind::grid: return std::make_unique<GridLocation>(map, belief, def);
+    case LocalizationDef::Kind::triangular: return std::make_unique<TriangularLocation>(map, belief, def);
+    case LocalizationDef::Kind::none: break;
+  }
+  return nullptr;
+}
+
+// ---------------------------------------------------------------- the grid
+
+GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def) : map_(map), def_(def) {
+  origin_ = {-1.0, -1.0};  // a metre of margin round the floor
+  nx_ = std::max(1, static_cast<int>(std::ceil((map.size.x() + 2.0) / def_.cell_m)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((map.size.y() + 2.0) / def_.cell_m)));
+  const std::size_t n = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  h_.assign(n, 0.0f), th_.assign(n, static_cast<float>(belief.pose.theta_rad)), tw_.assign(n, 0.0f);
+  if (belief.kind == Belief::Kind::ignorance) {
+    set_vacuous();
+  } else {
+    // Imprecise (Fig. 11c): possible throughout the declared extent, then falling off over
+    // a cell and a half; an exact belief is the cells about the pose.
+    const double ex = belief.kind == Belief::Kind::exact ? 0.0 : belief.sigma_x_m;
+    const double ey = belief.kind == Belief::Kind::exact ? 0.0 : belief.sigma_y_m;
+    const double et = belief.kind == Belief::Kind::exact ? deg_to_rad(2.0) : std::max(deg_to_rad(2.0), belief.sigma_theta_rad);
+    const double fall = 1.5 * def_.cell_m;
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const Vec2 c = cell_center(i, j);
+        const double u = std::max(0.0, std::abs(c.x() - belief.pose.x_m) - ex), v = std::max(0.0, std::abs(c.y() - belief.pose.y_m) - ey);
+        const double mu = std::max(0.0, 1.0 - std::max(u, v) / fall);
+        h_[idx(i, j)] = static_cast<float>(std::max(def_.bias, mu));
+        tw_[idx(i, j)] = static_cast<float>(et);
+      }
+    const float top = *std::max_element(h_.begin(), h_.end());
+    for (auto& v : h_) v = std::max(static_cast<float>(def_.bias), v / top);
+    act_ = full();
+    recompute_box();
+  }
+  update_estimate();
+}
+
+void GridLocation::set_vacuous() {
+  std::fill(h_.begin(), h_.end(), 1.0f);
+  std::fill(th_.begin(), th_.end(), 0.0f);
+  std::fill(tw_.begin(), tw_.end(), static_cast<float>(kPi));
+  act_ = full();
+}
+
+GridLocation::Localizer GridLocation::blank_localizer(float floor) const { return blank_localizer(floor, full()); }
+
+GridLocation::Localizer GridLocation::blank_localizer(float floor, const Box& box) const {
+  Localizer l;
+  l.box = box;
+  const auto n = static_cast<std::size_t>(std::max(0, box.width())) * static_cast<std::size_t>(std::max(0, box.height()));
+  l.h.assign(n, floor);
+  l.theta.assign(n, 0.0f);
+  l.floor = floor;
+  return l;
+}
+
+void GridLocation::recompute_box() {
+  // Cells all but impossible (under 0.05) are taken as impossible: the box holds the rest.
+  const auto bias = static_cast<float>(def_.bias);
+  Box b{nx_, -1, ny_, -1};
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) {
+      float& v = h_[idx(i, j)];
+      if (v < 0.05f) v = std::min(v, bias);
+      if (v > bias * 1.001f) b.i0 = std::min(b.i0, i), b.i1 = std::max(b.i1, i), b.j0 = std::min(b.j0, j), b.j1 = std::max(b.j1, j);
+    }
+  if (b.i1 < 0) b = {act_.i0, act_.i0, act_.j0, act_.j0};  // nothing above the bias: keep a cell
+  act_ = b;
+}
+
+void GridLocation::shift(int di, int dj) {
+  if (di == 0 && dj == 0) return;
+  // Move the active box's contents; what it leaves behind falls to the bias.
+  const Box from = act_;
+  std::vector<float> h, th, tw;
+  for (int j = from.j0; j <= from.j1; ++j)
+    for (int i = from.i0; i <= from.i1; ++i) {
+      const std::size_t q = idx(i, j);
+      h.push_back(h_[q]), th.push_back(th_[q]), tw.push_back(tw_[q]);
+      h_[q] = static_cast<float>(def_.bias);
+    }
+  Box to{nx_, -1, ny_, -1};
+  std::size_t k = 0;
+  for (int j = from.j0; j <= from.j1; ++j)
+    for (int i = from.i0; i <= from.i1; ++i, ++k) {
+      const int u = i + di, v = j + dj;
+      if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
+      const std::size_t q = idx(u, v);
+      h_[q] = h[k], th_[q] = th[k], tw_[q] = tw[k];
+      to.i0 = std::min(to.i0, u), to.i1 = std::max(to.i1, u), to.j0 = std::min(to.j0, v), to.j1 = std::max(to.j1, v);
+    }
+  act_ = to.i1 < 0 ? Box{0, 0, 0, 0} : to;
+}
+
+void GridLocation::dilate(float w) {
+  // Max-product with a 3x3 kernel: a cell becomes possible if a neighbour was, a little less.
+  const Box b = grown(act_, 1);
+  std::vector<float> src;
+  src.reserve(static_cast<std::size_t>(b.width()) * static_cast<std::size_t>(b.height()));
+  for (int j = b.j0; j <= b.j1; ++j)
+    for (int i = b.i0; i <= b.i1; ++i) src.push_back(h_[idx(i, j)]);
+  auto at = [&](int i, int j) { return src[static_cast<std::size_t>(j - b.j0) * static_cast<std::size_t>(b.width()) + static_cast<std::size_t>(i - b.i0)]; };
+  for (int j = b.j0; j <= b.j1; ++j)
+    for (int i = b.i0; i <= b.i1; ++i) {
+      float best = at(i, j);
+      int fi = i, fj = j;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int u = i + di, v = j + dj;
+          if ((di == 0 && dj == 0) || !b.contains(u, v)) continue;
+          const float val = at(u, v) * w;
+          if (val > best) best = val, fi = u, fj = v;
+        }
+      if (fi != i || fj != j) h_[idx(i, j)] = best, th_[idx(i, j)] = th_[idx(fi, fj)], tw_[idx(i, j)] = tw_[idx(fi, fj)];
+    }
+  act_ = b;
+}
+
+void GridLocation::predict(const OdometryIncrement& inc) {
+  const double d = std::hypot(inc.dx_m, inc.dy_m);
+  if (estimate_.vacuous || estimate_.half_theta_rad > kPi / 4) {
+    // Which way it moved is unknown: every cell within reach stays possible.
+    travel_m_ += d;
+  } else {
+    carry_ += rotate({inc.dx_m, inc.dy_m}, estimate_.pose.theta_rad + inc.dtheta_rad / 2);
+    const int di = static_cast<int>(std::trunc(carry_.x() / def_.cell_m)), dj = static_cast<int>(std::trunc(carry_.y() / def_.cell_m));
+    carry_ -= Vec2(di, dj) * def_.cell_m;
+    shift(di, dj);
+    travel_m_ += d;
+  }
+  const float widen = static_cast<float>(def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d);
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) {
+      const std::size_t q = idx(i, j);
+      th_[q] = static_cast<float>(wrap_angle(th_[q] + inc.dtheta_rad));
+      tw_[q] = std::min(static_cast<float>(kPi), tw_[q] + widen);
+    }
+  const float w = estimate_.vacuous ? 1.0f : static_cast<float>(def_.dilation);
+  bool dilated = false;
+  while (travel_m_ >= def_.cell_m) {
+    dilate(w);
+    travel_m_ -= def_.cell_m;
+    dilated = true;
+  }
+  if (dilated) recompute_box();
+  update_estimate();
+}
+
+void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
+  const double phi = w.angle_rad;
+  const double core = map_.uncertainty_m + def_.cell_m, slope = 2 * def_.cell_m;
+  for (const auto& mw : map_.walls) {
+    const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
+    const double dw = n.dot(mw.a), t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)), t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
+    for (int k = 0; k < 2; ++k) {
+      const double theta = wrap_angle(mw.angle_rad - phi + k * kPi);
+      if (!estimate_.vacuous && std::abs(wrap_angle(theta - estimate_.pose.theta_rad)) > estimate_.half_theta_rad + def_.theta_core_rad + def_.theta_support_rad)
+        continue;
+      // The robot is on the line n . r = dw -+ rho, placed along the wall so that the
+      // percept overlaps the wall.
+      const double target = dw - (k == 0 ? 1.0 : -1.0) * w.rho_m;
+      const double s1 = dir.dot(rotate(w.a, theta)), s2 = dir.dot(rotate(w.b, theta));
+      // A wall seen is a part of a wall of the map: it lies within it, give or take.
+      const double tol = map_.uncertainty_m + 0.3;
+      const double lo = t0 - std::min(s1, s2) - tol, hi = t1 - std::max(s1, s2) + tol;
+      if (hi < lo) continue;
+      // The band's corners, for the cells to visit.
+      const double e = core + slope;
+      const Vec2 corners[4] = {lo * dir + (target - e) * n, hi * dir + (target - e) * n, lo * dir + (target + e) * n, hi * dir + (target + e) * n};
+      double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+      for (const Vec2& c : corners) x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
+      const int i0 = std::max(l.box.i0, static_cast<int>((x0 - origin_.x()) / def_.cell_m)), i1 = std::min(l.box.i1, static_cast<int>((x1 - origin_.x()) / def_.cell_m));
+      const int j0 = std::max(l.box.j0, static_cast<int>((y0 - origin_.y()) / def_.cell_m)), j1 = std::min(l.box.j1, static_cast<int>((y1 - origin_.y()) / def_.cell_m));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const Vec2 c = cell_center(i, j);
+          const double t = dir.dot(c);
+          if (t < lo || t > hi) continue;
+          const auto mu = static_cast<float>(band(std::abs(n.dot(c) - target), core, slope));
+          const std::size_t q = idx(i, j), r = l.at(i, j);
+          // Several walls may explain the percept: their union, each with its heading,
+          // weighed by how well that heading fits the cell's.
+          const auto fit = static_cast<float>(mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
+          if (fit > l.h[r]) l.h[r] = fit, l.theta[r] = static_cast<float>(theta);
+        }
+    }
+  }
+}
+
+void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
+  const double core = map_.uncertainty_m + def_.cell_m + 0.15, slope = 2 * def_.cell_m;
+  for (const auto& d : map_.doors)
+    for (int k = 0; k < 2; ++k) {
+      const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
+      const Vec2 r = d.at - rotate(p.center, theta);
+      const int i0 = std::max(l.box.i0, static_cast<int>((r.x() - core - slope - origin_.x()) / def_.cell_m));
+      const int i1 = std::min(l.box.i1, static_cast<int>((r.x() + core + slope - origin_.x()) / def_.cell_m));
+      const int j0 = std::max(l.box.j0, static_cast<int>((r.y() - core - slope - origin_.y()) / def_.cell_m));
+      const int j1 = std::min(l.box.j1, static_cast<int>((r.y() + core + slope - origin_.y()) / def_.cell_m));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const std::size_t q = idx(i, j), k2 = l.at(i, j);
+          const double mu = band((cell_center(i, j) - r).norm(), core, slope);
+          const auto fit = static_cast<float>(mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
+          if (fit > l.h[k2]) l.h[k2] = fit, l.theta[k2] = static_cast<float>(theta);
+        }
+    }
+}
+
+void GridLocation::fuse(const Localizer& l) {
+  // Over the active box (elsewhere H is at the bias, and stays there).
+  auto lh = [&](int i, int j) { return l.box.contains(i, j) ? l.h[l.at(i, j)] : l.floor; };
+  // The matching degree: the height of H ∧ L. A percept that fits no possible pose (a
+  // wall of boxes the map does not have) is not used.
+  float match = 0.0f;
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) match = std::max(match, std::min(h_[idx(i, j)], lh(i, j)));
+  if (match < 0.3f) return;
+  float top = 0.0f;
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) {
+      const std::size_t q = idx(i, j);
+      const float v = lh(i, j);
+      if (v > 0.5f && v > l.floor) {
+        // The heading, where the match is good: towards what the percept implies, and surer.
+        th_[q] = static_cast<float>(wrap_angle(th_[q] + 0.3 * wrap_angle(l.theta[l.at(i, j)] - th_[q])));
+        tw_[q] = std::max(static_cast<float>(deg_to_rad(2.0)), std::min(tw_[q], 0.5f * tw_[q] + static_cast<float>(deg_to_rad(2.5))));
+      }
+      h_[q] = std::min(h_[q], v);
+      top = std::max(top, h_[q]);
+    }
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) h_[idx(i, j)] = std::max(static_cast<float>(def_.bias), h_[idx(i, j)] / top);
+  estimate_.reliability = 0.8 * estimate_.reliability + 0.2 * (match - def_.bias);
+  recompute_box();
+  update_estimate();
+}
+
+void GridLocation::observe(const Percepts& percepts) {
+  for (const auto& w : percepts.walls) {
+    if ((w.b - w.a).norm() < def_.min_wall_m) continue;
+    Localizer l = blank_localizer(static_cast<float>(def_.bias), act_);
+    wall_localizer(w, l);
+    fuse(l);
+  }
+  for (const auto& d : percepts.doors) {
+    Localizer l = blank_localizer(static_cast<float>(def_.door_bias), act_);
+    door_localizer(d, l);
+    fuse(l);
+  }
+}
+
+void GridLocation::update_estimate() {
+  // The point estimate: the centroid of the cells near the top (H is normalised, but dead
+  // reckoning's dilation and a fresh blob need not reach 1 everywhere).
+  float top = 0.0f;
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) top = std::max(top, h_[idx(i, j)]);
+  const float cut = 0.8f * top;
+  double sw = 0, sx = 0, sy = 0, ss = 0, sc = 0, stw = 0;
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  std::size_t above_half = 0;
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) {
+      const std::size_t q = idx(i, j);
+      if (h_[q] >= 0.5f) ++above_half;
+      if (h_[q] < cut) continue;
+      const Vec2 c = cell_center(i, j);
+      const double w = h_[q];
+      sw += w, sx += w * c.x(), sy += w * c.y(), ss += w * std::sin(th_[q]), sc += w * std::cos(th_[q]), stw += w * tw_[q];
+      x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
+    }
+  if (sw <= 0) return;
+  estimate_.pose = {sx / sw, sy / sw, std::atan2(ss, sc)};
+  estimate_.half_x_m = (x1 - x0 + def_.cell_m) / 2, estimate_.half_y_m = (y1 - y0 + def_.cell_m) / 2;
+  estimate_.half_theta_rad = stw / sw;
+  estimate_.vacuous = above_half > h_.size() / 2 && estimate_.half_theta_rad > kPi / 2;
+  if (estimate_.vacuous) estimate_.reliability = 0;
+}
+
+double GridLocation::membership(const Pose2& p) const {
+  const int i = static_cast<int>(std::floor((p.x_m - origin_.x()) / def_.cell_m));
+  const int j = static_cast<int>(std::floor((p.y_m - origin_.y()) / def_.cell_m));
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return 0.0;
+  const std::size_t q = idx(i, j);
+  return h_[q] * heading_fit(wrap_angle(p.theta_rad - th_[q]), tw_[q], deg_to_rad(10.0));
+}
+
+int GridLocation::modes() const {
+  // Connected groups (8-neighbourhood) of cells at or above 0.5.
+  std::vector<char> seen(h_.size(), 0);
+  int groups = 0;
+  std::vector<std::pair<int, int>> stack;
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      if (seen[idx(i, j)] || h_[idx(i, j)] < 0.5f) continue;
+      ++groups;
+      stack.push_back({i, j});
+      seen[idx(i, j)] = 1;
+      while (!stack.empty()) {
+        const auto [a, b] = stack.back();
+        stack.pop_back();
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            const int u = a + di, v = b + dj;
+            if (u < 0 || v < 0 || u >= nx_ || v >= ny_ || seen[idx(u, v)] || h_[idx(u, v)] < 0.5f) continue;
+            seen[idx(u, v)] = 1;
+            stack.push_back({u, v});
+          }
+      }
+    }
+  return groups;
+}
+
+// ---------------------------------------------------------------- three triangles
+
+double TriangularLocation::Tri::mu(double v) const {
+  if (v < c) return l <= 0 ? (v == c ? 1.0 : 0.0) : std::max(0.0, 1.0 - (c - v) / l);
+  return r <= 0 ? (v == c ? 1.0 : 0.0) : std::max(0.0, 1.0 - (v - c) / r);
+}
+
+double TriangularLocation::intersect(Tri& h, const Tri& lz) {
+  const double lo = std::max(h.c - h.l, lz.c - lz.l), hi = std::min(h.c + h.r, lz.c + lz.r);
+  if (hi <= lo) return 0.0;
+  // The peak of min(h, l): where the inner slopes cross (or the narrower peak, if inside).
+  const Tri& left = h.c <= lz.c ? h : lz;
+  const Tri& right = h.c <= lz.c ? lz : h;
+  double x = left.c;
+  if (right.c > left.c) x = (left.c * right.l + right.c * left.r) / std::max(1e-12, left.r + right.l);
+  x = std::clamp(x, lo, hi);
+  const double height = std::min(h.mu(x), lz.mu(x));
+  h.c = x, h.l = std::max(1e-3, x - lo), h.r = std::max(1e-3, hi - x);
+  return height;
+}
+
+TriangularLocation::TriangularLocation(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def) : map_(map), def_(def) {
+  const double small = 0.05, small_th = deg_to_rad(2.0);
+  double ex = small, ey = small, et = small_th;
+  Pose2 p = belief.pose;
+  if (belief.kind == Belief::Kind::uncertain)
+    ex = std::max(small, belief.sigma_x_m), ey = std::max(small, belief.sigma_y_m), et = std::max(small_th, belief.sigma_theta_rad);
+  if (belief.kind == Belief::Kind::ignorance) {
+    p = {map.size.x() / 2, map.size.y() / 2, 0.0};
+    ex = map.size.x(), ey = map.size.y(), et = kPi;
+  }
+  x_ = {p.x_m, ex, ex}, y_ = {p.y_m, ey, ey}, th_ = {p.theta_rad, et, et};
+}
+
+void TriangularLocation::predict(const OdometryIncrement& inc) {
+  const double d = std::hypot(inc.dx_m, inc.dy_m);
+  const Vec2 w = rotate({inc.dx_m, inc.dy_m}, th_.c + inc.dtheta_rad / 2);
+  x_.c += w.x(), y_.c += w.y();
+  th_.c = wrap_angle(th_.c + inc.dtheta_rad);
+  // Widening: a share of the distance, plus what the heading's uncertainty sweeps.
+  const double grow = d * (1.0 - def_.dilation) * 1.3 + d * std::sin(std::min(kPi / 2, (th_.l + th_.r) / 4));
+  x_.l += grow, x_.r += grow, y_.l += grow, y_.r += grow;
+  const double tgrow = def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d;
+  th_.l = std::min(kPi, th_.l + tgrow), th_.r = std::min(kPi, th_.r + tgrow);
+}
+
+void TriangularLocation::observe(const Percepts& percepts) {
+  const double core = map_.uncertainty_m + 0.1;
+  const double axis_tol = deg_to_rad(20.0);
+  for (const auto& w : percepts.walls) {
+    if ((w.b - w.a).norm() < def_.min_wall_m) continue;
+    // The projections can only take walls along X or Y: such a wall constrains one axis.
+    double best = 0.3;
+    Tri bx{}, by{}, bt{};
+    bool on_x = false, found = false;
+    for (const auto& mw : map_.walls) {
+      const bool horizontal = std::abs(std::sin(mw.angle_rad)) < std::sin(axis_tol);
+      const bool vertical = std::abs(std::cos(mw.angle_rad)) < std::sin(axis_tol);
+      if (!horizontal && !vertical) continue;
+      const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
+      for (int k = 0; k < 2; ++k) {
+        const double theta = wrap_angle(mw.angle_rad - w.angle_rad + k * kPi);
+        const double mt = heading_fit(wrap_angle(theta - th_.c), (th_.l + th_.r) / 2 + def_.theta_core_rad, def_.theta_support_rad);
+        if (mt <= 0) continue;
+        const double target = (n.dot(mw.a) - (k == 0 ? 1.0 : -1.0) * w.rho_m);
+        // n is (0, +-1) for a horizontal wall: the line fixes y; (+-1, 0): x.
+        const double v = horizontal ? target / n.y() : target / n.x();
+        Tri lv{v, core, core};
+        const Tri& h = horizontal ? y_ : x_;
+        const double m = std::min(mt, std::max(h.mu(v), lv.mu(h.c)));
+        // Along the wall, the percept must overlap it.
+        const double along = horizontal ? x_.c : y_.c;
+        const double t0 = std::min(horizontal ? mw.a.x() : mw.a.y(), horizontal ? mw.b.x() : mw.b.y()) - 0.5;
+        const double t1 = std::max(horizontal ? mw.a.x() : mw.a.y(), horizontal ? mw.b.x() : mw.b.y()) + 0.5;
+        if (along < t0 - (horizontal ? x_.l : y_.l) || along > t1 + (horizontal ? x_.r : y_.r)) continue;
+        if (m > best) best = m, found = true, on_x = !horizontal, (on_x ? bx : by) = lv, bt = {theta, def_.theta_core_rad, def_.theta_core_rad};
+      }
+    }
+    if (!found) continue;  // the faithful variant keeps only the best match: no ambiguity
+    Tri lt = bt;
+    lt.c = th_.c + wrap_angle(bt.c - th_.c);
+    intersect(th_, lt);
+    th_.c = wrap_angle(th_.c);
+    reliability_ = 0.8 * reliability_ + 0.2 * (on_x ? intersect(x_, bx) : intersect(y_, by));
+  }
+  for (const auto& p : percepts.doors) {
+    double best = 0.3;
+    Vec2 br{0, 0};
+    for (const auto& d : map_.doors)
+      for (int k = 0; k < 2; ++k) {
+        const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
+        if (std::abs(wrap_angle(theta - th_.c)) > (th_.l + th_.r) / 2 + def_.theta_core_rad) continue;
+        const Vec2 r = d.at - rotate(p.center, theta);
+        const double m = std::min(x_.mu(r.x()), y_.mu(r.y()));
+        if (m > best) best = m, br = r;
+      }
+    if (best <= 0.3) continue;
+    const double c = map_.uncertainty_m + 0.25;
+    intersect(x_, {br.x(), c, c});
+    intersect(y_, {br.y(), c, c});
+  }
+}
+
+LocationEstimate TriangularLocation::estimate() const {
+  LocationEstimate e;
+  e.pose = {x_.c, y_.c, th_.c};
+  // The 0.8-cut of a triangle is a fifth of its support.
+  e.half_x_m = 0.2 * (x_.l + x_.r) / 2, e.half_y_m = 0.2 * (y_.l + y_.r) / 2, e.half_theta_rad = 0.2 * (th_.l + th_.r) / 2;
+  e.reliability = reliability_;
+  e.vacuous = th_.l >= kPi && x_.l >= map_.size.x();
+  return e;
+}
+
+double TriangularLocation::membership(const Pose2& p) const {
+  Tri t = th_;
+  const double a = th_.c + wrap_angle(p.theta_rad - th_.c);
+  return std::min({x_.mu(p.x_m), y_.mu(p.y_m), t.mu(a)});
+}
+
+}  // namespace edi::behaviors

@@ -1,0 +1,180 @@
+// Fuzzy self-localization: the shapes of Fig. 11, dead reckoning, and localizers from walls
+// and doors (Figs. 12-13), on small maps.
+#include "edi/behaviors/localization.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace edi;
+using namespace edi::behaviors;
+
+namespace {
+// A corridor 20 m long along x, walls at y = 0 and y = 2.4, two doors on the top wall.
+ApproximateMap corridor() {
+  PriorMap m;
+  m.size = {20, 4};
+  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
+  m.walls.push_back({{0, 2.4}, {20, 2.4}, 0.15});
+  MapDoor a;
+  a.id = "D1", a.at = {6, 2.4}, a.wall_angle_rad = 0;
+  MapDoor b = a;
+  b.id = "D2", b.at = {14, 2.4};
+  m.doors = {a, b};
+  return ApproximateMap::from(m, 0.05);
+}
+Belief at(double x, double y, double th, double ex = 0, double ey = 0, double eth = 0) {
+  Belief b;
+  b.kind = ex > 0 || ey > 0 ? Belief::Kind::uncertain : Belief::Kind::exact;
+  b.pose = {x, y, th}, b.sigma_x_m = ex, b.sigma_y_m = ey, b.sigma_theta_rad = eth;
+  return b;
+}
+Belief ignorance() {
+  Belief b;
+  b.kind = Belief::Kind::ignorance;
+  return b;
+}
+// The right-hand wall as the robot (heading +x) sees it at distance d: a line along x.
+WallPercept wall_right(double d, double len = 3) {
+  WallPercept w;
+  w.angle_rad = 0, w.rho_m = -d, w.a = {-len / 2, -d}, w.b = {len / 2, -d}, w.support = 30;
+  return w;
+}
+// A door on the left, at `ahead` metres along.
+DoorPercept door_left(double ahead, double d) { return {{ahead, d}, 0.0, 0.9}; }
+// A localizer: cells within the boxes at 1, elsewhere `floor`.
+GridLocation::Localizer boxes(const GridLocation& g, std::vector<Rect> rs, float floor) {
+  auto l = g.blank_localizer(floor);
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i)
+      for (const auto& r : rs)
+        if (r.contains(g.cell_center(i, j))) l.h[static_cast<std::size_t>(j * g.nx() + i)] = 1.0f;
+  return l;
+}
+}  // namespace
+
+TEST_CASE("localization: the shapes of Fig. 11 and their intersections", "[localization]") {
+  LocalizationDef def;
+  const auto map = corridor();
+  // (a) crisp, (b) vague, (c) imprecise, (d) ambiguous, (e) unreliable, (f) combined.
+  GridLocation g(map, ignorance(), def);
+  CHECK(g.estimate().vacuous);
+  GridLocation crisp = g;
+  crisp.fuse(boxes(g, {{4.95, 1.05, 5.15, 1.25}}, 0.0f));
+  CHECK(crisp.membership({5.05, 1.15, 0}) == Approx(1.0));
+  CHECK(crisp.membership({6, 1.15, 0}) < 0.05);
+  GridLocation imprecise = g;
+  imprecise.fuse(boxes(g, {{4, 0.5, 7, 2}}, 0.0f));
+  CHECK(imprecise.modes() == 1);
+  CHECK(imprecise.estimate().half_x_m > 1.2);
+  GridLocation ambiguous = g;
+  ambiguous.fuse(boxes(g, {{4, 0.5, 5, 2}, {12, 0.5, 13, 2}}, 0.0f));
+  CHECK(ambiguous.modes() == 2);
+  GridLocation unreliable = g;
+  unreliable.fuse(boxes(g, {{4, 0.5, 5, 2}}, 0.6f));
+  CHECK(unreliable.membership({15, 1, 0}) == Approx(0.6).margin(0.01));  // elsewhere still possible
+  CHECK(unreliable.membership({4.5, 1, 0}) == Approx(1.0));
+  GridLocation combined = g;
+  combined.fuse(boxes(g, {{4, 0.5, 5, 2}, {12, 0.5, 13, 2}}, 0.4f));
+  CHECK(combined.modes() == 2);
+  CHECK(combined.membership({9, 1, 0}) == Approx(0.4).margin(0.01));
+  // Intersections: ambiguous ∧ imprecise keeps the one place both allow.
+  ambiguous.fuse(boxes(g, {{4, 0.5, 7, 2}}, 0.0f));
+  CHECK(ambiguous.modes() == 1);
+  CHECK(ambiguous.estimate().pose.x_m == Approx(4.5).margin(0.2));
+  // Unreliable ∧ crisp is the crisp place.
+  unreliable.fuse(boxes(g, {{4.35, 1.05, 4.55, 1.25}}, 0.0f));
+  CHECK(unreliable.estimate().pose.x_m == Approx(4.45).margin(0.11));
+  CHECK(unreliable.estimate().half_x_m < 0.2);
+  // A localizer that contradicts every possible pose is not used (the wall of boxes the
+  // map does not have).
+  GridLocation c2 = crisp;
+  c2.fuse(boxes(g, {{15, 0.5, 16, 2}}, 0.01f));
+  CHECK(c2.membership({5.05, 1.15, 0}) == Approx(1.0));
+}
+
+TEST_CASE("localization: dead reckoning shifts H and widens it", "[localization]") {
+  LocalizationDef def;
+  GridLocation g(corridor(), at(2, 1.2, 0), def);
+  const double w0 = g.estimate().half_x_m;
+  for (int k = 0; k < 100; ++k) g.predict({0.05, 0, 0});  // 5 m ahead
+  CHECK(g.estimate().pose.x_m == Approx(7).margin(0.15));
+  CHECK(g.estimate().pose.y_m == Approx(1.2).margin(0.15));
+  CHECK(g.estimate().half_x_m > w0);
+  const double tw0 = g.estimate().half_theta_rad;
+  for (int k = 0; k < 30; ++k) g.predict({0, 0, 0.05});  // turning on the spot
+  CHECK(g.estimate().pose.theta_rad == Approx(1.5).margin(0.01));
+  CHECK(g.estimate().half_theta_rad > tw0);
+}
+
+TEST_CASE("localization: a wall narrows the location across it; a door along (Fig. 13)", "[localization]") {
+  LocalizationDef def;
+  // Well localized across the corridor... no: uncertain both ways, 1.5 m along and 0.6 across.
+  GridLocation g(corridor(), at(6.4, 1.0, 0, 1.5, 0.6, deg_to_rad(5)), def);
+  const auto e0 = g.estimate();
+  Percepts p;
+  p.walls.push_back(wall_right(1.2));  // the robot is truly at y = 1.2
+  g.observe(p);
+  const auto e1 = g.estimate();
+  CHECK(e1.half_y_m < e0.half_y_m);
+  CHECK(e1.pose.y_m == Approx(1.2).margin(0.15));
+  CHECK(e1.half_x_m == Approx(e0.half_x_m).margin(0.25));  // along the wall: no news
+  // A door on the left, 0.4 m ahead: the robot is at x = 5.6 (D1 at 6).
+  Percepts q;
+  q.doors.push_back(door_left(0.4, 1.2));
+  g.observe(q);
+  const auto e2 = g.estimate();
+  CHECK(e2.half_x_m < 0.6 * e1.half_x_m);
+  CHECK(e2.pose.x_m == Approx(5.6).margin(0.25));
+}
+
+TEST_CASE("localization: a door seen from ignorance is ambiguous; a second percept resolves it", "[localization]") {
+  LocalizationDef def;
+  Belief b = at(10, 1.2, 0, 10, 1, deg_to_rad(5));  // somewhere in the corridor, heading +x
+  GridLocation g(corridor(), b, def);
+  Percepts p;
+  p.walls.push_back(wall_right(1.2));
+  p.doors.push_back(door_left(0, 1.2));
+  g.observe(p);
+  CHECK(g.modes() == 2);  // at D1 or at D2
+  for (int k = 0; k < 40; ++k) g.predict({0.05, 0, 0});  // 2 m on
+  // The wall ends 3 m past D2: a wall percept whose far end shows it (here: a 4 m stretch
+  // that fits only beside D1, since past D2 + 2 m there are only 4 m left and... simpler:
+  // see the door again, 2 m behind, and an uncertain pose must pick the one consistent).
+  Percepts q;
+  q.doors.push_back(door_left(-2, 1.2));
+  g.observe(q);
+  CHECK(g.modes() == 2);  // the same door seen again: still both
+  // Now the wall's end: a percept of the right wall from 2 m behind to 8 m ahead rules out
+  // D2 (the corridor ends at x = 20, 4 m ahead of D2 + 2).
+  Percepts r;
+  WallPercept w = wall_right(1.2);
+  w.a = {-2, -1.2}, w.b = {8, -1.2};
+  r.walls.push_back(w);
+  g.observe(r);
+  CHECK(g.modes() == 1);
+  CHECK(g.estimate().pose.x_m == Approx(8).margin(0.3));
+}
+
+TEST_CASE("localization: the triangular variant narrows X, Y and Θ the same way", "[localization]") {
+  LocalizationDef def;
+  def.kind = LocalizationDef::Kind::triangular;
+  TriangularLocation t(corridor(), at(6.4, 1.0, 0, 1.5, 0.6, deg_to_rad(5)), def);
+  const double wy = t.y().l + t.y().r, wx = t.x().l + t.x().r;
+  Percepts p;
+  p.walls.push_back(wall_right(1.2));
+  t.observe(p);
+  CHECK(t.y().l + t.y().r < wy);
+  CHECK(t.y().c == Approx(1.2).margin(0.15));
+  Percepts q;
+  q.doors.push_back(door_left(0.4, 1.2));
+  t.observe(q);
+  CHECK(t.x().l + t.x().r < wx);
+  CHECK(t.x().c == Approx(5.6).margin(0.3));
+  CHECK(t.membership({5.6, 1.2, 0}) > 0.5);
+  // Intersection of two triangles: the peak where the inner slopes cross.
+  TriangularLocation::Tri a{0, 1, 1};
+  const double h = TriangularLocation::intersect(a, {1, 1, 1});
+  CHECK(h == Approx(0.5));
+  CHECK(a.c == Approx(0.5));
+  CHECK(a.l == Approx(0.5));
+  CHECK(a.r == Approx(0.5));
+}
