@@ -30,6 +30,14 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       des_(space_) {
   view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;
   view_.estimate = odometry_.pose();
+  localized_ = view_.has_estimate;
+  LocalizationDef ld;
+  ld.kind = setup.localization.kind == LocalizationSpec::Kind::triangular ? LocalizationDef::Kind::triangular
+            : setup.localization.kind == LocalizationSpec::Kind::none   ? LocalizationDef::Kind::none
+                                                                        : LocalizationDef::Kind::grid;
+  ld.cell_m = setup.localization.cell_m;
+  ld.map_uncertainty_m = setup.localization.map_uncertainty_m;
+  location_ = make_location(ApproximateMap::from(setup.map, ld.map_uncertainty_m), setup.belief, ld);
   if (!setup.task.plan_text.empty()) {
     install_plan(setup.task.plan_text);
     return;
@@ -286,13 +294,38 @@ void FuzzyMind::update_task_phase(const Perception& p) {
   }
 }
 
+void FuzzyMind::localize(const OdometryIncrement& inc) {
+  if (!location_) return;
+  location_->predict(inc);
+  location_->observe(percepts_);
+  const LocationEstimate e = location_->estimate();
+  view_.location = {true, e.pose, e.half_x_m, e.half_y_m, e.half_theta_rad, e.reliability, e.vacuous};
+  // H is used once it is reliable and narrow; until then the mind goes on by dead reckoning
+  // and anchoring (the paper's tolerance), rather than on a wrong pose.
+  const bool usable = !e.vacuous && e.reliability > 0.2 && e.half_x_m < 1.5 && e.half_y_m < 1.5 && e.half_theta_rad < deg_to_rad(30);
+  if (!usable) return;
+  Pose2 pose = odometry_.pose();
+  if (!localized_) {
+    pose = e.pose;  // from ignorance: the first reliable location is the best there is
+    localized_ = view_.has_estimate = true;
+  } else {
+    // Pulled towards H's point estimate, a part each cycle: H's centroid moves a cell at a
+    // time, and behaviors steer better by a pose that does not jump.
+    constexpr double k = 0.2;
+    pose.x_m += k * (e.pose.x_m - pose.x_m), pose.y_m += k * (e.pose.y_m - pose.y_m);
+    pose.theta_rad = wrap_angle(pose.theta_rad + k * wrap_angle(e.pose.theta_rad - pose.theta_rad));
+  }
+  odometry_.reset(pose);
+}
+
 Command FuzzyMind::step(const Perception& p) {
   odometry_.apply(p.odometry);
-  const Pose2 pose = odometry_.pose();
   recent_.update(p);
   trail_.update(p);
-  grid_.update(pose, p.sonar);
   percepts_ = extract_features(trail_.points());
+  localize(p.odometry);
+  const Pose2 pose = odometry_.pose();
+  grid_.update(pose, p.sonar);
   descriptors_.anchor(percepts_, pose);
   sectors_ = sectors(recent_, setup_.body.radius_m);
   update_task_phase(p);

@@ -8,6 +8,9 @@ namespace edi::behaviors {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// A localizer whose best agreement with H is below this is taken for a mismatch (a wall the
+// map lacks, a wall fitted across a junction) and not used.
+constexpr float kMinMatch = 0.5f;
 
 // 1 within `core`, falling linearly to 0.1 at core + slope, 0 beyond (the caller floors it).
 double band(double e, double core, double slope) {
@@ -33,10 +36,10 @@ ApproximateMap ApproximateMap::from(const PriorMap& map, double uncertainty_m) {
   for (const auto& w : map.walls) {
     const Vec2 d = w.b - w.a;
     if (d.norm() < 0.3) continue;
-    m.walls.push_back({w.a, w.b, std::atan2(d.y(), d.x())});
+    m.walls.push_back({w.a, w.b, std::atan2(d.y(), d.x()), w.thickness_m});
   }
   for (const auto& d : map.doors)
-    if (d.position_known) m.doors.push_back({d.id, d.at, d.wall_angle_rad});
+    if (d.position_known) m.doors.push_back({d.id, d.at, d.wall_angle_rad, d.width_m});
   return m;
 }
 
@@ -205,22 +208,27 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
         continue;
       // The robot is on the line n . r = dw -+ rho, placed along the wall so that the
       // percept overlaps the wall.
-      const double target = dw - (k == 0 ? 1.0 : -1.0) * w.rho_m;
+      // (The percept is the wall's face: the robot is half a thickness further from the line.)
+      const double rho = w.rho_m + (w.rho_m >= 0 ? 1.0 : -1.0) * mw.thickness_m / 2;
+      const double target = dw - (k == 0 ? 1.0 : -1.0) * rho;
       const double s1 = dir.dot(rotate(w.a, theta)), s2 = dir.dot(rotate(w.b, theta));
       // A wall seen is a part of a wall of the map: it lies within it, give or take.
-      const double tol = map_.uncertainty_m + 0.3;
+      const double tol = map_.uncertainty_m + 0.6;
       const double lo = t0 - std::min(s1, s2) - tol, hi = t1 - std::max(s1, s2) + tol;
       if (hi < lo) continue;
       // The band's corners, for the cells to visit.
       const double e = core + slope;
       const Vec2 corners[4] = {lo * dir + (target - e) * n, hi * dir + (target - e) * n, lo * dir + (target + e) * n, hi * dir + (target + e) * n};
       double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
-      for (const Vec2& c : corners) x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
+      for (const Vec2& c0 : corners) {
+        const Vec2 c = c0 - carry_;  // cells stand carry_ behind where they are
+        x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
+      }
       const int i0 = std::max(l.box.i0, static_cast<int>((x0 - origin_.x()) / def_.cell_m)), i1 = std::min(l.box.i1, static_cast<int>((x1 - origin_.x()) / def_.cell_m));
       const int j0 = std::max(l.box.j0, static_cast<int>((y0 - origin_.y()) / def_.cell_m)), j1 = std::min(l.box.j1, static_cast<int>((y1 - origin_.y()) / def_.cell_m));
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
-          const Vec2 c = cell_center(i, j);
+          const Vec2 c = cell_center(i, j) + carry_;
           const double t = dir.dot(c);
           if (t < lo || t > hi) continue;
           const auto mu = static_cast<float>(band(std::abs(n.dot(c) - target), core, slope));
@@ -238,8 +246,11 @@ void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
   const double core = map_.uncertainty_m + def_.cell_m + 0.15, slope = 2 * def_.cell_m;
   for (const auto& d : map_.doors)
     for (int k = 0; k < 2; ++k) {
+      // A gap is that door only if it is about as wide (a cone narrows a gap seen from
+      // the side by up to 0.4 m): gaps between boxes are no doors.
+      if (p.width_m < d.width_m - 0.45 || p.width_m > d.width_m + 0.3) break;
       const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
-      const Vec2 r = d.at - rotate(p.center, theta);
+      const Vec2 r = d.at - rotate(p.center, theta) - carry_;  // in cell coordinates
       const int i0 = std::max(l.box.i0, static_cast<int>((r.x() - core - slope - origin_.x()) / def_.cell_m));
       const int i1 = std::min(l.box.i1, static_cast<int>((r.x() + core + slope - origin_.x()) / def_.cell_m));
       const int j0 = std::max(l.box.j0, static_cast<int>((r.y() - core - slope - origin_.y()) / def_.cell_m));
@@ -262,7 +273,7 @@ void GridLocation::fuse(const Localizer& l) {
   float match = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) match = std::max(match, std::min(h_[idx(i, j)], lh(i, j)));
-  if (match < 0.3f) return;
+  if (match < kMinMatch) return;
   float top = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) {
@@ -291,6 +302,7 @@ void GridLocation::observe(const Percepts& percepts) {
     fuse(l);
   }
   for (const auto& d : percepts.doors) {
+    if (!def_.use_doors) break;
     Localizer l = blank_localizer(static_cast<float>(def_.door_bias), act_);
     door_localizer(d, l);
     fuse(l);
@@ -318,7 +330,8 @@ void GridLocation::update_estimate() {
       x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
     }
   if (sw <= 0) return;
-  estimate_.pose = {sx / sw, sy / sw, std::atan2(ss, sc)};
+  // Plus the part of the motion not yet shifted into whole cells.
+  estimate_.pose = {sx / sw + carry_.x(), sy / sw + carry_.y(), std::atan2(ss, sc)};
   estimate_.half_x_m = (x1 - x0 + def_.cell_m) / 2, estimate_.half_y_m = (y1 - y0 + def_.cell_m) / 2;
   estimate_.half_theta_rad = stw / sw;
   estimate_.vacuous = above_half > h_.size() / 2 && estimate_.half_theta_rad > kPi / 2;
@@ -326,8 +339,8 @@ void GridLocation::update_estimate() {
 }
 
 double GridLocation::membership(const Pose2& p) const {
-  const int i = static_cast<int>(std::floor((p.x_m - origin_.x()) / def_.cell_m));
-  const int j = static_cast<int>(std::floor((p.y_m - origin_.y()) / def_.cell_m));
+  const int i = static_cast<int>(std::floor((p.x_m - carry_.x() - origin_.x()) / def_.cell_m));
+  const int j = static_cast<int>(std::floor((p.y_m - carry_.y() - origin_.y()) / def_.cell_m));
   if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return 0.0;
   const std::size_t q = idx(i, j);
   return h_[q] * heading_fit(wrap_angle(p.theta_rad - th_[q]), tw_[q], deg_to_rad(10.0));

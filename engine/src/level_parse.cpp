@@ -73,6 +73,13 @@ RobotDef robot(const json& j) {
       }
     }
   }
+  if (j.contains("localization")) {
+    const json& l = j["localization"];
+    const std::string kind = l.is_string() ? l.get<std::string>() : l.value("kind", "grid");  // the object form defaults to the grid
+    using LK = behaviors::LocalizationSpec::Kind;
+    r.localization.kind = kind == "triangular" ? LK::triangular : kind == "none" ? LK::none : LK::grid;
+    if (l.is_object()) r.localization.cell_m = l.value("cell_m", r.localization.cell_m);
+  }
   return r;
 }
 

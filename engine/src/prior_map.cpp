@@ -79,6 +79,10 @@ behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
   s.belief = level.robot.belief;
   s.body = {level.robot.radius_m, level.robot.max_speed_mps, level.robot.max_turn_rps};
   s.task = level.task.spec;
+  s.localization = level.robot.localization;
+  // The map's declared noise (a position error of that sigma on every feature, and a
+  // heading error that moves a feature's far end): what the robot may assume of its map.
+  s.localization.map_uncertainty_m = std::max(0.1, 2 * level.map_noise.position_noise_m + 2.0 * std::sin(level.map_noise.heading_noise_rad));
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include "edi/behaviors/dead_reckoning.hpp"
 #include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
+#include "edi/behaviors/localization.hpp"
 #include "edi/behaviors/mind.hpp"
 #include "edi/behaviors/planner.hpp"
 
@@ -53,6 +54,8 @@ public:
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
   [[nodiscard]] const Blend& plan() const { return *plan_; }
   [[nodiscard]] const std::string& plan_text() const { return plan_text_; }
+  /// The fuzzy location, or nullptr when the level turns localization off.
+  [[nodiscard]] const FuzzyLocation* location() const { return location_.get(); }
   /// The planner's plan, by legs (empty for a hand-written plan).
   [[nodiscard]] const TaskPlan& task_plan() const { return task_plan_; }
 
@@ -77,7 +80,10 @@ private:
   MindSetup setup_;
   FuzzyMindDef def_;
   ControlSpace space_;
-  DeadReckoning odometry_;
+  DeadReckoning odometry_;  ///< the pose the mind acts on: dead reckoning, corrected by H
+  std::unique_ptr<FuzzyLocation> location_;
+  bool localized_ = false;  ///< H has been reliable at least once (from ignorance: not yet)
+  void localize(const OdometryIncrement& inc);
   SensingMemory recent_, trail_;
   OccupancyGrid grid_;
   Descriptors descriptors_;

@@ -26,14 +26,18 @@ struct LocalizationDef {
   double bias = 0.01;              ///< a wall localizer's height where it does not apply: mis-identification
   double door_bias = 0.2;          ///< a door percept is less sure: a gap in echoes may be no door
   double map_uncertainty_m = 0.1;  ///< how far the map's features may be off (widened by the map's declared noise)
-  double theta_core_rad = 0.35;    ///< 20 deg: a wall percept's heading core
-  double theta_support_rad = 1.57; ///< and + 90 deg of support beyond it
+  /// A wall percept's heading core, and support beyond it. The reference's 20 and 90 deg
+  /// let a line fitted across a corner (13 deg off a wall) pull H along a corridor: Edi's
+  /// walls are fitted to side echoes over metres, and are straighter than that.
+  double theta_core_rad = 0.175;   ///< 10 deg
+  double theta_support_rad = 0.35; ///< 20 deg
   /// Dead reckoning: every cell travelled, neighbours of each cell rise to this much of it
   /// (the 0.5-cut widens a cell in about 25 travelled: 4 % of the distance).
   double dilation = 0.97;
   double heading_widen_per_rad = 0.05;  ///< heading core widening per radian turned
   double heading_widen_per_m = 0.005;   ///< and per metre travelled
-  double min_wall_m = 1.0;              ///< wall percepts shorter than this are not used
+  double min_wall_m = 1.5;              ///< wall percepts shorter than this are not used
+  bool use_doors = true;                ///< door percepts as localizers (Fig. 13)
 };
 
 /// What a location says about the pose: its point estimate and uncertainty.
@@ -49,11 +53,13 @@ struct ApproximateMap {
   struct Wall {
     Vec2 a, b;
     double angle_rad = 0;  ///< direction a -> b
+    double thickness_m = 0.15;  ///< sonars see a face, half this off the line
   };
   struct Door {
     std::string id;
     Vec2 at;
     double wall_angle_rad = 0;
+    double width_m = 0.9;
   };
   std::vector<Wall> walls;
   std::vector<Door> doors;  ///< those the map places

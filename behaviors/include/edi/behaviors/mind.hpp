@@ -24,6 +24,14 @@ struct MindView {
   bool has_estimate = false;          ///< false while the mind has no idea where it is
   std::vector<Activation> activations;  ///< every behavior the mind has built, in order; a replan may add some
   std::vector<std::string> events;      ///< what the executive noticed, oldest first (never shrinks)
+  /// The fuzzy location H, if the mind localizes itself: its point estimate and the
+  /// half-extents of its core, for the ellipse and heading cone of Figs. 12-13.
+  struct Location {
+    bool present = false;
+    Pose2 pose;
+    double half_x_m = 0, half_y_m = 0, half_theta_rad = 0, reliability = 0;
+    bool vacuous = false;
+  } location;
 };
 
 class Mind {

@@ -124,6 +124,7 @@ struct RobotDef {
   SonarDef sonar;
   OdometryDef odometry;
   behaviors::Belief belief;  ///< pose is the true start unless the level says otherwise
+  behaviors::LocalizationSpec localization;
 };
 
 struct MapNoiseDef {
