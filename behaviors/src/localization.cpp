@@ -251,6 +251,11 @@ void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
       if (p.width_m < d.width_m - 0.45 || p.width_m > d.width_m + 0.3) break;
       const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
       const Vec2 r = d.at - rotate(p.center, theta) - carry_;  // in cell coordinates
+      // A validation gate: a gap far from where H has the robot is another opening (the door
+      // the map does not place, a gap between boxes), not this door.
+      const Vec2 off = r + carry_ - estimate_.pose.position();
+      if (!estimate_.vacuous && (std::abs(off.x()) > std::max(1.0, 2 * estimate_.half_x_m) || std::abs(off.y()) > std::max(1.0, 2 * estimate_.half_y_m)))
+        continue;
       const int i0 = std::max(l.box.i0, static_cast<int>((r.x() - core - slope - origin_.x()) / def_.cell_m));
       const int i1 = std::min(l.box.i1, static_cast<int>((r.x() + core + slope - origin_.x()) / def_.cell_m));
       const int j0 = std::max(l.box.j0, static_cast<int>((r.y() - core - slope - origin_.y()) / def_.cell_m));
