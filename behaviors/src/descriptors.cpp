@@ -1,6 +1,7 @@
 #include "edi/behaviors/descriptors.hpp"
 
 #include <cmath>
+#include <tuple>
 #include <numbers>
 
 namespace edi::behaviors {
@@ -30,24 +31,7 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
   }
   for (const auto& d : map.doors) {
     DoorDescriptor dd{d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, d.at, d.at, false, {}, {}};
-    const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)};
-    double lo = -d.width_m / 2, hi = d.width_m / 2;
-    if (!d.position_known) {
-      // Along the wall (about the segment's middle, which is where the map put it): the
-      // segment, cut to every area the door joins, less half an opening at each end.
-      lo = std::min(dir.dot(d.wall_a - d.at), dir.dot(d.wall_b - d.at));
-      hi = std::max(dir.dot(d.wall_a - d.at), dir.dot(d.wall_b - d.at));
-      for (const auto& id : d.connects)
-        if (const auto* p = map.place(id)) {
-          double a = 1e9, b = -1e9;
-          for (const Vec2& c : {Vec2(p->rect.x0, p->rect.y0), Vec2(p->rect.x1, p->rect.y0), Vec2(p->rect.x0, p->rect.y1), Vec2(p->rect.x1, p->rect.y1)})
-            a = std::min(a, dir.dot(c - d.at)), b = std::max(b, dir.dot(c - d.at));
-          lo = std::max(lo, a), hi = std::min(hi, b);
-        }
-      lo += d.width_m / 2, hi -= d.width_m / 2;
-      if (hi < lo) lo = hi = (lo + hi) / 2;
-    }
-    dd.span_a = d.at + lo * dir, dd.span_b = d.at + hi * dir;
+    std::tie(dd.span_a, dd.span_b) = door_stretch(map, d);
     doors_.push_back(dd);
   }
 }

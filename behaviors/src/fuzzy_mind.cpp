@@ -309,11 +309,14 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
     pose = e.pose;  // from ignorance: the first reliable location is the best there is
     localized_ = view_.has_estimate = true;
   } else {
-    // Pulled towards H's point estimate, a part each cycle: H's centroid moves a cell at a
-    // time, and behaviors steer better by a pose that does not jump.
+    // Dead reckoning corrected as little as H requires: towards the nearest point of H's
+    // core, a part each cycle. Where H is wide (along a corridor) the dead-reckoned pose is
+    // as good as any in it, and better than H's centre; across, H says more.
     constexpr double k = 0.2;
-    pose.x_m += k * (e.pose.x_m - pose.x_m), pose.y_m += k * (e.pose.y_m - pose.y_m);
-    pose.theta_rad = wrap_angle(pose.theta_rad + k * wrap_angle(e.pose.theta_rad - pose.theta_rad));
+    const Vec2 target = location_->nearest_core(pose.position());
+    pose.x_m += k * (target.x() - pose.x_m), pose.y_m += k * (target.y() - pose.y_m);
+    const double dth = wrap_angle(e.pose.theta_rad - pose.theta_rad);
+    if (std::abs(dth) > e.half_theta_rad) pose.theta_rad = wrap_angle(pose.theta_rad + k * (dth - std::copysign(e.half_theta_rad, dth)));
   }
   odometry_.reset(pose);
 }

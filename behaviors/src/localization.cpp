@@ -38,8 +38,10 @@ ApproximateMap ApproximateMap::from(const PriorMap& map, double uncertainty_m) {
     if (d.norm() < 0.3) continue;
     m.walls.push_back({w.a, w.b, std::atan2(d.y(), d.x()), w.thickness_m});
   }
-  for (const auto& d : map.doors)
+  for (const auto& d : map.doors) {
     if (d.position_known) m.doors.push_back({d.id, d.at, d.wall_angle_rad, d.width_m});
+    else m.unplaced.push_back(door_stretch(map, d));
+  }
   return m;
 }
 
@@ -185,11 +187,14 @@ void GridLocation::predict(const OdometryIncrement& inc) {
       th_[q] = static_cast<float>(wrap_angle(th_[q] + inc.dtheta_rad));
       tw_[q] = std::min(static_cast<float>(kPi), tw_[q] + widen);
     }
+  // A cell of widening per cell / growth travelled (from ignorance: whatever it was, it
+  // stays possible).
   const float w = estimate_.vacuous ? 1.0f : static_cast<float>(def_.dilation);
+  const double step = estimate_.vacuous ? def_.cell_m : def_.cell_m / def_.growth;
   bool dilated = false;
-  while (travel_m_ >= def_.cell_m) {
+  while (travel_m_ >= step) {
     dilate(w);
-    travel_m_ -= def_.cell_m;
+    travel_m_ -= step;
     dilated = true;
   }
   if (dilated) recompute_box();
@@ -244,18 +249,27 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
 
 void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
   const double core = map_.uncertainty_m + def_.cell_m + 0.15, slope = 2 * def_.cell_m;
+  // Where the gap is, as far as H can tell: on the stretch where an unplaced door may be, it
+  // may be that door, and says nothing.
+  if (!estimate_.vacuous) {
+    const Vec2 seen = estimate_.pose.position() + rotate(p.center, estimate_.pose.theta_rad);
+    for (const auto& [a, b] : map_.unplaced)
+      if (distance_to_segment(seen, a, b) < 1.0 + std::max(estimate_.half_x_m, estimate_.half_y_m)) return;
+  }
   for (const auto& d : map_.doors)
     for (int k = 0; k < 2; ++k) {
       // A gap is that door only if it is about as wide (a cone narrows a gap seen from
-      // the side by up to 0.4 m): gaps between boxes are no doors.
-      if (p.width_m < d.width_m - 0.45 || p.width_m > d.width_m + 0.3) break;
+      // the side by a third of a metre): gaps between boxes are no doors.
+      if (p.width_m < d.width_m - 0.35 || p.width_m > d.width_m + 0.3) break;
       const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
       const Vec2 r = d.at - rotate(p.center, theta) - carry_;  // in cell coordinates
       // A validation gate: a gap far from where H has the robot is another opening (the door
       // the map does not place, a gap between boxes), not this door.
       const Vec2 off = r + carry_ - estimate_.pose.position();
-      if (!estimate_.vacuous && (std::abs(off.x()) > std::max(1.0, 2 * estimate_.half_x_m) || std::abs(off.y()) > std::max(1.0, 2 * estimate_.half_y_m)))
-        continue;
+      // (At most 2 m: when H's core has spread along a corridor, a door two rooms away is
+      // more likely a gap misread than the place.)
+      const double gx = std::clamp(estimate_.half_x_m, 1.0, 2.0), gy = std::clamp(estimate_.half_y_m, 1.0, 2.0);
+      if (!estimate_.vacuous && (std::abs(off.x()) > gx || std::abs(off.y()) > gy)) continue;
       const int i0 = std::max(l.box.i0, static_cast<int>((r.x() - core - slope - origin_.x()) / def_.cell_m));
       const int i1 = std::min(l.box.i1, static_cast<int>((r.x() + core + slope - origin_.x()) / def_.cell_m));
       const int j0 = std::max(l.box.j0, static_cast<int>((r.y() - core - slope - origin_.y()) / def_.cell_m));
@@ -351,6 +365,24 @@ double GridLocation::membership(const Pose2& p) const {
   return h_[q] * heading_fit(wrap_angle(p.theta_rad - th_[q]), tw_[q], deg_to_rad(10.0));
 }
 
+Vec2 GridLocation::nearest_core(const Vec2& p) const {
+  float top = 0.0f;
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) top = std::max(top, h_[idx(i, j)]);
+  Vec2 best = p;
+  double d2 = 1e18;
+  for (int j = act_.j0; j <= act_.j1; ++j)
+    for (int i = act_.i0; i <= act_.i1; ++i) {
+      if (h_[idx(i, j)] < 0.8f * top) continue;
+      // The cell as a square: the nearest point of it.
+      const Vec2 c = cell_center(i, j) + carry_, h{def_.cell_m / 2, def_.cell_m / 2};
+      const Vec2 q{std::clamp(p.x(), c.x() - h.x(), c.x() + h.x()), std::clamp(p.y(), c.y() - h.y(), c.y() + h.y())};
+      const double e = (q - p).squaredNorm();
+      if (e < d2) d2 = e, best = q;
+    }
+  return best;
+}
+
 int GridLocation::modes() const {
   // Connected groups (8-neighbourhood) of cells at or above 0.5.
   std::vector<char> seen(h_.size(), 0);
@@ -417,7 +449,7 @@ void TriangularLocation::predict(const OdometryIncrement& inc) {
   x_.c += w.x(), y_.c += w.y();
   th_.c = wrap_angle(th_.c + inc.dtheta_rad);
   // Widening: a share of the distance, plus what the heading's uncertainty sweeps.
-  const double grow = d * (1.0 - def_.dilation) * 1.3 + d * std::sin(std::min(kPi / 2, (th_.l + th_.r) / 4));
+  const double grow = d * def_.growth + d * std::sin(std::min(kPi / 2, (th_.l + th_.r) / 4));
   x_.l += grow, x_.r += grow, y_.l += grow, y_.r += grow;
   const double tgrow = def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d;
   th_.l = std::min(kPi, th_.l + tgrow), th_.r = std::min(kPi, th_.r + tgrow);
@@ -488,6 +520,12 @@ LocationEstimate TriangularLocation::estimate() const {
   e.reliability = reliability_;
   e.vacuous = th_.l >= kPi && x_.l >= map_.size.x();
   return e;
+}
+
+Vec2 TriangularLocation::nearest_core(const Vec2& p) const {
+  // The 0.8-cut of each projection is its peak plus a fifth of each spread.
+  auto clamp = [](double v, const Tri& t) { return std::clamp(v, t.c - 0.2 * t.l, t.c + 0.2 * t.r); };
+  return {clamp(p.x(), x_), clamp(p.y(), y_)};
 }
 
 double TriangularLocation::membership(const Pose2& p) const {

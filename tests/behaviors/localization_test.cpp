@@ -126,32 +126,36 @@ TEST_CASE("localization: a wall narrows the location across it; a door along (Fi
   CHECK(e2.pose.x_m == Approx(5.6).margin(0.25));
 }
 
-TEST_CASE("localization: a door seen from ignorance is ambiguous; a second percept resolves it", "[localization]") {
+TEST_CASE("localization: a door matching two doors is ambiguous; a second percept resolves it", "[localization]") {
   LocalizationDef def;
-  Belief b = at(10, 1.2, 0, 10, 1, deg_to_rad(5));  // somewhere in the corridor, heading +x
-  GridLocation g(corridor(), b, def);
+  PriorMap m;
+  m.size = {20, 4};
+  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
+  m.walls.push_back({{0, 2.4}, {20, 2.4}, 0.15});
+  MapDoor a;
+  a.id = "D1", a.at = {8.5, 2.4}, a.wall_angle_rad = 0;
+  MapDoor b = a;
+  b.id = "D2", b.at = {11.5, 2.4};
+  m.doors = {a, b};
+  // Somewhere in the middle of the corridor, heading +x; truly beside D1.
+  GridLocation g(ApproximateMap::from(m, 0.05), at(10, 1.2, 0, 3, 0.3, deg_to_rad(5)), def);
   Percepts p;
   p.walls.push_back(wall_right(1.2));
   p.doors.push_back(door_left(0, 1.2));
   g.observe(p);
   CHECK(g.modes() == 2);  // at D1 or at D2
-  for (int k = 0; k < 40; ++k) g.predict({0.05, 0, 0});  // 2 m on
-  // The wall ends 3 m past D2: a wall percept whose far end shows it (here: a 4 m stretch
-  // that fits only beside D1, since past D2 + 2 m there are only 4 m left and... simpler:
-  // see the door again, 2 m behind, and an uncertain pose must pick the one consistent).
-  Percepts q;
-  q.doors.push_back(door_left(-2, 1.2));
-  g.observe(q);
-  CHECK(g.modes() == 2);  // the same door seen again: still both
-  // Now the wall's end: a percept of the right wall from 2 m behind to 8 m ahead rules out
-  // D2 (the corridor ends at x = 20, 4 m ahead of D2 + 2).
+  CHECK(g.membership({8.5, 1.2, 0}) > 0.8);
+  CHECK(g.membership({11.5, 1.2, 0}) > 0.8);
+  for (int k = 0; k < 40; ++k) g.predict({0.05, 0, 0});  // 2 m on: x = 10.5 or 13.5
+  // The right wall seen from 2 m behind to 8 m ahead: past D2 that would run 1.5 m beyond
+  // the corridor's end at x = 20.
   Percepts r;
   WallPercept w = wall_right(1.2);
   w.a = {-2, -1.2}, w.b = {8, -1.2};
   r.walls.push_back(w);
   g.observe(r);
   CHECK(g.modes() == 1);
-  CHECK(g.estimate().pose.x_m == Approx(8).margin(0.3));
+  CHECK(g.estimate().pose.x_m == Approx(10.5).margin(0.3));
 }
 
 TEST_CASE("localization: the triangular variant narrows X, Y and Θ the same way", "[localization]") {

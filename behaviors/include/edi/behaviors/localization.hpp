@@ -31,9 +31,10 @@ struct LocalizationDef {
   /// walls are fitted to side echoes over metres, and are straighter than that.
   double theta_core_rad = 0.175;   ///< 10 deg
   double theta_support_rad = 0.35; ///< 20 deg
-  /// Dead reckoning: every cell travelled, neighbours of each cell rise to this much of it
-  /// (the 0.5-cut widens a cell in about 25 travelled: 4 % of the distance).
-  double dilation = 0.97;
+  /// Dead reckoning widens H as odometry errs: by `growth` of the distance travelled, in
+  /// steps of a cell (each step, a cell's neighbours rise to `dilation` of it).
+  double growth = 0.05;
+  double dilation = 0.9;
   double heading_widen_per_rad = 0.05;  ///< heading core widening per radian turned
   double heading_widen_per_m = 0.005;   ///< and per metre travelled
   double min_wall_m = 1.5;              ///< wall percepts shorter than this are not used
@@ -63,6 +64,9 @@ struct ApproximateMap {
   };
   std::vector<Wall> walls;
   std::vector<Door> doors;  ///< those the map places
+  /// Stretches of wall where a door the map does not place may be: a gap seen there may be
+  /// that door, so it places nothing.
+  std::vector<std::pair<Vec2, Vec2>> unplaced;
   Vec2 size{0, 0};
   double uncertainty_m = 0.1;
   static ApproximateMap from(const PriorMap& map, double uncertainty_m);
@@ -78,6 +82,9 @@ public:
   [[nodiscard]] virtual LocationEstimate estimate() const = 0;
   /// μ_H at a pose, in [0, 1] (normalised: the most possible pose has 1).
   [[nodiscard]] virtual double membership(const Pose2& p) const = 0;
+  /// The point of H's core (its 0.8-cut) nearest to `p`: where a pose from elsewhere (dead
+  /// reckoning) must move, at the least, to agree with H.
+  [[nodiscard]] virtual Vec2 nearest_core(const Vec2& p) const = 0;
   [[nodiscard]] virtual std::string name() const = 0;
 };
 
@@ -91,6 +98,7 @@ public:
   void observe(const Percepts& percepts) override;
   [[nodiscard]] LocationEstimate estimate() const override { return estimate_; }
   [[nodiscard]] double membership(const Pose2& p) const override;
+  [[nodiscard]] Vec2 nearest_core(const Vec2& p) const override;
   [[nodiscard]] std::string name() const override { return "grid"; }
 
   /// A rectangle of cells, inclusive.
@@ -164,6 +172,7 @@ public:
   void observe(const Percepts& percepts) override;
   [[nodiscard]] LocationEstimate estimate() const override;
   [[nodiscard]] double membership(const Pose2& p) const override;
+  [[nodiscard]] Vec2 nearest_core(const Vec2& p) const override;
   [[nodiscard]] std::string name() const override { return "triangular"; }
   [[nodiscard]] const Tri& x() const { return x_; }
   [[nodiscard]] const Tri& y() const { return y_; }

@@ -4,7 +4,10 @@
 
 #include "edi/behaviors/geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -59,6 +62,28 @@ struct PriorMap {
     return nullptr;
   }
 };
+
+/// Where along its wall a door can be: the opening's width about the map's place, or, for a
+/// door the map does not place, the part of its wall the areas it joins share (less half an
+/// opening at each end).
+[[nodiscard]] inline std::pair<Vec2, Vec2> door_stretch(const PriorMap& map, const MapDoor& d) {
+  const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)};
+  double lo = -d.width_m / 2, hi = d.width_m / 2;
+  if (!d.position_known) {
+    lo = std::min(dir.dot(d.wall_a - d.at), dir.dot(d.wall_b - d.at));
+    hi = std::max(dir.dot(d.wall_a - d.at), dir.dot(d.wall_b - d.at));
+    for (const auto& id : d.connects)
+      if (const auto* p = map.place(id)) {
+        double a = 1e9, b = -1e9;
+        for (const Vec2& c : {Vec2(p->rect.x0, p->rect.y0), Vec2(p->rect.x1, p->rect.y0), Vec2(p->rect.x0, p->rect.y1), Vec2(p->rect.x1, p->rect.y1)})
+          a = std::min(a, dir.dot(c - d.at)), b = std::max(b, dir.dot(c - d.at));
+        lo = std::max(lo, a), hi = std::min(hi, b);
+      }
+    lo += d.width_m / 2, hi -= d.width_m / 2;
+    if (hi < lo) lo = hi = (lo + hi) / 2;
+  }
+  return {d.at + lo * dir, d.at + hi * dir};
+}
 
 /// The robot's initial fuzzy location as the level states it.
 struct Belief {
