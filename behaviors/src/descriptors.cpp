@@ -110,11 +110,15 @@ bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts,
     if (line_angle_diff(w.angle_rad, wall_angle) > def_.door_angle_rad) continue;
     const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)}, n{-dir.y(), dir.x()};
     if (std::abs(c.dot(n) - w.rho_m) > 0.2) continue;
+    // Echoes across the opening on both sides of its middle: a leaf spans it, while an open
+    // door believed a little off its place (a drifting estimate) shows wall on one side only.
     const double t = c.dot(dir), half = d.width_m / 2 - 0.1;
-    int across = 0;
-    for (double a : w.along)
-      if (a > t - half && a < t + half) ++across;
-    if (across >= 5) return true;
+    int before = 0, after = 0;
+    for (double a : w.along) {
+      if (a > t - half && a < t - 0.05) ++before;
+      if (a < t + half && a > t + 0.05) ++after;
+    }
+    if (before >= 3 && after >= 3) return true;
   }
   return false;
 }

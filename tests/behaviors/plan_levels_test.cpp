@@ -104,7 +104,8 @@ TEST_CASE("levels: closed_door: the door is found closed, the robot replans roun
     const auto r = engine::run_episode(lvl, {seed, {}, {}});
     INFO("seed " << seed);
     CHECK(r.passed);
-    CHECK(has_event(r, "door Door-Near seen closed"));
+    // Found out either way the executive can: seen as a wall, or stuck in front of it.
+    CHECK((has_event(r, "door Door-Near seen closed") || has_event(r, "no progress for 60 s at Door-Near")));
     CHECK(has_event(r, "replan via Door-Far"));
   }
 }

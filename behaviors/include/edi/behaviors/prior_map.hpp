@@ -113,12 +113,9 @@ struct TaskSpec {
   std::string plan_text;
 };
 
-/// How the robot localizes itself (a level chooses; see localization.hpp). Off unless a
-/// level asks, for now: in the shipped levels the grid still loses itself now and then to
-/// door percepts from the side-echo trail (see the README), and dead reckoning with
-/// anchoring passes them.
+/// How the robot localizes itself (a level chooses; see localization.hpp).
 struct LocalizationSpec {
-  enum class Kind { grid, triangular, none } kind = Kind::none;
+  enum class Kind { grid, triangular, none } kind = Kind::grid;
   double cell_m = 0.2;
   double map_uncertainty_m = 0.1;  ///< how far the map's features may be off, as the level declares its noise
 };
