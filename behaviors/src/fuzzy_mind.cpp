@@ -312,8 +312,11 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
     // Dead reckoning corrected as little as H requires: towards the nearest point of H's
     // core, a part each cycle. Where H is wide (along a corridor) the dead-reckoned pose is
     // as good as any in it, and better than H's centre; across, H says more.
+    // Where the core is narrow, it is the better guess: there, towards its centre.
     constexpr double k = 0.2;
-    const Vec2 target = location_->nearest_core(pose.position());
+    const Vec2 edge = location_->nearest_core(pose.position());
+    const double sx = std::clamp(1.0 - 2 * e.half_x_m, 0.0, 1.0), sy = std::clamp(1.0 - 2 * e.half_y_m, 0.0, 1.0);
+    const Vec2 target{edge.x() + sx * (e.pose.x_m - edge.x()), edge.y() + sy * (e.pose.y_m - edge.y())};
     pose.x_m += k * (target.x() - pose.x_m), pose.y_m += k * (target.y() - pose.y_m);
     const double dth = wrap_angle(e.pose.theta_rad - pose.theta_rad);
     if (std::abs(dth) > e.half_theta_rad) pose.theta_rad = wrap_angle(pose.theta_rad + k * (dth - std::copysign(e.half_theta_rad, dth)));

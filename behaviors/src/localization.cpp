@@ -248,7 +248,7 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
 }
 
 void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
-  const double core = map_.uncertainty_m + def_.cell_m + 0.15, slope = 2 * def_.cell_m;
+  const double core = map_.uncertainty_m + def_.cell_m / 2 + 0.1, slope = 2 * def_.cell_m;
   // Where the gap is, as far as H can tell: on the stretch where an unplaced door may be, it
   // may be that door, and says nothing.
   if (!estimate_.vacuous) {
@@ -258,9 +258,10 @@ void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
   }
   for (const auto& d : map_.doors)
     for (int k = 0; k < 2; ++k) {
-      // A gap is that door only if it is about as wide (a cone narrows a gap seen from
-      // the side by a third of a metre): gaps between boxes are no doors.
-      if (p.width_m < d.width_m - 0.35 || p.width_m > d.width_m + 0.3) break;
+      // A gap is that door only if it is about as wide: a sonar cone (25 deg) narrows a gap
+      // seen from the side by about a third of the distance to it.
+      const double narrowing = 0.35 * p.center.norm() + 0.1;
+      if (p.width_m < d.width_m - narrowing || p.width_m > d.width_m + 0.3) break;
       const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
       const Vec2 r = d.at - rotate(p.center, theta) - carry_;  // in cell coordinates
       // A validation gate: a gap far from where H has the robot is another opening (the door
