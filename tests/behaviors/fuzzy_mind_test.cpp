@@ -64,12 +64,16 @@ TEST_CASE("levels: corridor_follow (Fig. 5) passes, and only thanks to anchoring
     CHECK(r.passed);
     if (seed == 1) anchored_error = *check(r, "max_centerline_error_m").value;
   }
-  // The same run with the descriptor left where the 0.5 m-off map put it.
+  // The same run with the descriptor left where the 0.5 m-off map put it, and the pose by
+  // dead reckoning alone (self-localization against the same wrong map would put the robot
+  // in the map's frame, which makes up for the corridor's offset as anchoring does).
   engine::EpisodeOptions blind;
   blind.mind_factory = [](const MindSetup& s) {
     FuzzyMindDef def;
     def.anchoring.enabled = false;
-    return std::make_unique<FuzzyMind>(s, def);
+    MindSetup dead_reckoning = s;
+    dead_reckoning.localization.kind = LocalizationSpec::Kind::none;
+    return std::make_unique<FuzzyMind>(dead_reckoning, def);
   };
   const auto r = run("corridor_follow.json", 1, blind);
   CHECK_FALSE(check(r, "max_centerline_error_m").passed);
