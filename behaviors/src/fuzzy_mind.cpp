@@ -306,7 +306,11 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   if (!usable) return;
   Pose2 pose = odometry_.pose();
   if (!localized_) {
-    pose = e.pose;  // from ignorance: the first reliable location is the best there is
+    // From ignorance: once H has been one place, and narrow, for a few seconds, it is the
+    // best there is.
+    settled_cycles_ = location_->modes() == 1 ? settled_cycles_ + 1 : 0;
+    if (settled_cycles_ < 30) return;
+    pose = e.pose;
     localized_ = view_.has_estimate = true;
   } else {
     // Dead reckoning corrected as little as H requires: towards the nearest point of H's

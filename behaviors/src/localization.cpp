@@ -113,6 +113,8 @@ void GridLocation::recompute_box() {
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) {
       float& v = h_[idx(i, j)];
+      const Vec2 c = cell_center(i, j) + carry_;
+      if (c.x() < 0 || c.y() < 0 || c.x() > map_.size.x() || c.y() > map_.size.y()) v = bias;  // the robot is on the floor
       if (v < 0.05f) v = std::min(v, bias);
       if (v > bias * 1.001f) b.i0 = std::min(b.i0, i), b.i1 = std::max(b.i1, i), b.j0 = std::min(b.j0, j), b.j1 = std::max(b.j1, j);
     }
@@ -168,25 +170,56 @@ void GridLocation::dilate(float w) {
   act_ = b;
 }
 
+void GridLocation::apply_motion() {
+  // Each cell moves by the pending motion turned to its own heading; a cell whose heading
+  // is unknown (core over 90 deg) stays, its neighbours being as possible (dilation).
+  const Box from = act_;
+  std::vector<float> h, th, tw;
+  std::vector<int> ti, tj;
+  for (int j = from.j0; j <= from.j1; ++j)
+    for (int i = from.i0; i <= from.i1; ++i) {
+      const std::size_t q = idx(i, j);
+      Vec2 c = cell_center(i, j);
+      if (tw_[q] <= kPi / 2) c += rotate({pending_.x_m, pending_.y_m}, th_[q]);
+      const int u = static_cast<int>(std::floor((c.x() - origin_.x()) / def_.cell_m)), v = static_cast<int>(std::floor((c.y() - origin_.y()) / def_.cell_m));
+      h.push_back(h_[q]), th.push_back(static_cast<float>(wrap_angle(th_[q] + pending_.theta_rad))), tw.push_back(tw_[q]), ti.push_back(u), tj.push_back(v);
+      h_[q] = static_cast<float>(def_.bias);
+    }
+  Box to{nx_, -1, ny_, -1};
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    if (ti[k] < 0 || tj[k] < 0 || ti[k] >= nx_ || tj[k] >= ny_) continue;
+    const std::size_t q = idx(ti[k], tj[k]);
+    if (h[k] <= h_[q]) continue;
+    h_[q] = h[k], th_[q] = th[k], tw_[q] = tw[k];
+    to.i0 = std::min(to.i0, ti[k]), to.i1 = std::max(to.i1, ti[k]), to.j0 = std::min(to.j0, tj[k]), to.j1 = std::max(to.j1, tj[k]);
+  }
+  act_ = to.i1 < 0 ? Box{0, 0, 0, 0} : to;
+  pending_ = {};
+  recompute_box();
+}
+
 void GridLocation::predict(const OdometryIncrement& inc) {
   const double d = std::hypot(inc.dx_m, inc.dy_m);
-  if (estimate_.vacuous || estimate_.half_theta_rad > kPi / 4) {
-    // Which way it moved is unknown: every cell within reach stays possible.
-    travel_m_ += d;
-  } else {
+  const bool one_heading = !estimate_.vacuous && estimate_.half_theta_rad <= deg_to_rad(20);
+  if (one_heading) {
+    // One heading for all: shift the whole of H, keeping the part of a cell not yet moved.
+    if (pending_.x_m != 0 || pending_.y_m != 0 || pending_.theta_rad != 0) apply_motion();
     carry_ += rotate({inc.dx_m, inc.dy_m}, estimate_.pose.theta_rad + inc.dtheta_rad / 2);
     const int di = static_cast<int>(std::trunc(carry_.x() / def_.cell_m)), dj = static_cast<int>(std::trunc(carry_.y() / def_.cell_m));
     carry_ -= Vec2(di, dj) * def_.cell_m;
     shift(di, dj);
-    travel_m_ += d;
+    for (int j = act_.j0; j <= act_.j1; ++j)
+      for (int i = act_.i0; i <= act_.i1; ++i) th_[idx(i, j)] = static_cast<float>(wrap_angle(th_[idx(i, j)] + inc.dtheta_rad));
+  } else {
+    // Headings differ from cell to cell (from ignorance): each cell moves its own way, in
+    // steps of half a cell.
+    pending_ = compose(pending_, {inc.dx_m, inc.dy_m, inc.dtheta_rad});
+    if (std::hypot(pending_.x_m, pending_.y_m) >= def_.cell_m / 2 || std::abs(pending_.theta_rad) >= deg_to_rad(5)) apply_motion();
   }
+  travel_m_ += d;
   const float widen = static_cast<float>(def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d);
   for (int j = act_.j0; j <= act_.j1; ++j)
-    for (int i = act_.i0; i <= act_.i1; ++i) {
-      const std::size_t q = idx(i, j);
-      th_[q] = static_cast<float>(wrap_angle(th_[q] + inc.dtheta_rad));
-      tw_[q] = std::min(static_cast<float>(kPi), tw_[q] + widen);
-    }
+    for (int i = act_.i0; i <= act_.i1; ++i) tw_[idx(i, j)] = std::min(static_cast<float>(kPi), tw_[idx(i, j)] + widen);
   // A cell of widening per cell / growth travelled (from ignorance: whatever it was, it
   // stays possible).
   const float w = estimate_.vacuous ? 1.0f : static_cast<float>(def_.dilation);
@@ -293,7 +326,18 @@ void GridLocation::fuse(const Localizer& l) {
   float match = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) match = std::max(match, std::min(h_[idx(i, j)], lh(i, j)));
-  if (match < kMinMatch) return;
+  if (match < kMinMatch) {
+    // Percept after percept fitting nowhere H allows: H is wrong (the robot was moved, or
+    // a bad match took it astray). Start again from ignorance, as the paper's robot does.
+    if (l.floor < 0.1f && ++rejected_ > 30) {
+      set_vacuous();
+      rejected_ = 0;
+      estimate_.reliability = 0;
+      update_estimate();
+    }
+    return;
+  }
+  if (l.floor < 0.1f) rejected_ = 0;
   float top = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) {
@@ -301,7 +345,9 @@ void GridLocation::fuse(const Localizer& l) {
       const float v = lh(i, j);
       if (v > 0.5f && v > l.floor) {
         // The heading, where the match is good: towards what the percept implies, and surer.
-        th_[q] = static_cast<float>(wrap_angle(th_[q] + 0.3 * wrap_angle(l.theta[l.at(i, j)] - th_[q])));
+        // (As far as the cell's own heading is uncertain: from ignorance, all the way.)
+        const double pull = tw_[q] / (tw_[q] + def_.theta_core_rad + deg_to_rad(20));
+        th_[q] = static_cast<float>(wrap_angle(th_[q] + pull * wrap_angle(l.theta[l.at(i, j)] - th_[q])));
         tw_[q] = std::max(static_cast<float>(deg_to_rad(2.0)), std::min(tw_[q], 0.5f * tw_[q] + static_cast<float>(deg_to_rad(2.5))));
       }
       h_[q] = std::min(h_[q], v);

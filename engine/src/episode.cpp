@@ -1,5 +1,7 @@
 #include "edi/engine/episode.hpp"
 
+#include "edi/behaviors/fuzzy_mind.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -81,6 +83,11 @@ struct TaskMonitor {
 // Metrics sampled at the control rate.
 struct Metrics {
   std::vector<std::pair<double, double>> position_error;  // (t, m)
+  std::vector<double> heading_error_deg;
+  // Self-localization: how often the true pose is inside H's 0.5-cut, and when the
+  // estimate first came (and stayed a second) within 0.5 m.
+  int in_core = 0, located_samples = 0, close_run = 0;
+  std::optional<double> converged_s;
   double centerline_sum = 0.0;
   int centerline_n = 0;
   double odometry_error_max_m = 0.0;
@@ -95,7 +102,18 @@ struct Metrics {
     const double t = w.time_s();
     if (const auto* m = w.minds.find(w.robot()); m && m->mind->view().has_estimate) {
       const Pose2 est = m->mind->view().estimate;
-      position_error.emplace_back(t, (est.position() - truth.position()).norm());
+      const double e = (est.position() - truth.position()).norm();
+      position_error.emplace_back(t, e);
+      heading_error_deg.push_back(std::abs(rad_to_deg(wrap_angle(est.theta_rad - truth.theta_rad))));
+      close_run = e < 0.5 ? close_run + 1 : 0;
+      if (!converged_s && close_run >= 10) converged_s = std::round((t - 0.9) * 10) / 10;
+    }
+    if (const auto* m = w.minds.find(w.robot())) {
+      // Ground truth against the mind's H (scoring only: the mind never sees this).
+      if (const auto* fuzzy = dynamic_cast<const behaviors::FuzzyMind*>(m->mind.get()); fuzzy && fuzzy->location()) {
+        ++located_samples;
+        if (fuzzy->location()->membership(truth) >= 0.5) ++in_core;
+      }
     }
     const auto& odo = w.odometries.get(w.robot());
     odometry_error_max_m = std::max(odometry_error_max_m, (odo.pose.position() - truth.position()).norm());
@@ -205,6 +223,22 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   m["odometry_error_max_m"] = metrics.odometry_error_max_m;
   if (final_error) m["position_error_final_m"] = *final_error;
   if (mean_error) m["position_error_mean_last_half_m"] = *mean_error;
+  if (!metrics.position_error.empty()) {
+    double worst = 0;
+    for (const auto& [t, e] : metrics.position_error) worst = std::max(worst, e);
+    m["position_error_max_m"] = worst;
+    double hsum = 0;
+    for (double h : metrics.heading_error_deg) hsum += h;
+    m["heading_error_final_deg"] = metrics.heading_error_deg.back();
+    m["heading_error_mean_deg"] = hsum / static_cast<double>(metrics.heading_error_deg.size());
+    // The error over time, a sample a second: (t, m).
+    auto& series = m["position_error_m"] = nlohmann::ordered_json::array();
+    double next = 0;
+    for (const auto& [t, e] : metrics.position_error)
+      if (t + 1e-9 >= next) series.push_back({std::round(t * 10) / 10, std::round(e * 1000) / 1000}), next += 1.0;
+  }
+  if (metrics.located_samples > 0) m["truth_in_location_core_fraction"] = static_cast<double>(metrics.in_core) / metrics.located_samples;
+  if (metrics.converged_s) m["converged_s"] = *metrics.converged_s;
   if (centerline) m["centerline_error_mean_m"] = *centerline;
   if (metrics.jerk_n > 0) {
     m["rms_jerk_mps3"] = std::sqrt(metrics.jerk_sq_sum / metrics.jerk_n);

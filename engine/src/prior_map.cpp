@@ -77,6 +77,8 @@ behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
   behaviors::MindSetup s;
   s.map = build_prior_map(level, seed);
   s.belief = level.robot.belief;
+  // Total ignorance: the mind is not told where the robot starts, not even by accident.
+  if (s.belief.kind == behaviors::Belief::Kind::ignorance) s.belief.pose = {level.size.x() / 2, level.size.y() / 2, 0.0};
   s.body = {level.robot.radius_m, level.robot.max_speed_mps, level.robot.max_turn_rps};
   s.task = level.task.spec;
   s.localization = level.robot.localization;

@@ -83,6 +83,7 @@ private:
   DeadReckoning odometry_;  ///< the pose the mind acts on: dead reckoning, corrected by H
   std::unique_ptr<FuzzyLocation> location_;
   bool localized_ = false;  ///< H has been reliable at least once (from ignorance: not yet)
+  int settled_cycles_ = 0;  ///< from ignorance: cycles H has been one narrow place
   void localize(const OdometryIncrement& inc);
   SensingMemory recent_, trail_;
   OccupancyGrid grid_;

@@ -86,6 +86,8 @@ public:
   /// reckoning) must move, at the least, to agree with H.
   [[nodiscard]] virtual Vec2 nearest_core(const Vec2& p) const = 0;
   [[nodiscard]] virtual std::string name() const = 0;
+  /// Separate places H holds possible (above its 0.5-cut): 1 once the location is one place.
+  [[nodiscard]] virtual int modes() const = 0;
 };
 
 /// A location for the given belief, or nothing for Kind::none.
@@ -129,7 +131,7 @@ public:
   [[nodiscard]] Vec2 cell_center(int i, int j) const { return origin_ + Vec2((i + 0.5) * def_.cell_m, (j + 0.5) * def_.cell_m); }
   [[nodiscard]] float height(int i, int j) const { return h_[idx(i, j)]; }
   /// The number of separate groups of cells above the 0.5-cut (2 for Fig. 11d's ambiguity).
-  [[nodiscard]] int modes() const;
+  [[nodiscard]] int modes() const override;
   /// How many cells an update works on now (the active box).
   [[nodiscard]] int active_cells() const { return act_.width() * act_.height(); }
 
@@ -155,6 +157,9 @@ private:
   int nx_ = 0, ny_ = 0;
   std::vector<float> h_, th_, tw_;  ///< height, heading centre, heading core half-width
   Vec2 carry_{0, 0};                ///< sub-cell part of the translation not applied yet
+  Pose2 pending_;                   ///< motion not applied yet while headings differ cell to cell
+  int rejected_ = 0;                ///< localizers in a row that fitted no possible pose
+  void apply_motion();
   double travel_m_ = 0;             ///< travelled since the last dilation
   LocationEstimate estimate_;
   Box act_;
@@ -174,6 +179,7 @@ public:
   [[nodiscard]] double membership(const Pose2& p) const override;
   [[nodiscard]] Vec2 nearest_core(const Vec2& p) const override;
   [[nodiscard]] std::string name() const override { return "triangular"; }
+  [[nodiscard]] int modes() const override { return 1; }  // the projections cannot hold more
   [[nodiscard]] const Tri& x() const { return x_; }
   [[nodiscard]] const Tri& y() const { return y_; }
   [[nodiscard]] const Tri& theta() const { return th_; }

@@ -19,6 +19,7 @@ public:
     double t_s = 0;
     Pose2 truth, estimate;
     double speed_mps = 0, turn_rps = 0;
+    behaviors::MindView::Location location;  ///< H, if the mind localizes itself
     std::vector<double> activation;  ///< by behavior index; behaviors added later are missing
   };
   [[nodiscard]] const std::vector<Row>& rows() const { return rows_; }
