@@ -30,7 +30,7 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
     }
   }
   for (const auto& d : map.doors) {
-    DoorDescriptor dd{d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, d.at, d.at, false, {}, {}};
+    DoorDescriptor dd{d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, d.wall_angle_rad, d.at, d.at, false, {}, {}};
     std::tie(dd.span_a, dd.span_b) = door_stretch(map, d);
     doors_.push_back(dd);
   }
@@ -74,7 +74,7 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
       if (!def_.enabled) break;
       const Vec2 center = pose.position() + rotate(pd.center, pose.theta_rad);
       const double angle = pose.theta_rad + pd.wall_angle_rad;
-      if (line_angle_diff(angle, d.wall_angle_rad) > def_.door_angle_rad) continue;
+      if (line_angle_diff(angle, d.map_wall_angle_rad) > def_.door_angle_rad) continue;  // the map's wall, not a drifted one
       const double dist = (center - d.center).norm();
       if (dist > def_.door_distance_m && (d.position_known || d.found)) continue;  // once found, a door stays put
       if (!d.position_known) {

@@ -30,7 +30,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       des_(space_) {
   view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;
   view_.estimate = odometry_.pose();
-  localized_ = view_.has_estimate;
+  localized_ = settled_ = view_.has_estimate;
   LocalizationDef ld;
   ld.kind = setup.localization.kind == LocalizationSpec::Kind::triangular ? LocalizationDef::Kind::triangular
             : setup.localization.kind == LocalizationSpec::Kind::none   ? LocalizationDef::Kind::none
@@ -266,7 +266,8 @@ double FuzzyMind::predicate(const std::string& name) const {
       const auto at = descriptors_.door_center(md.id);
       if (!dd || !at || (*at - here).norm() > 1.2) continue;
       Vec2 n{-std::sin(dd->wall_angle_rad), std::cos(dd->wall_angle_rad)};
-      if (n.dot(p->map_center - md.at) < 0) n = -n;
+      // Pointing into the place: of the two sides of the door, the one nearer to it.
+      if (p->rect.distance(md.at + 0.5 * n) > p->rect.distance(md.at - 0.5 * n)) n = -n;
       v = std::min(v, through(n.dot(here - *at)));
     }
     return v;
@@ -300,19 +301,27 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   location_->observe(percepts_);
   const LocationEstimate e = location_->estimate();
   view_.location = {true, e.pose, e.half_x_m, e.half_y_m, e.half_theta_rad, e.reliability, e.vacuous};
+  if (e.vacuous) settled_ = false, settled_cycles_ = 0;  // H started again from ignorance
   // H is used once it is reliable and narrow; until then the mind goes on by dead reckoning
   // and anchoring (the paper's tolerance), rather than on a wrong pose.
   const bool usable = !e.vacuous && e.reliability > 0.2 && e.half_x_m < 1.5 && e.half_y_m < 1.5 && e.half_theta_rad < deg_to_rad(30);
   if (!usable) return;
+
   Pose2 pose = odometry_.pose();
-  if (!localized_) {
-    // From ignorance: once H has been one place, and narrow, for a few seconds, it is the
-    // best there is.
+  if (!settled_) {
+    // From ignorance (at the start, or after H gave up): once H has been one place, and
+    // narrow, for a few seconds, it is the best there is.
     settled_cycles_ = location_->modes() == 1 ? settled_cycles_ + 1 : 0;
     if (settled_cycles_ < 30) return;
-    pose = e.pose;
-    localized_ = view_.has_estimate = true;
-  } else {
+    settled_ = true;
+    if (!localized_) {
+      pose = e.pose;
+      localized_ = view_.has_estimate = true;
+      odometry_.reset(pose);
+      return;
+    }
+  }
+  {
     // Dead reckoning corrected as little as H requires: towards the nearest point of H's
     // core, a part each cycle. Where H is wide (along a corridor) the dead-reckoned pose is
     // as good as any in it, and better than H's centre; across, H says more.

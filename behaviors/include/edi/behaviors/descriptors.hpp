@@ -55,6 +55,7 @@ struct DoorDescriptor {
   double width_m = 0.9;
   bool position_known = true;
   DoorState believed = DoorState::open;
+  double map_wall_angle_rad = 0;  ///< the wall's direction as the map has it: anchoring keeps near it
   /// Where along its wall the door can be: the opening's width about the map's place, or
   /// for a door the map does not place, the part of its wall the areas it joins share.
   Vec2 span_a{0, 0}, span_b{0, 0};

@@ -84,6 +84,7 @@ private:
   std::unique_ptr<FuzzyLocation> location_;
   bool localized_ = false;  ///< H has been reliable at least once (from ignorance: not yet)
   int settled_cycles_ = 0;  ///< from ignorance: cycles H has been one narrow place
+  bool settled_ = true;     ///< H may be used (false from ignorance until it settles)
   void localize(const OdometryIncrement& inc);
   SensingMemory recent_, trail_;
   OccupancyGrid grid_;
