@@ -17,6 +17,7 @@ add_executable(edi_tests
   behaviors/fuzzylite_oracle_test.cpp
   behaviors/reactive_wanderer_test.cpp
   behaviors/localization_test.cpp
+  behaviors/localization_levels_test.cpp
   behaviors/planner_test.cpp
   behaviors/plan_levels_test.cpp
   behaviors/rule_parser_test.cpp

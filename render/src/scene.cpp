@@ -199,6 +199,24 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     color(0.0f, 0.6f, 0.9f, 0.9f);
     for (const auto& w : fuzzy->percepts().walls)
       segment(est.position() + rotate(w.a, est.theta_rad), est.position() + rotate(w.b, est.theta_rad), 3);
+    // The fuzzy location (Figs. 12-13): its core as an ellipse, and a cone for the heading.
+    const auto& loc = fuzzy->view().location;
+    if (loc.present && !loc.vacuous) {
+      const Vec2 c = loc.pose.position();
+      const double rx = std::max(0.05, loc.half_x_m), ry = std::max(0.05, loc.half_y_m);
+      color(0.95f, 0.45f, 0.05f, 0.25f);
+      glBegin(GL_TRIANGLE_FAN);
+      glVertex2d(c.x(), c.y());
+      for (int i = 0; i <= 40; ++i) {
+        const double a = 2 * std::numbers::pi * i / 40;
+        glVertex2d(c.x() + rx * std::cos(a), c.y() + ry * std::sin(a));
+      }
+      glEnd();
+      color(0.95f, 0.45f, 0.05f, 0.9f);
+      const double half = std::max(deg_to_rad(2.0), loc.half_theta_rad), len = 0.8;
+      segment(c, c + len * Vec2(std::cos(loc.pose.theta_rad - half), std::sin(loc.pose.theta_rad - half)), 2);
+      segment(c, c + len * Vec2(std::cos(loc.pose.theta_rad + half), std::sin(loc.pose.theta_rad + half)), 2);
+    }
   }
   if (!overlay.robot) return;
   // Edi: purple, with its heading.
