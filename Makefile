@@ -52,7 +52,8 @@ bench: build
 
 # The levels that pass today, over seeds 1..10 (longer than CI; run it before closing an
 # issue). Levels join the list as the issues that make them pass land.
-PASSING_LEVELS := levels/empty_room.json levels/corridor_follow.json levels/wander.json levels/door_offset.json levels/room5.json levels/closed_door.json
+PASSING_LEVELS := levels/empty_room.json levels/corridor_follow.json levels/wander.json levels/door_offset.json levels/room5.json levels/closed_door.json \
+  levels/localize_door.json levels/wet_corridor.json levels/localize_ignorance.json
 levels: build
 	$(EDI) batch $(PASSING_LEVELS) --seeds 1..10 --jobs $(JOBS) --out $(BUILD)/levels.jsonl
 
