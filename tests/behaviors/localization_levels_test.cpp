@@ -14,7 +14,7 @@ engine::Level level(const std::string& name) { return engine::load_level(test::s
 double metric(const engine::EpisodeResult& r, const char* key) { return r.metrics.value(key, -1.0); }
 }  // namespace
 
-TEST_CASE("levels: localize_door (Fig. 13): a side door narrows X; seeds 1-10", "[levels][localization]") {
+TEST_CASE("levels: localize_door (Fig. 13): a side door narrows X, seeds 1-10", "[levels][localization]") {
   const auto lvl = level("localize_door.json");
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     engine::Trace trace;
@@ -36,7 +36,7 @@ TEST_CASE("levels: localize_door (Fig. 13): a side door narrows X; seeds 1-10", 
   }
 }
 
-TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pose; seeds 1-10", "[levels][localization]") {
+TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pose, seeds 1-10", "[levels][localization]") {
   const auto lvl = level("localize_ignorance.json");
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const auto r = engine::run_episode(lvl, {seed, {}, {}});
@@ -47,7 +47,7 @@ TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pos
   }
 }
 
-TEST_CASE("levels: wet_corridor: dead reckoning drifts, the fuzzy location does not; seeds 1-10", "[levels][localization]") {
+TEST_CASE("levels: wet_corridor: dead reckoning drifts, the fuzzy location does not, seeds 1-10", "[levels][localization]") {
   const auto lvl = level("wet_corridor.json");
   engine::EpisodeOptions dead;
   dead.mind_factory = [](const behaviors::MindSetup& s) {

@@ -105,7 +105,7 @@ TEST_CASE("localization: dead reckoning shifts H and widens it", "[localization]
   CHECK(g.estimate().half_theta_rad > tw0);
 }
 
-TEST_CASE("localization: a wall narrows the location across it; a door along (Fig. 13)", "[localization]") {
+TEST_CASE("localization: a wall narrows the location across it, a door along (Fig. 13)", "[localization]") {
   LocalizationDef def;
   // Well localized across the corridor... no: uncertain both ways, 1.5 m along and 0.6 across.
   GridLocation g(corridor(), at(6.4, 1.0, 0, 1.5, 0.6, deg_to_rad(5)), def);
@@ -126,7 +126,7 @@ TEST_CASE("localization: a wall narrows the location across it; a door along (Fi
   CHECK(e2.pose.x_m == Approx(5.6).margin(0.25));
 }
 
-TEST_CASE("localization: a door matching two doors is ambiguous; a second percept resolves it", "[localization]") {
+TEST_CASE("localization: a door matching two doors is ambiguous, a second percept resolves it", "[localization]") {
   LocalizationDef def;
   PriorMap m;
   m.size = {20, 4};
