@@ -57,6 +57,9 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
         const Vec2 dir{std::cos(axis), std::sin(axis)}, left{-dir.y(), dir.x()};
         for (auto& p : places_) {
           if (p.corridor != c.id) continue;
+          // Only near the robot: a wall fitted over a few metres says little of where the
+          // centerline is twenty metres on (a degree there is a third of a metre).
+          if ((p.map_center - pose.position()).norm() > 4.0) continue;
           // Projected from the map's position, not the last one: repeated small turns of
           // the axis would otherwise creep the spot toward the robot.
           const Vec2 old = p.rect.center();

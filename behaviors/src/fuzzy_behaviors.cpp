@@ -147,8 +147,22 @@ Reach::Reach(const std::string& dir, const ControlSpace& space, std::string plac
 
 void Reach::update(const BehaviorInputs& in) {
   const Vec2 p = target_point(*in.descriptors, place_, fallback_);
-  set("target_bearing_deg", bearing_deg(in.pose, p));
-  set("target_distance_m", (p - in.pose.position()).norm());
+  const Vec2 here = in.pose.position();
+  // The way round what the map knows (a desk between the robot and the door): towards the
+  // next corner of it, replanned every two seconds or when the target moves.
+  Vec2 aim = p;
+  if (in.paths && context_ > 0.05) {
+    if (++since_plan_ >= 20 || (p - planned_for_).norm() > 0.3) {
+      way_ = in.paths->path(here, p);
+      planned_for_ = p, since_plan_ = 0;
+    }
+    while (way_.size() > 1 && (way_.front() - here).norm() < 0.35) way_.erase(way_.begin());
+    if (!way_.empty()) aim = way_.front();
+  } else {
+    way_.clear(), planned_for_ = {1e9, 1e9};
+  }
+  set("target_bearing_deg", bearing_deg(in.pose, aim));
+  set("target_distance_m", (p - here).norm());
   rules_mut().update_predicates();
 }
 

@@ -23,7 +23,8 @@ constexpr double kNoProgress_s = 60.0;    // this long within half a metre, shor
 }  // namespace
 
 FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
-    : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), recent_(def_.recent_points),
+    : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), paths_(setup.map, setup.body.radius_m),
+      recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis, and would bend the wall toward the robot.
       trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, def_.anchoring), topo_(setup.map),
@@ -363,7 +364,7 @@ Command FuzzyMind::step(const Perception& p) {
     for (auto& b : behaviors_)
       if (auto* f = dynamic_cast<Follow*>(b.get())) f->set_toward(target_point(descriptors_, goal, f->toward()));
   }
-  const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m};
+  const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m, &paths_};
   for (auto& b : behaviors_) b->update(in);
   RuleSet& cxt = plan_->context();
   for (std::size_t i = 0; i < cxt.predicates().size(); ++i)
@@ -382,6 +383,7 @@ Command FuzzyMind::step(const Perception& p) {
     view_.activations[i].degree = plan_->activations()[i].context;
     // A crossing out of context picks its side afresh next time (out and back through a door).
     if (auto* c = dynamic_cast<Cross*>(behaviors_[i].get()); c && plan_->activations()[i].context < 0.02) c->reset_side();
+    if (auto* r = dynamic_cast<Reach*>(behaviors_[i].get())) r->set_context(plan_->activations()[i].context);
   }
   return cmd;
 }

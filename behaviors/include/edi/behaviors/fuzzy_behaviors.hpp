@@ -4,6 +4,7 @@
 
 #include "edi/behaviors/blending.hpp"
 #include "edi/behaviors/descriptors.hpp"
+#include "edi/behaviors/path_grid.hpp"
 #include "edi/behaviors/sensing_memory.hpp"
 
 #include <string>
@@ -16,6 +17,7 @@ struct BehaviorInputs {
   const SensingMemory* recent;    ///< the last ~50 echoes, robot frame
   Descriptors* descriptors;
   double radius_m = 0.25;
+  const PathGrid* paths = nullptr;  ///< the prior map's free space, for REACH's way round what it knows
 };
 
 /// Clearances (from the robot's edge) in the 40 deg arcs at +20, -20, +60 and -60 deg.
@@ -122,10 +124,16 @@ public:
   Reach(const std::string& rules_dir, const ControlSpace& space, std::string place, Vec2 fallback);
   void update(const BehaviorInputs& in) override;
   [[nodiscard]] double here() const;  ///< TargetHere: the degree of goal achievement
+  /// How much the plan blends it in now: it plans its way only when it matters.
+  void set_context(double c) { context_ = c; }
 
 private:
   std::string place_;
   Vec2 fallback_;
+  double context_ = 0;
+  std::vector<Vec2> way_;  ///< corners still to pass, the target last
+  Vec2 planned_for_{1e9, 1e9};
+  int since_plan_ = 0;
 };
 
 /// STILL: stop and hold.

@@ -82,6 +82,7 @@ private:
   ControlSpace space_;
   DeadReckoning odometry_;  ///< the pose the mind acts on: dead reckoning, corrected by H
   std::unique_ptr<FuzzyLocation> location_;
+  PathGrid paths_;  ///< the prior map's free space
   bool localized_ = false;  ///< H has been reliable at least once (from ignorance: not yet)
   int settled_cycles_ = 0;  ///< from ignorance: cycles H has been one narrow place
   bool settled_ = true;     ///< H may be used (false from ignorance until it settles)

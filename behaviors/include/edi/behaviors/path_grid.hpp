@@ -1,0 +1,34 @@
+#pragma once
+// Where the prior map says the robot can be: a grid of the floor with the map's walls and
+// furniture grown by the robot's radius, doors believed open cut through the walls. REACH
+// heads for the next corner of the shortest way on it (A*, 8-connected, shortened to its
+// visible corners) instead of straight at a target behind a desk; what the map does not
+// know is KEEP-OFF's business, as ever.
+
+#include "edi/behaviors/prior_map.hpp"
+
+#include <vector>
+
+namespace edi::behaviors {
+
+class PathGrid {
+public:
+  PathGrid(const PriorMap& map, double radius_m, double cell_m = 0.1);
+
+  [[nodiscard]] bool free(const Vec2& p) const;
+  /// The shortest way from `from` to `to` as corners (the last one is `to`), or nothing
+  /// when the map has no way (then the caller heads straight for `to`).
+  [[nodiscard]] std::vector<Vec2> path(const Vec2& from, const Vec2& to) const;
+  /// Nothing in the way on the straight segment.
+  [[nodiscard]] bool clear(const Vec2& a, const Vec2& b) const;
+
+private:
+  [[nodiscard]] int cell(const Vec2& p) const;
+  [[nodiscard]] Vec2 center(int k) const;
+  [[nodiscard]] int nearest_free(int k) const;
+  double cell_m_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<char> blocked_;
+};
+
+}  // namespace edi::behaviors

@@ -1,0 +1,124 @@
+#include "edi/behaviors/path_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace edi::behaviors {
+
+PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m) : cell_m_(cell_m) {
+  nx_ = std::max(1, static_cast<int>(std::ceil(map.size.x() / cell_m)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(map.size.y() / cell_m)));
+  blocked_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
+  const double margin = 0.05;
+  for (int k = 0; k < nx_ * ny_; ++k) {
+    const Vec2 c = center(k);
+    bool b = false;
+    for (const auto& w : map.walls)
+      if (distance_to_segment(c, w.a, w.b) < w.thickness_m / 2 + radius_m + margin) b = true;
+    for (const auto& f : map.furniture) {
+      if (f.circle) {
+        b = b || (c - f.center).norm() < f.radius_m + radius_m + margin;
+      } else {
+        const Vec2 q = rotate(c - f.center, -f.angle_rad);
+        const double dx = std::max(0.0, std::abs(q.x()) - f.size.x() / 2), dy = std::max(0.0, std::abs(q.y()) - f.size.y() / 2);
+        b = b || std::hypot(dx, dy) < radius_m + margin;
+      }
+    }
+    // Doors the map believes open, and places: the gap is free for the robot's centre.
+    for (const auto& d : map.doors) {
+      if (!d.position_known || d.state != DoorState::open) continue;
+      const Vec2 along{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, across{-along.y(), along.x()};
+      const Vec2 r = c - d.at;
+      if (std::abs(r.dot(along)) < d.width_m / 2 - radius_m + 0.03 && std::abs(r.dot(across)) < 0.15 + radius_m + margin) b = false;
+    }
+    blocked_[static_cast<std::size_t>(k)] = b ? 1 : 0;
+  }
+}
+
+int PathGrid::cell(const Vec2& p) const {
+  const int i = std::clamp(static_cast<int>(p.x() / cell_m_), 0, nx_ - 1), j = std::clamp(static_cast<int>(p.y() / cell_m_), 0, ny_ - 1);
+  return j * nx_ + i;
+}
+Vec2 PathGrid::center(int k) const { return {(k % nx_ + 0.5) * cell_m_, (k / nx_ + 0.5) * cell_m_}; }
+bool PathGrid::free(const Vec2& p) const { return !blocked_[static_cast<std::size_t>(cell(p))]; }
+
+int PathGrid::nearest_free(int k) const {
+  if (!blocked_[static_cast<std::size_t>(k)]) return k;
+  // Rings outwards, up to half a metre: a target beside a counter is reached from beside it.
+  const int i0 = k % nx_, j0 = k / nx_, reach = static_cast<int>(std::ceil(0.5 / cell_m_));
+  int best = -1;
+  double bd = 1e18;
+  for (int dj = -reach; dj <= reach; ++dj)
+    for (int di = -reach; di <= reach; ++di) {
+      const int i = i0 + di, j = j0 + dj;
+      if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || blocked_[static_cast<std::size_t>(j * nx_ + i)]) continue;
+      const double d = di * di + dj * dj;
+      if (d < bd) bd = d, best = j * nx_ + i;
+    }
+  return best;
+}
+
+bool PathGrid::clear(const Vec2& a, const Vec2& b) const {
+  const double len = (b - a).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / (cell_m_ / 2))));
+  for (int s = 0; s <= n; ++s)
+    if (!free(a + (b - a) * (static_cast<double>(s) / n))) return false;
+  return true;
+}
+
+std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to) const {
+  const int s = nearest_free(cell(from)), g = nearest_free(cell(to));
+  if (s < 0 || g < 0) return {};
+  const std::size_t n = blocked_.size();
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<int> prev(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  auto h = [&](int k) {
+    const double dx = std::abs(k % nx_ - g % nx_), dy = std::abs(k / nx_ - g / nx_);
+    return std::max(dx, dy) + (std::sqrt(2.0) - 1) * std::min(dx, dy);
+  };
+  cost[static_cast<std::size_t>(s)] = 0;
+  open.push({h(s), s});
+  while (!open.empty()) {
+    const auto [f, k] = open.top();
+    open.pop();
+    if (k == g) break;
+    if (f - h(k) > cost[static_cast<std::size_t>(k)] + 1e-9) continue;
+    const int i = k % nx_, j = k / nx_;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        if (!di && !dj) continue;
+        const int u = i + di, v = j + dj;
+        if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
+        const int q = v * nx_ + u;
+        if (blocked_[static_cast<std::size_t>(q)]) continue;
+        if (di && dj && (blocked_[static_cast<std::size_t>(j * nx_ + u)] || blocked_[static_cast<std::size_t>(v * nx_ + i)])) continue;  // no corner cutting
+        const double c = cost[static_cast<std::size_t>(k)] + ((di && dj) ? std::sqrt(2.0) : 1.0);
+        if (c < cost[static_cast<std::size_t>(q)]) cost[static_cast<std::size_t>(q)] = c, prev[static_cast<std::size_t>(q)] = k, open.push({c + h(q), q});
+      }
+  }
+  if (!std::isfinite(cost[static_cast<std::size_t>(g)])) return {};
+  std::vector<Vec2> cells;
+  for (int k = g; k != s; k = prev[static_cast<std::size_t>(k)]) cells.push_back(center(k));
+  std::reverse(cells.begin(), cells.end());
+  if (cells.empty()) return {to};
+  // The visible corners: from each, the farthest cell still in sight.
+  std::vector<Vec2> corners;
+  Vec2 at = from;
+  std::size_t i = 0;
+  while (i < cells.size()) {
+    std::size_t far = i;
+    for (std::size_t k = i; k < cells.size(); ++k)
+      if (clear(at, cells[k])) far = k;
+    at = cells[far];
+    corners.push_back(at);
+    i = far + 1;
+  }
+  corners.back() = to;
+  return corners;
+}
+
+}  // namespace edi::behaviors
