@@ -118,19 +118,22 @@ TEST_CASE("anchoring: wall where the map has a door is a door seen closed", "[an
   CHECK(open.closed("D") == 0.0);
 }
 
-TEST_CASE("anchoring: a spot inside a corridor moves across with it, not along", "[anchoring]") {
+TEST_CASE("anchoring: a spot inside a corridor moves across with it, not along, and only near the robot", "[anchoring]") {
   PriorMap m = corridor_map();
   m.places.push_back({"End", PlaceKind::spot, {17.5, 3.0, 18.5, 4.0}, 0.0});  // on the map's centerline
   Descriptors d(m);
   Percepts p;
   p.corridor = CorridorPercept{0.0, -0.5, 2.0, 50};  // the true centerline is 0.5 m lower
+  // Far from it (13 m), a corridor anchored here says nothing of where the spot is.
+  d.anchor(p, {5, 3.5, 0});
+  CHECK(d.place("End")->rect.center().y() == Approx(3.5).margin(1e-6));
   for (int i = 0; i < 100; ++i) {
     // Jitter the perceived axis as real percepts do; the spot must not creep along.
     p.corridor->axis_rad = deg_to_rad((i % 2) ? 2.0 : -2.0);
-    d.anchor(p, {5, 3.5, 0});
+    d.anchor(p, {15.5, 3.5, 0});
   }
   p.corridor->axis_rad = 0.0;
-  d.anchor(p, {5, 3.5, 0});
+  d.anchor(p, {15.5, 3.5, 0});
   const Vec2 c = d.place("End")->rect.center();
   CHECK(c.y() == Approx(3.0).margin(1e-6));
   CHECK(c.x() == Approx(18.0).margin(1e-6));
