@@ -312,7 +312,7 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   if (!settled_) {
     // From ignorance (at the start, or after H gave up): once H has been one place, and
     // narrow, for a few seconds, it is the best there is.
-    settled_cycles_ = location_->modes() == 1 ? settled_cycles_ + 1 : 0;
+    settled_cycles_ = location_->modes() == 1 && e.half_x_m < 1.0 && e.half_y_m < 1.0 ? settled_cycles_ + 1 : 0;
     if (settled_cycles_ < 30) return;
     settled_ = true;
     if (!localized_) {

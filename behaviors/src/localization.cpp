@@ -327,17 +327,10 @@ void GridLocation::fuse(const Localizer& l) {
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) match = std::max(match, std::min(h_[idx(i, j)], lh(i, j)));
   if (match < kMinMatch) {
-    // Percept after percept fitting nowhere H allows: H is wrong (the robot was moved, or
-    // a bad match took it astray). Start again from ignorance, as the paper's robot does.
-    if (l.floor < 0.1f && ++rejected_ > 30) {
-      set_vacuous();
-      rejected_ = 0;
-      estimate_.reliability = 0;
-      update_estimate();
-    }
+    if (l.floor < 0.1f) rejected_now_ = true;
     return;
   }
-  if (l.floor < 0.1f) rejected_ = 0;
+  if (l.floor < 0.1f) fused_now_ = true;
   float top = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) {
@@ -361,6 +354,7 @@ void GridLocation::fuse(const Localizer& l) {
 }
 
 void GridLocation::observe(const Percepts& percepts) {
+  rejected_now_ = fused_now_ = false;
   for (const auto& w : percepts.walls) {
     if ((w.b - w.a).norm() < def_.min_wall_m) continue;
     Localizer l = blank_localizer(static_cast<float>(def_.bias), act_);
@@ -372,6 +366,16 @@ void GridLocation::observe(const Percepts& percepts) {
     Localizer l = blank_localizer(static_cast<float>(def_.door_bias), act_);
     door_localizer(d, l);
     fuse(l);
+  }
+  // Three seconds of walls that fit nowhere H allows, and none that fits: H is wrong (the
+  // robot was moved, or a bad match took it astray). Start again from ignorance, as the
+  // paper's robot does.
+  if (fused_now_) rejected_ = 0;
+  else if (rejected_now_ && ++rejected_ >= 30) {
+    set_vacuous();
+    rejected_ = 0;
+    estimate_.reliability = 0;
+    update_estimate();
   }
 }
 

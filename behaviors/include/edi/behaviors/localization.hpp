@@ -158,7 +158,8 @@ private:
   std::vector<float> h_, th_, tw_;  ///< height, heading centre, heading core half-width
   Vec2 carry_{0, 0};                ///< sub-cell part of the translation not applied yet
   Pose2 pending_;                   ///< motion not applied yet while headings differ cell to cell
-  int rejected_ = 0;                ///< localizers in a row that fitted no possible pose
+  int rejected_ = 0;                ///< cycles in a row whose walls fitted no possible pose
+  bool rejected_now_ = false, fused_now_ = false;
   void apply_motion();
   double travel_m_ = 0;             ///< travelled since the last dilation
   LocationEstimate estimate_;
