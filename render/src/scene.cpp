@@ -29,6 +29,19 @@ void quad(const Vec2& center, const Vec2& size, double angle) {
   glEnd();
 }
 
+// Small discs in one batch of triangles (immediate mode costs per call).
+void discs(const std::vector<Vec2>& centers, double r, int segments) {
+  glBegin(GL_TRIANGLES);
+  for (const Vec2& c : centers)
+    for (int i = 0; i < segments; ++i) {
+      const double a0 = 2 * std::numbers::pi * i / segments, a1 = 2 * std::numbers::pi * (i + 1) / segments;
+      glVertex2d(c.x(), c.y());
+      glVertex2d(c.x() + r * std::cos(a0), c.y() + r * std::sin(a0));
+      glVertex2d(c.x() + r * std::cos(a1), c.y() + r * std::sin(a1));
+    }
+  glEnd();
+}
+
 void disc(const Vec2& c, double r, int segments = 32) {
   glBegin(GL_TRIANGLE_FAN);
   glVertex2d(c.x(), c.y());
@@ -158,21 +171,43 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     glEnd();
   }
   if (overlay.sonar) {
+    // Cones with an echo filled, to the echo; cones without one as their two edges (a filled
+    // cone five metres long, sixteen times, was most of a close-up frame's blending); the
+    // echoes as dots. One batch each.
     const auto& s = world.sonars.get(world.robot());
-    for (const auto& r : s.latest) {
+    auto edge = [&](const behaviors::SonarReading& r, double side) {
       const Vec2 mount = truth.position() + rotate({r.mount_x_m, r.mount_y_m}, truth.theta_rad);
-      const double a = truth.theta_rad + r.angle_rad, half = s.def.cone_rad / 2;
-      color(1.0f, 0.85f, 0.2f, r.has_echo() ? 0.18f : 0.07f);
-      glBegin(GL_TRIANGLES);
-      glVertex2d(mount.x(), mount.y());
-      glVertex2d(mount.x() + r.range_m * std::cos(a - half), mount.y() + r.range_m * std::sin(a - half));
-      glVertex2d(mount.x() + r.range_m * std::cos(a + half), mount.y() + r.range_m * std::sin(a + half));
-      glEnd();
+      const double a = truth.theta_rad + r.angle_rad + side * s.def.cone_rad / 2;
+      return std::pair<Vec2, Vec2>{mount, mount + r.range_m * Vec2(std::cos(a), std::sin(a))};
+    };
+    color(1.0f, 0.85f, 0.2f, 0.18f);
+    glBegin(GL_TRIANGLES);
+    for (const auto& r : s.latest)
       if (r.has_echo()) {
-        color(0.85f, 0.1f, 0.1f, 1);
-        disc(mount + r.range_m * Vec2(std::cos(a), std::sin(a)), 0.035, 8);
+        const auto [m, e0] = edge(r, -1);
+        const auto e1 = edge(r, 1).second;
+        glVertex2d(m.x(), m.y()), glVertex2d(e0.x(), e0.y()), glVertex2d(e1.x(), e1.y());
       }
-    }
+    glEnd();
+    color(1.0f, 0.85f, 0.2f, 0.3f);
+    glLineWidth(1);
+    glBegin(GL_LINES);
+    for (const auto& r : s.latest)
+      if (!r.has_echo())
+        for (double side : {-1.0, 1.0}) {
+          const auto [m, e] = edge(r, side);
+          glVertex2d(m.x(), m.y()), glVertex2d(e.x(), e.y());
+        }
+    glEnd();
+    std::vector<Vec2> echoes;
+    for (const auto& r : s.latest)
+      if (r.has_echo()) {
+        const Vec2 mount = truth.position() + rotate({r.mount_x_m, r.mount_y_m}, truth.theta_rad);
+        const double a = truth.theta_rad + r.angle_rad;
+        echoes.push_back(mount + r.range_m * Vec2(std::cos(a), std::sin(a)));
+      }
+    color(0.85f, 0.1f, 0.1f, 1);
+    discs(echoes, 0.035, 8);
   }
   if (overlay.mind && fuzzy) {
     const Pose2 est = fuzzy->view().estimate;
