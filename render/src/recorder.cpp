@@ -35,10 +35,11 @@ Recorder::Recorder(const engine::Level& level, RecorderDef def)
     : def_(std::move(def)), scene_(fit_view(level.size, def_.map_width)) {
   engine::ensure_directory(def_.dir);
   engine::ensure_directory((std::filesystem::path(def_.dir) / "frames").string());
-  // The encoder threads (one: see kEncoders), each with its own font (FreeType faces are
-  // not thread-safe).
+  // The encoder threads (see kEncoders), each with its own font (FreeType faces are not
+  // thread-safe).
   for (int k = 0; k < kEncoders; ++k) hud_fonts_.push_back(std::make_unique<Font>());
-  for (int k = 0; k < kEncoders; ++k) encoders_.emplace_back([this, k] { encode_loop(*hud_fonts_[static_cast<std::size_t>(k)]); });
+  for (int k = 0; k < kEncoders; ++k)
+    encoders_.emplace_back([this, k] { encode_loop(*hud_fonts_[static_cast<std::size_t>(k)], k == 0 ? 0 : 4); });
 }
 
 Recorder::~Recorder() {
@@ -51,10 +52,10 @@ Recorder::~Recorder() {
     if (e.joinable()) e.join();
 }
 
-void Recorder::encode_loop(Font& font) {
+void Recorder::encode_loop(Font& font, std::size_t backlog) {
   std::unique_lock lock(mutex_);
   while (true) {
-    cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+    cv_.wait(lock, [&] { return stopping_ || queue_.size() > backlog; });
     if (queue_.empty()) return;
     auto job = std::move(queue_.front());
     queue_.pop_front();

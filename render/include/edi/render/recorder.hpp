@@ -77,8 +77,11 @@ private:
 
   // The HUD and the PNG encoding run on a thread of their own, so that they do not hold up
   // the simulation. The font is used there only (and in finish(), once that thread idles).
-  static constexpr int kEncoders = 1;  ///< on two cores, a second encoder only thrashes (measured: 3.8x against 2.9x)
-  void encode_loop(Font& font);
+  /// Two encoders; the second works only on a backlog. Where the simulation is the slower
+  /// side it sleeps (two busy encoders and the simulation on two cores thrash), and where
+  /// encoding is, it takes the core the blocked simulation leaves.
+  static constexpr int kEncoders = 2;
+  void encode_loop(Font& font, std::size_t backlog);
   struct Job {
     std::string path;
     Image image;
