@@ -9,15 +9,15 @@ using namespace edi::behaviors;
 
 namespace {
 // A corridor 20 m long along x, walls at y = 0 and y = 2.4, two doors on the top wall.
-ApproximateMap corridor() {
+ApproximateMap corridor(double d1_x = 6, double d2_x = 14) {
   PriorMap m;
   m.size = {20, 4};
   m.walls.push_back({{0, 0}, {20, 0}, 0.15});
   m.walls.push_back({{0, 2.4}, {20, 2.4}, 0.15});
   MapDoor a;
-  a.id = "D1", a.at = {6, 2.4}, a.wall_angle_rad = 0;
+  a.id = "D1", a.at = {d1_x, 2.4}, a.wall_angle_rad = 0;
   MapDoor b = a;
-  b.id = "D2", b.at = {14, 2.4};
+  b.id = "D2", b.at = {d2_x, 2.4};
   m.doors = {a, b};
   return ApproximateMap::from(m, 0.05);
 }
@@ -128,17 +128,8 @@ TEST_CASE("localization: a wall narrows the location across it, a door along (Fi
 
 TEST_CASE("localization: a door matching two doors is ambiguous, a second percept resolves it", "[localization]") {
   LocalizationDef def;
-  PriorMap m;
-  m.size = {20, 4};
-  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
-  m.walls.push_back({{0, 2.4}, {20, 2.4}, 0.15});
-  MapDoor a;
-  a.id = "D1", a.at = {8.5, 2.4}, a.wall_angle_rad = 0;
-  MapDoor b = a;
-  b.id = "D2", b.at = {11.5, 2.4};
-  m.doors = {a, b};
-  // Somewhere in the middle of the corridor, heading +x; truly beside D1.
-  GridLocation g(ApproximateMap::from(m, 0.05), at(10, 1.2, 0, 3, 0.3, deg_to_rad(5)), def);
+  // Doors 3 m apart; somewhere in the middle of the corridor, heading +x; truly beside D1.
+  GridLocation g(corridor(8.5, 11.5), at(10, 1.2, 0, 3, 0.3, deg_to_rad(5)), def);
   Percepts p;
   p.walls.push_back(wall_right(1.2));
   p.doors.push_back(door_left(0, 1.2));
