@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <queue>
+#include <optional>
 
 namespace edi::behaviors {
 namespace {
@@ -93,46 +92,6 @@ int TopologicalMap::area_of(int n) const {
 void TopologicalMap::set_door_state(const std::string& door, DoorState state) {
   for (auto& e : edges_)
     if (e.door == door) e.state = state;
-}
-
-std::optional<std::vector<Hop>> TopologicalMap::route(int from, int to) const {
-  const int goal = area_of(to);
-  if (from < 0 || goal < 0) return std::nullopt;
-  const std::size_t n = nodes_.size();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> via(n, -1);  // the edge we came in by
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[static_cast<std::size_t>(from)] = 0;
-  queue.push({0, from});
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
-    if (u == goal) break;
-    for (std::size_t k = 0; k < edges_.size(); ++k) {
-      const TopoEdge& e = edges_[k];
-      if (e.state == DoorState::closed || (e.a != u && e.b != u)) continue;
-      const int v = e.a == u ? e.b : e.a;
-      const double cost = d + (nodes_[static_cast<std::size_t>(u)].rect.center() - e.at).norm() +
-                          (e.at - nodes_[static_cast<std::size_t>(v)].rect.center()).norm();
-      if (cost < dist[static_cast<std::size_t>(v)]) {
-        dist[static_cast<std::size_t>(v)] = cost;
-        via[static_cast<std::size_t>(v)] = static_cast<int>(k);
-        queue.push({cost, v});
-      }
-    }
-  }
-  if (!std::isfinite(dist[static_cast<std::size_t>(goal)])) return std::nullopt;
-  std::vector<Hop> hops;
-  for (int v = goal; v != from;) {
-    const TopoEdge& e = edges_[static_cast<std::size_t>(via[static_cast<std::size_t>(v)])];
-    hops.push_back({v, e.door});
-    v = e.a == v ? e.b : e.a;
-  }
-  hops.push_back({from, ""});
-  std::reverse(hops.begin(), hops.end());
-  return hops;
 }
 
 }  // namespace edi::behaviors

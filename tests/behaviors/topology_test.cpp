@@ -1,5 +1,7 @@
-// The topological map: places as nodes, doors and open boundaries as edges, routes that
-// avoid doors believed closed.
+// The topological map: places as nodes, doors and open boundaries as edges; the ways the
+// planner finds over it avoid doors believed closed.
+#include "edi/behaviors/fuzzy_behaviors.hpp"
+#include "edi/behaviors/planner.hpp"
 #include "edi/behaviors/topology.hpp"
 #include "edi/engine/level_loader.hpp"
 #include "edi/engine/prior_map.hpp"
@@ -11,11 +13,10 @@ using namespace edi;
 using namespace edi::behaviors;
 
 namespace {
-std::vector<std::string> doors_of(const std::vector<Hop>& hops) {
-  std::vector<std::string> out;
-  for (const auto& h : hops)
-    if (!h.door.empty()) out.push_back(h.door);
-  return out;
+// The doors of the planner's way from `from` to the place `to`.
+std::vector<std::string> doors_of(const PriorMap& m, const TopologicalMap& t, Vec2 from, const std::string& to) {
+  static const Planner planner = Planner::from_dir(default_rules_dir());
+  return planner.plan(m, t, from, goal_of(to)).doors();
 }
 PriorMap coffee_map() {
   const auto L = engine::load_level(test::source_path("levels/coffee_run.json")).level;
@@ -34,23 +35,20 @@ TEST_CASE("topology: the coffee office as the robot's map has it", "[topology]")
   CHECK(t.edges().size() == 4);  // no direct connection: every shared boundary is walled
 }
 
-TEST_CASE("topology: the shortest route uses the main door while the map believes it open", "[topology]") {
-  const TopologicalMap t(coffee_map());
-  const auto r = t.route(t.node("Office"), t.node("Bar"));
-  REQUIRE(r);
-  CHECK(doors_of(*r) == std::vector<std::string>{"Door-Office", "Door-Main"});
-  CHECK(r->front().area == t.node("Office"));
-  CHECK(r->back().area == t.node("Cafeteria"));
+TEST_CASE("topology: the shortest way uses the main door while the map believes it open", "[topology]") {
+  const PriorMap m = coffee_map();
+  const TopologicalMap t(m);
+  CHECK(doors_of(m, t, m.place("Desk")->rect.center(), "Bar") == std::vector<std::string>{"Door-Office", "Door-Main"});
 }
 
-TEST_CASE("topology: a door found closed sends the route through the library", "[topology]") {
-  TopologicalMap t(coffee_map());
+TEST_CASE("topology: a door found closed sends the way through the library", "[topology]") {
+  const PriorMap m = coffee_map();
+  TopologicalMap t(m);
   t.set_door_state("Door-Main", DoorState::closed);
-  const auto r = t.route(t.node("Office"), t.node("Bar"));
-  REQUIRE(r);
-  CHECK(doors_of(*r) == std::vector<std::string>{"Door-Office", "Door-Library", "Door-Side"});
+  const Vec2 desk = m.place("Desk")->rect.center();
+  CHECK(doors_of(m, t, desk, "Bar") == std::vector<std::string>{"Door-Office", "Door-Library", "Door-Side"});
   t.set_door_state("Door-Side", DoorState::closed);
-  CHECK_FALSE(t.route(t.node("Office"), t.node("Bar")));  // no plan: nothing reaches the bar
+  CHECK_THROWS_AS(doors_of(m, t, desk, "Bar"), NoPlan);  // nothing reaches the bar
 }
 
 TEST_CASE("topology: areas that overlap or share an unwalled boundary connect directly", "[topology]") {
@@ -61,9 +59,9 @@ TEST_CASE("topology: areas that overlap or share an unwalled boundary connect di
   m.places.push_back({"Closet", PlaceKind::room, {0, 2, 4, 5}, 0});      // touches Corr-A behind a wall
   m.walls.push_back({{0, 2}, {4, 2}, 0.15});
   const TopologicalMap t(m);
-  const auto r = t.route(t.node("Corr-A"), t.node("Hall"));
-  REQUIRE(r);
-  CHECK(r->size() == 3);  // Corr-A, Corr-B, Hall
-  CHECK(doors_of(*r).empty());
-  CHECK_FALSE(t.route(t.node("Corr-A"), t.node("Closet")));
+  int direct = 0;
+  for (const auto& e : t.edges()) direct += e.door.empty();
+  CHECK(direct == 2);  // Corr-A - Corr-B, Corr-B - Hall
+  CHECK(doors_of(m, t, {1, 1}, "Hall").empty());
+  CHECK_THROWS_AS(doors_of(m, t, {1, 1}, "Closet"), NoPlan);
 }

@@ -6,7 +6,6 @@
 
 #include "edi/behaviors/prior_map.hpp"
 
-#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -27,12 +26,6 @@ struct TopoEdge {
   DoorState state = DoorState::open;
 };
 
-/// One step of a route: enter `area` through `door` (empty for a direct connection).
-struct Hop {
-  int area = -1;
-  std::string door;
-};
-
 class TopologicalMap {
 public:
   explicit TopologicalMap(const PriorMap& map);
@@ -48,12 +41,6 @@ public:
 
   /// What the robot has learned: a door is in another state than the map said.
   void set_door_state(const std::string& door, DoorState state);
-
-  /// The shortest route from area `from` to the area of node `to`, over doors believed
-  /// open (plus direct connections), by the length of the legs from area centre to door
-  /// to area centre. The first hop is the start area itself, with no door. Nothing when the
-  /// goal cannot be reached.
-  [[nodiscard]] std::optional<std::vector<Hop>> route(int from, int to) const;
 
 private:
   std::vector<TopoNode> nodes_;
