@@ -18,7 +18,7 @@ std::pair<std::string, std::string> split_call(const std::string& s) {
 double ramp_down(double x, double a, double b) { return FuzzySet::ramp_down(a, b)(x); }
 
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving
-constexpr double kNoProgress_s = 60.0;    // this long within half a metre, short of the goal: replan
+constexpr double kNoProgress_s = 60.0;    // this long without progress, short of the goal: replan
 
 }  // namespace
 
@@ -33,9 +33,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
   view_.estimate = odometry_.pose();
   localized_ = settled_ = view_.has_estimate;
   LocalizationDef ld;
-  ld.kind = setup.localization.kind == LocalizationSpec::Kind::triangular ? LocalizationDef::Kind::triangular
-            : setup.localization.kind == LocalizationSpec::Kind::none   ? LocalizationDef::Kind::none
-                                                                        : LocalizationDef::Kind::grid;
+  ld.kind = setup.localization.kind;
   ld.cell_m = setup.localization.cell_m;
   ld.map_uncertainty_m = setup.localization.map_uncertainty_m;
   location_ = make_location(ApproximateMap::from(setup.map, ld.map_uncertainty_m), setup.belief, ld);
@@ -139,16 +137,7 @@ void FuzzyMind::monitor(double t) {
     if (d.empty()) continue;
     // In the doorway or past it (toward the area the crossing leads to), no more.
     const auto at = descriptors_.door_center(d);
-    const auto* beyond = descriptors_.place(leg->steps[k].target);
-    const DoorDescriptor* dd = descriptors_.door(d);
-    if (at && beyond && dd) {
-      Vec2 n{-std::sin(dd->wall_angle_rad), std::cos(dd->wall_angle_rad)};
-      const MapDoor* md = nullptr;
-      for (const auto& m : setup_.map.doors)
-        if (m.id == d) md = &m;
-      if (md && n.dot(beyond->map_center - md->at) < 0) n = -n;
-      if (n.dot(here - *at) > -0.35) continue;
-    }
+    if (const auto n = into(d, leg->steps[k].target); at && n && n->dot(here - *at) > -0.35) continue;
     if (believed_open(d) && descriptors_.closed(d) > 0.5) {
       note("door " + d + " seen closed");
       topo_.set_door_state(d, DoorState::closed);
@@ -183,7 +172,6 @@ void FuzzyMind::monitor(double t) {
       }
     }
   }
-  // No progress: not 0.5 m from where it was for too long, short of the goal.
   // Progress: a further step in charge, or half a metre closer to what the furthest one
   // heads for. Pacing up and down in front of a closed door is none.
   const PlanStep& cur = leg->steps[std::min(step_reached_, leg->steps.size() - 1)];
@@ -239,6 +227,18 @@ std::unique_ptr<FuzzyBehavior> FuzzyMind::make_behavior(const std::string& name,
                       "with ids from the map");
 }
 
+std::optional<Vec2> FuzzyMind::into(const std::string& door, const std::string& place) const {
+  const DoorDescriptor* dd = descriptors_.door(door);
+  const auto* p = descriptors_.place(place);
+  const MapDoor* md = nullptr;
+  for (const auto& m : setup_.map.doors)
+    if (m.id == door) md = &m;
+  if (!dd || !p || !md) return std::nullopt;
+  // Of the two sides of the door (as anchored), the one nearer to the place (as mapped).
+  const Vec2 n{-std::sin(dd->wall_angle_rad), std::cos(dd->wall_angle_rad)};
+  return p->rect.distance(md->at + 0.5 * n) <= p->rect.distance(md->at - 0.5 * n) ? n : Vec2(-n);
+}
+
 double FuzzyMind::predicate(const std::string& name) const {
   const auto [head, arg] = split_call(name);
   const Vec2 here = odometry_.pose().position();
@@ -263,13 +263,10 @@ double FuzzyMind::predicate(const std::string& name) const {
     // through the robot is: past its line, on the place's side.
     for (const auto& md : setup_.map.doors) {
       if (std::find(md.connects.begin(), md.connects.end(), arg) == md.connects.end()) continue;
-      const DoorDescriptor* dd = descriptors_.door(md.id);
       const auto at = descriptors_.door_center(md.id);
-      if (!dd || !at || (*at - here).norm() > 1.2) continue;
-      Vec2 n{-std::sin(dd->wall_angle_rad), std::cos(dd->wall_angle_rad)};
-      // Pointing into the place: of the two sides of the door, the one nearer to it.
-      if (p->rect.distance(md.at + 0.5 * n) > p->rect.distance(md.at - 0.5 * n)) n = -n;
-      v = std::min(v, through(n.dot(here - *at)));
+      const auto n = into(md.id, arg);
+      if (!at || !n || (*at - here).norm() > 1.2) continue;
+      v = std::min(v, through(n->dot(here - *at)));
     }
     return v;
   }
@@ -308,7 +305,6 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   const bool usable = !e.vacuous && e.reliability > 0.2 && e.half_x_m < 1.5 && e.half_y_m < 1.5 && e.half_theta_rad < deg_to_rad(30);
   if (!usable) return;
 
-  Pose2 pose = odometry_.pose();
   if (!settled_) {
     // From ignorance (at the start, or after H gave up): once H has been one place, and
     // narrow, for a few seconds, it is the best there is.
@@ -316,25 +312,23 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
     if (settled_cycles_ < 30) return;
     settled_ = true;
     if (!localized_) {
-      pose = e.pose;
       localized_ = view_.has_estimate = true;
-      odometry_.reset(pose);
+      odometry_.reset(e.pose);
       return;
     }
   }
-  {
-    // Dead reckoning corrected as little as H requires: towards the nearest point of H's
-    // core, a part each cycle. Where H is wide (along a corridor) the dead-reckoned pose is
-    // as good as any in it, and better than H's centre; across, H says more.
-    // Where the core is narrow, it is the better guess: there, towards its centre.
-    constexpr double k = 0.2;
-    const Vec2 edge = location_->nearest_core(pose.position());
-    const double sx = std::clamp(1.0 - 2 * e.half_x_m, 0.0, 1.0), sy = std::clamp(1.0 - 2 * e.half_y_m, 0.0, 1.0);
-    const Vec2 target{edge.x() + sx * (e.pose.x_m - edge.x()), edge.y() + sy * (e.pose.y_m - edge.y())};
-    pose.x_m += k * (target.x() - pose.x_m), pose.y_m += k * (target.y() - pose.y_m);
-    const double dth = wrap_angle(e.pose.theta_rad - pose.theta_rad);
-    if (std::abs(dth) > e.half_theta_rad) pose.theta_rad = wrap_angle(pose.theta_rad + k * (dth - std::copysign(e.half_theta_rad, dth)));
-  }
+  // Dead reckoning corrected as little as H requires: towards the nearest point of H's
+  // core, a part each cycle. Where H is wide (along a corridor) the dead-reckoned pose is as
+  // good as any in it, and better than H's centre; across, H says more. Where the core is
+  // narrow, it is the better guess: there, towards its centre.
+  constexpr double k = 0.2;
+  Pose2 pose = odometry_.pose();
+  const Vec2 edge = location_->nearest_core(pose.position());
+  const double sx = std::clamp(1.0 - 2 * e.half_x_m, 0.0, 1.0), sy = std::clamp(1.0 - 2 * e.half_y_m, 0.0, 1.0);
+  const Vec2 target{edge.x() + sx * (e.pose.x_m - edge.x()), edge.y() + sy * (e.pose.y_m - edge.y())};
+  pose.x_m += k * (target.x() - pose.x_m), pose.y_m += k * (target.y() - pose.y_m);
+  const double dth = wrap_angle(e.pose.theta_rad - pose.theta_rad);
+  if (std::abs(dth) > e.half_theta_rad) pose.theta_rad = wrap_angle(pose.theta_rad + k * (dth - std::copysign(e.half_theta_rad, dth)));
   odometry_.reset(pose);
 }
 

@@ -73,6 +73,8 @@ private:
   void note(const std::string& what) { view_.events.push_back(what); }
   [[nodiscard]] const Plan* current_leg() const;
   [[nodiscard]] bool believed_open(const std::string& door) const;
+  /// The normal of a door (as anchored) that points into one of the places it joins.
+  [[nodiscard]] std::optional<Vec2> into(const std::string& door, const std::string& place) const;
   /// Where a FOLLOW step heads: its door (or, while a door is searched for, the end of the
   /// sweep), its area or its spot.
   [[nodiscard]] Vec2 step_target(const PlanStep& s, const Vec2& fallback) const;

@@ -21,7 +21,8 @@
 namespace edi::behaviors {
 
 struct LocalizationDef {
-  enum class Kind { grid, triangular, none } kind = Kind::grid;
+  using Kind = LocalizationSpec::Kind;
+  Kind kind = Kind::grid;
   double cell_m = 0.2;             ///< grid cell
   double bias = 0.01;              ///< a wall localizer's height where it does not apply: mis-identification
   double door_bias = 0.2;          ///< a door percept is less sure: a gap in echoes may be no door
