@@ -18,8 +18,8 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
     places_.push_back({p.id, p.kind, p.rect, "", 0.0, p.rect.center()});
     if (p.kind != PlaceKind::corridor) continue;
     const bool along_x = p.rect.width() >= p.rect.height();
-    corridors_.push_back({p.id, p.rect.center(), (along_x ? 0.0 : std::numbers::pi / 2) + p.angle_rad,
-                          along_x ? p.rect.height() : p.rect.width(), p.rect, {}});
+    const double axis = (along_x ? 0.0 : std::numbers::pi / 2) + p.angle_rad;
+    corridors_.push_back({p.id, p.rect.center(), axis, along_x ? p.rect.height() : p.rect.width(), p.rect, p.rect.center(), axis, {}});
   }
   for (auto& p : places_) {
     if (p.kind != PlaceKind::spot) continue;
@@ -36,7 +36,7 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
   }
 }
 
-void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
+void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known) {
   for (auto& c : corridors_) {
     bool hit = false;
     if (percepts.corridor && def_.enabled) {
@@ -45,8 +45,13 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose) {
       const Vec2 n_robot{-std::sin(pc.axis_rad), std::cos(pc.axis_rad)};
       const Vec2 point = pose.position() + rotate(pc.offset_m * n_robot, pose.theta_rad);
       const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};
-      if (line_angle_diff(axis, c.axis_rad) < def_.corridor_angle_rad && std::abs((point - c.point).dot(n)) < def_.corridor_offset_m &&
-          std::abs(pc.width_m - c.width_m) < def_.corridor_width_m && c.area.distance(pose.position()) < 1.0) {
+      bool agrees = line_angle_diff(axis, c.axis_rad) < def_.corridor_angle_rad && std::abs((point - c.point).dot(n)) < def_.corridor_offset_m;
+      if (known) {
+        const Vec2 mn{-std::sin(c.map_axis_rad), std::cos(c.map_axis_rad)};
+        agrees = line_angle_diff(axis, c.map_axis_rad) < std::min(def_.corridor_angle_rad, known->half_theta_rad + deg_to_rad(2)) &&
+                 std::abs((point - c.map_point).dot(mn)) < std::min(def_.corridor_offset_m, known->half_position_m + 0.3);
+      }
+      if (agrees && std::abs(pc.width_m - c.width_m) < def_.corridor_width_m && c.area.distance(pose.position()) < 1.0) {
         // Keep the descriptor's point near the robot so the area test stays meaningful.
         c.point = point;
         c.axis_rad = axis;

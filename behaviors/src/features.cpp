@@ -70,9 +70,23 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
   return w;
 }
 
+// Whether a beam crossed the line {p : p . n = rho} between `from` and `to` along `dir`, and
+// went on at least `through` beyond it, away from the robot (at the origin).
+bool seen_through(const std::deque<Segment>& beams, const Vec2& dir, const Vec2& n, double rho, double from, double to, double through) {
+  const double side = rho >= 0 ? 1.0 : -1.0;  // the far side of the line from the robot
+  for (const auto& b : beams) {
+    const double sa = b.a.dot(n) - rho, sb = b.b.dot(n) - rho;
+    if (side * sa >= 0 || side * sb < through) continue;
+    const Vec2 x = b.a + (b.b - b.a) * (sa / (sa - sb));
+    const double t = x.dot(dir);
+    if (t > from && t < to) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
-Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def) {
+Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def, const std::deque<Segment>* beams) {
   Percepts out;
   std::vector<Vec2> pts;
   for (const auto& p : points)
@@ -112,7 +126,8 @@ Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def)
       out.corridor = CorridorPercept{axis, (dp + dq) / 2, width, support};
     }
 
-  // Doors: gaps of door width between echoes along a wall, with wall on both sides.
+  // Doors: gaps of door width between echoes along a wall, with wall on both sides (and,
+  // given the beams, one seen through).
   for (const auto& w : out.walls) {
     const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)};
     const Vec2 n = normal_of(w.angle_rad);
@@ -122,6 +137,7 @@ Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def)
       const auto before = static_cast<long>(k + 1);
       const auto after = static_cast<long>(w.along.size() - k - 1);
       if (before < 3 || after < 3) continue;
+      if (beams && !seen_through(*beams, dir, n, w.rho_m, w.along[k], w.along[k + 1], def.through_m)) continue;
       const double mid = (w.along[k] + w.along[k + 1]) / 2;
       out.doors.push_back({w.rho_m * n + mid * dir, w.angle_rad, gap});
     }

@@ -60,13 +60,61 @@ void KeepOff::update(const BehaviorInputs& in) {
 Follow::Follow(const std::string& dir, const ControlSpace& space, std::string corridor, Vec2 toward)
     : FuzzyBehavior("FOLLOW(" + corridor + ")", load(dir, "follow.rules", space)), corridor_(std::move(corridor)), toward_(toward) {}
 
+double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n) {
+  // Lateral positions across the corridor (positive left of `dir`, 0 on the centerline)
+  // where the robot's centre fits: inside the walls, and off everything ahead that is not
+  // a wall (a smoker, a cart), grown by the robot's radius and a little. The lane is the
+  // middle of the free interval: as far from either side as it allows (the centerline of
+  // an empty corridor; between the wall and a smoker, half-way).
+  // What is ahead comes from the occupancy grid, not from single echoes: a cone 25 deg
+  // wide puts an echo on its axis up to a metre off the thing that returned it, and only
+  // hits seen again, and not crossed by later beams, stand. Cells near the map's walls are
+  // the walls (a jamb, a closed door's leaf, a wall seen askew), and the lane is sought
+  // only while the robot runs along the corridor, not while it turns into it.
+  if (!in.grid) return lane_ = 0.0;
+  const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.05;
+  if (std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad)) > deg_to_rad(50)) return lane_ = 0.0;
+  std::vector<std::pair<double, double>> blocked;
+  const auto& g = in.grid->def();
+  const Vec2 o = in.grid->origin();
+  const int reach = static_cast<int>(std::ceil(4.0 / g.cell_m));
+  const int ci = static_cast<int>(std::floor((in.pose.x_m - o.x()) / g.cell_m)), cj = static_cast<int>(std::floor((in.pose.y_m - o.y()) / g.cell_m));
+  for (int j = std::max(0, cj - reach); j <= std::min(g.cells - 1, cj + reach); ++j)
+    for (int i = std::max(0, ci - reach); i <= std::min(g.cells - 1, ci + reach); ++i) {
+      if (in.grid->cells()[static_cast<std::size_t>(j) * g.cells + i] < 0.5f) continue;
+      const Vec2 p = o + Vec2((i + 0.5) * g.cell_m, (j + 0.5) * g.cell_m);
+      const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
+      if (s < -0.8 || s > 3.5 || std::abs(l) > half - 0.45) continue;  // ahead, and alongside
+      if (in.paths && in.paths->clearance(p) < 0.15) continue;       // the map explains it
+      blocked.emplace_back(l - grow, l + grow);
+    }
+  std::sort(blocked.begin(), blocked.end());
+  // The free intervals left between them; keep to the one the lane was in, or the nearest.
+  const double here = n.dot(in.pose.position() - c.point);
+  double best_lo = 0, best_hi = 0, best_cost = 1e9, lo = -bound;
+  auto consider = [&](double a, double b) {
+    if (b - a < 0.02) return;
+    const double keep = lane_ >= a && lane_ <= b ? -1.0 : 0.0;
+    const double cost = keep + std::max({0.0, a - here, here - b});
+    if (cost < best_cost) best_cost = cost, best_lo = a, best_hi = b;
+  };
+  for (const auto& [a, b] : blocked) {
+    if (a > lo) consider(lo, std::min(a, bound));
+    lo = std::max(lo, b);
+  }
+  consider(lo, bound);
+  if (best_cost >= 1e9) return lane_ = 0.0;  // no way past: KEEP-OFF's business
+  return lane_ = (best_lo + best_hi) / 2;
+}
+
 void Follow::update(const BehaviorInputs& in) {
   const CorridorDescriptor* c = in.descriptors->corridor(corridor_);
   double axis = c ? c->axis_rad : in.pose.theta_rad;
   Vec2 dir{std::cos(axis), std::sin(axis)};
   if (dir.dot(toward_ - in.pose.position()) < 0) axis += std::numbers::pi, dir = -dir;
   const Vec2 n{-dir.y(), dir.x()};
-  set("lane_offset_m", c ? n.dot(c->point - in.pose.position()) : 0.0);
+  // The lane: the centerline, or beside it where something stands on it.
+  set("lane_offset_m", c ? free_lane(in, *c, dir, n) + n.dot(c->point - in.pose.position()) : 0.0);
   set("lane_angle_deg", rad_to_deg(wrap_angle(axis - in.pose.theta_rad)));
   rules_mut().update_predicates();
 }
@@ -153,7 +201,16 @@ void Reach::update(const BehaviorInputs& in) {
   Vec2 aim = p;
   if (in.paths && context_ > 0.05) {
     if (++since_plan_ >= 20 || (p - planned_for_).norm() > 0.3) {
-      way_ = in.paths->path(here, p);
+      // A door is reached to be crossed: the way goes on through it, so that the robot
+      // comes to it along its axis, ready for CROSS, not sideways along its wall.
+      Vec2 goal = p;
+      if (!in.descriptors->place(place_))
+        if (const DoorDescriptor* d = in.descriptors->door(place_)) {
+          Vec2 n{-std::sin(d->wall_angle_rad), std::cos(d->wall_angle_rad)};
+          if (n.dot(here - d->center) > 0) n = -n;
+          goal = d->center + 0.8 * n;
+        }
+      way_ = in.paths->path(here, goal);
       planned_for_ = p, since_plan_ = 0;
     }
     while (way_.size() > 1 && (way_.front() - here).norm() < 0.35) way_.erase(way_.begin());
@@ -161,7 +218,21 @@ void Reach::update(const BehaviorInputs& in) {
   } else {
     way_.clear(), planned_for_ = {1e9, 1e9};
   }
-  set("target_bearing_deg", bearing_deg(in.pose, aim));
+  // A target behind: turn round the free way, not through the desk beside the robot.
+  // Which way is chosen once, when the target first falls behind, and kept until it is
+  // in front again (otherwise KEEP-OFF and REACH take turns turning it back and forth).
+  double bearing = bearing_deg(in.pose, aim);
+  if (std::abs(bearing) < 90) turn_sign_ = 0;
+  else if (std::abs(bearing) > 110 && turn_sign_ == 0) {
+    double left = 1e9, right = 1e9;
+    for (const Vec2& q : in.recent->points()) {
+      if (q.norm() > in.radius_m + 1.0 || q.x() < -in.radius_m) continue;  // what a turn sweeps the front past
+      (q.y() > 0 ? left : right) = std::min(q.y() > 0 ? left : right, q.norm());
+    }
+    turn_sign_ = left >= right ? 1 : -1;
+  }
+  if (turn_sign_ != 0) bearing = turn_sign_ * std::abs(bearing);
+  set("target_bearing_deg", bearing);
   set("target_distance_m", (p - here).norm());
   rules_mut().update_predicates();
 }

@@ -303,7 +303,9 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   // H is used once it is reliable and narrow; until then the mind goes on by dead reckoning
   // and anchoring (the paper's tolerance), rather than on a wrong pose.
   const bool usable = !e.vacuous && e.reliability > 0.2 && e.half_x_m < 1.5 && e.half_y_m < 1.5 && e.half_theta_rad < deg_to_rad(30);
+  known_.reset();
   if (!usable) return;
+  if (settled_) known_ = Descriptors::PoseKnown{e.half_theta_rad, std::max(e.half_x_m, e.half_y_m)};
 
   if (!settled_) {
     // From ignorance (at the start, or after H gave up): once H has been one place, and
@@ -336,11 +338,11 @@ Command FuzzyMind::step(const Perception& p) {
   odometry_.apply(p.odometry);
   recent_.update(p);
   trail_.update(p);
-  percepts_ = extract_features(trail_.points());
+  percepts_ = extract_features(trail_.points(), {}, &trail_.beams());
   localize(p.odometry);
   const Pose2 pose = odometry_.pose();
   grid_.update(pose, p.sonar);
-  descriptors_.anchor(percepts_, pose);
+  descriptors_.anchor(percepts_, pose, known_);
   sectors_ = sectors(recent_, setup_.body.radius_m);
   update_task_phase(p);
 
@@ -358,7 +360,7 @@ Command FuzzyMind::step(const Perception& p) {
     for (auto& b : behaviors_)
       if (auto* f = dynamic_cast<Follow*>(b.get())) f->set_toward(target_point(descriptors_, goal, f->toward()));
   }
-  const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m, &paths_};
+  const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m, &paths_, &grid_};
   for (auto& b : behaviors_) b->update(in);
   RuleSet& cxt = plan_->context();
   for (std::size_t i = 0; i < cxt.predicates().size(); ++i)

@@ -31,11 +31,35 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m) : cell_m
       if (!d.position_known || d.state != DoorState::open) continue;
       const Vec2 along{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, across{-along.y(), along.x()};
       const Vec2 r = c - d.at;
-      if (std::abs(r.dot(along)) < d.width_m / 2 - radius_m + 0.03 && std::abs(r.dot(across)) < 0.15 + radius_m + margin) b = false;
+      // Across: the wall's band and then some, for the map puts door and wall each a little
+      // off on its own.
+      if (std::abs(r.dot(along)) < d.width_m / 2 - radius_m + 0.03 && std::abs(r.dot(across)) < 0.15 + radius_m + margin + 0.25) b = false;
     }
     blocked_[static_cast<std::size_t>(k)] = b ? 1 : 0;
   }
+  clearance_field();
 }
+
+// Each free cell's distance to the nearest blocked one (two-pass chamfer, 1 and sqrt 2),
+// capped at the comfort distance: beyond it the way is as good as open floor.
+void PathGrid::clearance_field() {
+  const double diag = std::sqrt(2.0) * cell_m_;
+  clearance_.assign(blocked_.size(), kComfortM);
+  for (std::size_t k = 0; k < blocked_.size(); ++k)
+    if (blocked_[k]) clearance_[k] = 0;
+  auto relax = [&](int i, int j, int di, int dj, double step) {
+    const int u = i + di, v = j + dj;
+    if (u < 0 || v < 0 || u >= nx_ || v >= ny_) return;
+    double& c = clearance_[static_cast<std::size_t>(j * nx_ + i)];
+    c = std::min(c, clearance_[static_cast<std::size_t>(v * nx_ + u)] + step);
+  };
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) relax(i, j, -1, 0, cell_m_), relax(i, j, 0, -1, cell_m_), relax(i, j, -1, -1, diag), relax(i, j, 1, -1, diag);
+  for (int j = ny_ - 1; j >= 0; --j)
+    for (int i = nx_ - 1; i >= 0; --i) relax(i, j, 1, 0, cell_m_), relax(i, j, 0, 1, cell_m_), relax(i, j, 1, 1, diag), relax(i, j, -1, 1, diag);
+}
+
+double PathGrid::clearance(const Vec2& p) const { return clearance_[static_cast<std::size_t>(cell(p))]; }
 
 int PathGrid::cell(const Vec2& p) const {
   const int i = std::clamp(static_cast<int>(p.x() / cell_m_), 0, nx_ - 1), j = std::clamp(static_cast<int>(p.y() / cell_m_), 0, ny_ - 1);
@@ -60,11 +84,13 @@ int PathGrid::nearest_free(int k) const {
   return best;
 }
 
-bool PathGrid::clear(const Vec2& a, const Vec2& b) const {
+bool PathGrid::clear(const Vec2& a, const Vec2& b, double min_clearance_m) const {
   const double len = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(len / (cell_m_ / 2))));
-  for (int s = 0; s <= n; ++s)
-    if (!free(a + (b - a) * (static_cast<double>(s) / n))) return false;
+  for (int s = 0; s <= n; ++s) {
+    const Vec2 q = a + (b - a) * (static_cast<double>(s) / n);
+    if (!free(q) || clearance(q) < min_clearance_m) return false;
+  }
   return true;
 }
 
@@ -96,7 +122,10 @@ std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to) const {
         const int q = v * nx_ + u;
         if (blocked_[static_cast<std::size_t>(q)]) continue;
         if (di && dj && (blocked_[static_cast<std::size_t>(j * nx_ + u)] || blocked_[static_cast<std::size_t>(v * nx_ + i)])) continue;  // no corner cutting
-        const double c = cost[static_cast<std::size_t>(k)] + ((di && dj) ? std::sqrt(2.0) : 1.0);
+        // A step near what the map knows costs more, up to three times at the inflated edge:
+        // the way keeps to the middle of a gap when there is room, and squeezes when not.
+        const double near = 1.0 - clearance_[static_cast<std::size_t>(q)] / kComfortM;
+        const double c = cost[static_cast<std::size_t>(k)] + ((di && dj) ? std::sqrt(2.0) : 1.0) * (1.0 + 2.0 * near);
         if (c < cost[static_cast<std::size_t>(q)]) cost[static_cast<std::size_t>(q)] = c, prev[static_cast<std::size_t>(q)] = k, open.push({c + h(q), q});
       }
   }
@@ -105,14 +134,18 @@ std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to) const {
   for (int k = g; k != s; k = prev[static_cast<std::size_t>(k)]) cells.push_back(center(k));
   std::reverse(cells.begin(), cells.end());
   if (cells.empty()) return {to};
-  // The visible corners: from each, the farthest cell still in sight.
+  // The visible corners: from each, the farthest cell in sight through floor no tighter
+  // than the way itself passes there (a shortcut must not shave the desk the way avoided).
   std::vector<Vec2> corners;
   Vec2 at = from;
   std::size_t i = 0;
   while (i < cells.size()) {
     std::size_t far = i;
-    for (std::size_t k = i; k < cells.size(); ++k)
-      if (clear(at, cells[k])) far = k;
+    double tightest = kComfortM;
+    for (std::size_t k = i; k < cells.size(); ++k) {
+      tightest = std::min(tightest, clearance(cells[k]));
+      if (clear(at, cells[k], std::min(tightest, clearance(at)) - cell_m_)) far = k;
+    }
     at = cells[far];
     corners.push_back(at);
     i = far + 1;

@@ -9,14 +9,20 @@ void SensingMemory::update(const Perception& p) {
   // The robot moved by d (in its old frame): a point fixed in the world moves by -d.
   const auto& d = p.odometry;
   const double c = std::cos(-d.dtheta_rad), s = std::sin(-d.dtheta_rad);
-  for (Vec2& q : points_) {
+  auto carry = [&](Vec2& q) {
     const Vec2 t = q - Vec2(d.dx_m, d.dy_m);
     q = {c * t.x() - s * t.y(), s * t.x() + c * t.y()};
-  }
+  };
+  for (Vec2& q : points_) carry(q);
+  for (Segment& b : beams_) carry(b.a), carry(b.b);
   for (const auto& r : p.sonar) {
     const double beam = std::abs(wrap_angle(r.angle_rad));
-    if (!r.has_echo() || beam < min_beam_ || beam > max_beam_) continue;
-    points_.push_back(Vec2(r.mount_x_m, r.mount_y_m) + r.range_m * Vec2(std::cos(r.angle_rad), std::sin(r.angle_rad)));
+    if (beam < min_beam_ || beam > max_beam_) continue;
+    const Vec2 mount(r.mount_x_m, r.mount_y_m), end = mount + r.range_m * Vec2(std::cos(r.angle_rad), std::sin(r.angle_rad));
+    beams_.push_back({mount, end});
+    if (beams_.size() > capacity_) beams_.pop_front();
+    if (!r.has_echo()) continue;
+    points_.push_back(end);
     if (points_.size() > capacity_) points_.pop_front();
   }
 }

@@ -16,8 +16,10 @@ constexpr double kCenterlineWarmup_s = 3.0;
 
 using TaskKind = behaviors::TaskSpec::Kind;
 
-bool stopped(const World& w) {
-  return w.robot_velocity().norm() < kStoppedSpeed_mps && std::abs(w.robot_turn_rate()) < kStoppedTurn_rps;
+// `slack` > 1 widens the thresholds: once the pour has begun, a robot settling on its
+// wheels has not left.
+bool stopped(const World& w, double slack = 1.0) {
+  return w.robot_velocity().norm() < slack * kStoppedSpeed_mps && std::abs(w.robot_turn_rate()) < slack * kStoppedTurn_rps;
 }
 
 // Follows the task on ground truth: goto, and the fetch sequence pickup, handoff, deliver.
@@ -56,7 +58,7 @@ struct TaskMonitor {
         }
         break;
       case Phase::handoff:
-        if (!L.place(task.pickup)->rect.contains(p) || !stopped(w)) {
+        if (!L.place(task.pickup)->rect.contains(p) || !stopped(w, 2.0)) {
           phase = Phase::to_pickup;  // left before the pour finished: start over
           w.log("left " + task.pickup + " before the coffee was poured");
         } else if (t - handoff_started_s + 1e-9 >= task.handoff_s) {
@@ -216,7 +218,11 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   m["task_done"] = task.done_at_s.has_value();
   m["path_length_m"] = s.path_length_m;
   m["collisions"] = s.collisions;
-  if (std::isfinite(s.min_clearance_people_m)) m["min_clearance_people_m"] = s.min_clearance_people_m;
+  if (std::isfinite(s.min_clearance_people_m)) {
+    m["min_clearance_people_m"] = s.min_clearance_people_m;
+    m["closest_person"] = s.closest_person;
+    m["closest_person_at_s"] = s.closest_person_at_s;
+  }
   m["mean_speed_mps"] = r.sim_time_s > 0 ? s.path_length_m / r.sim_time_s : 0.0;
   const auto& odo = world.odometries.get(world.robot());
   m["odometry_error_final_m"] = (odo.pose.position() - world.robot_pose().position()).norm();

@@ -50,6 +50,28 @@ TEST_CASE("anchoring: a percept that does not match is ignored", "[anchoring]") 
   CHECK(d.corridor("Corr-1")->point.y() == Approx(3.5));
 }
 
+TEST_CASE("anchoring: with the pose known, an askew corridor percept does not drag the descriptor", "[anchoring]") {
+  // A wall fitted over a row of smokers and a cart, 4 deg off the corridor's walls: taken
+  // one cycle after another it would turn the descriptor a little more each time.
+  Percepts askew;
+  askew.corridor = CorridorPercept{deg_to_rad(4), -0.5, 2.0, 50};
+  Descriptors blind(corridor_map());
+  for (int i = 0; i < 5; ++i) blind.anchor(askew, {5, 3.5, 0});
+  CHECK(rad_to_deg(blind.corridor("Corr-1")->axis_rad) == Approx(4).margin(0.01));  // no pose known: taken
+  // Self-localization knows the heading within 1 deg and the position within 0.3 m.
+  const Descriptors::PoseKnown known{deg_to_rad(1), 0.3};
+  Descriptors d(corridor_map());
+  for (int i = 0; i < 5; ++i) d.anchor(askew, {5, 3.5, 0}, known);
+  CHECK(d.corridor("Corr-1")->axis_rad == 0.0);
+  CHECK(d.anchored("Corr-1") == 0.0);
+  // A straight percept within what H allows is taken.
+  Percepts straight;
+  straight.corridor = CorridorPercept{deg_to_rad(1), -0.5, 2.0, 50};
+  d.anchor(straight, {5, 3.5, 0}, known);
+  CHECK(d.anchored("Corr-1") == 1.0);
+  CHECK(d.corridor("Corr-1")->point.y() == Approx(3.0).margin(0.01));
+}
+
 TEST_CASE("anchoring: a door is anchored to the opening seen near it", "[anchoring]") {
   Descriptors d(corridor_map());
   Percepts p;

@@ -56,6 +56,22 @@ TEST_CASE("features: a gap of door width in a wall is a door opening", "[feature
   CHECK(p.doors[0].width_m == Approx(0.9).margin(0.07));
 }
 
+TEST_CASE("features: with the beams known, a gap is a door only if a beam went through it", "[features]") {
+  std::deque<Vec2> pts;
+  wall(pts, 1.0, 0, -2.5, 2.5, 0.3, 1.2);
+  // Beams that all echoed off the wall, none in the gap: the robot looked elsewhere there
+  // (it was turning), or a passer-by hid it. No door.
+  std::deque<Segment> beams;
+  for (const Vec2& p : pts) beams.push_back({{0, 0}, p});
+  CHECK(extract_features(pts, {}, &beams).doors.empty());
+  // One beam through the middle of the gap, on into the room behind: an opening.
+  beams.push_back({{0, 0}, {2.6, 3.5}});  // crosses y = 1 at x = 0.74
+  REQUIRE(extract_features(pts, {}, &beams).doors.size() == 1);
+  // A beam that ends short of the wall's line shows nothing about the gap.
+  beams.back() = {{0, 0}, {0.75, 0.9}};
+  CHECK(extract_features(pts, {}, &beams).doors.empty());
+}
+
 TEST_CASE("features: scattered echoes give no walls", "[features]") {
   std::deque<Vec2> pts;
   for (int i = 0; i < 60; ++i) pts.push_back({std::cos(i * 2.4) * (1 + (i % 7) * 0.4), std::sin(i * 2.4) * (1 + (i % 5) * 0.5)});

@@ -89,6 +89,30 @@ TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[beha
   CHECK(on.speed_mps > 0.25);
 }
 
+TEST_CASE("FOLLOW: passes something standing on the centerline half-way between it and the wall", "[behaviors]") {
+  PriorMap map;
+  map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, 2.4}, 0});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Follow f(kDir, kSpace, "C", {20, 1.2});
+  const Pose2 on_line{2, 1.2, 0};
+  CHECK(std::abs(recommend(f, {on_line, &none, &desc, 0.25}).turn_dps) < 2);
+  // A smoker 1.5 m ahead, a little left of the centerline: the grid has seen it a few times.
+  OccupancyGrid grid;
+  SonarReading r;
+  r.angle_rad = std::atan2(0.15, 1.5), r.range_m = std::hypot(1.5, 0.15), r.max_range_m = 5;
+  for (int k = 0; k < 4; ++k) grid.update(on_line, {r});
+  REQUIRE(grid.at({3.5, 1.35}) > 0.5);
+  BehaviorInputs in{on_line, &none, &desc, 0.25, nullptr, &grid};
+  CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
+  // Once beside the free side's middle (between the wall and the smoker), straight on.
+  in.pose = {2, 0.62, 0};
+  CHECK(std::abs(recommend(f, in).turn_dps) < 5);
+  // Past it, the lane is the centerline again.
+  in.pose = {5.0, 0.62, 0};
+  CHECK(recommend(f, in).turn_dps > 10);
+}
+
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
   PriorMap map;
   map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});  // a door in a wall along y

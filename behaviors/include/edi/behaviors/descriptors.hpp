@@ -45,6 +45,8 @@ struct CorridorDescriptor {
   double axis_rad = 0;  ///< direction of the centerline (either way)
   double width_m = 2;
   Rect area;            ///< the map's rectangle, for "in the corridor"
+  Vec2 map_point;       ///< the map's centerline
+  double map_axis_rad = 0;
   Anchor anchor;
 };
 
@@ -79,8 +81,15 @@ class Descriptors {
 public:
   Descriptors(const PriorMap& map, AnchoringDef def = {});
 
+  /// How well the mind knows its pose in the map frame (self-localization's H, once it is
+  /// settled): then a corridor percept must agree with the map's corridor within this,
+  /// not only with the descriptor's last anchoring (which a wall fitted over smokers and a
+  /// cart would drag askew, a little more each cycle).
+  struct PoseKnown {
+    double half_theta_rad = 0, half_position_m = 0;
+  };
   /// Anchors every descriptor to this cycle's percepts (robot frame) given the pose.
-  void anchor(const Percepts& percepts, const Pose2& pose);
+  void anchor(const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known = std::nullopt);
 
   [[nodiscard]] CorridorDescriptor* corridor(const std::string& id);
   [[nodiscard]] DoorDescriptor* door(const std::string& id);

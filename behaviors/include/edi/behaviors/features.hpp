@@ -47,8 +47,12 @@ struct FeatureDef {
   double parallel_rad = 0.17;     ///< 10 deg
   double min_corridor_m = 1.0, max_corridor_m = 4.0;
   double min_door_m = 0.45, max_door_m = 1.6;  // a cone shaves ~0.2 m off each side of a gap seen from 1 m
+  double through_m = 0.3;         ///< how far past the wall a beam must reach to show an opening
 };
 
-[[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {});
+/// `beams`, when given, are the sonar beams behind the echoes (SensingMemory::beams): then
+/// a gap is an opening only if a beam went through it, so a stretch of wall the robot did
+/// not look at while it turned, or one a passer-by hid, is not taken for a door.
+[[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {}, const std::deque<Segment>* beams = nullptr);
 
 }  // namespace edi::behaviors

@@ -18,6 +18,7 @@ struct BehaviorInputs {
   Descriptors* descriptors;
   double radius_m = 0.25;
   const PathGrid* paths = nullptr;  ///< the prior map's free space, for REACH's way round what it knows
+  const OccupancyGrid* grid = nullptr;  ///< what the sonars have found, hits against misses, over time
 };
 
 /// Clearances (from the robot's edge) in the 40 deg arcs at +20, -20, +60 and -60 deg.
@@ -64,8 +65,12 @@ public:
   [[nodiscard]] const Vec2& toward() const { return toward_; }
 
 private:
+  /// Where across the corridor to drive: 0 (the centerline) unless something ahead stands
+  /// there; then the middle of the free part beside it.
+  double free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n);
   std::string corridor_;
   Vec2 toward_;
+  double lane_ = 0;  ///< the lane chosen last cycle, kept while it stays free
 };
 
 /// CROSS(door): through the door descriptor's opening.
@@ -132,6 +137,7 @@ private:
   Vec2 fallback_;
   double context_ = 0;
   std::vector<Vec2> way_;  ///< corners still to pass, the target last
+  int turn_sign_ = 0;      ///< turning round to a target behind: +1 left, -1 right
   Vec2 planned_for_{1e9, 1e9};
   int since_plan_ = 0;
 };

@@ -87,6 +87,7 @@ private:
   PathGrid paths_;  ///< the prior map's free space
   bool localized_ = false;  ///< H has been reliable at least once (from ignorance: not yet)
   int settled_cycles_ = 0;  ///< from ignorance: cycles H has been one narrow place
+  std::optional<Descriptors::PoseKnown> known_;  ///< how well H knows the pose, once settled
   bool settled_ = true;     ///< H may be used (false from ignorance until it settles)
   void localize(const OdometryIncrement& inc);
   SensingMemory recent_, trail_;

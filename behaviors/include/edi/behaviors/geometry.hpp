@@ -40,6 +40,11 @@ struct Pose2 {
   return {p.x_m + t.x(), p.y_m + t.y(), wrap_angle(p.theta_rad + d.theta_rad)};
 }
 
+/// A straight segment from a to b.
+struct Segment {
+  Vec2 a, b;
+};
+
 /// Distance from point p to the segment a-b.
 [[nodiscard]] inline double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;

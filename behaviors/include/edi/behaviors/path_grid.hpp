@@ -2,7 +2,7 @@
 // Where the prior map says the robot can be: a grid of the floor with the map's walls and
 // furniture grown by the robot's radius, doors believed open cut through the walls. REACH
 // heads for the next corner of the shortest way on it (A*, 8-connected, shortened to its
-// visible corners) instead of straight at a target behind a desk; what the map does not
+// visible corners, kept off the map's obstacles where there is room) instead of straight at a target behind a desk; what the map does not
 // know is KEEP-OFF's business, as ever.
 
 #include "edi/behaviors/prior_map.hpp"
@@ -19,16 +19,24 @@ public:
   /// The shortest way from `from` to `to` as corners (the last one is `to`), or nothing
   /// when the map has no way (then the caller heads straight for `to`).
   [[nodiscard]] std::vector<Vec2> path(const Vec2& from, const Vec2& to) const;
-  /// Nothing in the way on the straight segment.
-  [[nodiscard]] bool clear(const Vec2& a, const Vec2& b) const;
+  /// Nothing in the way on the straight segment, and at least `min_clearance_m` from the
+  /// grown obstacles all along it.
+  [[nodiscard]] bool clear(const Vec2& a, const Vec2& b, double min_clearance_m = 0) const;
+  /// How far the robot's centre at `p` is from the grown obstacles, capped at kComfortM.
+  [[nodiscard]] double clearance(const Vec2& p) const;
+
+  /// Beyond this distance from the grown obstacles a way is as good as open floor.
+  static constexpr double kComfortM = 0.5;
 
 private:
   [[nodiscard]] int cell(const Vec2& p) const;
   [[nodiscard]] Vec2 center(int k) const;
   [[nodiscard]] int nearest_free(int k) const;
+  void clearance_field();
   double cell_m_;
   int nx_ = 0, ny_ = 0;
   std::vector<char> blocked_;
+  std::vector<double> clearance_;
 };
 
 }  // namespace edi::behaviors

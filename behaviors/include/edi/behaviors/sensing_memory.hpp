@@ -20,12 +20,17 @@ public:
   /// Moves every point by the inverse of the robot's motion, then adds the new echoes.
   void update(const Perception& p);
   [[nodiscard]] const std::deque<Vec2>& points() const { return points_; }
+  /// The same beams as segments from the transducer to the echo, or to the sonar's range
+  /// when nothing echoed: where the sonar has seen through (an opening is seen open only
+  /// when a beam went through it, not because nothing was sensed there).
+  [[nodiscard]] const std::deque<Segment>& beams() const { return beams_; }
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
 
 private:
   std::size_t capacity_;
   double min_beam_, max_beam_;
   std::deque<Vec2> points_;  ///< oldest first, robot frame
+  std::deque<Segment> beams_;
 };
 
 /// A robot-centred occupancy grid built from the sonar, in the odometry frame: each echo

@@ -30,6 +30,8 @@ struct Event {
 struct Scoring {
   int collisions = 0;
   double min_clearance_people_m = INFINITY;
+  std::string closest_person;        ///< who, and when, for a level author chasing a near miss
+  double closest_person_at_s = 0.0;
   double path_length_m = 0.0;
   Vec2 last_position{0, 0};
 };

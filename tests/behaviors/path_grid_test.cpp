@@ -1,0 +1,81 @@
+// The prior map's free space: REACH's way round the desk and through doors.
+#include "edi/behaviors/path_grid.hpp"
+#include "edi/engine/level_loader.hpp"
+#include "edi/engine/prior_map.hpp"
+#include "support/test_world.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace edi;
+using behaviors::PathGrid;
+
+namespace {
+behaviors::PriorMap coffee_map() {
+  return engine::build_prior_map(engine::load_level(test::source_path("levels/coffee_run.json")).level, 1);
+}
+double length(const Vec2& from, const std::vector<Vec2>& way) {
+  double l = 0;
+  Vec2 at = from;
+  for (const auto& p : way) l += (p - at).norm(), at = p;
+  return l;
+}
+}  // namespace
+
+TEST_CASE("path grid: out of the office round the desk and through its door", "[path]") {
+  const PathGrid grid(coffee_map(), 0.25);
+  const Vec2 start{4.1, 3.95}, beyond{3.0, 7.8};  // below the desk; in the corridor past Door-Office
+  const auto way = grid.path(start, beyond);
+  REQUIRE(way.size() >= 2);
+  CHECK((way.back() - beyond).norm() < 1e-9);
+  // Every leg is on free floor, and the way is not much longer than the walk round the
+  // desk's west end (1.4 m west, 3.9 m north).
+  Vec2 at = start;
+  for (const auto& p : way) {
+    CHECK(grid.clear(at, p));
+    at = p;
+  }
+  CHECK(length(start, way) < 7.0);
+  // It goes round the west end, the open side, and through the doorway's middle.
+  bool west = false;
+  at = start;
+  for (const auto& p : way) {
+    for (int s = 0; s <= 20; ++s) {
+      const Vec2 q = at + (p - at) * (s / 20.0);
+      west = west || (q.x() < 3.2 && q.y() > 4.3 && q.y() < 5.7);
+    }
+    at = p;
+  }
+  CHECK(west);
+}
+
+TEST_CASE("path grid: keeps off what the map knows where there is room", "[path]") {
+  const PathGrid grid(coffee_map(), 0.25);
+  // Along the library's shelf-2 (x 10.8-13.2, y 12-12.6): the way passes it with room to spare.
+  const Vec2 a{11.0, 11.0}, b{13.0, 13.6};
+  const auto way = grid.path(a, b);
+  REQUIRE_FALSE(way.empty());
+  Vec2 at = a;
+  double tightest = 1e9;
+  for (const auto& p : way) {
+    for (int s = 0; s <= 20; ++s) tightest = std::min(tightest, grid.clearance(at + (p - at) * (s / 20.0)));
+    at = p;
+  }
+  CHECK(tightest >= 0.15);
+  CHECK(grid.clearance({4.1, 3.0}) == Approx(PathGrid::kComfortM));  // open floor
+  CHECK(grid.clearance({4.1, 5.0}) == 0.0);                          // on the desk
+}
+
+TEST_CASE("path grid: through a door the map puts a little off its wall, for every seed's map", "[path]") {
+  const auto level = engine::load_level(test::source_path("levels/coffee_run.json")).level;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const PathGrid grid(engine::build_prior_map(level, seed), 0.25);
+    CHECK_FALSE(grid.path({4.1, 3.95}, {3.0, 7.8}).empty());
+  }
+}
+
+TEST_CASE("path grid: no way through a door the map believes closed", "[path]") {
+  auto map = coffee_map();
+  for (auto& d : map.doors) d.state = behaviors::DoorState::closed;
+  const PathGrid grid(map, 0.25);
+  CHECK(grid.path({4.1, 3.95}, {3.0, 7.8}).empty());
+}
