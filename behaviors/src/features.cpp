@@ -15,7 +15,21 @@ constexpr double kRhoBin = 0.05;
 // The normal of a line with direction `angle`.
 Vec2 normal_of(double angle) { return {-std::sin(angle), std::cos(angle)}; }
 
-std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::vector<char>& used, const FeatureDef& def) {
+// Where an echo would be if it lay on the line with normal n: a cone whose axis meets the
+// line at incidence a returns the range of its edge nearest the normal, r = D / cos(a - h)
+// (D the distance along the normal, h the half-cone), or D itself once the normal is
+// inside the cone; the echo sits on the axis at r, at D cos(a) / cos(a - h) from the line's
+// foot. Put back: moved along the normal by what the cone took off.
+Vec2 on_wall(const Vec2& p, const Vec2& origin, const Vec2& n, double half_cone) {
+  const Vec2 ray = p - origin;
+  const double r = ray.norm();
+  if (r < 1e-6) return p;
+  const double along_n = ray.dot(n), incidence = std::acos(std::min(1.0, std::abs(along_n) / r));
+  const double depth = r * std::cos(std::max(0.0, incidence - half_cone));  // D
+  return p + (along_n >= 0 ? 1.0 : -1.0) * (depth - std::abs(along_n)) * n;
+}
+
+std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::vector<Vec2>* origins, std::vector<char>& used, const FeatureDef& def) {
   const int rho_bins = static_cast<int>(2 * def.max_range_m / kRhoBin) + 2;
   std::vector<int> acc(static_cast<std::size_t>(kThetaBins * rho_bins), 0);
   double cs[kThetaBins], sn[kThetaBins];
@@ -35,15 +49,28 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
     }
   }
   if (best < def.min_support / 2) return std::nullopt;
-  // Refine: total least squares on the points near the voted line, twice.
+  // Refine: total least squares on the points near the voted line, twice; with the
+  // transducers' places known, then on the echoes put back where the cones saw them, each
+  // pass putting them back to a better line, until the line stands still.
   double normal = best_t * std::numbers::pi / kThetaBins;
   double rho = (best_r + 0.5) * kRhoBin - def.max_range_m;
   std::vector<Vec2> in;
-  for (int pass = 0; pass < 2; ++pass) {
+  std::vector<std::size_t> which;
+  for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
     const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
-    in.clear();
-    for (std::size_t k = 0; k < pts.size(); ++k)
-      if (!used[k] && std::abs(pts[k].x() * std::cos(normal) + pts[k].y() * std::sin(normal) - rho) < tol) in.push_back(pts[k]);
+    const Vec2 nn{std::cos(normal), std::sin(normal)};
+    in.clear(), which.clear();
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (used[k]) continue;
+      Vec2 q = pts[k];
+      if (pass >= 2) {
+        // An echo from a beam far askew of the line says little of it: not fitted.
+        const Vec2 ray = pts[k] - (*origins)[k];
+        if (std::abs(ray.dot(nn)) < std::cos(def.max_incidence_rad) * ray.norm()) continue;
+        q = on_wall(pts[k], (*origins)[k], nn, def.cone_rad / 2);
+      }
+      if (std::abs(q.dot(nn) - rho) < tol) in.push_back(q), which.push_back(k);
+    }
     if (static_cast<int>(in.size()) < def.min_support) return std::nullopt;
     Vec2 mean{0, 0};
     for (const auto& p : in) mean += p;
@@ -52,9 +79,12 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
     for (const auto& p : in) cov += (p - mean) * (p - mean).transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
     const Vec2 n = es.eigenvectors().col(0);  // smallest eigenvalue: the normal
+    const double turned = std::abs(std::remainder(std::atan2(n.y(), n.x()) - normal, std::numbers::pi));
     normal = std::atan2(n.y(), n.x());
     rho = mean.dot(n);
+    if (pass >= 3 && turned < 1e-3) break;
   }
+  for (std::size_t k : which) used[k] = 1;
   WallPercept w;
   w.angle_rad = std::fmod(normal + std::numbers::pi / 2 + 2 * std::numbers::pi, std::numbers::pi);
   const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)};
@@ -86,18 +116,19 @@ bool seen_through(const std::deque<Segment>& beams, const Vec2& dir, const Vec2&
 
 }  // namespace
 
-Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def, const std::deque<Segment>* beams) {
+Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def, const std::deque<Segment>* beams,
+                          const std::deque<Vec2>* origins) {
   Percepts out;
-  std::vector<Vec2> pts;
-  for (const auto& p : points)
-    if (p.norm() < def.max_range_m) pts.push_back(p);
+  std::vector<Vec2> pts, from;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (points[k].norm() >= def.max_range_m) continue;
+    pts.push_back(points[k]);
+    if (origins) from.push_back((*origins)[k]);
+  }
   std::vector<char> used(pts.size(), 0);
   for (int k = 0; k < def.max_walls; ++k) {
-    auto w = best_line(pts, used, def);
+    auto w = best_line(pts, origins ? &from : nullptr, used, def);
     if (!w) break;
-    const Vec2 n = normal_of(w->angle_rad);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (std::abs(pts[i].dot(n) - w->rho_m) < def.inlier_m) used[i] = 1;
     if ((w->b - w->a).norm() >= def.min_length_m) out.walls.push_back(std::move(*w));
   }
 

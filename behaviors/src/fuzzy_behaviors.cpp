@@ -82,10 +82,20 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   for (int j = std::max(0, cj - reach); j <= std::min(g.cells - 1, cj + reach); ++j)
     for (int i = std::max(0, ci - reach); i <= std::min(g.cells - 1, ci + reach); ++i) {
       if (in.grid->cells()[static_cast<std::size_t>(j) * g.cells + i] < 0.5f) continue;
+      // A cell alone is a stray echo (a corner's, a jamb's): a person or a cart fills a few.
+      int neighbours = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int u = i + di, v = j + dj;
+          if ((di || dj) && u >= 0 && v >= 0 && u < g.cells && v < g.cells && in.grid->cells()[static_cast<std::size_t>(v) * g.cells + u] >= 0.5f) ++neighbours;
+        }
+      if (neighbours == 0) continue;
       const Vec2 p = o + Vec2((i + 0.5) * g.cell_m, (j + 0.5) * g.cell_m);
       const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
       if (s < -0.8 || s > 3.5 || std::abs(l) > half - 0.45) continue;  // ahead, and alongside
-      if (in.paths && in.paths->clearance(p) < 0.15) continue;       // the map explains it
+      // The map explains it: a wall, a jamb, within what a cone this far away may put an
+      // echo off its surface (a quarter of the range).
+      if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) continue;
       blocked.emplace_back(l - grow, l + grow);
     }
   std::sort(blocked.begin(), blocked.end());
@@ -201,16 +211,24 @@ void Reach::update(const BehaviorInputs& in) {
   Vec2 aim = p;
   if (in.paths && context_ > 0.05) {
     if (++since_plan_ >= 20 || (p - planned_for_).norm() > 0.3) {
-      // A door is reached to be crossed: the way goes on through it, so that the robot
-      // comes to it along its axis, ready for CROSS, not sideways along its wall.
-      Vec2 goal = p;
+      way_.clear();
+      // A door is reached to be crossed: the way comes to it along its axis, from a point
+      // some way out in front (where the room leaves space for one), and goes on through,
+      // so that CROSS takes over a robot lined up with the opening, not one sliding along
+      // its wall.
       if (!in.descriptors->place(place_))
         if (const DoorDescriptor* d = in.descriptors->door(place_)) {
           Vec2 n{-std::sin(d->wall_angle_rad), std::cos(d->wall_angle_rad)};
-          if (n.dot(here - d->center) > 0) n = -n;
-          goal = d->center + 0.8 * n;
+          if (n.dot(here - d->center) < 0) n = -n;  // toward the robot's side
+          for (double out : {1.5, 1.0}) {
+            const Vec2 front = d->center + out * n;
+            if (n.dot(here - d->center) < out + 0.3 || !in.paths->free(front)) continue;
+            way_ = in.paths->path(here, front);
+            if (!way_.empty()) break;
+          }
+          way_.push_back(d->center - 0.8 * n);
         }
-      way_ = in.paths->path(here, goal);
+      if (way_.size() <= 1) way_ = in.paths->path(here, way_.empty() ? p : way_.back());
       planned_for_ = p, since_plan_ = 0;
     }
     while (way_.size() > 1 && (way_.front() - here).norm() < 0.35) way_.erase(way_.begin());

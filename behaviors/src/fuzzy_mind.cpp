@@ -26,9 +26,11 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
     : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), paths_(setup.map, setup.body.radius_m),
       recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
-      // the edge of its cone, not its axis, and would bend the wall toward the robot.
+      // the edge of its cone, not its axis (extract_features puts such echoes back, but
+      // the more askew the beam, the less an echo says).
       trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, def_.anchoring), topo_(setup.map),
       des_(space_) {
+  features_.cone_rad = setup.body.sonar_cone_rad;
   view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;
   view_.estimate = odometry_.pose();
   localized_ = settled_ = view_.has_estimate;
@@ -338,7 +340,7 @@ Command FuzzyMind::step(const Perception& p) {
   odometry_.apply(p.odometry);
   recent_.update(p);
   trail_.update(p);
-  percepts_ = extract_features(trail_.points(), {}, &trail_.beams());
+  percepts_ = extract_features(trail_.points(), features_, &trail_.beams(), &trail_.origins());
   localize(p.odometry);
   const Pose2 pose = odometry_.pose();
   grid_.update(pose, p.sonar);

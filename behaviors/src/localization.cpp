@@ -38,6 +38,17 @@ ApproximateMap ApproximateMap::from(const PriorMap& map, double uncertainty_m) {
     if (d.norm() < 0.3) continue;
     m.walls.push_back({w.a, w.b, std::atan2(d.y(), d.x()), w.thickness_m});
   }
+  // The long faces of the furniture the map knows (a library's shelves, a bar counter) are
+  // walls to the sonars: matched to nothing, they would be matched to a wall a metre off.
+  for (const auto& f : map.furniture) {
+    if (f.circle) continue;
+    const Vec2 hx = rotate({f.size.x() / 2, 0}, f.angle_rad), hy = rotate({0, f.size.y() / 2}, f.angle_rad);
+    const Vec2 c[4] = {f.center - hx - hy, f.center + hx - hy, f.center + hx + hy, f.center - hx + hy};
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 a = c[k], b = c[(k + 1) % 4], d = b - a;
+      if (d.norm() >= 1.0) m.walls.push_back({a, b, std::atan2(d.y(), d.x()), 0.0});
+    }
+  }
   for (const auto& d : map.doors) {
     if (d.position_known) m.doors.push_back({d.id, d.at, d.wall_angle_rad, d.width_m});
     else m.unplaced.push_back(door_stretch(map, d));

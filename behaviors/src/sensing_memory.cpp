@@ -15,6 +15,7 @@ void SensingMemory::update(const Perception& p) {
   };
   for (Vec2& q : points_) carry(q);
   for (Segment& b : beams_) carry(b.a), carry(b.b);
+  for (Vec2& o : origins_) carry(o);
   for (const auto& r : p.sonar) {
     const double beam = std::abs(wrap_angle(r.angle_rad));
     if (beam < min_beam_ || beam > max_beam_) continue;
@@ -23,7 +24,8 @@ void SensingMemory::update(const Perception& p) {
     if (beams_.size() > capacity_) beams_.pop_front();
     if (!r.has_echo()) continue;
     points_.push_back(end);
-    if (points_.size() > capacity_) points_.pop_front();
+    origins_.push_back(mount);
+    if (points_.size() > capacity_) points_.pop_front(), origins_.pop_front();
   }
 }
 

@@ -79,7 +79,7 @@ behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
   s.belief = level.robot.belief;
   // Total ignorance: the mind is not told where the robot starts, not even by accident.
   if (s.belief.kind == behaviors::Belief::Kind::ignorance) s.belief.pose = {level.size.x() / 2, level.size.y() / 2, 0.0};
-  s.body = {level.robot.radius_m, level.robot.max_speed_mps, level.robot.max_turn_rps};
+  s.body = {level.robot.radius_m, level.robot.max_speed_mps, level.robot.max_turn_rps, level.robot.sonar.cone_rad};
   s.task = level.task.spec;
   s.localization = level.robot.localization;
   // The map's declared noise (a position error of that sigma on every feature, and a

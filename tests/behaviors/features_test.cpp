@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 using namespace edi;
 using namespace edi::behaviors;
@@ -70,6 +71,34 @@ TEST_CASE("features: with the beams known, a gap is a door only if a beam went t
   // A beam that ends short of the wall's line shows nothing about the gap.
   beams.back() = {{0, 0}, {0.75, 0.9}};
   CHECK(extract_features(pts, {}, &beams).doors.empty());
+}
+
+TEST_CASE("features: a wall seen by a turning robot is put back where the cones saw it", "[features]") {
+  // The wall y = 1.5; a side transducer 0.2 m off the robot's centre sweeps from 80 to 140
+  // deg as the robot turns. Each 25 deg cone returns the range of its edge nearest the
+  // wall's normal, put on its axis: the farther the sweep goes askew, the nearer the echo.
+  std::deque<Vec2> pts, origins;
+  const double half_cone = deg_to_rad(12.5);
+  for (double deg = 80; deg <= 140; deg += 0.5) {
+    const double a = deg_to_rad(deg);
+    const Vec2 mount = 0.2 * Vec2(std::cos(a), std::sin(a)), axis{std::cos(a), std::sin(a)};
+    const double incidence = std::abs(a - std::numbers::pi / 2);
+    const double r = (1.5 - mount.y()) / std::cos(std::max(0.0, incidence - half_cone));
+    pts.push_back(mount + r * axis), origins.push_back(mount);
+  }
+  FeatureDef def;
+  def.inlier_m = 0.05;
+  const Percepts fixed = extract_features(pts, def, nullptr, &origins);
+  REQUIRE_FALSE(fixed.walls.empty());
+  const auto& w = fixed.walls[0];
+  CHECK(std::abs(std::remainder(w.angle_rad, std::numbers::pi)) < deg_to_rad(1));
+  CHECK(std::abs(w.rho_m) == Approx(1.5).margin(0.02));
+  // Taken on their axes, the echoes bend away: no wall fits them within 5 cm as well, or
+  // the one that does is askew or nearer.
+  const Percepts raw = extract_features(pts, def);
+  const bool bent = raw.walls.empty() || std::abs(std::remainder(raw.walls[0].angle_rad, std::numbers::pi)) > deg_to_rad(3) ||
+                    std::abs(raw.walls[0].rho_m) < 1.4 || raw.walls[0].support < w.support - 10;
+  CHECK(bent);
 }
 
 TEST_CASE("features: scattered echoes give no walls", "[features]") {

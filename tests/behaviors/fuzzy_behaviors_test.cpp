@@ -98,10 +98,15 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   const Pose2 on_line{2, 1.2, 0};
   CHECK(std::abs(recommend(f, {on_line, &none, &desc, 0.25}).turn_dps) < 2);
   // A smoker 1.5 m ahead, a little left of the centerline: the grid has seen it a few times.
+  // (A lone cell is a stray echo and moves no lane; a body fills a few.)
   OccupancyGrid grid;
-  SonarReading r;
-  r.angle_rad = std::atan2(0.15, 1.5), r.range_m = std::hypot(1.5, 0.15), r.max_range_m = 5;
-  for (int k = 0; k < 4; ++k) grid.update(on_line, {r});
+  std::vector<SonarReading> smoker;
+  for (double y : {0.0, 0.1, 0.2, 0.3}) {  // its front, a body's width
+    SonarReading r;
+    r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
+    smoker.push_back(r);
+  }
+  for (int k = 0; k < 4; ++k) grid.update(on_line, smoker);
   REQUIRE(grid.at({3.5, 1.35}) > 0.5);
   BehaviorInputs in{on_line, &none, &desc, 0.25, nullptr, &grid};
   CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
@@ -111,6 +116,11 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   // Past it, the lane is the centerline again.
   in.pose = {5.0, 0.62, 0};
   CHECK(recommend(f, in).turn_dps > 10);
+  // A lone stray echo on the centerline is not a smoker: the lane stays.
+  OccupancyGrid stray;
+  for (int k = 0; k < 4; ++k) stray.update(on_line, {smoker[1]});
+  in.grid = &stray, in.pose = on_line;
+  CHECK(std::abs(recommend(f, in).turn_dps) < 2);
 }
 
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {

@@ -36,8 +36,11 @@ long first(const engine::Trace& t, long from, P pred) {
     if (pred(static_cast<std::size_t>(i))) return i;
   return -1;
 }
-// Corr-1's stretch where boxes hide its left wall (level room5.json), with a margin.
-bool beside_boxes(const engine::Trace::Row& r) { return r.truth.x_m > 11.6 && r.truth.x_m < 14 && r.truth.y_m > 5 && r.truth.y_m < 10.5; }
+// Corr-1's stretch where boxes hide its left wall from the side sonars (level room5.json:
+// the boxes stand from y = 5.45 to 9.1; the forward side beams, 25 deg ahead of abeam,
+// reach the wall behind box-1 from about a metre before it when the robot keeps to the
+// right of the lane the boxes leave), with a margin.
+bool beside_boxes(const engine::Trace::Row& r) { return r.truth.x_m > 11.6 && r.truth.x_m < 14 && r.truth.y_m > 4.2 && r.truth.y_m < 10.5; }
 }  // namespace
 
 TEST_CASE("levels: room5 (Figs. 9-10) passes for seeds 1-10 with the planner's plan", "[levels][planner]") {

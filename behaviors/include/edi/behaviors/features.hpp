@@ -48,11 +48,20 @@ struct FeatureDef {
   double min_corridor_m = 1.0, max_corridor_m = 4.0;
   double min_door_m = 0.45, max_door_m = 1.6;  // a cone shaves ~0.2 m off each side of a gap seen from 1 m
   double through_m = 0.3;         ///< how far past the wall a beam must reach to show an opening
+  double cone_rad = 0.436;        ///< the sonar's full cone width (25 deg)
+  double max_incidence_rad = 0.79;  ///< 45 deg: echoes of beams more askew to a wall are not fitted to it
 };
 
 /// `beams`, when given, are the sonar beams behind the echoes (SensingMemory::beams): then
 /// a gap is an opening only if a beam went through it, so a stretch of wall the robot did
 /// not look at while it turned, or one a passer-by hid, is not taken for a door.
-[[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {}, const std::deque<Segment>* beams = nullptr);
+/// `origins`, when given, are where each point's transducer was (SensingMemory::origins).
+/// A cone meets a wall it looks at askew first at its edge nearest the wall's normal, and
+/// the echo is put on the axis at that range: nearer than the wall, the more so the more
+/// askew. With the origins known, each echo is put back on the wall a line fit implies
+/// before the line is refitted, so a robot turning before a wall does not see it bent
+/// toward itself, nor one it drives along diagonally nearer than it is.
+[[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {}, const std::deque<Segment>* beams = nullptr,
+                                        const std::deque<Vec2>* origins = nullptr);
 
 }  // namespace edi::behaviors

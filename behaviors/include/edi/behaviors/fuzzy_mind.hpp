@@ -93,6 +93,7 @@ private:
   SensingMemory recent_, trail_;
   OccupancyGrid grid_;
   Descriptors descriptors_;
+  FeatureDef features_;  ///< wall fitting, for this robot's sonar cone
   Percepts percepts_;
   Sectors sectors_;
   std::vector<std::unique_ptr<FuzzyBehavior>> behaviors_;

@@ -99,6 +99,7 @@ struct BodySpec {
   double radius_m = 0.25;
   double max_speed_mps = 0.6;
   double max_turn_rps = 1.745;
+  double sonar_cone_rad = 0.436;  ///< the sonars' full cone width: the robot knows its own sensors
 };
 
 struct TaskSpec {

@@ -24,6 +24,9 @@ public:
   /// when nothing echoed: where the sonar has seen through (an opening is seen open only
   /// when a beam went through it, not because nothing was sensed there).
   [[nodiscard]] const std::deque<Segment>& beams() const { return beams_; }
+  /// Where the transducer was when each point was sensed (robot frame, aligned with
+  /// points()): the beam's axis and range, for fitting walls to what a cone really saw.
+  [[nodiscard]] const std::deque<Vec2>& origins() const { return origins_; }
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
 
 private:
@@ -31,6 +34,7 @@ private:
   double min_beam_, max_beam_;
   std::deque<Vec2> points_;  ///< oldest first, robot frame
   std::deque<Segment> beams_;
+  std::deque<Vec2> origins_;
 };
 
 /// A robot-centred occupancy grid built from the sonar, in the odometry frame: each echo
