@@ -112,3 +112,21 @@ TEST_CASE("levels: closed_door: the door is found closed, the robot replans roun
     CHECK(has_event(r, "replan via Door-Far"));
   }
 }
+
+TEST_CASE("levels: coffee_run seed 1: round the closed main door, the coffee home, no stall on the leg home", "[levels][planner]") {
+  const auto r = engine::run_episode(level("coffee_run.json"), {1, {}, {}});
+  CHECK(has_event(r, "door Door-Main seen closed"));
+  CHECK(has_event(r, "replan via Door-Library, Door-Side"));
+  CHECK(has_event(r, "coffee loaded"));
+  CHECK(has_event(r, "delivered to Desk"));
+  CHECK(r.passed);
+  // The leg home starts at its first step, not at the STILL that held the robot at the bar:
+  // no "no progress" a minute after the pour.
+  double loaded = -1;
+  for (const auto& e : r.events)
+    if (e.what == "coffee loaded") loaded = e.t_s;
+  for (const auto& e : r.events) {
+    INFO(e.t_s << " " << e.what);
+    CHECK_FALSE((e.what.rfind("no progress", 0) == 0 && e.t_s > loaded && e.t_s < loaded + 65));
+  }
+}
