@@ -43,8 +43,10 @@ test: build
 # recording in out/; only bad input (exit 2) or a crash fails the demo.
 demo: build
 	@mkdir -p out
-	$(EDI) run levels/coffee_run.json --record out/coffee_run; rc=$$?; \
-	if [ $$rc -gt 1 ]; then exit $$rc; fi; echo "demo: recording in out/coffee_run"
+	$(EDI) run levels/coffee_run.json --record out/coffee_run --video; rc=$$?; \
+	if [ $$rc -gt 1 ]; then exit $$rc; fi; \
+	echo "demo: out/coffee_run/summary.png (the run at a glance), out/coffee_run/frames/ (5 a second),"; \
+	echo "      out/coffee_run/episode.json (checks, events, metrics), out/coffee_run/episode.mp4 (with ffmpeg)"
 
 # Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite.
 bench: build

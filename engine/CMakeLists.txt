@@ -16,6 +16,7 @@ add_library(edi_engine
   src/episode.cpp
   src/json_source.cpp
   src/level_geometry.cpp
+  src/disturbances.cpp
   src/level_loader.cpp
   src/level_parse.cpp
   src/level_schema.cpp

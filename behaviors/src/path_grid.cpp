@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <queue>
 
 namespace edi::behaviors {
@@ -12,6 +13,31 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m) : cell_m
   ny_ = std::max(1, static_cast<int>(std::ceil(map.size.y() / cell_m)));
   blocked_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
   const double margin = 0.05;
+  // Doors the map believes open: the gap is cut through the wall the door is on. The map
+  // puts door and wall each a little off on their own, so the cut is centred where the
+  // door projects onto its wall (the nearest one of its direction), not at the door.
+  struct Cut {
+    Vec2 at, along, across;
+    double half_along, half_across;
+  };
+  std::vector<Cut> cuts;
+  for (const auto& d : map.doors) {
+    if (!d.position_known || d.state != DoorState::open) continue;
+    const Vec2 along{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, across{-along.y(), along.x()};
+    Vec2 at = d.at;
+    double thickness = 0.15, best = 1.0;  // a wall more than a metre off is not the door's
+    for (const auto& w : map.walls) {
+      const Vec2 u = w.b - w.a;
+      if (u.norm() < 1e-6 || std::abs(std::remainder(std::atan2(u.y(), u.x()) - d.wall_angle_rad, std::numbers::pi)) > 0.2) continue;
+      const double dist = distance_to_segment(d.at, w.a, w.b);
+      if (dist < best) {
+        best = dist, thickness = w.thickness_m;
+        const Vec2 un = u.normalized();
+        at = w.a + un * un.dot(d.at - w.a);
+      }
+    }
+    cuts.push_back({at, along, across, d.width_m / 2 - radius_m + 0.03, thickness / 2 + radius_m + margin + 0.05});
+  }
   for (int k = 0; k < nx_ * ny_; ++k) {
     const Vec2 c = center(k);
     bool b = false;
@@ -26,14 +52,9 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m) : cell_m
         b = b || std::hypot(dx, dy) < radius_m + margin;
       }
     }
-    // Doors the map believes open, and places: the gap is free for the robot's centre.
-    for (const auto& d : map.doors) {
-      if (!d.position_known || d.state != DoorState::open) continue;
-      const Vec2 along{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, across{-along.y(), along.x()};
-      const Vec2 r = c - d.at;
-      // Across: the wall's band and then some, for the map puts door and wall each a little
-      // off on its own.
-      if (std::abs(r.dot(along)) < d.width_m / 2 - radius_m + 0.03 && std::abs(r.dot(across)) < 0.15 + radius_m + margin + 0.25) b = false;
+    for (const auto& cut : cuts) {
+      const Vec2 r = c - cut.at;
+      if (std::abs(r.dot(cut.along)) < cut.half_along && std::abs(r.dot(cut.across)) < cut.half_across) b = false;
     }
     blocked_[static_cast<std::size_t>(k)] = b ? 1 : 0;
   }

@@ -28,6 +28,7 @@ struct TaskMonitor {
   double handoff_started_s = 0.0;
   std::optional<double> done_at_s;
   std::optional<double> coffee_at_delivery_c;
+  double phase_s[3] = {0, 0, 0};  ///< time spent going to the pickup, in the handoff, carrying
 
   void update(World& w) {
     const Level& L = w.level();
@@ -47,6 +48,7 @@ struct TaskMonitor {
         return;
       case TaskKind::fetch: break;
     }
+    if (phase != Phase::done) phase_s[static_cast<int>(phase)] += kPhysicsDt;
     const bool at_pickup = L.place(task.pickup)->rect.contains(p) && stopped(w);
     CupComp* cup = w.cups.find(w.robot());
     switch (phase) {
@@ -97,6 +99,8 @@ struct Metrics {
   int jerk_n = 0;
   double prev_speed = 0, prev_accel = 0, prev_turn = 0, prev_turn_accel = 0;
   int samples = 0;
+  // Smoothness: the peak speed (for LDLJ) and the heading turned per metre driven.
+  double peak_speed = 0, turned_rad = 0, prev_theta = 0;
 
   void sample(const World& w) {
     const Level& L = w.level();
@@ -140,6 +144,9 @@ struct Metrics {
       ++jerk_n;
     }
     prev_speed = speed, prev_turn = turn, prev_accel = accel, prev_turn_accel = turn_accel;
+    peak_speed = std::max(peak_speed, std::abs(speed));
+    if (samples > 0) turned_rad += std::abs(wrap_angle(truth.theta_rad - prev_theta));
+    prev_theta = truth.theta_rad;
     ++samples;
   }
 };
@@ -249,12 +256,21 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   if (metrics.jerk_n > 0) {
     m["rms_jerk_mps3"] = std::sqrt(metrics.jerk_sq_sum / metrics.jerk_n);
     m["rms_turn_jerk_rps3"] = std::sqrt(metrics.turn_jerk_sq_sum / metrics.jerk_n);
+    // Log dimensionless jerk (Balasubramanian et al. 2015) of the forward speed over the
+    // episode: -ln(T^3 / v_peak^2 * integral of jerk^2). Nearer 0 is smoother.
+    const double T = metrics.samples * kPhysicsDt * kStepsPerControl, integral = metrics.jerk_sq_sum * kPhysicsDt * kStepsPerControl;
+    if (metrics.peak_speed > 1e-6 && integral > 0) m["ldlj"] = -std::log(T * T * T / (metrics.peak_speed * metrics.peak_speed) * integral);
   }
+  if (s.path_length_m > 0.01) m["path_irregularity_rad_per_m"] = metrics.turned_rad / s.path_length_m;
   if (cup) {
     m["coffee_loaded"] = cup->filled;
     m["coffee_temperature_c"] = cup->temperature_c;
     m["max_wave_m"] = cup->max_wave_m;
+    m["max_slosh_fraction"] = cup->def.freeboard_m > 0 ? cup->max_wave_m / cup->def.freeboard_m : 0.0;  // of the freeboard
     m["spilled_ml"] = cup->spilled_ml;
+    if (task.coffee_at_delivery_c) m["coffee_at_delivery_c"] = *task.coffee_at_delivery_c;
+    auto tenth = [](double x) { return std::round(x * 10) / 10; };
+    m["phase_s"] = {{"to_pickup", tenth(task.phase_s[0])}, {"handoff", tenth(task.phase_s[1])}, {"to_deliver", tenth(task.phase_s[2])}};
   }
   m["final_pose"] = {world.robot_pose().x_m, world.robot_pose().y_m, rad_to_deg(world.robot_pose().theta_rad)};
   char hash[20];

@@ -208,6 +208,11 @@ Level parse_level(const json& doc, const std::string& file) {
   const json m = doc.value("map", json::object());
   L.map_noise.position_noise_m = m.value("position_noise_m", 0.0);
   L.map_noise.heading_noise_rad = deg_to_rad(m.value("heading_noise_deg", 0.0));
+  const json dist = doc.value("disturbances", json::object());
+  L.disturbances.people_m = dist.value("people_m", 0.0);
+  L.disturbances.carts_m = dist.value("carts_m", 0.0);
+  L.disturbances.zones_m = dist.value("zones_m", 0.0);
+  L.map_noise.max_offset_m = dist.value("map_m", 0.0);
   L.task = task(doc["task"]);
   L.pass = pass(doc.value("pass", json::object()));
   return L;

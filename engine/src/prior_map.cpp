@@ -3,6 +3,9 @@
 #include "edi/engine/level_geometry.hpp"
 #include "edi/engine/rng.hpp"
 
+#include <cmath>
+#include <numbers>
+
 namespace edi::engine {
 namespace {
 
@@ -18,6 +21,11 @@ MapError error_for(const MapNote& note, const Vec2& pivot, const MapNoiseDef& no
   MapError e{pivot, note.offset, note.rotate_rad};
   if (noise.position_noise_m > 0) e.shift += Vec2{rng.normal(0, noise.position_noise_m), rng.normal(0, noise.position_noise_m)};
   if (noise.heading_noise_rad > 0) e.rotate_rad += rng.normal(0, noise.heading_noise_rad);
+  if (noise.max_offset_m > 0) {
+    // Uniform in the disc of that radius.
+    const double r = noise.max_offset_m * std::sqrt(rng.uniform()), a = rng.uniform(0, 2 * std::numbers::pi);
+    e.shift += Vec2{r * std::cos(a), r * std::sin(a)};
+  }
   return e;
 }
 
@@ -84,7 +92,8 @@ behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
   s.localization = level.robot.localization;
   // The map's declared noise (a position error of that sigma on every feature, and a
   // heading error that moves a feature's far end): what the robot may assume of its map.
-  s.localization.map_uncertainty_m = std::max(0.1, 2 * level.map_noise.position_noise_m + 2.0 * std::sin(level.map_noise.heading_noise_rad));
+  s.localization.map_uncertainty_m =
+      std::max(0.1, 2 * level.map_noise.position_noise_m + level.map_noise.max_offset_m + 2.0 * std::sin(level.map_noise.heading_noise_rad));
   return s;
 }
 

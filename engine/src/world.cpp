@@ -55,7 +55,7 @@ private:
   World& world_;
 };
 
-World::World(const Level& level, WorldDef def) : level_(level), seed_(def.seed), def_(def) {
+World::World(const Level& level, WorldDef def) : level_(disturbed(level, def.seed)), seed_(def.seed), def_(def) {
   physics_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   contacts_ = std::make_unique<ContactListener>(*this);
   physics_->SetContactListener(contacts_.get());

@@ -113,8 +113,12 @@ TEST_CASE("levels: closed_door: the door is found closed, the robot replans roun
   }
 }
 
-TEST_CASE("levels: coffee_run seed 1: round the closed main door, the coffee home, no stall on the leg home", "[levels][planner]") {
-  const auto r = engine::run_episode(level("coffee_run.json"), {1, {}, {}});
+TEST_CASE("levels: coffee_run undisturbed, seed 1: round the closed main door, the coffee home, no stall on the leg home", "[levels][planner]") {
+  // The level as drawn, without its per-seed disturbances (those are measured by edi batch).
+  auto lvl = level("coffee_run.json");
+  lvl.disturbances = {};
+  lvl.map_noise.max_offset_m = 0;
+  const auto r = engine::run_episode(lvl, {1, {}, {}});
   CHECK(has_event(r, "door Door-Main seen closed"));
   CHECK(has_event(r, "replan via Door-Library, Door-Side"));
   CHECK(has_event(r, "coffee loaded"));

@@ -1,5 +1,6 @@
 // Episodes: the task monitor and the pass checks.
 #include "edi/engine/episode.hpp"
+#include "edi/engine/level_loader.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
@@ -61,4 +62,27 @@ TEST_CASE("episode: episode.json has the documented keys", "[episode]") {
   CHECK(j["seed"] == 5);
   CHECK(j["checks"][0].contains("limit"));
   CHECK(j["metrics"].contains("path_length_m"));
+}
+
+TEST_CASE("episode: a fetch reports smoothness, slosh, the coffee's temperature and the time in each phase", "[episode]") {
+  // The coffee run as drawn (no per-seed disturbances), seed 1: the coffee comes home.
+  auto L = load_level(test::source_path("levels/coffee_run.json")).level;
+  L.disturbances = {};
+  L.map_noise.max_offset_m = 0;
+  const auto r = run_episode(L, {1, {}});
+  const auto& m = r.metrics;
+  REQUIRE(m.contains("phase_s"));
+  const double to_pickup = m["phase_s"]["to_pickup"], handoff = m["phase_s"]["handoff"], to_deliver = m["phase_s"]["to_deliver"];
+  CHECK(handoff == Approx(L.task.spec.handoff_s).margin(0.2));  // the pour, once
+  CHECK(to_pickup > 60);
+  CHECK(to_deliver > 60);
+  CHECK(to_pickup + handoff + to_deliver == Approx(r.sim_time_s).margin(0.2));
+  // Newton cooling over the carrying time: T = Ta + (T0 - Ta) exp(-t / tau).
+  const auto& c = L.task.coffee;
+  const double expect = c.ambient_c + (c.poured_c - c.ambient_c) * std::exp(-to_deliver / c.cooling_tau_s);
+  CHECK(double(m["coffee_at_delivery_c"]) == Approx(expect).margin(0.3));
+  CHECK(double(m["max_slosh_fraction"]) > 0.0);
+  CHECK(double(m["max_slosh_fraction"]) < 1.0);  // no spill
+  CHECK(double(m["ldlj"]) < 0);
+  CHECK(double(m["path_irregularity_rad_per_m"]) > 0);
 }

@@ -130,6 +130,17 @@ struct RobotDef {
 struct MapNoiseDef {
   double position_noise_m = 0.0;
   double heading_noise_rad = 0.0;
+  double max_offset_m = 0.0;  ///< from `disturbances.map_m`: each feature off by up to this, uniformly
+};
+
+/// `disturbances`: per-seed variation of the world, each a bound on how far things move
+/// (uniformly, from where the level puts them). Applied by the World from the episode's
+/// seed (stream "disturbances"), so a batch over seeds is a batch over worlds.
+struct DisturbanceDef {
+  double people_m = 0.0;  ///< each person's start and each waypoint of its path
+  double carts_m = 0.0;   ///< each cart's centre
+  double zones_m = 0.0;   ///< each edge of each zone, in or out
+  [[nodiscard]] bool any() const { return people_m > 0 || carts_m > 0 || zones_m > 0; }
 };
 
 struct CoffeeDef {
@@ -173,6 +184,7 @@ struct Level {
   std::vector<ZoneDef> zones;
   RobotDef robot;
   MapNoiseDef map_noise;
+  DisturbanceDef disturbances;
   TaskDef task;
   PassDef pass;
 
@@ -182,6 +194,10 @@ struct Level {
     return nullptr;
   }
 };
+
+/// The world of episode `seed`: the level with its disturbances drawn (the level itself when
+/// it has none). A body is moved only to free floor; when 20 draws find none, it stays.
+[[nodiscard]] Level disturbed(const Level& level, std::uint64_t seed);
 
 /// The default Pioneer ring: +-10, +-30, +-50, +-90 deg in front, 180 deg minus each behind.
 /// The two side beams of each array sit 20 deg toward their array on the rim.
