@@ -1,7 +1,9 @@
 // Input computation for each fuzzy behavior. The rules themselves are in behaviors/rules/.
 #include "edi/behaviors/fuzzy_behaviors.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <cstdlib>
 #include <numbers>
 
@@ -60,6 +62,56 @@ void KeepOff::update(const BehaviorInputs& in) {
 Follow::Follow(const std::string& dir, const ControlSpace& space, std::string corridor, Vec2 toward)
     : FuzzyBehavior("FOLLOW(" + corridor + ")", load(dir, "follow.rules", space)), corridor_(std::move(corridor)), toward_(toward) {}
 
+namespace {
+
+// Occupied cells of the occupancy grid within `reach_m` of the robot, each with a neighbour
+// (a cell alone is a stray echo: a person, a cart or a jamb fills a few), calling
+// `f(point)` for each.
+template <class F>
+void occupied_cells(const OccupancyGrid& grid, const Vec2& around, double reach_m, F f) {
+  const auto& g = grid.def();
+  const Vec2 o = grid.origin();
+  const auto at = [&](int i, int j) { return grid.cells()[static_cast<std::size_t>(j) * g.cells + i]; };
+  const int reach = static_cast<int>(std::ceil(reach_m / g.cell_m));
+  const int ci = static_cast<int>(std::floor((around.x() - o.x()) / g.cell_m)), cj = static_cast<int>(std::floor((around.y() - o.y()) / g.cell_m));
+  for (int j = std::max(0, cj - reach); j <= std::min(g.cells - 1, cj + reach); ++j)
+    for (int i = std::max(0, ci - reach); i <= std::min(g.cells - 1, ci + reach); ++i) {
+      if (at(i, j) < 0.5f) continue;
+      int neighbours = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int u = i + di, v = j + dj;
+          if ((di || dj) && u >= 0 && v >= 0 && u < g.cells && v < g.cells && at(u, v) >= 0.5f) ++neighbours;
+        }
+      if (neighbours > 0) f(o + Vec2((i + 0.5) * g.cell_m, (j + 0.5) * g.cell_m));
+    }
+}
+
+struct Span {
+  double lo = 0, hi = 0;
+};
+
+// The free stretch of [lo, hi] between the blocked spans: the one holding `keep`, else the
+// nearest to `near`; nothing when none is left.
+std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, double lo, double hi, double keep, double near) {
+  std::sort(blocked.begin(), blocked.end());
+  std::optional<Span> best;
+  double best_cost = 1e9, from = lo;
+  auto consider = [&](double a, double b) {
+    if (b - a < 0.02) return;
+    const double cost = (keep >= a && keep <= b ? -1.0 : 0.0) + std::max({0.0, a - near, near - b});
+    if (cost < best_cost) best_cost = cost, best = Span{a, b};
+  };
+  for (const auto& [a, b] : blocked) {
+    if (a > from) consider(from, std::min(a, hi));
+    from = std::max(from, b);
+  }
+  consider(from, hi);
+  return best;
+}
+
+}  // namespace
+
 double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n) {
   // Lateral positions across the corridor (positive left of `dir`, 0 on the centerline)
   // where the robot's centre fits: inside the walls, and off everything ahead that is not
@@ -75,46 +127,17 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.05;
   if (std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad)) > deg_to_rad(50)) return lane_ = 0.0;
   std::vector<std::pair<double, double>> blocked;
-  const auto& g = in.grid->def();
-  const Vec2 o = in.grid->origin();
-  const int reach = static_cast<int>(std::ceil(4.0 / g.cell_m));
-  const int ci = static_cast<int>(std::floor((in.pose.x_m - o.x()) / g.cell_m)), cj = static_cast<int>(std::floor((in.pose.y_m - o.y()) / g.cell_m));
-  for (int j = std::max(0, cj - reach); j <= std::min(g.cells - 1, cj + reach); ++j)
-    for (int i = std::max(0, ci - reach); i <= std::min(g.cells - 1, ci + reach); ++i) {
-      if (in.grid->cells()[static_cast<std::size_t>(j) * g.cells + i] < 0.5f) continue;
-      // A cell alone is a stray echo (a corner's, a jamb's): a person or a cart fills a few.
-      int neighbours = 0;
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) {
-          const int u = i + di, v = j + dj;
-          if ((di || dj) && u >= 0 && v >= 0 && u < g.cells && v < g.cells && in.grid->cells()[static_cast<std::size_t>(v) * g.cells + u] >= 0.5f) ++neighbours;
-        }
-      if (neighbours == 0) continue;
-      const Vec2 p = o + Vec2((i + 0.5) * g.cell_m, (j + 0.5) * g.cell_m);
-      const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
-      if (s < -0.8 || s > 3.5 || std::abs(l) > half - 0.45) continue;  // ahead, and alongside
-      // The map explains it: a wall, a jamb, within what a cone this far away may put an
-      // echo off its surface (a quarter of the range).
-      if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) continue;
-      blocked.emplace_back(l - grow, l + grow);
-    }
-  std::sort(blocked.begin(), blocked.end());
-  // The free intervals left between them; keep to the one the lane was in, or the nearest.
-  const double here = n.dot(in.pose.position() - c.point);
-  double best_lo = 0, best_hi = 0, best_cost = 1e9, lo = -bound;
-  auto consider = [&](double a, double b) {
-    if (b - a < 0.02) return;
-    const double keep = lane_ >= a && lane_ <= b ? -1.0 : 0.0;
-    const double cost = keep + std::max({0.0, a - here, here - b});
-    if (cost < best_cost) best_cost = cost, best_lo = a, best_hi = b;
-  };
-  for (const auto& [a, b] : blocked) {
-    if (a > lo) consider(lo, std::min(a, bound));
-    lo = std::max(lo, b);
-  }
-  consider(lo, bound);
-  if (best_cost >= 1e9) return lane_ = 0.0;  // no way past: KEEP-OFF's business
-  return lane_ = (best_lo + best_hi) / 2;
+  occupied_cells(*in.grid, in.pose.position(), 4.0, [&](const Vec2& p) {
+    const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
+    if (s < -0.8 || s > 3.5 || std::abs(l) > half - 0.45) return;  // ahead, and alongside
+    // The map explains it: a wall, a jamb, within what a cone this far away may put an
+    // echo off its surface (a quarter of the range).
+    if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) return;
+    blocked.emplace_back(l - grow, l + grow);
+  });
+  const auto span = free_span(std::move(blocked), -bound, bound, lane_, n.dot(in.pose.position() - c.point));
+  if (!span) return lane_ = 0.0;  // no way past: KEEP-OFF's business
+  return lane_ = (span->lo + span->hi) / 2;
 }
 
 void Follow::update(const BehaviorInputs& in) {
@@ -144,12 +167,33 @@ void Cross::update(const BehaviorInputs& in) {
   const double along_now = n.dot(in.pose.position() - d->center);
   if (side_ == 0) side_ = along_now <= 0 ? 1 : -1;
   n *= side_;
-  const double along = n.dot(in.pose.position() - d->center);          // < 0 before the door
-  const double lateral = Vec2(-n.y(), n.x()).dot(in.pose.position() - d->center);
+  // The opening as the grid shows it, close in front: the jambs are cells on the wall's
+  // line left and right of the descriptor; the robot aims through the middle of the free
+  // stretch between them, not where the descriptor (a door the map has off its place, not
+  // yet seen from the side) says.
+  const Vec2 u{-n.y(), n.x()};
+  Vec2 center = d->center;
+  const double before = -n.dot(in.pose.position() - d->center);
+  if (in.grid && before > 0.2 && before < 2.0 && n.dot(Vec2(std::cos(in.pose.theta_rad), std::sin(in.pose.theta_rad))) > std::cos(deg_to_rad(50))) {
+    std::vector<std::pair<double, double>> jambs;
+    const double grow = in.radius_m + 0.02;
+    bool left = false, right = false;
+    occupied_cells(*in.grid, in.pose.position(), 2.5, [&](const Vec2& p) {
+      const double depth = n.dot(p - d->center), t = u.dot(p - d->center);
+      if (std::abs(depth) > 0.25 || std::abs(t) > 1.2) return;
+      jambs.emplace_back(t - grow, t + grow);
+      (t > 0 ? left : right) = true;
+    });
+    if (left && right)
+      if (const auto span = free_span(std::move(jambs), -1.2, 1.2, 0.0, 0.0); span && std::abs((span->lo + span->hi) / 2) < 0.5)
+        center += u * ((span->lo + span->hi) / 2);
+  }
+  const double along = n.dot(in.pose.position() - center);          // < 0 before the door
+  const double lateral = u.dot(in.pose.position() - center);
   // Off the axis and still before the door: aim at a point on the axis in front of it;
   // on the axis, aim through the opening.
-  Vec2 aim = d->center + 1.0 * n;
-  if (along < -0.3 && std::abs(lateral) > 0.12) aim = d->center + std::max(0.3, 0.5 * -along) * -n;
+  Vec2 aim = center + 1.0 * n;
+  if (along < -0.3 && std::abs(lateral) > 0.12) aim = center + std::max(0.3, 0.5 * -along) * -n;
   set("aim_bearing_deg", bearing_deg(in.pose, aim));
   rules_mut().update_predicates();
 }

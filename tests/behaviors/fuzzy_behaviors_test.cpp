@@ -136,3 +136,25 @@ TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[b
   CHECK(std::abs(on_axis.turn_dps) < 2);
   CHECK(on_axis.speed_mps > 0.1);
 }
+
+TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put the door", "[behaviors]") {
+  // The map has the door at y = 0 in the wall x = 5; the jambs the sonars see are at
+  // y = -0.85 and y = 0.05: the opening is centred 0.4 m to the right.
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  const Pose2 before{4, 0, 0};
+  OccupancyGrid grid;
+  std::vector<SonarReading> wall;
+  for (double y = -1.2; y < 0.45; y += 0.05) {  // wall either side of the true opening
+    if (y > -0.9 && y < 0.05) continue;
+    SonarReading r;
+    r.angle_rad = std::atan2(y, 1.0), r.range_m = std::hypot(1.0, y), r.max_range_m = 5;
+    wall.push_back(r);
+  }
+  for (int k = 0; k < 4; ++k) grid.update(before, wall);
+  Cross blind(kDir, kSpace, "D"), seeing(kDir, kSpace, "D");
+  CHECK(std::abs(recommend(blind, {before, &none, &desc, 0.25}).turn_dps) < 2);  // on the map's axis
+  CHECK(recommend(seeing, {before, &none, &desc, 0.25, nullptr, &grid}).turn_dps < -5);  // toward the real opening
+}
