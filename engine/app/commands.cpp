@@ -115,7 +115,7 @@ void write_video(const std::string& dir, double fps, bool quiet) {
 int run_command(const RunArgs& args) {
   const auto loaded = engine::load_level(args.level);
   for (const auto& w : loaded.warnings) std::cerr << w << "\n";
-  const engine::Level& level = loaded.level;
+  const engine::Level level = args.as_drawn ? engine::as_drawn(loaded.level) : loaded.level;
 
   engine::EpisodeOptions opt;
   opt.seed = args.seed.value_or(level.seed);
@@ -217,7 +217,10 @@ int batch_command(const BatchArgs& args) {
   // Load every level first: bad input fails before any work is done.
   std::vector<engine::LoadedLevel> levels;
   for (const auto& f : args.levels)
-    if (!engine::is_json_schema_file(f)) levels.push_back(engine::load_level(f));
+    if (!engine::is_json_schema_file(f)) {
+      levels.push_back(engine::load_level(f));
+      if (args.as_drawn) levels.back().level = engine::as_drawn(levels.back().level);
+    }
   if (levels.empty()) throw InputError("edi", "batch", "no level among the files given; expected at least one level");
   if (!args.out.empty()) {
     const auto parent = std::filesystem::path(args.out).parent_path();

@@ -18,6 +18,7 @@ struct RunArgs {
   bool quiet = false;
   bool json = false;
   bool video = false;
+  bool as_drawn = false;  ///< without the level's per-seed disturbances
 };
 int run_command(const RunArgs& args);
 
@@ -45,6 +46,7 @@ struct BatchArgs {
   int jobs = 1;
   std::string shard;   ///< "I/N", 1-based
   std::string out;     ///< JSON lines file; empty: stdout
+  bool as_drawn = false;
 };
 int batch_command(const BatchArgs& args);
 

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "Print nothing but errors");
   run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");
   run_cmd->add_flag("--video", run.video, "With --record and ffmpeg installed, also write episode.mp4");
+  run_cmd->add_flag("--as-drawn", run.as_drawn, "Run the level as drawn, without its per-seed disturbances");
 
   PlanArgs plan;
   auto* plan_cmd = app.add_subcommand("plan", "Print the context-rule plan the planner builds for the level's task");
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--jobs", batch.jobs, "Episodes run in parallel")->check(CLI::Range(1, 256));
   batch_cmd->add_option("--shard", batch.shard, "Run only shard I of N (1-based), for array jobs");
   batch_cmd->add_option("--out", batch.out, "Write the JSON lines to this file instead of stdout");
+  batch_cmd->add_flag("--as-drawn", batch.as_drawn, "Run the levels as drawn, without their per-seed disturbances");
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string cmd = argv[1];

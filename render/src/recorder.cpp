@@ -4,6 +4,7 @@
 #include "edi/engine/atomic_file.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,9 +27,13 @@ const behaviors::MindView* mind_view(const engine::World& w) {
 }  // namespace
 
 Rgb8 behavior_color(std::size_t i) {
-  static const Rgb8 palette[] = {{214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {255, 127, 14}, {148, 103, 189},
-                                 {140, 86, 75}, {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
-  return palette[i % 10];
+  // Ten strong colours, then their light twins: a fetch's plan has a dozen and more
+  // behaviors, and two sharing a colour cannot be told apart in the summary.
+  static const Rgb8 palette[] = {{214, 39, 40},   {31, 119, 180},  {44, 160, 44},   {255, 127, 14},  {148, 103, 189},
+                                 {140, 86, 75},   {227, 119, 194}, {127, 127, 127}, {188, 189, 34},  {23, 190, 207},
+                                 {255, 152, 150}, {174, 199, 232}, {152, 223, 138}, {255, 187, 120}, {197, 176, 213},
+                                 {196, 156, 148}, {247, 182, 210}, {199, 199, 199}, {219, 219, 141}, {158, 218, 229}};
+  return palette[i % std::size(palette)];
 }
 
 Recorder::Recorder(const engine::Level& level, RecorderDef def)

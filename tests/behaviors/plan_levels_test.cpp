@@ -115,9 +115,7 @@ TEST_CASE("levels: closed_door: the door is found closed, the robot replans roun
 
 TEST_CASE("levels: coffee_run undisturbed, seeds 1-3: round the closed main door to the coffee, no stall starting home", "[levels][planner]") {
   // The level as drawn, without its per-seed disturbances (those are measured by edi batch).
-  auto lvl = level("coffee_run.json");
-  lvl.disturbances = {};
-  lvl.map_noise.max_offset_m = 0;
+  const auto lvl = engine::as_drawn(level("coffee_run.json"));
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     INFO("seed " << seed);
     const auto r = engine::run_episode(lvl, {seed, {}, {}});

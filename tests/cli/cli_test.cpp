@@ -83,6 +83,21 @@ TEST_CASE("cli: edi run --json prints a valid episode.json, the same for the sam
   CHECK(without_wall_time(nlohmann::json::parse(c.out)) != without_wall_time(ja));
 }
 
+TEST_CASE("cli: --as-drawn runs coffee_run without its per-seed disturbances, in run and batch alike", "[cli][disturbances]") {
+  // The same seed in another world: the episode's state hash differs once the smokers, the
+  // cart and the map are elsewhere; batch and run agree on the world as drawn.
+  const Result drawn = run_edi("run levels/coffee_run.json --seed 4 --as-drawn --json");
+  const Result disturbed = run_edi("run levels/coffee_run.json --seed 4 --json");
+  REQUIRE(drawn.code <= 1);
+  REQUIRE(disturbed.code <= 1);
+  const auto jd = nlohmann::json::parse(drawn.out), jx = nlohmann::json::parse(disturbed.out);
+  CHECK(jd["metrics"]["state_hash"] != jx["metrics"]["state_hash"]);
+  const Result batch = run_edi("batch levels/coffee_run.json --seeds 4 --as-drawn");
+  REQUIRE(batch.code <= 1);
+  const auto jb = nlohmann::json::parse(batch.out.substr(0, batch.out.find('\n')));
+  CHECK(jb["metrics"]["state_hash"] == jd["metrics"]["state_hash"]);
+}
+
 TEST_CASE("cli: empty_room passes for seeds 1 to 3", "[cli][levels]") {
   for (int seed = 1; seed <= 3; ++seed) {
     const Result r = run_edi("run levels/empty_room.json --quiet --seed " + std::to_string(seed));

@@ -69,9 +69,7 @@ TEST_CASE("episode: episode.json has the documented keys", "[episode]") {
 TEST_CASE("episode: a fetch reports smoothness, slosh, the coffee's temperature and the time in each phase", "[episode]") {
   // The coffee run as drawn (no per-seed disturbances), on the first of seeds 1-6 where the
   // coffee comes home (the metrics, not the pass rate, are what this tests).
-  auto L = load_level(test::source_path("levels/coffee_run.json")).level;
-  L.disturbances = {};
-  L.map_noise.max_offset_m = 0;
+  const Level L = as_drawn(load_level(test::source_path("levels/coffee_run.json")).level);
   EpisodeResult r;
   bool delivered = false;
   for (std::uint64_t seed = 1; seed <= 6 && !delivered; ++seed) {

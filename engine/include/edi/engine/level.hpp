@@ -199,6 +199,13 @@ struct Level {
 /// it has none). A body is moved only to free floor; when 20 draws find none, it stays.
 [[nodiscard]] Level disturbed(const Level& level, std::uint64_t seed);
 
+/// The level as drawn: without its per-seed disturbances (`edi run/batch --as-drawn`).
+[[nodiscard]] inline Level as_drawn(Level level) {
+  level.disturbances = {};
+  level.map_noise.max_offset_m = 0;
+  return level;
+}
+
 /// The default Pioneer ring: +-10, +-30, +-50, +-90 deg in front, 180 deg minus each behind.
 /// The two side beams of each array sit 20 deg toward their array on the rim.
 [[nodiscard]] std::vector<Transducer> ring16();
