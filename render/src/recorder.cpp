@@ -193,11 +193,17 @@ void Recorder::observe(const engine::World& world) {
   for (; events_seen_ < world.events().size(); ++events_seen_) marks_.push_back({here, world.events()[events_seen_].what});
   if (t + 1e-9 >= next_dot_s_) {
     next_dot_s_ += 1.0;
-    int dominant = -1;
+    // The dot's colour is the behavior steering: a perceptual one (SENSE, FIND) only slows
+    // the robot or picks where to look, so it colours a dot only when nothing else is active.
+    int dominant = -1, steering = -1;
     if (!samples_.empty()) {
       const auto& a = samples_.back().activation;
-      for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t i = 0; i < a.size() && i < behaviors_.size(); ++i) {
+        const bool perceptual = behaviors_[i].rfind("SENSE(", 0) == 0 || behaviors_[i].rfind("FIND(", 0) == 0;
         if (dominant < 0 || a[i] > a[static_cast<std::size_t>(dominant)]) dominant = static_cast<int>(i);
+        if (!perceptual && (steering < 0 || a[i] > a[static_cast<std::size_t>(steering)])) steering = static_cast<int>(i);
+      }
+      if (steering >= 0 && a[static_cast<std::size_t>(steering)] > 0.05) dominant = steering;
     }
     dots_.emplace_back(here, dominant);
     trail_.push_back(here);
