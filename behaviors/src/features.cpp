@@ -85,6 +85,13 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
     if (pass >= 3 && turned < 1e-3) break;
   }
   for (std::size_t k : which) used[k] = 1;
+  // The askew echoes left out of the fit are still this wall's: not to be fitted again as
+  // a line of their own.
+  if (origins) {
+    const Vec2 nn{std::cos(normal), std::sin(normal)};
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      if (!used[k] && std::abs(on_wall(pts[k], (*origins)[k], nn, def.cone_rad / 2).dot(nn) - rho) < def.inlier_m) used[k] = 1;
+  }
   WallPercept w;
   w.angle_rad = std::fmod(normal + std::numbers::pi / 2 + 2 * std::numbers::pi, std::numbers::pi);
   const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)};

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <cstdlib>
 #include <numbers>
+#include <optional>
 
 #ifndef EDI_RULES_DIR
 #define EDI_RULES_DIR "behaviors/rules"
@@ -289,7 +289,8 @@ void Reach::update(const BehaviorInputs& in) {
     double left = 1e9, right = 1e9;
     for (const Vec2& q : in.recent->points()) {
       if (q.norm() > in.radius_m + 1.0 || q.x() < -in.radius_m) continue;  // what a turn sweeps the front past
-      (q.y() > 0 ? left : right) = std::min(q.y() > 0 ? left : right, q.norm());
+      double& side = q.y() > 0 ? left : right;
+      side = std::min(side, q.norm());
     }
     turn_sign_ = left >= right ? 1 : -1;
   }
