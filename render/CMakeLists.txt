@@ -6,6 +6,7 @@ add_library(edi_render
   src/gl_context.cpp
   src/png.cpp
   src/recorder.cpp
+  src/run_deflate.cpp
   src/scene.cpp
 )
 target_include_directories(edi_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

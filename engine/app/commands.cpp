@@ -169,7 +169,7 @@ int render_command(const RenderArgs& args) {
   render::SceneRenderer scene(render::fit_view(level.size, 800, 0));
   const auto parent = std::filesystem::path(args.output).parent_path();
   if (!parent.empty()) engine::ensure_directory(parent.string());
-  render::write_png(args.output, scene.draw_level(world, engine::build_prior_map(level, level.seed)));
+  render::write_png(args.output, scene.draw_level(world, engine::build_prior_map(level, level.seed)), render::PngCompression::small);
   return 0;
 }
 

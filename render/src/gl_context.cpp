@@ -6,14 +6,12 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
-#include <vector>
 
 namespace edi::render {
 
 struct GlContext::Impl {
   OSMesaContext ctx = nullptr;
-  std::vector<unsigned char> buffer;
+  Image idle;  // bound between frames' targets, so the context never points at freed memory
 };
 
 void check_gallium_driver() {
@@ -34,33 +32,28 @@ GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()), w
                          OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
   impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!impl_->ctx) throw RenderError("cannot create an OSMesa context");
-  impl_->buffer.assign(static_cast<std::size_t>(width) * height * 4, 0);
-  make_current();
+  bind(impl_->idle);  // fails here, at construction, if OSMesa cannot draw
 }
 
 GlContext::~GlContext() {
   if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
 }
 
-void GlContext::make_current() {
-  if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+void GlContext::bind(Image& target, int image_width) {
+  const int w = std::max(image_width, width_);
+  if (target.width != w || target.height != height_ || target.rgba.size() != static_cast<std::size_t>(w) * height_ * 4)
+    target = Image(w, height_);
+  if (!OSMesaMakeCurrent(impl_->ctx, target.rgba.data(), GL_UNSIGNED_BYTE, width_, height_))
     throw RenderError("cannot make the OSMesa context current");
   if (!glGetString(GL_VERSION)) throw RenderError("OpenGL is not available through OSMesa (is libGL linked before OSMesa?)");
+  // The frame's rows are `w` pixels apart in the image, the top one first.
+  OSMesaPixelStore(OSMESA_ROW_LENGTH, w);
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
 }
 
-Image GlContext::read(int image_width) {
-  Image img;
-  read_into(img, image_width);
-  return img;
-}
-
-void GlContext::read_into(Image& img, int image_width) {
+void GlContext::finish() {
   glFinish();
-  const int w = std::max(image_width, width_);
-  if (img.width != w || img.height != height_ || img.rgba.size() != static_cast<std::size_t>(w) * height_ * 4) img = Image(w, height_);
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y)  // OSMesa's first row is the bottom of the image
-    std::memcpy(img.pixel(0, y), impl_->buffer.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+  bind(impl_->idle, width_);  // the target may be handed on (to an encoder thread) now
 }
 
 }  // namespace edi::render

@@ -1,6 +1,7 @@
 #include "edi/render/png.hpp"
 
 #include "edi/engine/atomic_file.hpp"
+#include "run_deflate.hpp"
 
 #include <libdeflate.h>
 #include <png.h>
@@ -37,9 +38,9 @@ void on_warning(png_structp, png_const_charp) {}
 }  // namespace
 
 // Writing: the PNG container is four chunks around one zlib stream, and the stream is where
-// the time goes. libdeflate compresses a whole buffer two to three times faster than zlib
-// at the same level (and libpng cannot take another compressor), so frames are framed here
-// and compressed by libdeflate; reading, and checking what was written, is libpng's.
+// the time goes. libpng compresses through zlib only, so the chunks are written here: a
+// frame's stream by run_deflate.cpp (a quarter of libdeflate's fastest time on Edi's flat
+// colours), a still's by libdeflate; reading, and checking what was written, is libpng's.
 namespace {
 void put_u32(std::string& out, std::uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<char>((v >> s) & 0xff));
@@ -53,23 +54,13 @@ void put_chunk(std::string& out, const char type[4], const std::uint8_t* data, s
 }
 struct Compressor {
   libdeflate_compressor* c;
-  int level;
   ~Compressor() { libdeflate_free_compressor(c); }
 };
 }  // namespace
 
-std::string encode_png(const Image& image, int zlib_level) {
+std::string encode_png(const Image& image, PngCompression compression) {
   if (image.width <= 0 || image.height <= 0) throw std::runtime_error("png: empty image");
-  zlib_level = std::clamp(zlib_level, 0, 12);
-  // One compressor per thread and level: allocating one costs more than a small frame.
-  thread_local std::unique_ptr<Compressor> comp;
-  if (!comp || comp->level != zlib_level) {
-    comp.reset();
-    libdeflate_compressor* c = libdeflate_alloc_compressor(zlib_level);
-    if (!c) throw std::runtime_error("png: cannot allocate a compressor");
-    comp.reset(new Compressor{c, zlib_level});
-  }
-  // Scanlines: a filter byte (0, none: flat colours deflate well as they are) and RGB.
+  // Scanlines: a filter byte (0, none: flat colours compress well as they are) and RGB.
   const auto w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
   const std::size_t line = 1 + 3 * w;
   thread_local std::vector<std::uint8_t> raw, z;  // reused: a frame is a megabyte
@@ -82,16 +73,28 @@ std::string encode_png(const Image& image, int zlib_level) {
     for (std::size_t x = 0; x + 1 < w; ++x, p += 4, o += 3) std::memcpy(o, p, 4);
     o[0] = p[0], o[1] = p[1], o[2] = p[2];
   }
-  z.resize(libdeflate_zlib_compress_bound(comp->c, raw.size()));
-  const std::size_t zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), z.data(), z.size());
-  if (zn == 0) throw std::runtime_error("png: compression failed");
+  if (compression == PngCompression::fast) {
+    detail::zlib_runs(raw.data(), raw.size(), line, 3, z);
+  } else {
+    // One compressor per thread: allocating one costs more than a small image.
+    thread_local std::unique_ptr<Compressor> comp;
+    if (!comp) {
+      libdeflate_compressor* c = libdeflate_alloc_compressor(9);
+      if (!c) throw std::runtime_error("png: cannot allocate a compressor");
+      comp.reset(new Compressor{c});
+    }
+    z.resize(libdeflate_zlib_compress_bound(comp->c, raw.size()));
+    const std::size_t zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), z.data(), z.size());
+    if (zn == 0) throw std::runtime_error("png: compression failed");
+    z.resize(zn);
+  }
   std::string out("\x89PNG\r\n\x1a\n", 8);
   std::uint8_t ihdr[13];
   for (int i = 0; i < 4; ++i) ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
   ihdr[8] = 8, ihdr[9] = 2, ihdr[10] = 0, ihdr[11] = 0, ihdr[12] = 0;  // 8-bit RGB, deflate, adaptive filtering, no interlace
-  out.reserve(8 + 25 + zn + 12 + 12);
+  out.reserve(8 + 25 + z.size() + 12 + 12);
   put_chunk(out, "IHDR", ihdr, sizeof ihdr);
-  put_chunk(out, "IDAT", z.data(), zn);
+  put_chunk(out, "IDAT", z.data(), z.size());
   put_chunk(out, "IEND", nullptr, 0);
   return out;
 }
@@ -123,8 +126,8 @@ Image decode_png(const std::string& bytes) {
   return img;
 }
 
-void write_png(const std::string& path, const Image& image, int zlib_level) {
-  engine::write_file_atomic(path, encode_png(image, zlib_level));
+void write_png(const std::string& path, const Image& image, PngCompression compression) {
+  engine::write_file_atomic(path, encode_png(image, compression));
 }
 
 }  // namespace edi::render

@@ -67,6 +67,7 @@ void Recorder::encode_loop(Font& font, std::size_t backlog) {
     ++in_flight_;
     lock.unlock();
     try {
+      job.layer.paint(job.image);
       draw_hud(job.image, job.hud, font);
       write_png(job.path, job.image);
     } catch (...) {
@@ -217,9 +218,10 @@ void Recorder::observe(const engine::World& world) {
       std::lock_guard lock(mutex_);
       if (!spare_.empty()) img = std::move(spare_.back()), spare_.pop_back();
     }
-    scene_.draw_into(img, world, o);
-    // The HUD is drawn on the encoder's thread, from a snapshot: the simulation goes on.
-    enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img), hud_of(world)});
+    CpuLayer layer = scene_.draw_gl(img, world, o);
+    // The cones, the trail and the HUD are painted on the encoder's thread, from a
+    // snapshot: the simulation goes on.
+    enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img), std::move(layer), hud_of(world)});
   }
 }
 
@@ -276,7 +278,7 @@ void Recorder::finish() {
   char buf[64];
   std::snprintf(buf, sizeof buf, "0 .. %.0f s", t_end);
   font_.draw(img, x0, v.height + 16, buf, 11, {80, 80, 80});
-  write_png((std::filesystem::path(def_.dir) / "summary.png").string(), img);
+  write_png((std::filesystem::path(def_.dir) / "summary.png").string(), img, PngCompression::small);
 }
 
 }  // namespace edi::render

@@ -107,8 +107,8 @@ SceneRenderer::SceneRenderer(View view) : view_(view), gl_(view.map_width, view.
 
 SceneRenderer::~SceneRenderer() = default;
 
-void SceneRenderer::begin_frame() {
-  gl_.make_current();
+void SceneRenderer::begin_frame(Image& target) {
+  gl_.bind(target, view_.width);
   glViewport(0, 0, view_.map_width, view_.height);
   glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
   glMatrixMode(GL_PROJECTION);
@@ -146,7 +146,7 @@ void SceneRenderer::draw_world(const engine::World& world) {
   }
 }
 
-void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay) {
+void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay, CpuLayer& layer) {
   const Pose2 truth = world.robot_pose();
   const auto* host = world.minds.find(world.robot());
   const auto* fuzzy = host ? dynamic_cast<const behaviors::FuzzyMind*>(host->mind.get()) : nullptr;
@@ -158,37 +158,43 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     const int n = g.def().cells;
     const double cm = g.def().cell_m;
     const Vec2 o = g.origin();
+    // A row's neighbouring cells of the same shade (tenths) are one quad: a wall seen is a
+    // line of cells, and llvmpipe's cost is mostly per primitive.
+    auto shade = [&](int i, int j) {
+      const float v = g.cells()[static_cast<std::size_t>(j) * n + i];
+      return v < 0.15f ? 0 : static_cast<int>(std::lround(10 * v));
+    };
     glEnable(GL_BLEND);
     glBegin(GL_QUADS);
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const float v = g.cells()[static_cast<std::size_t>(j) * n + i];
-        if (v < 0.15f) continue;
-        glColor4f(0.2f, 0.2f, 0.3f, 0.35f * v);
-        const double x = o.x() + i * cm, y = o.y() + j * cm;
-        glVertex2d(x, y), glVertex2d(x + cm, y), glVertex2d(x + cm, y + cm), glVertex2d(x, y + cm);
+      for (int i = 0; i < n;) {
+        const int q = shade(i, j);
+        int end = i + 1;
+        while (end < n && shade(end, j) == q) ++end;
+        if (q > 0) {
+          glColor4f(0.2f, 0.2f, 0.3f, 0.035f * static_cast<float>(q));
+          const double x0 = o.x() + i * cm, x1 = o.x() + end * cm, y = o.y() + j * cm;
+          glVertex2d(x0, y), glVertex2d(x1, y), glVertex2d(x1, y + cm), glVertex2d(x0, y + cm);
+        }
+        i = end;
       }
     glEnd();
   }
   if (overlay.sonar) {
-    // Cones with an echo filled, to the echo; cones without one as their two edges (a filled
-    // cone five metres long, sixteen times, was most of a close-up frame's blending); the
-    // echoes as dots. One batch each.
+    // Cones with an echo filled, to the echo (on the CPU: see CpuLayer); cones without one
+    // as their two edges (a filled cone five metres long, sixteen times, was most of a
+    // close-up frame's blending); the echoes as dots. One batch each.
     const auto& s = world.sonars.get(world.robot());
     auto edge = [&](const behaviors::SonarReading& r, double side) {
       const Vec2 mount = truth.position() + rotate({r.mount_x_m, r.mount_y_m}, truth.theta_rad);
       const double a = truth.theta_rad + r.angle_rad + side * s.def.cone_rad / 2;
       return std::pair<Vec2, Vec2>{mount, mount + r.range_m * Vec2(std::cos(a), std::sin(a))};
     };
-    color(1.0f, 0.85f, 0.2f, 0.18f);
-    glBegin(GL_TRIANGLES);
     for (const auto& r : s.latest)
       if (r.has_echo()) {
         const auto [m, e0] = edge(r, -1);
-        const auto e1 = edge(r, 1).second;
-        glVertex2d(m.x(), m.y()), glVertex2d(e0.x(), e0.y()), glVertex2d(e1.x(), e1.y());
+        layer.cones.push_back({view_.to_pixel(m), view_.to_pixel(e0), view_.to_pixel(edge(r, 1).second)});
       }
-    glEnd();
     color(1.0f, 0.85f, 0.2f, 0.3f);
     glLineWidth(1);
     glBegin(GL_LINES);
@@ -268,26 +274,36 @@ Image SceneRenderer::draw(const engine::World& world, const Overlay& overlay) {
 }
 
 void SceneRenderer::draw_into(Image& img, const engine::World& world, const Overlay& overlay) {
-  begin_frame();
+  draw_gl(img, world, overlay).paint(img);
+}
+
+CpuLayer SceneRenderer::draw_gl(Image& img, const engine::World& world, const Overlay& overlay) {
+  CpuLayer layer;
+  begin_frame(img);
   draw_world(world);
-  draw_mind(world, overlay);
-  gl_.read_into(img, view_.width);
-  // The trajectory, one dot a second (Fig. 6), a few pixels each: painted on the read-back
+  draw_mind(world, overlay, layer);
+  gl_.finish();
+  // The trajectory, one dot a second (Fig. 6), a few pixels each: painted on the finished
   // image, where a dot costs a few pixel writes instead of llvmpipe's setup of a primitive,
   // which late in a long episode (900 dots) doubled the cost of a frame.
   if (overlay.trail) {
     const Vec2 robot = world.robot_pose().position();
     const double r = world.level().robot.radius_m;
+    layer.dot_radius_px = std::max(1.2, 0.04 * view_.px_per_m);
     for (const Vec2& p : *overlay.trail)
-      if ((p - robot).norm() > r) {
-        const Vec2 q = view_.to_pixel(p);
-        fill_disc(img, q.x(), q.y(), std::max(1.2, 0.04 * view_.px_per_m), {26, 26, 26}, 0.8);
-      }
+      if ((p - robot).norm() > r) layer.dots.push_back(view_.to_pixel(p));
   }
+  return layer;
+}
+
+void CpuLayer::paint(Image& img) const {
+  for (const auto& c : cones) fill_triangle(img, c[0], c[1], c[2], {255, 217, 51}, 0.18);
+  for (const Vec2& q : dots) fill_disc(img, q.x(), q.y(), dot_radius_px, {26, 26, 26}, 0.8);
 }
 
 Image SceneRenderer::draw_level(const engine::World& world, const behaviors::PriorMap& map) {
-  begin_frame();
+  Image img;
+  begin_frame(img);
   draw_world(world);
   color(kEdi);
   const Pose2 r = world.robot_pose();
@@ -324,7 +340,8 @@ Image SceneRenderer::draw_level(const engine::World& world, const behaviors::Pri
     if (f.circle) disc(f.center, f.radius_m);
     else quad(f.center, f.size, f.angle_rad);
   }
-  return gl_.read(view_.width);
+  gl_.finish();
+  return img;
 }
 
 }  // namespace edi::render

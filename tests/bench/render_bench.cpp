@@ -54,7 +54,9 @@ BENCHMARK(BM_DrawFrameLongTrail)->Unit(benchmark::kMillisecond);
 static void BM_EncodeFramePng(benchmark::State& state) {
   Scene s;
   const render::Image img = s.draw();
-  for (auto _ : state) benchmark::DoNotOptimize(render::encode_png(img, 1));
-  state.counters["bytes"] = static_cast<double>(render::encode_png(img, 1).size());
+  const auto how = static_cast<render::PngCompression>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(render::encode_png(img, how));
+  state.counters["bytes"] = static_cast<double>(render::encode_png(img, how).size());
 }
-BENCHMARK(BM_EncodeFramePng)->Unit(benchmark::kMillisecond);
+// 0: a frame's fast runs; 1: a still's libdeflate level 9.
+BENCHMARK(BM_EncodeFramePng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -35,3 +35,56 @@ TEST_CASE("png: writing into a missing directory is an input error and leaves no
   CHECK_THROWS_AS(write_png((dir / "x.png").string(), Image(4, 4)), edi::engine::InputError);
   CHECK_FALSE(std::filesystem::exists(dir));
 }
+
+namespace {
+// PNG frames are opaque: decoding gives alpha 255.
+Image opaque(int w, int h) {
+  Image img(w, h);
+  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  return img;
+}
+Image noise(int w, int h, std::uint32_t seed, int levels) {
+  Image img(w, h);
+  std::uint32_t s = seed;
+  for (auto& b : img.rgba) {
+    s = s * 1664525u + 1013904223u;
+    b = static_cast<std::uint8_t>((s >> 24) % static_cast<std::uint32_t>(levels) * (255 / std::max(1, levels - 1)));
+  }
+  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  return img;
+}
+}  // namespace
+
+TEST_CASE("png: both compressions decode (by libpng) to the image, whatever it holds", "[png]") {
+  // Shapes that exercise the run writer: runs to the left, runs from the row above, literals,
+  // single pixels and lines, a row wider than deflate's window (no runs from above there).
+  std::vector<Image> images{opaque(1, 1), opaque(1, 40), opaque(40, 1), opaque(300, 200), opaque(10923, 3)};
+  images.push_back(noise(97, 31, 1, 256));  // all literals
+  images.push_back(noise(64, 64, 2, 2));    // short runs of two shades
+  Image stripes(129, 77);                   // vertical stripes: the row above repeats, the left does not
+  for (int y = 0; y < stripes.height; ++y)
+    for (int x = 0; x < stripes.width; ++x) {
+      auto* p = stripes.pixel(x, y);
+      p[0] = static_cast<std::uint8_t>(x * 37), p[1] = static_cast<std::uint8_t>(x * 11), p[2] = static_cast<std::uint8_t>(x), p[3] = 255;
+    }
+  images.push_back(stripes);
+  Image flat(520, 400);  // a floor with a few shapes, as a frame is
+  for (int y = 0; y < flat.height; ++y)
+    for (int x = 0; x < flat.width; ++x) {
+      auto* p = flat.pixel(x, y);
+      const bool wall = x < 12 || (y > 100 && y < 110), box = x > 200 && x < 260 && y > 250 && y < 300;
+      p[0] = wall ? 40 : box ? 140 : 238, p[1] = wall ? 44 : box ? 100 : 236, p[2] = wall ? 52 : box ? 70 : 228, p[3] = 255;
+    }
+  images.push_back(flat);
+  for (const auto& img : images)
+    for (const auto how : {PngCompression::fast, PngCompression::small}) {
+      INFO(img.width << " x " << img.height << (how == PngCompression::fast ? " fast" : " small"));
+      const Image back = decode_png(encode_png(img, how));
+      REQUIRE(back.width == img.width);
+      REQUIRE(back.height == img.height);
+      CHECK(back.rgba == img.rgba);
+    }
+  // Runs compress: the flat frame to under 1 % of its 624 kB of pixels.
+  CHECK(encode_png(flat, PngCompression::fast).size() < 6240);
+  CHECK(encode_png(flat, PngCompression::small).size() <= encode_png(flat, PngCompression::fast).size());
+}

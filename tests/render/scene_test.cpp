@@ -2,6 +2,7 @@
 #include "edi/engine/episode.hpp"
 #include "edi/engine/level_loader.hpp"
 #include "edi/engine/prior_map.hpp"
+#include "edi/render/canvas.hpp"
 #include "edi/render/recorder.hpp"
 #include "support/test_world.hpp"
 
@@ -56,6 +57,44 @@ TEST_CASE("render: Edi is purple where it stands, and walls have the wall colour
   CHECK(near_color(color_at(img, scene.view(), {1.9, 3.1}), SceneRenderer::kEdi));  // beside the white heading line
   CHECK(near_color(color_at(img, scene.view(), {5, 1}), SceneRenderer::kWall));
   CHECK(near_color(color_at(img, scene.view(), {8, 5}), SceneRenderer::kFloor));
+}
+
+TEST_CASE("render: a sonar cone with an echo tints the floor it covers, on the CPU layer", "[render]") {
+  const engine::Level L = split_room("open");
+  engine::World w(L, {1, true});
+  for (int i = 0; i < 12; ++i) w.step();  // a sonar scan
+  SceneRenderer scene(fit_view(L.size));
+  Overlay o;
+  o.mind = false;
+  Image gl;
+  const CpuLayer layer = scene.draw_gl(gl, w, o);
+  REQUIRE_FALSE(layer.cones.empty());
+  const Image img = scene.draw(w, o);
+  // A cone's middle, in pixels, back in the world: floor in the GL frame, yellower with
+  // the layer painted (the cone colour has more red than blue).
+  const auto& c = layer.cones.front();
+  const Vec2 mid_px = (c[0] + c[1] + c[2]) / 3;
+  const View& v = scene.view();
+  const Vec2 mid{mid_px.x() / v.px_per_m + v.x0_m, (v.height - mid_px.y()) / v.px_per_m + v.y0_m};
+  CHECK(near_color(color_at(gl, v, mid), SceneRenderer::kFloor));
+  const auto tinted = color_at(img, v, mid);
+  CHECK_FALSE(near_color(tinted, SceneRenderer::kFloor, 4));
+  CHECK(tinted[0] - tinted[2] > color_at(gl, v, mid)[0] - color_at(gl, v, mid)[2]);
+}
+
+TEST_CASE("render: a filled triangle covers the pixels whose centres are inside it", "[render]") {
+  Image img(12, 12);
+  fill_triangle(img, {0, 0}, {10, 0}, {0, 10}, {255, 0, 0});
+  CHECK(img.pixel(1, 1)[0] == 255);
+  CHECK(img.pixel(4, 4)[0] == 255);  // centre (4.5, 4.5): on the x + y = 9 side, inside
+  CHECK(img.pixel(5, 5)[0] == 0);    // centre (5.5, 5.5): outside
+  CHECK(img.pixel(9, 9)[0] == 0);
+  CHECK(img.pixel(11, 0)[0] == 0);
+  // Half-transparent: half-way to the colour; corners off the image are clipped.
+  Image half(4, 4);
+  fill_triangle(half, {-10, -10}, {30, -10}, {-10, 30}, {200, 100, 0}, 0.5);
+  CHECK(half.pixel(0, 0)[0] == 100);
+  CHECK(half.pixel(0, 0)[1] == 50);
 }
 
 TEST_CASE("render: a closed door looks different from an open one", "[render]") {

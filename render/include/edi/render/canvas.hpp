@@ -2,6 +2,7 @@
 // Drawing on an Image on the CPU, for what sits over the GL scene: text (FreeType, DejaVu
 // Sans from fonts-dejavu-core), filled rectangles and dots with alpha.
 
+#include "edi/behaviors/geometry.hpp"
 #include "edi/render/png.hpp"
 
 #include <array>
@@ -14,6 +15,8 @@ using Rgb8 = std::array<unsigned char, 3>;
 
 void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb8 color, double alpha = 1.0);
 void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha = 1.0);
+/// The pixels whose centres lie inside the triangle (corners in pixels, any order).
+void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha = 1.0);
 
 class Font {
 public:

@@ -1,6 +1,6 @@
 #pragma once
 // An offscreen OpenGL context on OSMesa (llvmpipe or softpipe, no X server). One context
-// per thread; the frame is read back into an Image, top row first.
+// per thread; it draws straight into an Image, top row first.
 
 #include "edi/render/png.hpp"
 
@@ -30,14 +30,14 @@ public:
 
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
-  /// Makes this context current on the calling thread.
-  void make_current();
-  /// Finishes drawing and copies the frame out, flipping it so the top row comes first,
-  /// into the left of an image `image_width` wide (0: as wide as the context; the rest
-  /// is left black, for a panel drawn on the CPU).
-  [[nodiscard]] Image read(int image_width = 0);
-  /// The same into `out`, reusing its memory when it has the size already.
-  void read_into(Image& out, int image_width = 0);
+  /// Makes this context current on the calling thread, drawing into `target`: the GL frame
+  /// is the left `width()` columns of an image `image_width` wide (0: as wide as the
+  /// context; the rest is left as it was, for a panel drawn on the CPU), top row first.
+  /// `target` is resized when it has another size. llvmpipe copies its frame there when
+  /// the drawing is finished (finish()), so no second copy of the frame is made.
+  void bind(Image& target, int image_width = 0);
+  /// Finishes drawing into the bound image and lets go of it.
+  void finish();
 
 private:
   struct Impl;

@@ -1,6 +1,6 @@
 #pragma once
-// PNG encoding with libpng. zlib dominates the cost of a frame, so the default level is
-// fast (1); files are written through a temporary name and renamed.
+// PNG encoding and decoding. Compressing dominates the cost of a frame, so frames are
+// compressed fast and stills small; files are written through a temporary name and renamed.
 
 #include <cstdint>
 #include <string>
@@ -20,12 +20,17 @@ struct Image {
   [[nodiscard]] const std::uint8_t* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
-/// Encodes to an RGB PNG (the alpha channel is dropped: frames are opaque). `zlib_level`
-/// is libdeflate's, 0..12 (1: fastest that compresses; 9 and up: smallest).
-[[nodiscard]] std::string encode_png(const Image& image, int zlib_level = 1);
+/// How a PNG is compressed.
+enum class PngCompression {
+  fast,   ///< runs of the pixel to the left or of the row above only: for frames
+  small,  ///< libdeflate at level 9: for stills (the summary, `edi render`)
+};
+
+/// Encodes to an RGB PNG (the alpha channel is dropped: frames are opaque).
+[[nodiscard]] std::string encode_png(const Image& image, PngCompression compression = PngCompression::fast);
 /// Decodes PNG bytes (tests, tools). Throws std::runtime_error on a bad stream.
 [[nodiscard]] Image decode_png(const std::string& bytes);
 /// encode_png, then an atomic write. Throws edi::engine::InputError if the path is unwritable.
-void write_png(const std::string& path, const Image& image, int zlib_level = 1);
+void write_png(const std::string& path, const Image& image, PngCompression compression = PngCompression::fast);
 
 }  // namespace edi::render

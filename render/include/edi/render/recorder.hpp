@@ -85,6 +85,7 @@ private:
   struct Job {
     std::string path;
     Image image;
+    CpuLayer layer;  ///< painted on the encoder's thread, under the HUD
     Hud hud;
   };
   void enqueue(Job job);

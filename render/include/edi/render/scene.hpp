@@ -36,6 +36,17 @@ struct Overlay {
   bool robot = true;
 };
 
+/// What a frame paints on the CPU over the GL scene, in pixels: the sonar cones (large
+/// translucent fills, where llvmpipe's rasterizer costs three times the CPU's span fill)
+/// and the trail's dots (a primitive each in GL). The recorder paints it on an encoder
+/// thread, off the simulation's.
+struct CpuLayer {
+  std::vector<std::array<Vec2, 3>> cones;  ///< each cone with an echo: transducer, and its two edges at the echo's range
+  std::vector<Vec2> dots;
+  double dot_radius_px = 1.2;
+  void paint(Image& img) const;
+};
+
 class SceneRenderer {
 public:
   explicit SceneRenderer(View view);
@@ -47,6 +58,8 @@ public:
   [[nodiscard]] Image draw(const engine::World& world, const Overlay& overlay);
   /// The same into `out` (a recycled frame: no allocation, no page faults).
   void draw_into(Image& out, const engine::World& world, const Overlay& overlay);
+  /// The GL part only: draw_into is this, then the returned layer painted on `out`.
+  [[nodiscard]] CpuLayer draw_gl(Image& out, const engine::World& world, const Overlay& overlay);
   /// A still of a level for authors: the true world at t = 0, with the robot's prior map
   /// drawn dashed where it differs.
   [[nodiscard]] Image draw_level(const engine::World& world, const behaviors::PriorMap& map);
@@ -58,9 +71,9 @@ public:
       kBackground{0.16f, 0.16f, 0.18f, 1}, kMap{0.10f, 0.45f, 0.85f, 0.9f};
 
 private:
-  void begin_frame();
+  void begin_frame(Image& target);
   void draw_world(const engine::World& world);
-  void draw_mind(const engine::World& world, const Overlay& overlay);
+  void draw_mind(const engine::World& world, const Overlay& overlay, CpuLayer& layer);
   View view_;
   GlContext gl_;
 };
