@@ -30,8 +30,9 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
     }
   }
   for (const auto& d : map.doors) {
-    DoorDescriptor dd{d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, d.wall_angle_rad, d.at, d.at, false, {}, {}};
+    DoorDescriptor dd{d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, d.wall_angle_rad, d.at, d.at, Vec2{0, 0}, false, {}, {}};
     std::tie(dd.span_a, dd.span_b) = door_stretch(map, d);
+    dd.onto_wall = door_on_wall(map, d) - d.at;
     doors_.push_back(dd);
   }
 }
@@ -112,7 +113,9 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
 
 bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts, const Pose2& pose) const {
   // A wall percept along the door's wall, with echoes across the middle of the opening.
-  const Vec2 c = rotate(d.center - pose.position(), -pose.theta_rad);  // robot frame
+  // The leaf stands in the wall: sought on the map's wall line, not at the map's door,
+  // which may be off it (each has its own error).
+  const Vec2 c = rotate(d.center + d.onto_wall - pose.position(), -pose.theta_rad);  // robot frame
   const double wall_angle = d.wall_angle_rad - pose.theta_rad;
   for (const auto& w : percepts.walls) {
     if (line_angle_diff(w.angle_rad, wall_angle) > def_.door_angle_rad) continue;

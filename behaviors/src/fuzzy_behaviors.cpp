@@ -92,14 +92,15 @@ struct Span {
 };
 
 // The free stretch of [lo, hi] between the blocked spans: the one holding `keep`, else the
-// nearest to `near`; nothing when none is left.
+// nearest to `near`, a wider one rather than a narrower (up to a metre); nothing when none
+// is left.
 std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, double lo, double hi, double keep, double near) {
   std::sort(blocked.begin(), blocked.end());
   std::optional<Span> best;
   double best_cost = 1e9, from = lo;
   auto consider = [&](double a, double b) {
-    if (b - a < 0.02) return;
-    const double cost = (keep >= a && keep <= b ? -1.0 : 0.0) + std::max({0.0, a - near, near - b});
+    if (b - a < 0.05) return;
+    const double cost = (keep >= a && keep <= b ? -1.0 : 0.0) + std::max({0.0, a - near, near - b}) - 0.5 * std::min(b - a, 1.0);
     if (cost < best_cost) best_cost = cost, best = Span{a, b};
   };
   for (const auto& [a, b] : blocked) {
@@ -124,7 +125,9 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   // the walls (a jamb, a closed door's leaf, a wall seen askew), and the lane is sought
   // only while the robot runs along the corridor, not while it turns into it.
   if (!in.grid) return lane_ = 0.0;
-  const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.05;
+  // Things ahead are grown by the robot's radius and 0.15 m: a person is to be passed with
+  // a clearance (0.1 m at least, the coffee run says), and cells are 0.1 m.
+  const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.15;
   if (std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad)) > deg_to_rad(50)) return lane_ = 0.0;
   std::vector<std::pair<double, double>> blocked;
   occupied_cells(*in.grid, in.pose.position(), 4.0, [&](const Vec2& p) {

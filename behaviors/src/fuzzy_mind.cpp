@@ -334,8 +334,15 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   const double sx = std::clamp(1.0 - 2 * e.half_x_m, 0.0, 1.0), sy = std::clamp(1.0 - 2 * e.half_y_m, 0.0, 1.0);
   const Vec2 target{edge.x() + sx * (e.pose.x_m - edge.x()), edge.y() + sy * (e.pose.y_m - edge.y())};
   pose.x_m += k * (target.x() - pose.x_m), pose.y_m += k * (target.y() - pose.y_m);
+  // The heading likewise: into H's core, and toward its centre as far as the core is
+  // narrow. H's cells take their headings from the walls they fit (to a degree or two), but
+  // its half-width stays near 5 deg as dead reckoning widens it between fusions: kept only
+  // inside the core, the pose could stay 5 deg off, a quarter of a metre at 3 m, enough to
+  // miss a closed door's leaf or to tilt a corridor's descriptor.
   const double dth = wrap_angle(e.pose.theta_rad - pose.theta_rad);
-  if (std::abs(dth) > e.half_theta_rad) pose.theta_rad = wrap_angle(pose.theta_rad + k * (dth - std::copysign(e.half_theta_rad, dth)));
+  const double to_core = std::abs(dth) > e.half_theta_rad ? dth - std::copysign(e.half_theta_rad, dth) : 0.0;
+  const double st = std::clamp(1.0 - e.half_theta_rad / deg_to_rad(12.5), 0.0, 1.0);
+  pose.theta_rad = wrap_angle(pose.theta_rad + k * (to_core + st * (dth - to_core)));
   odometry_.reset(pose);
 }
 

@@ -370,7 +370,21 @@ void GridLocation::observe(const Percepts& percepts) {
     if ((w.b - w.a).norm() < def_.min_wall_m) continue;
     Localizer l = blank_localizer(static_cast<float>(def_.bias), act_);
     wall_localizer(w, l);
+    const bool was_rejected = rejected_now_;
+    rejected_now_ = false;
     fuse(l);
+    if (rejected_now_ && !estimate_.vacuous) {
+      // Where H puts this wall; a line like one already rejected is the same thing again.
+      const double angle = std::fmod(w.angle_rad + estimate_.pose.theta_rad + 4 * kPi, kPi);
+      const Vec2 n{-std::sin(angle), std::cos(angle)};
+      const double rho = n.dot(estimate_.pose.position() + rotate(w.a, estimate_.pose.theta_rad));
+      const bool seen = std::any_of(rejected_lines_.begin(), rejected_lines_.end(), [&](const auto& r) {
+        const double da = std::abs(wrap_angle(2 * (r.first - angle))) / 2;  // lines: modulo pi
+        return da < deg_to_rad(10) && std::abs(r.second - (std::abs(r.first - angle) > kPi / 2 ? -rho : rho)) < 0.4;
+      });
+      if (!seen) rejected_lines_.emplace_back(angle, rho);
+    }
+    rejected_now_ = rejected_now_ || was_rejected;
   }
   for (const auto& d : percepts.doors) {
     if (!def_.use_doors) break;
@@ -380,11 +394,13 @@ void GridLocation::observe(const Percepts& percepts) {
   }
   // Three seconds of walls that fit nowhere H allows, and none that fits: H is wrong (the
   // robot was moved, or a bad match took it astray). Start again from ignorance, as the
-  // paper's robot does.
-  if (fused_now_) rejected_ = 0;
-  else if (rejected_now_ && ++rejected_ >= 30) {
+  // paper's robot does. But two walls at least: one alone, seen all that time, is more
+  // likely something the map lacks (a cart's side, in view from a doorway) than H wrong.
+  if (fused_now_) rejected_ = 0, rejected_lines_.clear();
+  else if (rejected_now_ && ++rejected_ >= 30 && rejected_lines_.size() >= 2) {
     set_vacuous();
     rejected_ = 0;
+    rejected_lines_.clear();
     estimate_.reliability = 0;
     update_estimate();
   }

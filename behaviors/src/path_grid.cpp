@@ -24,18 +24,8 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m) : cell_m
   for (const auto& d : map.doors) {
     if (!d.position_known || d.state != DoorState::open) continue;
     const Vec2 along{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, across{-along.y(), along.x()};
-    Vec2 at = d.at;
-    double thickness = 0.15, best = 1.0;  // a wall more than a metre off is not the door's
-    for (const auto& w : map.walls) {
-      const Vec2 u = w.b - w.a;
-      if (u.norm() < 1e-6 || std::abs(std::remainder(std::atan2(u.y(), u.x()) - d.wall_angle_rad, std::numbers::pi)) > 0.2) continue;
-      const double dist = distance_to_segment(d.at, w.a, w.b);
-      if (dist < best) {
-        best = dist, thickness = w.thickness_m;
-        const Vec2 un = u.normalized();
-        at = w.a + un * un.dot(d.at - w.a);
-      }
-    }
+    double thickness = 0.15;
+    const Vec2 at = door_on_wall(map, d, &thickness);
     cuts.push_back({at, along, across, d.width_m / 2 - radius_m + 0.03, thickness / 2 + radius_m + margin + 0.05});
   }
   for (int k = 0; k < nx_ * ny_; ++k) {

@@ -37,10 +37,10 @@ long first(const engine::Trace& t, long from, P pred) {
   return -1;
 }
 // Corr-1's stretch where boxes hide its left wall from the side sonars (level room5.json:
-// the boxes stand from y = 5.45 to 9.1; the forward side beams, 25 deg ahead of abeam,
-// reach the wall behind box-1 from about a metre before it when the robot keeps to the
-// right of the lane the boxes leave), with a margin.
-bool beside_boxes(const engine::Trace::Row& r) { return r.truth.x_m > 11.6 && r.truth.x_m < 14 && r.truth.y_m > 4.2 && r.truth.y_m < 10.5; }
+// the boxes stand from y = 5.45 to 9.1). The forward side beams point 25 deg ahead of
+// abeam, and their cones' leading edges 37.5 deg: from a robot 1.7 m off the left wall
+// (keeping right of the lane the boxes leave) they reach box-1 1.3 m before it, y = 4.15.
+bool beside_boxes(const engine::Trace::Row& r) { return r.truth.x_m > 11.6 && r.truth.x_m < 14 && r.truth.y_m > 4.0 && r.truth.y_m < 10.5; }
 }  // namespace
 
 TEST_CASE("levels: room5 (Figs. 9-10) passes for seeds 1-10 with the planner's plan", "[levels][planner]") {

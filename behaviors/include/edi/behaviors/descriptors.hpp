@@ -61,6 +61,9 @@ struct DoorDescriptor {
   /// Where along its wall the door can be: the opening's width about the map's place, or
   /// for a door the map does not place, the part of its wall the areas it joins share.
   Vec2 span_a{0, 0}, span_b{0, 0};
+  /// From the map's door onto its map wall, across it (door_on_wall): where a closed
+  /// leaf's wall is sought.
+  Vec2 onto_wall{0, 0};
   bool found = false;  ///< anchored at least once: its centre comes from perception
   Anchor anchor;
   Anchor closed;  ///< seen as wall where the map has this door: anchored as a closed door

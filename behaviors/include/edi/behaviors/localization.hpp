@@ -160,6 +160,9 @@ private:
   Vec2 carry_{0, 0};                ///< sub-cell part of the translation not applied yet
   Pose2 pending_;                   ///< motion not applied yet while headings differ cell to cell
   int rejected_ = 0;                ///< cycles in a row whose walls fitted no possible pose
+  /// The walls rejected in those cycles, as lines placed through H (direction in [0, pi),
+  /// offset): one unmapped thing in view for long (a cart's side) is not H being wrong.
+  std::vector<std::pair<double, double>> rejected_lines_;
   bool rejected_now_ = false, fused_now_ = false;
   void apply_motion();
   double travel_m_ = 0;             ///< travelled since the last dilation

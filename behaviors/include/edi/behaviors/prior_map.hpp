@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <utility>
 #include <string>
@@ -83,6 +84,26 @@ struct PriorMap {
     if (hi < lo) lo = hi = (lo + hi) / 2;
   }
   return {d.at + lo * dir, d.at + hi * dir};
+}
+
+/// Where a door lies on its wall. The map puts door and wall each a little off on their own:
+/// the door is taken where it projects onto the nearest map wall of its direction (within a
+/// metre; else where the map puts it). `thickness`, when given, gets that wall's thickness.
+[[nodiscard]] inline Vec2 door_on_wall(const PriorMap& map, const MapDoor& d, double* thickness = nullptr) {
+  Vec2 at = d.at;
+  double best = 1.0;
+  for (const auto& w : map.walls) {
+    const Vec2 u = w.b - w.a;
+    if (u.norm() < 1e-6 || std::abs(std::remainder(std::atan2(u.y(), u.x()) - d.wall_angle_rad, std::numbers::pi)) > 0.2) continue;
+    const double dist = distance_to_segment(d.at, w.a, w.b);
+    if (dist < best) {
+      best = dist;
+      if (thickness) *thickness = w.thickness_m;
+      const Vec2 un = u.normalized();
+      at = w.a + un * un.dot(d.at - w.a);
+    }
+  }
+  return at;
 }
 
 /// The robot's initial fuzzy location as the level states it.
