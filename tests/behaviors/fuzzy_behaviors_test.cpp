@@ -123,6 +123,29 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   CHECK(std::abs(recommend(f, in).turn_dps) < 2);
 }
 
+TEST_CASE("FOLLOW: beside a person, takes the wide side rather than a slot without clearance", "[behaviors]") {
+  PriorMap map;
+  map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, 2.4}, 0});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Follow f(kDir, kSpace, "C", {20, 1.2});
+  // Someone 1.5 m ahead of x = 2, just right of the centerline (y 0.65-1.15): the slot to
+  // the right wall is 0.65 m, the robot 0.5 m wide; the left side has 1.25 m.
+  OccupancyGrid grid;
+  const Pose2 seen_from{2, 1.2, 0};
+  std::vector<SonarReading> body;
+  for (double y : {-0.55, -0.45, -0.35, -0.25, -0.15, -0.05}) {
+    SonarReading r;
+    r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
+    body.push_back(r);
+  }
+  for (int k = 0; k < 4; ++k) grid.update(seen_from, body);
+  REQUIRE(grid.at({3.55, 0.7}) > 0.5);
+  // The robot keeps right (y = 0.45), where it was: it still steers for the left side.
+  BehaviorInputs in{{2, 0.45, 0}, &none, &desc, 0.25, nullptr, &grid};
+  CHECK(recommend(f, in).turn_dps > 5);
+}
+
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
   PriorMap map;
   map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});  // a door in a wall along y

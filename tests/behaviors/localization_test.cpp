@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <numbers>
+
 using namespace edi;
 using namespace edi::behaviors;
 
@@ -172,4 +174,30 @@ TEST_CASE("localization: the triangular variant narrows X, Y and Θ the same way
   CHECK(a.c == Approx(0.5));
   CHECK(a.l == Approx(0.5));
   CHECK(a.r == Approx(0.5));
+}
+
+TEST_CASE("localization: one wall the map lacks, seen for seconds, is not H wrong; two are", "[localization]") {
+  LocalizationDef def;
+  // Across the corridor, ahead: no map wall runs that way, so no pose H allows fits it (a
+  // cart's side seen from a doorway).
+  auto across = [](double ahead) {
+    WallPercept w;
+    w.angle_rad = std::numbers::pi / 2, w.rho_m = -ahead, w.a = {ahead, -0.8}, w.b = {ahead, 0.8}, w.support = 30;  // 1.6 m: used
+    return w;
+  };
+  // (Once back at ignorance, the next cycle fits the walls anew: watch every cycle.)
+  auto ever_vacuous = [](GridLocation& g, const Percepts& p, int cycles) {
+    bool was = false;
+    for (int k = 0; k < cycles; ++k) g.observe(p), was = was || g.estimate().vacuous;
+    return was;
+  };
+  GridLocation one(corridor(), at(4, 1.2, 0), def);
+  Percepts p;
+  p.walls.push_back(across(1.0));
+  CHECK_FALSE(ever_vacuous(one, p, 60));  // six seconds
+  CHECK(one.estimate().pose.x_m == Approx(4).margin(0.2));
+  // Two different walls that fit nowhere, for three seconds: the robot is not where H says.
+  GridLocation two(corridor(), at(4, 1.2, 0), def);
+  p.walls.push_back(across(2.5));
+  CHECK(ever_vacuous(two, p, 31));
 }
