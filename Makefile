@@ -60,7 +60,7 @@ levels: build
 	$(EDI) batch $(PASSING_LEVELS) --seeds 1..10 --jobs $(JOBS) --out $(BUILD)/levels.jsonl
 
 # The pictures in the README: a frame and the summary of door_offset (Fig. 8), the summary of room5 (Fig. 10),
-# the summary of coffee_run as drawn, seed 1.
+# the summary of coffee_run as drawn, seed 2.
 pictures: build
 	$(EDI) run levels/door_offset.json --record $(BUILD)/pictures --quiet
 	mkdir -p assets/readme
@@ -68,7 +68,7 @@ pictures: build
 	cp $(BUILD)/pictures/summary.png assets/readme/door_offset_summary.png
 	$(EDI) run levels/room5.json --record $(BUILD)/pictures-room5 --quiet
 	cp $(BUILD)/pictures-room5/summary.png assets/readme/room5_summary.png
-	$(EDI) run levels/coffee_run.json --as-drawn --seed 1 --record $(BUILD)/pictures-coffee --fps 0.2 --quiet; [ $$? -le 1 ]
+	$(EDI) run levels/coffee_run.json --as-drawn --seed 2 --record $(BUILD)/pictures-coffee --fps 0.2 --quiet; [ $$? -le 1 ]
 	cp $(BUILD)/pictures-coffee/summary.png assets/readme/coffee_run_summary.png
 
 clean:
