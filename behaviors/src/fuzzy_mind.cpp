@@ -39,7 +39,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
   ld.cell_m = setup.localization.cell_m;
   ld.map_uncertainty_m = setup.localization.map_uncertainty_m;
   location_ = make_location(ApproximateMap::from(setup.map, ld.map_uncertainty_m), setup.belief, ld);
-  if (!setup.task.plan_text.empty()) {
+  if (!setup.task.plan_file.empty() || !setup.task.plan_text.empty()) {  // a hand-written plan, even an empty one
     install_plan(setup.task.plan_text);
     return;
   }
@@ -56,12 +56,22 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
 void FuzzyMind::install_plan(const std::string& text) {
   const std::string plan_file = setup_.task.plan_file.empty() ? "(default plan)" : setup_.task.plan_file;
   RuleParseOptions opt;
-  opt.external_predicate = [](const std::string& n) {
-    const auto [head, arg] = split_call(n);
-    if (arg.empty()) return head == "obstacle" || head == "fetching" || head == "waiting" || head == "delivering";
+  auto known_head = [](const std::string& head) {
     return head == "at" || head == "near" || head == "in" || head == "anchored" || head == "reached" || head == "closed";
   };
+  auto known_id = [this](const std::string& id) { return descriptors_.place(id) || descriptors_.door(id) || descriptors_.corridor(id); };
+  opt.external_predicate = [&](const std::string& n) {
+    const auto [head, arg] = split_call(n);
+    if (arg.empty()) return head == "obstacle" || head == "fetching" || head == "waiting" || head == "delivering";
+    return known_head(head) && known_id(arg);
+  };
+  opt.refusal = [&](const std::string& n) {
+    const auto [head, arg] = split_call(n);
+    if (arg.empty() || !known_head(head)) return std::string();
+    return "found unknown place or door '" + arg + "' in '" + n + "'; expected an id from the level's map";
+  };
   RuleSet context = parse_rules(text, plan_file, space_, opt);
+  if (context.rules().empty()) throw RuleError(plan_file, 1, 1, "found no rules; expected context rules, IF ... THEN BEHAVIOR");
   for (const auto& r : context.rules()) {
     const bool have = std::any_of(behaviors_.begin(), behaviors_.end(), [&](const auto& b) { return b->name() == r.behavior; });
     if (!have) behaviors_.push_back(make_behavior(r.behavior, r.line));

@@ -335,8 +335,10 @@ private:
     }
     int index = rs_.predicate(name);
     if (index < 0) {
-      if (!options_.external_predicate || !options_.external_predicate(name))
-        throw RuleError(file_, t.line, t.col, "found unknown predicate '" + name + "'; expected one declared with 'predicate'");
+      if (!options_.external_predicate || !options_.external_predicate(name)) {
+        const std::string why = options_.refusal ? options_.refusal(name) : "";
+        throw RuleError(file_, t.line, t.col, why.empty() ? "found unknown predicate '" + name + "'; expected one declared with 'predicate'" : why);
+      }
       define_predicate(name, -1, FuzzySet::singleton(0), t);
       index = rs_.predicate(name);
     }

@@ -163,6 +163,25 @@ struct Checker {
     auto solid = cut_walls(L, [](const DoorDef&) { return true; });
     for (const auto& d : L.doors)
       if (d.state == DoorState::closed) solid.push_back(door_leaf(d));
+    // Furniture on the floor and clear of the walls (against one is fine, even a little into
+    // it, as a box set down askew): points over it, 10 cm in from its outline, must be on the
+    // floor and in no wall.
+    for (std::size_t i = 0; i < L.furniture.size(); ++i) {
+      const auto& f = L.furniture[i];
+      const std::string ptr = idx("furniture", i) + "/center";
+      for (int k = 0; k < 25; ++k) {
+        const double u = (k % 5) / 4.0 - 0.5, v = (k / 5) / 4.0 - 0.5;
+        if (f.circle && std::hypot(u, v) > 0.5) continue;
+        const Vec2 q = f.circle ? Vec2(f.center + 2 * std::max(0.0, f.radius_m - 0.1) * Vec2(u, v))
+                                : Vec2(f.center + rotate({u * std::max(0.0, f.size.x() - 0.2), v * std::max(0.0, f.size.y() - 0.2)}, f.angle_rad));
+        if (q.x() < 0 || q.y() < 0 || q.x() > L.size.x() || q.y() > L.size.y())
+          fail(ptr, "furniture '" + f.id + "' at " + point_text(f.center) + " reaches off the floor; expected it within [0, 0, " + num(L.size.x()) + ", " +
+                        num(L.size.y()) + "]");
+        for (const auto& w : solid)
+          if (distance_to_piece(q, w) <= 0)  // 0 inside
+            fail(ptr, "furniture '" + f.id + "' at " + point_text(f.center) + " runs into a wall; expected it on free floor (against a wall is fine)");
+      }
+    }
     const auto& R = L.robot;
     check_on_floor(R.at, R.radius_m, "/robot/at", "the robot");
     if (clearance(R.at, R.radius_m, solid, &R) < 0)
@@ -178,11 +197,13 @@ struct Checker {
     for (std::size_t i = 0; i < L.carts.size(); ++i) {
       const auto& c = L.carts[i];
       check_on_floor(c.center, c.size.norm() / 2, idx("carts", i) + "/center", "the cart");
-      // A box overlaps a disc-free test poorly; sample its outline.
-      for (int k = 0; k < 16; ++k) {
-        const double u = (k % 4) / 3.0 - 0.5, v = (k / 4) / 3.0 - 0.5;
-        const Vec2 q = c.center + rotate({u * c.size.x(), v * c.size.y()}, c.angle_rad);
-        if (clearance(q, 0.0, solid, &c) < 0)
+      // A box overlaps a disc-free test poorly; sample it all over (a thin wall may cross
+      // its middle), 5 cm in from its outline (a cart may stand against a wall). Distances
+      // are 0 inside a wall or a box.
+      for (int k = 0; k < 25; ++k) {
+        const double u = (k % 5) / 4.0 - 0.5, v = (k / 5) / 4.0 - 0.5;
+        const Vec2 q = c.center + rotate({u * std::max(0.0, c.size.x() - 0.1), v * std::max(0.0, c.size.y() - 0.1)}, c.angle_rad);
+        if (clearance(q, 0.0, solid, &c) <= 0)
           fail(idx("carts", i) + "/center", "cart '" + c.id + "' starts inside a wall, furniture or another body; expected free floor");
       }
     }

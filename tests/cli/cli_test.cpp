@@ -5,11 +5,13 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -69,7 +71,42 @@ TEST_CASE("cli: every bad level exits 2 with one line naming its pointer", "[cli
     CHECK_THAT(r.err, Catch::StartsWith("tests/data/bad_levels/" + file + ": " + (where.empty() ? "" : where + ": ")));
     ++n;
   }
-  CHECK(n >= 20);
+  CHECK(n >= 50);
+}
+
+TEST_CASE("cli: every bad plan (a hand-written rule file) exits 2 with one line naming its line and column", "[cli][bad_plans]") {
+  // Each plan of tests/data/bad_plans/ stands in for corridor_follow's own, in a copy of that
+  // level written to a temporary directory.
+  const fs::path dir = fs::temp_directory_path() / ("edi-bad-plans-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto level = nlohmann::json::parse(std::ifstream(edi::test::source_path("levels/corridor_follow.json")));
+  std::ifstream in(edi::test::source_path("tests/data/bad_plans/cases.tsv"));
+  std::vector<std::string> listed;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::string file = line.substr(0, line.find('\t'));
+    const std::string rest = line.substr(line.find('\t') + 1);
+    const std::string where = rest.substr(0, rest.find('\t')), fragment = rest.substr(rest.find('\t') + 1);
+    const std::string plan = edi::test::source_path("tests/data/bad_plans/" + file);
+    level["task"]["plan"] = plan;
+    const fs::path level_file = dir / (file + ".json");
+    std::ofstream(level_file) << level.dump();
+    const Result r = run_edi("run '" + level_file.string() + "'");
+    INFO(file << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::StartsWith(plan + ": " + where + ": "));
+    CHECK_THAT(r.err, Catch::Contains(fragment));
+    listed.push_back(file);
+  }
+  fs::remove_all(dir);
+  CHECK(listed.size() >= 20);
+  for (const auto& entry : fs::directory_iterator(edi::test::source_path("tests/data/bad_plans"))) {
+    if (entry.path().extension() != ".plan") continue;
+    INFO(entry.path().filename());
+    CHECK(std::find(listed.begin(), listed.end(), entry.path().filename().string()) != listed.end());
+  }
 }
 
 TEST_CASE("cli: edi run --json prints a valid episode.json, the same for the same seed", "[cli][determinism]") {

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -61,7 +62,13 @@ TEST_CASE("loader: every level in levels/ loads", "[loader]") {
 
 TEST_CASE("loader: each bad level gives its pointer and message", "[loader][bad_levels]") {
   const auto cases = bad_cases();
-  REQUIRE(cases.size() >= 20);
+  REQUIRE(cases.size() >= 50);  // issue 8's corpus: at least fifty
+  // Every file of the corpus has its case: none is left untested.
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_path("tests/data/bad_levels"))) {
+    if (entry.path().extension() != ".json") continue;
+    INFO(entry.path().filename());
+    CHECK(std::any_of(cases.begin(), cases.end(), [&](const BadCase& c) { return c.file == entry.path().filename().string(); }));
+  }
   for (const auto& c : cases) {
     const std::string path = test::source_path("tests/data/bad_levels/" + c.file);
     INFO(c.file);

@@ -104,6 +104,9 @@ struct RuleParseOptions {
   /// Decides whether an undeclared name used in a formula is a predicate computed in C++
   /// (e.g. "near(Door-5)"). Without it, every predicate must be declared in the file.
   std::function<bool(const std::string&)> external_predicate;
+  /// Why external_predicate refused a name, when it knows better than "unknown predicate"
+  /// (a known predicate of an unknown place): the message, or empty.
+  std::function<std::string(const std::string&)> refusal;
   /// Reads an `include "file"`; defaults to the file system, relative to the including file.
   std::function<std::string(const std::string& path)> read_file;
 };
