@@ -13,13 +13,14 @@ DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench levels pictures clean
+.PHONY: all deps configure build test demo bench levels pictures test-asan fuzz soak clean
 
 all: build
 
-deps:
+# Installs, as root, those of the Debian packages given that are missing.
+define install_missing
 	@missing=""; \
-	for p in $(DEBIAN_PACKAGES); do \
+	for p in $(1); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -27,6 +28,10 @@ deps:
 	  $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
 	else echo "deps: all Debian packages present"; fi
+endef
+
+deps:
+	$(call install_missing,$(DEBIAN_PACKAGES))
 
 # Re-running cmake on a configured tree takes a second and picks up WERROR changes.
 configure: deps
@@ -52,6 +57,11 @@ demo: build
 bench: build
 	$(BUILD)/tests/edi_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
+# A two-hour simulated wander with people (real-time factor, RSS, NaN) and 1,000 episode
+# resets in one process (RSS): about a minute; exits 1 if a target is missed.
+soak: build
+	$(BUILD)/tests/edi_soak
+
 # The levels that pass today, over seeds 1..10 (longer than CI; run it before closing an
 # issue). Levels join the list as the issues that make them pass land.
 PASSING_LEVELS := levels/empty_room.json levels/corridor_follow.json levels/wander.json levels/door_offset.json levels/room5.json levels/closed_door.json \
@@ -71,5 +81,30 @@ pictures: build
 	$(EDI) run levels/coffee_run.json --as-drawn --seed 2 --record $(BUILD)/pictures-coffee --fps 0.2 --quiet; [ $$? -le 1 ]
 	cp $(BUILD)/pictures-coffee/summary.png assets/readme/coffee_run_summary.png
 
+# The test suite built with AddressSanitizer and UBSan (leaks inside OSMesa suppressed:
+# tests/lsan.supp).
+test-asan: deps
+	cmake -S . -B $(BUILD)-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDI_SANITIZE=ON -DEDI_BENCH=OFF -DEDI_WERROR=$(WERROR) > $(BUILD)-asan.configure.log 2>&1 \
+	  || { cat $(BUILD)-asan.configure.log; exit 1; }
+	cmake --build $(BUILD)-asan -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(BUILD)-asan --output-on-failure -j $(JOBS) --timeout 3600
+
+# libFuzzer (clang, ASan, UBSan) on the level loader and the rule parser, FUZZ_SECONDS each,
+# from the shipped levels, plans and rule files and the bad-input corpora. A crash leaves
+# its input in $(BUILD)-fuzz/ (crash-*, timeout-*): add it to the corpus once fixed.
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	$(call install_missing,$(FUZZ_PACKAGES))
+	cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDI_FUZZ=ON -DEDI_TESTS=OFF -DEDI_BENCH=OFF \
+	  > $(BUILD)-fuzz.configure.log 2>&1 || { cat $(BUILD)-fuzz.configure.log; exit 1; }
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target edi_fuzz_level edi_fuzz_rules
+	mkdir -p $(BUILD)-fuzz/corpus/level $(BUILD)-fuzz/corpus/rules
+	$(BUILD)-fuzz/edi_fuzz_level -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=262144 -print_final_stats=1 \
+	  -artifact_prefix=$(BUILD)-fuzz/ $(BUILD)-fuzz/corpus/level levels tests/data/bad_levels
+	$(BUILD)-fuzz/edi_fuzz_rules -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=65536 -print_final_stats=1 \
+	  -artifact_prefix=$(BUILD)-fuzz/ $(BUILD)-fuzz/corpus/rules behaviors/rules levels tests/data/bad_plans tests/data/rules
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz out

@@ -17,6 +17,8 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <csignal>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -112,6 +114,16 @@ void write_video(const std::string& dir, double fps, bool quiet) {
 
 }  // namespace
 
+namespace {
+// Ctrl-C (or a batch system's SIGTERM) during a run: the episode stops at the next step and
+// what was recorded so far is finished properly. A second one kills at once.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int sig) {
+  g_interrupted = sig;
+  std::signal(sig, SIG_DFL);
+}
+}  // namespace
+
 int run_command(const RunArgs& args) {
   const auto loaded = engine::load_level(args.level);
   for (const auto& w : loaded.warnings) std::cerr << w << "\n";
@@ -137,7 +149,12 @@ int run_command(const RunArgs& args) {
         progress.update(w.time_s());
       }
     };
+  opt.stop = [] { return g_interrupted != 0; };
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   const engine::EpisodeResult r = engine::run_episode(level, opt);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   progress.done();
   const std::string doc = engine::to_json(r).dump(2) + "\n";
   if (recorder) {
@@ -146,6 +163,13 @@ int run_command(const RunArgs& args) {
     if (args.video) write_video(args.record_dir, args.fps, args.quiet);
   }
   if (!args.trace_file.empty()) engine::write_file_atomic(args.trace_file, trace.csv());
+  if (r.interrupted) {
+    // Everything written is whole (each file went through a temporary name): say what.
+    std::cerr << "edi: interrupted at t = " << std::fixed << std::setprecision(1) << r.sim_time_s << " s"
+              << (recorder ? "; " + args.record_dir + " holds the frames so far, summary.png and episode.json (\"interrupted\": true)" : std::string())
+              << "\n";
+    return 128 + static_cast<int>(g_interrupted);
+  }
   if (args.json) std::cout << doc;
   if (!args.quiet) print_summary(args.json ? std::cerr : std::cout, r);
   return r.passed ? 0 : 1;

@@ -7,11 +7,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 #include <string>
 
 int main(int argc, char** argv) {
   using namespace edi::app;
+  // A file-size limit (ulimit -f) or a full disk makes a write fail with an error, which is
+  // reported as such, rather than kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"Edi: a sandbox for robot control under uncertainty (Saffiotti 1997)", "edi"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "edi 0.1.0");

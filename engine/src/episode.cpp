@@ -86,8 +86,20 @@ struct TaskMonitor {
 
 // Metrics sampled at the control rate.
 struct Metrics {
-  std::vector<std::pair<double, double>> position_error;  // (t, m)
-  std::vector<double> heading_error_deg;
+  // The estimate's error, a bucket a second: the first sample of the second, for the series
+  // in episode.json, and the sum and count, for the mean over the last half. Past 2,000
+  // buckets, neighbours merge and a bucket spans twice as long: an episode of hours keeps
+  // kilobytes, not the megabytes of every control sample.
+  struct Second {
+    float start, t_first, e_first, e_sum;
+    std::uint32_t n;
+  };
+  static constexpr std::size_t kMaxBuckets = 2000;
+  double bucket_s = 1.0;
+  std::vector<Second> position_error;
+  double position_error_last = 0, position_error_max = 0;
+  double heading_error_sum = 0, heading_error_last = 0;
+  int heading_error_n = 0;
   // Self-localization: how often the true pose is inside H's 0.5-cut, and when the
   // estimate first came (and stayed a second) within 0.5 m.
   int in_core = 0, located_samples = 0, close_run = 0;
@@ -109,8 +121,23 @@ struct Metrics {
     if (const auto* m = w.minds.find(w.robot()); m && m->mind->view().has_estimate) {
       const Pose2 est = m->mind->view().estimate;
       const double e = (est.position() - truth.position()).norm();
-      position_error.emplace_back(t, e);
-      heading_error_deg.push_back(std::abs(rad_to_deg(wrap_angle(est.theta_rad - truth.theta_rad))));
+      const double start = bucket_s * std::floor((t + 1e-9) / bucket_s);
+      if (position_error.empty() || position_error.back().start + 1e-6 < start) {
+        if (position_error.size() == kMaxBuckets) {
+          for (std::size_t i = 0; i < kMaxBuckets / 2; ++i) {
+            Second& a = position_error[2 * i];
+            const Second& b = position_error[2 * i + 1];
+            position_error[i] = {a.start, a.t_first, a.e_first, a.e_sum + b.e_sum, a.n + b.n};
+          }
+          position_error.resize(kMaxBuckets / 2);
+          bucket_s *= 2;
+        }
+        position_error.push_back({static_cast<float>(start), static_cast<float>(t), static_cast<float>(e), 0.0f, 0});
+      }
+      position_error.back().e_sum += static_cast<float>(e), ++position_error.back().n;
+      position_error_last = e, position_error_max = std::max(position_error_max, e);
+      heading_error_last = std::abs(rad_to_deg(wrap_angle(est.theta_rad - truth.theta_rad)));
+      heading_error_sum += heading_error_last, ++heading_error_n;
       close_run = e < 0.5 ? close_run + 1 : 0;
       if (!converged_s && close_run >= 10) converged_s = std::round((t - 0.9) * 10) / 10;
     }
@@ -174,14 +201,20 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   const auto& spec = level.task.spec;
   const auto max_steps = static_cast<std::int64_t>(std::ceil(episode_end_s(level) / kPhysicsDt - 1e-9));
 
+  bool interrupted = false;
   while (world.steps() < max_steps && !task.done_at_s) {
     world.step();
     task.update(world);
     if (world.steps() % kStepsPerControl == 0) metrics.sample(world);
     if (options.observer) options.observer(world);
+    if (options.stop && options.stop()) {
+      interrupted = true;
+      break;
+    }
   }
 
   EpisodeResult r;
+  r.interrupted = interrupted;
   r.level = level.name;
   r.seed = options.seed;
   r.sim_time_s = world.time_s();
@@ -201,11 +234,12 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   if (pass.min_distance_m > 0) r.checks.push_back(check_min("min_distance_m", s.path_length_m, pass.min_distance_m));
   std::optional<double> final_error, mean_error;
   if (!metrics.position_error.empty()) {
-    final_error = metrics.position_error.back().second;
+    final_error = metrics.position_error_last;
+    // Over the seconds that begin in the last half.
     double sum = 0;
-    int n = 0;
-    for (const auto& [t, e] : metrics.position_error)
-      if (t >= r.sim_time_s / 2) sum += e, ++n;
+    std::uint64_t n = 0;
+    for (const auto& b : metrics.position_error)
+      if (b.start >= r.sim_time_s / 2 - 1e-6) sum += b.e_sum, n += b.n;
     if (n > 0) mean_error = sum / n;
   }
   if (pass.max_position_error_m) r.checks.push_back(check_max("max_position_error_m", final_error, *pass.max_position_error_m));
@@ -218,7 +252,7 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   std::optional<double> rms_jerk;
   if (metrics.jerk_n > 0) rms_jerk = std::sqrt(metrics.jerk_sq_sum / metrics.jerk_n);
   if (pass.max_rms_jerk_mps3) r.checks.push_back(check_max("max_rms_jerk_mps3", rms_jerk, *pass.max_rms_jerk_mps3));
-  r.passed = std::all_of(r.checks.begin(), r.checks.end(), [](const Check& c) { return c.passed; });
+  r.passed = !interrupted && std::all_of(r.checks.begin(), r.checks.end(), [](const Check& c) { return c.passed; });
 
   auto& m = r.metrics;
   m["mind"] = world.minds.size() ? world.minds.at(0).mind->name() : "none";
@@ -237,18 +271,13 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   if (final_error) m["position_error_final_m"] = *final_error;
   if (mean_error) m["position_error_mean_last_half_m"] = *mean_error;
   if (!metrics.position_error.empty()) {
-    double worst = 0;
-    for (const auto& [t, e] : metrics.position_error) worst = std::max(worst, e);
-    m["position_error_max_m"] = worst;
-    double hsum = 0;
-    for (double h : metrics.heading_error_deg) hsum += h;
-    m["heading_error_final_deg"] = metrics.heading_error_deg.back();
-    m["heading_error_mean_deg"] = hsum / static_cast<double>(metrics.heading_error_deg.size());
+    m["position_error_max_m"] = metrics.position_error_max;
+    m["heading_error_final_deg"] = metrics.heading_error_last;
+    m["heading_error_mean_deg"] = metrics.heading_error_sum / metrics.heading_error_n;
     // The error over time, a sample a second: (t, m).
     auto& series = m["position_error_m"] = nlohmann::ordered_json::array();
-    double next = 0;
-    for (const auto& [t, e] : metrics.position_error)
-      if (t + 1e-9 >= next) series.push_back({std::round(t * 10) / 10, std::round(e * 1000) / 1000}), next += 1.0;
+    for (const auto& b : metrics.position_error)
+      series.push_back({std::round(static_cast<double>(b.t_first) * 10) / 10, std::round(static_cast<double>(b.e_first) * 1000) / 1000});
   }
   if (metrics.located_samples > 0) m["truth_in_location_core_fraction"] = static_cast<double>(metrics.in_core) / metrics.located_samples;
   if (metrics.converged_s) m["converged_s"] = *metrics.converged_s;
@@ -296,6 +325,7 @@ nlohmann::ordered_json to_json(const EpisodeResult& r) {
   }
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
+  if (r.interrupted) j["interrupted"] = true;
   j["events"] = nlohmann::ordered_json::array();
   for (const auto& e : r.events) j["events"].push_back({{"t", e.t_s}, {"what", e.what}});
   j["metrics"] = r.metrics;

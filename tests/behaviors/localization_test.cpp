@@ -176,7 +176,7 @@ TEST_CASE("localization: the triangular variant narrows X, Y and Θ the same way
   CHECK(a.r == Approx(0.5));
 }
 
-TEST_CASE("localization: one wall the map lacks, seen for seconds, is not H wrong; two are", "[localization]") {
+TEST_CASE("localization: one wall the map lacks, seen for seconds, is not H wrong, two are", "[localization]") {
   LocalizationDef def;
   // Across the corridor, ahead: no map wall runs that way, so no pose H allows fits it (a
   // cart's side seen from a doorway).

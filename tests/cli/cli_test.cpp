@@ -1,4 +1,5 @@
 // The `edi` command line, end to end: exit codes, one-line errors, --json, batch.
+#include "edi/render/png.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
@@ -107,6 +108,56 @@ TEST_CASE("cli: every bad plan (a hand-written rule file) exits 2 with one line 
     INFO(entry.path().filename());
     CHECK(std::find(listed.begin(), listed.end(), entry.path().filename().string()) != listed.end());
   }
+}
+
+namespace {
+// Every file a recording left is whole: frames that decode, nothing half-written.
+void check_recording_whole(const fs::path& dir) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string name = entry.path().filename().string();
+    INFO(entry.path());
+    CHECK(name.find(".tmp") == std::string::npos);
+    if (entry.path().extension() == ".png") {
+      std::ifstream in(entry.path(), std::ios::binary);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      CHECK_NOTHROW(edi::render::decode_png(ss.str()));
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("cli: Ctrl-C during a recording stops the run and leaves a whole recording", "[cli][recording]") {
+  const fs::path dir = fs::temp_directory_path() / ("edi-cli-interrupted-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  // coffee_run records for about five seconds: SIGINT after one.
+  const Result r = run_edi("run levels/coffee_run.json --quiet --record '" + dir.string() + "'", "timeout --preserve-status -s INT 1 ");
+  INFO(r.err);
+  CHECK(r.code == 130);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::StartsWith("edi: interrupted at t = "));
+  const auto doc = nlohmann::json::parse(std::ifstream(dir / "episode.json"));
+  CHECK(doc["interrupted"] == true);
+  CHECK(doc["passed"] == false);
+  CHECK(doc["sim_time_s"].get<double>() < 900);
+  CHECK(fs::exists(dir / "summary.png"));
+  CHECK(fs::exists(dir / "frames" / "frame_00000.png"));
+  check_recording_whole(dir);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("cli: a write that fails mid-recording (a full disk) is one clear line, exit 2, no half file", "[cli][recording]") {
+  const fs::path dir = fs::temp_directory_path() / ("edi-cli-full-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  // A 16 kB file-size limit stands in for the full disk: frames are larger, so the first fails.
+  const Result r = run_edi("run levels/room5.json --quiet --record '" + dir.string() + "'", "ulimit -f 16; ");
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Contains("cannot write: File too large"));
+  check_recording_whole(dir);
+  fs::remove_all(dir);
 }
 
 TEST_CASE("cli: edi run --json prints a valid episode.json, the same for the same seed", "[cli][determinism]") {

@@ -31,6 +31,7 @@ struct EpisodeResult {
   double wall_time_s = 0.0;
   std::vector<Event> events;
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+  bool interrupted = false;  ///< stopped early by EpisodeOptions::stop (never passed)
 };
 
 struct EpisodeOptions {
@@ -39,6 +40,8 @@ struct EpisodeOptions {
   std::function<void(const World&)> observer;
   /// The mind to run (empty: Edi's own). See WorldDef::mind_factory.
   std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
+  /// Asked after every physics step: true stops the episode there (an interrupted run, Ctrl-C).
+  std::function<bool()> stop = {};
 };
 
 /// When an episode stops at the latest: the task's duration (wander, localize) or the
