@@ -82,7 +82,7 @@ pictures: build
 	cp $(BUILD)/pictures-coffee/summary.png assets/readme/coffee_run_summary.png
 
 # The test suite built with AddressSanitizer and UBSan (leaks inside OSMesa suppressed:
-# tests/lsan.supp).
+# tests/lsan.supp). About 8 minutes from a clean tree on 2 cores; CI runs it after make test.
 test-asan: deps
 	cmake -S . -B $(BUILD)-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDI_SANITIZE=ON -DEDI_BENCH=OFF -DEDI_WERROR=$(WERROR) > $(BUILD)-asan.configure.log 2>&1 \
 	  || { cat $(BUILD)-asan.configure.log; exit 1; }
