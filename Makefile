@@ -56,6 +56,7 @@ demo: build
 # Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite.
 bench: build
 	$(BUILD)/tests/edi_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	$(BUILD)/tests/edi_scale $(BUILD)/scale.png
 
 # A two-hour simulated wander with people (real-time factor, RSS, NaN) and 1,000 episode
 # resets in one process (RSS): about a minute; exits 1 if a target is missed.

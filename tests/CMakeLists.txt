@@ -55,11 +55,16 @@ catch_discover_tests(edi_tests
 
 if(EDI_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(edi_bench bench/bench_main.cpp bench/engine_bench.cpp bench/fuzzy_bench.cpp bench/render_bench.cpp support/test_world.cpp support/fuzzylite_bridge.cpp)
+  add_executable(edi_bench bench/bench_main.cpp bench/engine_bench.cpp bench/fuzzy_bench.cpp bench/render_bench.cpp bench/scale_bench.cpp support/scale_level.cpp support/test_world.cpp support/fuzzylite_bridge.cpp)
   target_include_directories(edi_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(edi_bench PRIVATE EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(edi_bench PRIVATE edi_engine edi_render benchmark::benchmark PkgConfig::FUZZYLITE)
   edi_target_warnings(edi_bench)
+  # The scaling curves, as a table and a PNG (make bench).
+  add_executable(edi_scale bench/scale_plot.cpp support/scale_level.cpp)
+  target_include_directories(edi_scale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(edi_scale PRIVATE edi_engine edi_render)
+  edi_target_warnings(edi_scale)
   # Soak and reset (make soak): minutes, not a ctest.
   add_executable(edi_soak bench/soak.cpp support/test_world.cpp)
   target_include_directories(edi_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
