@@ -53,10 +53,11 @@ demo: build
 	echo "demo: out/coffee_run/summary.png (the run at a glance), out/coffee_run/frames/ (5 a second),"; \
 	echo "      out/coffee_run/episode.json (checks, events, metrics), out/coffee_run/episode.mp4 (with ffmpeg)"
 
-# Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite.
+# Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite. Then the
+# scaling curves (whole runs), as a table and the README's plot.
 bench: build
 	$(BUILD)/tests/edi_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-	$(BUILD)/tests/edi_scale $(BUILD)/scale.png
+	$(BUILD)/tests/edi_scale assets/readme/scale.png
 
 # A two-hour simulated wander with people (real-time factor, RSS, NaN) and 1,000 episode
 # resets in one process (RSS): about a minute; exits 1 if a target is missed.

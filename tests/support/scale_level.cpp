@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace edi::test {
 
@@ -43,18 +45,26 @@ engine::Level scale_floor(double w, double h, int people, int carts) {
   // Anywhere at least 0.6 m from the room's walls, in room (i, k).
   auto spot = [&](int i, int k) { return nlohmann::json{uniform(i * rw + 0.6, (i + 1) * rw - 0.6), uniform(k * rh + 0.6, (k + 1) * rh - 0.6)}; };
   const double robot_x = std::min(rw, 10.0) / 2, robot_y = std::min(rh, 10.0) / 2;
+  j["carts"] = nlohmann::json::array();
+  std::vector<std::pair<double, double>> taken;  // carts' and people's places, kept apart
+  for (int c = 0; c < carts; ++c) {
+    // Along the top of the rooms in turn, in rows 1 m apart when a room takes several.
+    const int room = c % (nx * ny), slot = c / (nx * ny), per_row = std::max(1, static_cast<int>((rw - 2) / 1.2));
+    const int i = room % nx, k = room / nx;
+    const double cx = i * rw + 1.0 + (slot % per_row) * 1.2, cy = (k + 1) * rh - 1.0 - (slot / per_row) * 1.0;
+    j["carts"].push_back({{"id", "c" + std::to_string(c)}, {"center", {cx, cy}}, {"size", {0.9, 0.5}}});
+    taken.emplace_back(cx, cy);
+  }
   j["people"] = nlohmann::json::array();
   for (int p = 0, tries = 0; p < people && tries < 100 * people; ++tries) {
     const int i = static_cast<int>(uniform(0, nx - 1e-9)), k = static_cast<int>(uniform(0, ny - 1e-9));
     const auto a = spot(i, k), b = spot(i, k);
-    if (std::hypot(a[0].get<double>() - robot_x, a[1].get<double>() - robot_y) < 1.5) continue;
+    const double ax = a[0].get<double>(), ay = a[1].get<double>();
+    if (std::hypot(ax - robot_x, ay - robot_y) < 1.5) continue;
+    if (std::any_of(taken.begin(), taken.end(), [&](const auto& q) { return std::hypot(ax - q.first, ay - q.second) < 0.8; })) continue;
+    taken.emplace_back(ax, ay);
     j["people"].push_back({{"id", "p" + std::to_string(p)}, {"at", a}, {"path", {a, b}}, {"speed_mps", 0.8}, {"loop", true}, {"radius", 0.2}});
     ++p;
-  }
-  j["carts"] = nlohmann::json::array();
-  for (int c = 0; c < carts; ++c) {
-    const int i = c % nx, k = (c / nx) % ny;
-    j["carts"].push_back({{"id", "c" + std::to_string(c)}, {"center", {i * rw + 1.0, (k + 1) * rh - 1.0}}, {"size", {0.9, 0.5}}});
   }
   j["robot"] = {{"at", {robot_x, robot_y}}, {"heading_deg", 0}};
   j["task"] = {{"kind", "wander"}, {"duration_s", 600}};
