@@ -7,6 +7,7 @@ add_library(edi_behaviors
   src/fuzzy_behaviors.cpp
   src/fuzzy_mind.cpp
   src/localization.cpp
+  src/localization_triangular.cpp
   src/path_grid.cpp
   src/planner.cpp
   src/schema.cpp

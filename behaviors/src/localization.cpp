@@ -1,5 +1,7 @@
 #include "edi/behaviors/localization.hpp"
 
+#include "localization_shapes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -7,25 +9,12 @@
 namespace edi::behaviors {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using detail::band;
+using detail::heading_fit;
+using detail::kPi;
 // A localizer whose best agreement with H is below this is taken for a mismatch (a wall the
 // map lacks, a wall fitted across a junction) and not used.
 constexpr float kMinMatch = 0.5f;
-
-// 1 within `core`, falling linearly to 0.1 at core + slope, 0 beyond (the caller floors it).
-double band(double e, double core, double slope) {
-  if (e <= core) return 1.0;
-  if (e >= core + slope) return 0.0;
-  return 1.0 - 0.9 * (e - core) / slope;
-}
-
-// Heading compatibility: 1 within the core, down to 0 over the support.
-double heading_fit(double diff, double core, double support) {
-  diff = std::abs(diff);
-  if (diff <= core) return 1.0;
-  if (diff >= core + support) return 0.0;
-  return 1.0 - (diff - core) / support;
-}
 
 }  // namespace
 
@@ -485,131 +474,6 @@ int GridLocation::modes() const {
       }
     }
   return groups;
-}
-
-// ---------------------------------------------------------------- three triangles
-
-double TriangularLocation::Tri::mu(double v) const {
-  if (v < c) return l <= 0 ? (v == c ? 1.0 : 0.0) : std::max(0.0, 1.0 - (c - v) / l);
-  return r <= 0 ? (v == c ? 1.0 : 0.0) : std::max(0.0, 1.0 - (v - c) / r);
-}
-
-double TriangularLocation::intersect(Tri& h, const Tri& lz) {
-  const double lo = std::max(h.c - h.l, lz.c - lz.l), hi = std::min(h.c + h.r, lz.c + lz.r);
-  if (hi <= lo) return 0.0;
-  // The peak of min(h, l): where the inner slopes cross (or the narrower peak, if inside).
-  const Tri& left = h.c <= lz.c ? h : lz;
-  const Tri& right = h.c <= lz.c ? lz : h;
-  double x = left.c;
-  if (right.c > left.c) x = (left.c * right.l + right.c * left.r) / std::max(1e-12, left.r + right.l);
-  x = std::clamp(x, lo, hi);
-  const double height = std::min(h.mu(x), lz.mu(x));
-  h.c = x, h.l = std::max(1e-3, x - lo), h.r = std::max(1e-3, hi - x);
-  return height;
-}
-
-TriangularLocation::TriangularLocation(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def) : map_(map), def_(def) {
-  const double small = 0.05, small_th = deg_to_rad(2.0);
-  double ex = small, ey = small, et = small_th;
-  Pose2 p = belief.pose;
-  if (belief.kind == Belief::Kind::uncertain)
-    ex = std::max(small, belief.sigma_x_m), ey = std::max(small, belief.sigma_y_m), et = std::max(small_th, belief.sigma_theta_rad);
-  if (belief.kind == Belief::Kind::ignorance) {
-    p = {map.size.x() / 2, map.size.y() / 2, 0.0};
-    ex = map.size.x(), ey = map.size.y(), et = kPi;
-  }
-  x_ = {p.x_m, ex, ex}, y_ = {p.y_m, ey, ey}, th_ = {p.theta_rad, et, et};
-}
-
-void TriangularLocation::predict(const OdometryIncrement& inc) {
-  const double d = std::hypot(inc.dx_m, inc.dy_m);
-  const Vec2 w = rotate({inc.dx_m, inc.dy_m}, th_.c + inc.dtheta_rad / 2);
-  x_.c += w.x(), y_.c += w.y();
-  th_.c = wrap_angle(th_.c + inc.dtheta_rad);
-  // Widening: a share of the distance, plus what the heading's uncertainty sweeps.
-  const double grow = d * def_.growth + d * std::sin(std::min(kPi / 2, (th_.l + th_.r) / 4));
-  x_.l += grow, x_.r += grow, y_.l += grow, y_.r += grow;
-  const double tgrow = def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d;
-  th_.l = std::min(kPi, th_.l + tgrow), th_.r = std::min(kPi, th_.r + tgrow);
-}
-
-void TriangularLocation::observe(const Percepts& percepts) {
-  const double core = map_.uncertainty_m + 0.1;
-  const double axis_tol = deg_to_rad(20.0);
-  for (const auto& w : percepts.walls) {
-    if ((w.b - w.a).norm() < def_.min_wall_m) continue;
-    // The projections can only take walls along X or Y: such a wall constrains one axis.
-    double best = 0.3;
-    Tri bx{}, by{}, bt{};
-    bool on_x = false, found = false;
-    for (const auto& mw : map_.walls) {
-      const bool horizontal = std::abs(std::sin(mw.angle_rad)) < std::sin(axis_tol);
-      const bool vertical = std::abs(std::cos(mw.angle_rad)) < std::sin(axis_tol);
-      if (!horizontal && !vertical) continue;
-      const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
-      for (int k = 0; k < 2; ++k) {
-        const double theta = wrap_angle(mw.angle_rad - w.angle_rad + k * kPi);
-        const double mt = heading_fit(wrap_angle(theta - th_.c), (th_.l + th_.r) / 2 + def_.theta_core_rad, def_.theta_support_rad);
-        if (mt <= 0) continue;
-        const double target = (n.dot(mw.a) - (k == 0 ? 1.0 : -1.0) * w.rho_m);
-        // n is (0, +-1) for a horizontal wall: the line fixes y; (+-1, 0): x.
-        const double v = horizontal ? target / n.y() : target / n.x();
-        Tri lv{v, core, core};
-        const Tri& h = horizontal ? y_ : x_;
-        const double m = std::min(mt, std::max(h.mu(v), lv.mu(h.c)));
-        // Along the wall, the percept must overlap it.
-        const double along = horizontal ? x_.c : y_.c;
-        const double t0 = std::min(horizontal ? mw.a.x() : mw.a.y(), horizontal ? mw.b.x() : mw.b.y()) - 0.5;
-        const double t1 = std::max(horizontal ? mw.a.x() : mw.a.y(), horizontal ? mw.b.x() : mw.b.y()) + 0.5;
-        if (along < t0 - (horizontal ? x_.l : y_.l) || along > t1 + (horizontal ? x_.r : y_.r)) continue;
-        if (m > best) best = m, found = true, on_x = !horizontal, (on_x ? bx : by) = lv, bt = {theta, def_.theta_core_rad, def_.theta_core_rad};
-      }
-    }
-    if (!found) continue;  // the faithful variant keeps only the best match: no ambiguity
-    Tri lt = bt;
-    lt.c = th_.c + wrap_angle(bt.c - th_.c);
-    intersect(th_, lt);
-    th_.c = wrap_angle(th_.c);
-    reliability_ = 0.8 * reliability_ + 0.2 * (on_x ? intersect(x_, bx) : intersect(y_, by));
-  }
-  for (const auto& p : percepts.doors) {
-    double best = 0.3;
-    Vec2 br{0, 0};
-    for (const auto& d : map_.doors)
-      for (int k = 0; k < 2; ++k) {
-        const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
-        if (std::abs(wrap_angle(theta - th_.c)) > (th_.l + th_.r) / 2 + def_.theta_core_rad) continue;
-        const Vec2 r = d.at - rotate(p.center, theta);
-        const double m = std::min(x_.mu(r.x()), y_.mu(r.y()));
-        if (m > best) best = m, br = r;
-      }
-    if (best <= 0.3) continue;
-    const double c = map_.uncertainty_m + 0.25;
-    intersect(x_, {br.x(), c, c});
-    intersect(y_, {br.y(), c, c});
-  }
-}
-
-LocationEstimate TriangularLocation::estimate() const {
-  LocationEstimate e;
-  e.pose = {x_.c, y_.c, th_.c};
-  // The 0.8-cut of a triangle is a fifth of its support.
-  e.half_x_m = 0.2 * (x_.l + x_.r) / 2, e.half_y_m = 0.2 * (y_.l + y_.r) / 2, e.half_theta_rad = 0.2 * (th_.l + th_.r) / 2;
-  e.reliability = reliability_;
-  e.vacuous = th_.l >= kPi && x_.l >= map_.size.x();
-  return e;
-}
-
-Vec2 TriangularLocation::nearest_core(const Vec2& p) const {
-  // The 0.8-cut of each projection is its peak plus a fifth of each spread.
-  auto clamp = [](double v, const Tri& t) { return std::clamp(v, t.c - 0.2 * t.l, t.c + 0.2 * t.r); };
-  return {clamp(p.x(), x_), clamp(p.y(), y_)};
-}
-
-double TriangularLocation::membership(const Pose2& p) const {
-  Tri t = th_;
-  const double a = th_.c + wrap_angle(p.theta_rad - th_.c);
-  return std::min({x_.mu(p.x_m), y_.mu(p.y_m), t.mu(a)});
 }
 
 }  // namespace edi::behaviors
