@@ -73,8 +73,9 @@ std::string encode_png(const Image& image, PngCompression compression) {
     for (std::size_t x = 0; x + 1 < w; ++x, p += 4, o += 3) std::memcpy(o, p, 4);
     o[0] = p[0], o[1] = p[1], o[2] = p[2];
   }
+  std::size_t zn = 0;
   if (compression == PngCompression::fast) {
-    detail::zlib_runs(raw.data(), raw.size(), line, 3, z);
+    zn = detail::zlib_runs(raw.data(), raw.size(), line, 3, z);
   } else {
     // One compressor per thread: allocating one costs more than a small image.
     thread_local std::unique_ptr<Compressor> comp;
@@ -83,18 +84,18 @@ std::string encode_png(const Image& image, PngCompression compression) {
       if (!c) throw std::runtime_error("png: cannot allocate a compressor");
       comp.reset(new Compressor{c});
     }
-    z.resize(libdeflate_zlib_compress_bound(comp->c, raw.size()));
-    const std::size_t zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), z.data(), z.size());
+    const std::size_t bound = libdeflate_zlib_compress_bound(comp->c, raw.size());
+    if (z.size() < bound) z.resize(bound);
+    zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), z.data(), bound);
     if (zn == 0) throw std::runtime_error("png: compression failed");
-    z.resize(zn);
   }
   std::string out("\x89PNG\r\n\x1a\n", 8);
   std::uint8_t ihdr[13];
   for (int i = 0; i < 4; ++i) ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
   ihdr[8] = 8, ihdr[9] = 2, ihdr[10] = 0, ihdr[11] = 0, ihdr[12] = 0;  // 8-bit RGB, deflate, adaptive filtering, no interlace
-  out.reserve(8 + 25 + z.size() + 12 + 12);
+  out.reserve(8 + 25 + zn + 12 + 12);
   put_chunk(out, "IHDR", ihdr, sizeof ihdr);
-  put_chunk(out, "IDAT", z.data(), z.size());
+  put_chunk(out, "IDAT", z.data(), zn);
   put_chunk(out, "IEND", nullptr, 0);
   return out;
 }

@@ -103,11 +103,12 @@ private:
 
 }  // namespace
 
-void zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::size_t pixel_bytes, std::vector<std::uint8_t>& out) {
+std::size_t zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::size_t pixel_bytes, std::vector<std::uint8_t>& out) {
   static const Tables t;
   // The worst case is all literals of nine bits; then the end code, a partial byte, the
   // zlib header and trailer, and the writer's four-byte stores.
-  out.resize(2 + n + n / 8 + 16);
+  const std::size_t bound = 2 + n + n / 8 + 16;
+  if (out.size() < bound) out.resize(bound);
   out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window, no dictionary, "fastest" (RFC 1950)
   BitWriter w(out.data() + 2);
   w.put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
@@ -134,7 +135,7 @@ void zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::siz
   std::uint8_t* end = w.flush();
   const std::uint32_t adler = libdeflate_adler32(1, in, n);
   for (int s = 24; s >= 0; s -= 8) *end++ = static_cast<std::uint8_t>(adler >> s);
-  out.resize(static_cast<std::size_t>(end - out.data()));
+  return static_cast<std::size_t>(end - out.data());
 }
 
 }  // namespace edi::render::detail

@@ -76,9 +76,17 @@ TEST_CASE("FACE: turns on the spot toward the target", "[behaviors]") {
   CHECK(std::abs(o.speed_mps) < 0.02);
 }
 
-TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[behaviors]") {
+namespace {
+// A map with one corridor "C" along x, 20 m long and `width` wide.
+PriorMap corridor_c(double width) {
   PriorMap map;
-  map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, 2}, 0});
+  map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, width}, 0});
+  return map;
+}
+}  // namespace
+
+TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[behaviors]") {
+  const PriorMap map = corridor_c(2);
   Descriptors desc(map);
   const SensingMemory none = memory_with({});
   Follow f(kDir, kSpace, "C", {20, 1});
@@ -90,8 +98,7 @@ TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[beha
 }
 
 TEST_CASE("FOLLOW: passes something standing on the centerline half-way between it and the wall", "[behaviors]") {
-  PriorMap map;
-  map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, 2.4}, 0});
+  const PriorMap map = corridor_c(2.4);
   Descriptors desc(map);
   const SensingMemory none = memory_with({});
   Follow f(kDir, kSpace, "C", {20, 1.2});
@@ -124,8 +131,7 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
 }
 
 TEST_CASE("FOLLOW: beside a person, takes the wide side rather than a slot without clearance", "[behaviors]") {
-  PriorMap map;
-  map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, 2.4}, 0});
+  const PriorMap map = corridor_c(2.4);
   Descriptors desc(map);
   const SensingMemory none = memory_with({});
   Follow f(kDir, kSpace, "C", {20, 1.2});

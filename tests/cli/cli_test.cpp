@@ -41,6 +41,17 @@ Result run_edi(const std::string& args, const std::string& env = "") {
   return r;
 }
 
+// A directory of this process's own under the temporary directory, empty.
+fs::path fresh_dir(const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("edi-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+// `edi run LEVEL --quiet --record DIR`, behind a shell prefix (a signal, a limit).
+Result record(const std::string& level, const fs::path& dir, const std::string& prefix) {
+  return run_edi("run " + level + " --quiet --record '" + dir.string() + "'", prefix);
+}
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
 nlohmann::json without_wall_time(nlohmann::json j) {
@@ -78,7 +89,7 @@ TEST_CASE("cli: every bad level exits 2 with one line naming its pointer", "[cli
 TEST_CASE("cli: every bad plan (a hand-written rule file) exits 2 with one line naming its line and column", "[cli][bad_plans]") {
   // Each plan of tests/data/bad_plans/ stands in for corridor_follow's own, in a copy of that
   // level written to a temporary directory.
-  const fs::path dir = fs::temp_directory_path() / ("edi-bad-plans-" + std::to_string(::getpid()));
+  const fs::path dir = fresh_dir("bad-plans");
   fs::create_directories(dir);
   auto level = nlohmann::json::parse(std::ifstream(edi::test::source_path("levels/corridor_follow.json")));
   std::ifstream in(edi::test::source_path("tests/data/bad_plans/cases.tsv"));
@@ -126,13 +137,13 @@ void check_recording_whole(const fs::path& dir) {
     }
   }
 }
+
 }  // namespace
 
 TEST_CASE("cli: Ctrl-C during a recording stops the run and leaves a whole recording", "[cli][recording]") {
-  const fs::path dir = fs::temp_directory_path() / ("edi-cli-interrupted-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = fresh_dir("cli-interrupted");
   // coffee_run records for about five seconds: SIGINT after one.
-  const Result r = run_edi("run levels/coffee_run.json --quiet --record '" + dir.string() + "'", "timeout --preserve-status -s INT 1 ");
+  const Result r = record("levels/coffee_run.json", dir, "timeout --preserve-status -s INT 1 ");
   INFO(r.err);
   CHECK(r.code == 130);
   CHECK(lines(r.err) == 1);
@@ -148,10 +159,9 @@ TEST_CASE("cli: Ctrl-C during a recording stops the run and leaves a whole recor
 }
 
 TEST_CASE("cli: a write that fails mid-recording (a full disk) is one clear line, exit 2, no half file", "[cli][recording]") {
-  const fs::path dir = fs::temp_directory_path() / ("edi-cli-full-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = fresh_dir("cli-full");
   // A 16 kB file-size limit stands in for the full disk: frames are larger, so the first fails.
-  const Result r = run_edi("run levels/room5.json --quiet --record '" + dir.string() + "'", "ulimit -f 16; ");
+  const Result r = record("levels/room5.json", dir, "ulimit -f 16; ");
   INFO(r.err);
   CHECK(r.code == 2);
   CHECK(lines(r.err) == 1);
