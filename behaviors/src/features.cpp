@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 namespace edi::behaviors {
@@ -11,6 +13,7 @@ namespace {
 
 constexpr int kThetaBins = 90;   // 2 deg
 constexpr double kRhoBin = 0.05;
+constexpr double kPerRhoBin = 1.0 / kRhoBin;
 
 // The normal of a line with direction `angle`.
 Vec2 normal_of(double angle) { return {-std::sin(angle), std::cos(angle)}; }
@@ -20,34 +23,137 @@ Vec2 normal_of(double angle) { return {-std::sin(angle), std::cos(angle)}; }
 // (D the distance along the normal, h the half-cone), or D itself once the normal is
 // inside the cone; the echo sits on the axis at r, at D cos(a) / cos(a - h) from the line's
 // foot. Put back: moved along the normal by what the cone took off.
-Vec2 on_wall(const Vec2& p, const Vec2& origin, const Vec2& n, double half_cone) {
+struct Cone {
+  double half, cos_half;
+  explicit Cone(double full_rad) : half(full_rad / 2), cos_half(std::cos(full_rad / 2)) {}
+};
+Vec2 on_wall(const Vec2& p, const Vec2& origin, const Vec2& n, const Cone& cone) {
   const Vec2 ray = p - origin;
   const double r = ray.norm();
   if (r < 1e-6) return p;
-  const double along_n = ray.dot(n), incidence = std::acos(std::min(1.0, std::abs(along_n) / r));
-  const double depth = r * std::cos(std::max(0.0, incidence - half_cone));  // D
+  const double along_n = ray.dot(n), c = std::min(1.0, std::abs(along_n) / r);
+  // With the normal well inside the cone, acos(c) < half and D is r: no need to ask.
+  const double depth = c > cone.cos_half + 1e-12 ? r : r * std::cos(std::max(0.0, std::acos(c) - cone.half));  // D
   return p + (along_n >= 0 ? 1.0 : -1.0) * (depth - std::abs(along_n)) * n;
 }
 
-std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::vector<Vec2>* origins, std::vector<char>& used, const FeatureDef& def) {
-  const int rho_bins = static_cast<int>(2 * def.max_range_m / kRhoBin) + 2;
-  std::vector<int> acc(static_cast<std::size_t>(kThetaBins * rho_bins), 0);
+// The Hough vote's angles: the normal's cosine and sine for each of kThetaBins bins.
+struct ThetaTable {
   double cs[kThetaBins], sn[kThetaBins];
-  for (int t = 0; t < kThetaBins; ++t) {
-    const double normal = t * std::numbers::pi / kThetaBins;  // the normal's angle
-    cs[t] = std::cos(normal), sn[t] = std::sin(normal);
-  }
-  int best = 0, best_t = 0, best_r = 0;
-  for (std::size_t k = 0; k < pts.size(); ++k) {
-    if (used[k]) continue;
+  ThetaTable() {
     for (int t = 0; t < kThetaBins; ++t) {
-      const double rho = pts[k].x() * cs[t] + pts[k].y() * sn[t];
-      const int r = static_cast<int>(std::floor((rho + def.max_range_m) / kRhoBin));
-      if (r < 0 || r >= rho_bins) continue;
-      const int v = ++acc[static_cast<std::size_t>(t * rho_bins + r)];
-      if (v > best) best = v, best_t = t, best_r = r;
+      const double normal = t * std::numbers::pi / kThetaBins;
+      cs[t] = std::cos(normal), sn[t] = std::sin(normal);
     }
   }
+};
+
+// The Hough vote over the echoes not yet used: the (theta, rho) cell with the most votes,
+// ties going to the cell that reached that count first, voting echo by echo and, for each
+// echo, angle by angle. Each echo's cells are found once, and the votes counted once; the
+// echoes a wall takes are then taken out of the counts. A cell reached its count with the
+// vote of the last echo in it, so among the fullest cells the earliest (last echo, angle)
+// is the one a vote in echo order would have found first.
+struct Vote {
+  int count = 0, theta = 0, rho = 0;
+};
+// Counts are 16 bits wide for up to 32,767 echoes (the mind keeps 300): the scans for the
+// fullest cell then take eight at a time.
+template <typename Count>
+class HoughVote {
+ public:
+  HoughVote(const std::vector<Vec2>& pts, const FeatureDef& def)
+      : n_(pts.size()), rho_bins_(static_cast<int>(2 * def.max_range_m / kRhoBin) + 2),
+        cell_(static_cast<std::size_t>(kThetaBins) * n_), count_(static_cast<std::size_t>(kThetaBins * rho_bins_)), out_(n_, 0) {
+    static const ThetaTable table;
+    std::vector<double> xs(n_), ys(n_), at(n_);
+    for (std::size_t k = 0; k < n_; ++k) xs[k] = pts[k].x(), ys[k] = pts[k].y();
+    // Four partial counts, echo k in count k % 4: successive echoes of one wall fall in
+    // one cell, and a single count would wait on its own last increment.
+    std::vector<Count> part(4 * static_cast<std::size_t>(rho_bins_));
+    const auto bins = static_cast<std::size_t>(rho_bins_);
+    for (int t = 0; t < kThetaBins; ++t) {
+      // floor((rho + max_range) / kRhoBin) is the cell. The product by the reciprocal is
+      // within a few ulps of the quotient: only that close to a cell's edge does it
+      // divide, so each echo falls in the cell it would by division.
+      const double c = table.cs[t], sn = table.sn[t], m = def.max_range_m;
+      for (std::size_t k = 0; k < n_; ++k) at[k] = (xs[k] * c + ys[k] * sn + m) * kPerRhoBin;
+      int* cells = &cell_[static_cast<std::size_t>(t) * n_];
+      for (std::size_t k = 0; k < n_; ++k) {
+        double x = at[k];
+        if (!(x >= 0 && x < rho_bins_)) {
+          cells[k] = -1;
+          continue;
+        }
+        const double frac = x - static_cast<int>(x), edge = 1e-9 * (1.0 + x);
+        if (frac < edge || frac > 1.0 - edge) x = (xs[k] * c + ys[k] * sn + m) / kRhoBin;
+        cells[k] = x >= 0 && x < rho_bins_ ? static_cast<int>(x) : -1;
+      }
+      std::fill(part.begin(), part.end(), 0);
+      for (std::size_t k = 0; k < n_; ++k)
+        if (cells[k] >= 0) ++part[(k % 4) * bins + static_cast<std::size_t>(cells[k])];
+      Count* row = &count_[static_cast<std::size_t>(t) * bins];
+      for (std::size_t r = 0; r < bins; ++r) row[r] = static_cast<Count>(part[r] + part[bins + r] + part[2 * bins + r] + part[3 * bins + r]);
+    }
+  }
+
+  // The winning cell among the echoes not `used`.
+  Vote best(const std::vector<char>& used) {
+    for (std::size_t k = 0; k < n_; ++k)
+      if (used[k] && !out_[k]) take_out(k);
+    const auto bins = static_cast<std::size_t>(rho_bins_);
+    Count most = 0;
+    Count row_most[kThetaBins];
+    for (int t = 0; t < kThetaBins; ++t) {
+      const Count* row = &count_[static_cast<std::size_t>(t) * bins];
+      Count m = 0;
+      for (std::size_t r = 0; r < bins; ++r) m = std::max(m, row[r]);
+      row_most[t] = m, most = std::max(most, m);
+    }
+    Vote win;
+    if (most == 0) return win;
+    std::size_t win_last = n_;
+    for (int t = 0; t < kThetaBins; ++t) {
+      if (row_most[t] != most) continue;
+      const Count* row = &count_[static_cast<std::size_t>(t) * bins];
+      const int* cells = &cell_[static_cast<std::size_t>(t) * n_];
+      for (int r = 0; r < rho_bins_; ++r) {
+        if (row[r] != most) continue;
+        std::size_t last = n_ - 1;
+        while (out_[last] || cells[last] != r) --last;
+        // One angle's cells never share their last echo; a later angle loses a tie.
+        if (last < win_last) win = {static_cast<int>(most), t, r}, win_last = last;
+      }
+    }
+    return win;
+  }
+
+ private:
+  void take_out(std::size_t k) {
+    out_[k] = 1;
+    for (int t = 0; t < kThetaBins; ++t) {
+      const int r = cell_[static_cast<std::size_t>(t) * n_ + k];
+      if (r >= 0) --count_[static_cast<std::size_t>(t * rho_bins_ + r)];
+    }
+  }
+
+  std::size_t n_;
+  int rho_bins_;
+  std::vector<int> cell_;   // [theta][echo]: the rho cell, -1 off the grid
+  std::vector<Count> count_;  // [theta][rho]: votes of the echoes still in
+  std::vector<char> out_;   // echoes taken out of count_
+};
+
+// Whether an echo `off` from a line (along its normal) can come within `tol` of it once
+// put back on the wall, which moves it by at most `shift` along the normal: a test that
+// spares on_wall for the echoes of other walls. The margin covers rounding.
+bool may_be_on(double off, double shift, double tol) { return std::abs(off) < tol + shift + 1e-9; }
+
+template <typename Count>
+std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::vector<Vec2>* origins, std::vector<char>& used, HoughVote<Count>& hough,
+                                     const FeatureDef& def) {
+  const Vote vote = hough.best(used);
+  const int best = vote.count, best_t = vote.theta, best_r = vote.rho;
   if (best < def.min_support / 2) return std::nullopt;
   // Refine: total least squares on the points near the voted line, twice; with the
   // transducers' places known, then on the echoes put back where the cones saw them, each
@@ -56,6 +162,8 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
   double rho = (best_r + 0.5) * kRhoBin - def.max_range_m;
   std::vector<Vec2> in;
   std::vector<std::size_t> which;
+  const double cos_askew = std::cos(def.max_incidence_rad);
+  const Cone cone(def.cone_rad);
   for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
     const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
     const Vec2 nn{std::cos(normal), std::sin(normal)};
@@ -66,8 +174,11 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
       if (pass >= 2) {
         // An echo from a beam far askew of the line says little of it: not fitted.
         const Vec2 ray = pts[k] - (*origins)[k];
-        if (std::abs(ray.dot(nn)) < std::cos(def.max_incidence_rad) * ray.norm()) continue;
-        q = on_wall(pts[k], (*origins)[k], nn, def.cone_rad / 2);
+        const double along_n = std::abs(ray.dot(nn)), r = ray.norm();
+        if (along_n < cos_askew * r) continue;
+        // Putting an echo back moves it along the normal by at most r - |ray . n|.
+        if (!may_be_on(pts[k].dot(nn) - rho, r - along_n, tol)) continue;
+        q = on_wall(pts[k], (*origins)[k], nn, cone);
       }
       if (std::abs(q.dot(nn) - rho) < tol) in.push_back(q), which.push_back(k);
     }
@@ -89,8 +200,12 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
   // a line of their own.
   if (origins) {
     const Vec2 nn{std::cos(normal), std::sin(normal)};
-    for (std::size_t k = 0; k < pts.size(); ++k)
-      if (!used[k] && std::abs(on_wall(pts[k], (*origins)[k], nn, def.cone_rad / 2).dot(nn) - rho) < def.inlier_m) used[k] = 1;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (used[k]) continue;
+      const Vec2 ray = pts[k] - (*origins)[k];
+      if (!may_be_on(pts[k].dot(nn) - rho, ray.norm() - std::abs(ray.dot(nn)), def.inlier_m)) continue;
+      if (std::abs(on_wall(pts[k], (*origins)[k], nn, cone).dot(nn) - rho) < def.inlier_m) used[k] = 1;
+    }
   }
   WallPercept w;
   w.angle_rad = std::fmod(normal + std::numbers::pi / 2 + 2 * std::numbers::pi, std::numbers::pi);
@@ -133,11 +248,17 @@ Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def,
     if (origins) from.push_back((*origins)[k]);
   }
   std::vector<char> used(pts.size(), 0);
-  for (int k = 0; k < def.max_walls; ++k) {
-    auto w = best_line(pts, origins ? &from : nullptr, used, def);
-    if (!w) break;
-    if ((w->b - w->a).norm() >= def.min_length_m) out.walls.push_back(std::move(*w));
-  }
+  const auto fit_walls = [&](auto&& hough) {
+    for (int k = 0; k < def.max_walls; ++k) {
+      auto w = best_line(pts, origins ? &from : nullptr, used, hough, def);
+      if (!w) break;
+      if ((w->b - w->a).norm() >= def.min_length_m) out.walls.push_back(std::move(*w));
+    }
+  };
+  if (pts.size() <= static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()))
+    fit_walls(HoughVote<std::int16_t>(pts, def));
+  else
+    fit_walls(HoughVote<int>(pts, def));
 
   // Corridor: the best-supported pair of parallel walls on either side of the robot.
   for (std::size_t i = 0; i < out.walls.size(); ++i)

@@ -42,3 +42,20 @@ static void BM_FuzzyMindCycle_Corridor(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(mind.step(p));
 }
 BENCHMARK(BM_FuzzyMindCycle_Corridor);
+
+// Wall fitting (features.cpp: the Hough vote, the refits with the echoes put back on the
+// wall) on the coffee run's trail of side echoes 40 s in, in the corridor: the mind's
+// costliest part, once per control cycle.
+static void BM_ExtractFeatures_CoffeeRun(benchmark::State& state) {
+  const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
+  World w(L, {1, true});
+  for (int i = 0; i < 40 * 60; ++i) w.step();
+  const auto& mind = dynamic_cast<const behaviors::FuzzyMind&>(*w.minds.at(0).mind);
+  behaviors::FeatureDef def;
+  def.cone_rad = L.robot.sonar.cone_rad;
+  const auto& trail = mind.trail();
+  for (auto _ : state) benchmark::DoNotOptimize(behaviors::extract_features(trail.points(), def, &trail.beams(), &trail.origins()));
+  state.counters["echoes"] = static_cast<double>(trail.points().size());
+  state.counters["walls"] = static_cast<double>(mind.percepts().walls.size());
+}
+BENCHMARK(BM_ExtractFeatures_CoffeeRun);

@@ -51,6 +51,8 @@ public:
   [[nodiscard]] const Descriptors& descriptors() const { return descriptors_; }
   [[nodiscard]] const Percepts& percepts() const { return percepts_; }
   [[nodiscard]] const SensingMemory& recent() const { return recent_; }
+  /// The side echoes walls are fitted to (extract_features' input).
+  [[nodiscard]] const SensingMemory& trail() const { return trail_; }
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
   [[nodiscard]] const Blend& plan() const { return *plan_; }
   [[nodiscard]] const std::string& plan_text() const { return plan_text_; }
