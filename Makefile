@@ -9,7 +9,7 @@ EDI      := $(BUILD)/edi
 DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libvalijson-dev libcli11-dev \
   libosmesa6-dev libpng-dev libdeflate-dev libfreetype-dev fonts-dejavu-core \
-  catch2 libbenchmark-dev libfuzzylite-dev
+  catch2 libbenchmark-dev libfuzzylite-dev libenki-dev
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
@@ -54,10 +54,12 @@ demo: build
 	echo "      out/coffee_run/episode.json (checks, events, metrics), out/coffee_run/episode.mp4 (with ffmpeg)"
 
 # Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite. Then the
-# scaling curves (whole runs), as a table and the README's plot.
+# scaling curves (whole runs), as a table and the README's plot; then Edi and Enki side by
+# side (steps per second, 1, 10 and 100 robots).
 bench: build
 	$(BUILD)/tests/edi_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/tests/edi_scale assets/readme/scale.png
+	$(BUILD)/tests/edi_vs_enki --robots 1,10,100 --seconds 60
 
 # A two-hour simulated wander with people (real-time factor, RSS, NaN) and 1,000 episode
 # resets in one process (RSS): about a minute; exits 1 if a target is missed.

@@ -154,39 +154,55 @@ void World::build() {
 
   // The robot.
   const RobotDef& R = level_.robot;
-  robot_ = entities.create();
-  b2Body* body = create_body(robot_, true, R.at, R.heading_rad, BodyKind::robot, "edi");
-  body->SetBullet(true);
-  b2CircleShape shape;
-  shape.m_radius = static_cast<float>(R.radius_m);
-  add_fixture(body, shape, kRobotMassKg, std::numbers::pi * R.radius_m * R.radius_m, 0.3f);
-
-  SonarComp sonar{R.sonar, Rng(seed_, "sonar"), 0.0, {}, {}, 6};
-  sonar.rays_per_cone = std::max(3, static_cast<int>(std::ceil(rad_to_deg(R.sonar.cone_rad) / 5.0)) + 1);
-  sonars.add(robot_, std::move(sonar));
-
-  DriveComp drive;
-  drive.half_track_m = 0.65 * R.radius_m;
-  drive.max_speed_mps = R.max_speed_mps;
-  drive.max_turn_rps = R.max_turn_rps;
-  drives.add(robot_, drive);
-
-  OdometryComp odo{R.odometry, Rng(seed_, "odometry"), 0.0, 0.0, 0.0, 0.0, {R.at.x(), R.at.y(), R.heading_rad}, {}};
-  odometries.add(robot_, std::move(odo));
-
+  std::unique_ptr<behaviors::Mind> mind;
+  if (def_.with_mind) {
+    const auto setup = build_mind_setup(level_, seed_);
+    mind = def_.mind_factory ? def_.mind_factory(setup) : behaviors::make_mind(setup);
+  }
+  robot_ = spawn_robot(R.at, R.heading_rad, std::move(mind), "");
   if (level_.task.spec.kind == behaviors::TaskSpec::Kind::fetch) {
     CupComp cup;
     cup.def = level_.task.coffee;
     cup.temperature_c = cup.def.ambient_c;
     cups.add(robot_, cup);
   }
-  if (def_.with_mind) {
-    MindComp m;
-    const auto setup = build_mind_setup(level_, seed_);
-    m.mind = def_.mind_factory ? def_.mind_factory(setup) : behaviors::make_mind(setup);
-    minds.add(robot_, std::move(m));
-  }
   scoring_.last_position = R.at;
+}
+
+// A robot as the level defines it: body, sonar, drive, odometry and, when given, a mind.
+// `streams` tells its random streams apart from the first robot's (which has "").
+Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind, const std::string& streams) {
+  const RobotDef& R = level_.robot;
+  const Entity e = entities.create();
+  b2Body* body = create_body(e, true, at, heading_rad, BodyKind::robot, streams.empty() ? "edi" : "edi" + streams);
+  body->SetBullet(true);
+  b2CircleShape shape;
+  shape.m_radius = static_cast<float>(R.radius_m);
+  add_fixture(body, shape, kRobotMassKg, std::numbers::pi * R.radius_m * R.radius_m, 0.3f);
+
+  SonarComp sonar{R.sonar, Rng(seed_, "sonar" + streams), 0.0, {}, {}, 6};
+  sonar.rays_per_cone = std::max(3, static_cast<int>(std::ceil(rad_to_deg(R.sonar.cone_rad) / 5.0)) + 1);
+  sonars.add(e, std::move(sonar));
+
+  DriveComp drive;
+  drive.half_track_m = 0.65 * R.radius_m;
+  drive.max_speed_mps = R.max_speed_mps;
+  drive.max_turn_rps = R.max_turn_rps;
+  drives.add(e, drive);
+
+  OdometryComp odo{R.odometry, Rng(seed_, "odometry" + streams), 0.0, 0.0, 0.0, 0.0, {at.x(), at.y(), heading_rad}, {}};
+  odometries.add(e, std::move(odo));
+
+  if (mind) {
+    MindComp m;
+    m.mind = std::move(mind);
+    minds.add(e, std::move(m));
+  }
+  return e;
+}
+
+Entity World::add_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind) {
+  return spawn_robot(at, heading_rad, std::move(mind), "#" + std::to_string(++extra_robots_));
 }
 
 void World::step() {

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 using namespace edi;
 using namespace edi::engine;
@@ -41,4 +42,30 @@ TEST_CASE("world: a cart pushed by the robot moves a little and stops when let g
   test::drive_for(w, 2, 0, 0);
   CHECK(cart->GetPosition().x == Approx(rest).margin(1e-4));
   CHECK(cart->GetLinearVelocity().Length() < 1e-3);
+}
+
+TEST_CASE("world: a second robot is an obstacle the first one's sonar sees, with its own noise", "[world][robots]") {
+  const Level L = test::level_from_json(test::room_json(12, 6, 2, 3, 0));
+  World w(L, {1, false});
+  const Entity other = w.add_robot({4, 3}, std::numbers::pi, nullptr);  // 2 m ahead, facing back
+  CHECK(other != w.robot());
+  CHECK(w.sonars.size() == 2);
+  CHECK(w.minds.find(other) == nullptr);
+  test::drive_for(w, 0.5, 0, 0);
+  // Each one's front transducer sees the other, 2 m centre to centre, less two radii.
+  const auto front = [&](Entity e) {
+    for (const auto& r : w.sonars.get(e).latest)
+      if (std::abs(r.angle_rad) < 0.2) return r.range_m;
+    return -1.0;
+  };
+  const double gap = 2.0 - 2 * L.robot.radius_m;
+  CHECK(front(w.robot()) == Approx(gap).margin(0.1));
+  CHECK(front(other) == Approx(gap).margin(0.1));
+  CHECK(front(w.robot()) != front(other));  // two noise streams, not one
+  // Driven into each other, they collide: the level's robot scores it.
+  w.drives.get(other).command = {0.3, 0};
+  test::drive_for(w, 5, 0.3, 0);
+  CHECK(w.scoring().collisions >= 1);
+  const double apart = (w.robot_pose().position() - Vec2{w.bodies.get(other).body->GetPosition().x, w.bodies.get(other).body->GetPosition().y}).norm();
+  CHECK(apart > 2 * L.robot.radius_m - 0.02);
 }

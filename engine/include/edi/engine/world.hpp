@@ -68,6 +68,12 @@ public:
   /// The door with this level id, or nullptr.
   [[nodiscard]] DoorComp* door(const std::string& id);
 
+  /// Another robot as the level defines it (body, sonar, drive, odometry), at `at`, run by
+  /// `mind` (none: it stands still unless driven). Its random streams are its own. The
+  /// scores, the cup and robot() stay the level's robot's; the others are obstacles to it
+  /// and it to them (many-robot arenas, the side-by-side with Enki).
+  Entity add_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind);
+
   /// Drives the robot directly, bypassing the mind (tests and tools).
   void command_robot(const behaviors::Command& cmd);
   void log(std::string what) { events_.push_back({time_s(), std::move(what)}); }
@@ -98,6 +104,7 @@ private:
   void build();
   b2Body* create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind, const std::string& id);
   Entity add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id);
+  Entity spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind, const std::string& streams);
 
   Level level_;
   std::uint64_t seed_;
@@ -106,6 +113,7 @@ private:
   std::unique_ptr<ContactListener> contacts_;
   b2Body* ground_ = nullptr;
   Entity robot_;
+  int extra_robots_ = 0;
   std::int64_t steps_ = 0;
   std::vector<Event> events_;
   Scoring scoring_;
