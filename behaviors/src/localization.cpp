@@ -13,8 +13,10 @@ using detail::band;
 using detail::heading_fit;
 using detail::kPi;
 // A localizer whose best agreement with H is below this is taken for a mismatch (a wall the
-// map lacks, a wall fitted across a junction) and not used.
-constexpr float kMinMatch = 0.5f;
+// map lacks, a wall fitted across a junction) and not used. At 0.5, a row of people and a
+// cart along a corridor, 0.8 m before its wall, fitted the edge of an H grown to 0.4 m
+// across, and drew it 0.3 m toward the wall each time, a metre in all (coffee_run).
+constexpr float kMinMatch = 0.75f;
 
 }  // namespace
 
@@ -118,7 +120,14 @@ void GridLocation::recompute_box() {
       if (v < 0.05f) v = std::min(v, bias);
       if (v > bias * 1.001f) b.i0 = std::min(b.i0, i), b.i1 = std::max(b.i1, i), b.j0 = std::min(b.j0, j), b.j1 = std::max(b.j1, j);
     }
-  if (b.i1 < 0) b = {act_.i0, act_.i0, act_.j0, act_.j0};  // nothing above the bias: keep a cell
+  if (b.i1 < 0 && !h_.empty()) {
+    // Nothing on the floor is possible any more: H had the robot where it cannot be (dead
+    // reckoning carried a wrong mode through a wall and off the floor). Start again from
+    // ignorance, as when no wall fits.
+    set_vacuous();
+    estimate_.reliability = 0;
+    return;
+  }
   act_ = b;
 }
 
@@ -143,7 +152,13 @@ void GridLocation::shift(int di, int dj) {
       h_[q] = h[k], th_[q] = th[k], tw_[q] = tw[k];
       to.i0 = std::min(to.i0, u), to.i1 = std::max(to.i1, u), to.j0 = std::min(to.j0, v), to.j1 = std::max(to.j1, v);
     }
-  act_ = to.i1 < 0 ? Box{0, 0, 0, 0} : to;
+  if (to.i1 < 0) {
+    // All of H was carried off the grid: nowhere it allows is on the floor.
+    set_vacuous();
+    estimate_.reliability = 0;
+    return;
+  }
+  act_ = to;
 }
 
 void GridLocation::dilate(float w) {
@@ -208,6 +223,7 @@ void GridLocation::predict(const OdometryIncrement& inc) {
     const int di = static_cast<int>(std::trunc(carry_.x() / def_.cell_m)), dj = static_cast<int>(std::trunc(carry_.y() / def_.cell_m));
     carry_ -= Vec2(di, dj) * def_.cell_m;
     shift(di, dj);
+    if (di != 0 || dj != 0) recompute_box();  // off the floor, nothing is possible
     for (int j = act_.j0; j <= act_.j1; ++j)
       for (int i = act_.i0; i <= act_.i1; ++i) th_[idx(i, j)] = static_cast<float>(wrap_angle(th_[idx(i, j)] + inc.dtheta_rad));
   } else {

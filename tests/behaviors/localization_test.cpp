@@ -201,3 +201,45 @@ TEST_CASE("localization: one wall the map lacks, seen for seconds, is not H wron
   p.walls.push_back(across(2.5));
   CHECK(ever_vacuous(two, p, 31));
 }
+
+TEST_CASE("localization: a row of things before a wall does not pull H onto the wall", "[localization]") {
+  LocalizationDef def;
+  // Truly at y = 1.2, H 0.35 m either way across (as after weaving round people).
+  GridLocation g(corridor(), at(6, 1.2, 0, 1.0, 0.35, deg_to_rad(5)), def);
+  // On the left, 0.4 m off: a cart and people standing along the corridor, 0.725 m nearer
+  // than the wall's face (at 1.125 m). As the wall, it would put the robot at y = 1.925,
+  // where H and the wall's band overlap only up to about 0.56: too little to be the wall.
+  WallPercept row;
+  row.angle_rad = 0, row.rho_m = 0.4, row.a = {-1.2, 0.4}, row.b = {1.2, 0.4}, row.support = 30;
+  Percepts p;
+  p.walls.push_back(row);
+  for (int k = 0; k < 10; ++k) g.observe(p);
+  CHECK(g.estimate().pose.y_m == Approx(1.2).margin(0.12));
+  // The wall itself, where H expects it, still narrows H across: 0.5 m off, it was as
+  // possible as H's edge allowed, and is less so now.
+  const Pose2 off{6, 1.7, 0};
+  CHECK(g.membership(off) == Approx(0.5).margin(0.01));
+  Percepts q;
+  q.walls.push_back(wall_right(1.2 - 0.075));
+  g.observe(q);
+  CHECK(g.membership(off) < 0.45);
+  CHECK(g.estimate().pose.y_m == Approx(1.2).margin(0.12));
+}
+
+TEST_CASE("localization: H carried off the floor starts again from ignorance", "[localization]") {
+  LocalizationDef def;
+  // 1 m from the corridor's end, driven on by dead reckoning: nowhere H allows is on the
+  // floor (a wrong mode carried through a wall does this). 1.5 m on, H is in the grid's
+  // margin round the floor; 3 m on, off the grid.
+  for (const double metres : {1.5, 3.0}) {
+    GridLocation g(corridor(), at(19, 1.2, 0), def);
+    for (int k = 0; k < static_cast<int>(metres / 0.05); ++k) g.predict({0.05, 0, 0});
+    CHECK(g.estimate().vacuous);
+    CHECK(g.estimate().reliability == 0);
+  }
+  // Driven 0.5 m on, H is still on the floor.
+  GridLocation g(corridor(), at(19, 1.2, 0), def);
+  for (int k = 0; k < 10; ++k) g.predict({0.05, 0, 0});
+  CHECK_FALSE(g.estimate().vacuous);
+  CHECK(g.estimate().pose.x_m == Approx(19.5).margin(0.15));
+}
