@@ -19,7 +19,8 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
     if (p.kind != PlaceKind::corridor) continue;
     const bool along_x = p.rect.width() >= p.rect.height();
     const double axis = (along_x ? 0.0 : std::numbers::pi / 2) + p.angle_rad;
-    corridors_.push_back({p.id, p.rect.center(), axis, along_x ? p.rect.height() : p.rect.width(), p.rect, p.rect.center(), axis, {}});
+    const double width = along_x ? p.rect.height() : p.rect.width();
+    corridors_.push_back({p.id, p.rect.center(), axis, width, p.rect, p.rect.center(), axis, {}, width});
   }
   for (auto& p : places_) {
     if (p.kind != PlaceKind::spot) continue;
@@ -52,7 +53,10 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
         agrees = line_angle_diff(axis, c.map_axis_rad) < std::min(def_.corridor_angle_rad, known->half_theta_rad + deg_to_rad(2)) &&
                  std::abs((point - c.map_point).dot(mn)) < std::min(def_.corridor_offset_m, known->half_position_m + 0.3);
       }
-      if (agrees && std::abs(pc.width_m - c.width_m) < def_.corridor_width_m && c.area.distance(pose.position()) < 1.0) {
+      // As wide as the map has it, give or take its errors: not as wide as the last match
+      // (a person standing in the corridor makes a narrower one with the far wall, and
+      // match by match the descriptor had narrowed to 1.4 m of a 2.4 m corridor).
+      if (agrees && std::abs(pc.width_m - c.map_width_m) < def_.corridor_width_m && c.area.distance(pose.position()) < 1.0) {
         // Keep the descriptor's point near the robot so the area test stays meaningful.
         c.point = point;
         c.axis_rad = axis;

@@ -48,6 +48,7 @@ struct CorridorDescriptor {
   Vec2 map_point;       ///< the map's centerline
   double map_axis_rad = 0;
   Anchor anchor;
+  double map_width_m = 2;  ///< the map's width: what a percept is checked against
 };
 
 struct DoorDescriptor {
