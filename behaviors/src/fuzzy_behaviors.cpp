@@ -139,7 +139,9 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
     blocked.emplace_back(l - grow, l + grow);
   });
   const auto span = free_span(std::move(blocked), -bound, bound, lane_, n.dot(in.pose.position() - c.point));
-  if (!span) return lane_ = 0.0;  // no way past: KEEP-OFF's business
+  // No way past: keep to the last lane (KEEP-OFF has what is close), not the centerline,
+  // which runs into what blocks the corridor.
+  if (!span) return lane_;
   return lane_ = (span->lo + span->hi) / 2;
 }
 

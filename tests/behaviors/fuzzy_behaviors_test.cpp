@@ -152,6 +152,35 @@ TEST_CASE("FOLLOW: beside a person, takes the wide side rather than a slot witho
   CHECK(recommend(f, in).turn_dps > 5);
 }
 
+TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerline", "[behaviors]") {
+  const PriorMap map = corridor_c(2.4);
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Follow f(kDir, kSpace, "C", {20, 1.2});
+  // A smoker 1.5 m ahead, a little left of the centerline: the lane is on the right.
+  const Pose2 seen_from{2, 1.2, 0};
+  auto grid_of = [&](std::initializer_list<double> ys) {
+    OccupancyGrid grid;
+    std::vector<SonarReading> body;
+    for (double y : ys) {
+      SonarReading r;
+      r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
+      body.push_back(r);
+    }
+    for (int k = 0; k < 4; ++k) grid.update(seen_from, body);
+    return grid;
+  };
+  const OccupancyGrid smoker = grid_of({0.0, 0.1, 0.2, 0.3});
+  BehaviorInputs in{{2, 0.62, 0}, &none, &desc, 0.25, nullptr, &smoker};
+  CHECK(std::abs(recommend(f, in).turn_dps) < 5);
+  // Then the grid has the whole width blocked ahead (people, a cart beside them, echoes
+  // smeared by the cones): no span fits. The lane stays where it was, beside the wall,
+  // rather than going back to the centerline, into the middle of what blocks the way.
+  const OccupancyGrid blocked = grid_of({-0.7, -0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7});
+  in.grid = &blocked;
+  CHECK(std::abs(recommend(f, in).turn_dps) < 5);
+}
+
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
   PriorMap map;
   map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});  // a door in a wall along y
