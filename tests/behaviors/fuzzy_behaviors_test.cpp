@@ -83,6 +83,22 @@ PriorMap corridor_c(double width) {
   map.places.push_back({"C", PlaceKind::corridor, {0, 0, 20, width}, 0});
   return map;
 }
+// Echoes of what stands 1.5 m ahead, at these offsets to the left (a body's front), and
+// the grid after seeing them four times from `from`: it holds them.
+std::vector<SonarReading> front_of(std::initializer_list<double> ys) {
+  std::vector<SonarReading> out;
+  for (double y : ys) {
+    SonarReading r;
+    r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
+    out.push_back(r);
+  }
+  return out;
+}
+OccupancyGrid grid_seeing(const Pose2& from, const std::vector<SonarReading>& echoes) {
+  OccupancyGrid grid;
+  for (int k = 0; k < 4; ++k) grid.update(from, echoes);
+  return grid;
+}
 }  // namespace
 
 TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[behaviors]") {
@@ -106,14 +122,8 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   CHECK(std::abs(recommend(f, {on_line, &none, &desc, 0.25}).turn_dps) < 2);
   // A smoker 1.5 m ahead, a little left of the centerline: the grid has seen it a few times.
   // (A lone cell is a stray echo and moves no lane; a body fills a few.)
-  OccupancyGrid grid;
-  std::vector<SonarReading> smoker;
-  for (double y : {0.0, 0.1, 0.2, 0.3}) {  // its front, a body's width
-    SonarReading r;
-    r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
-    smoker.push_back(r);
-  }
-  for (int k = 0; k < 4; ++k) grid.update(on_line, smoker);
+  const std::vector<SonarReading> smoker = front_of({0.0, 0.1, 0.2, 0.3});  // its front, a body's width
+  const OccupancyGrid grid = grid_seeing(on_line, smoker);
   REQUIRE(grid.at({3.5, 1.35}) > 0.5);
   BehaviorInputs in{on_line, &none, &desc, 0.25, nullptr, &grid};
   CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
@@ -124,8 +134,7 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   in.pose = {5.0, 0.62, 0};
   CHECK(recommend(f, in).turn_dps > 10);
   // A lone stray echo on the centerline is not a smoker: the lane stays.
-  OccupancyGrid stray;
-  for (int k = 0; k < 4; ++k) stray.update(on_line, {smoker[1]});
+  const OccupancyGrid stray = grid_seeing(on_line, {smoker[1]});
   in.grid = &stray, in.pose = on_line;
   CHECK(std::abs(recommend(f, in).turn_dps) < 2);
 }
@@ -137,15 +146,7 @@ TEST_CASE("FOLLOW: beside a person, takes the wide side rather than a slot witho
   Follow f(kDir, kSpace, "C", {20, 1.2});
   // Someone 1.5 m ahead of x = 2, just right of the centerline (y 0.65-1.15): the slot to
   // the right wall is 0.65 m, the robot 0.5 m wide; the left side has 1.25 m.
-  OccupancyGrid grid;
-  const Pose2 seen_from{2, 1.2, 0};
-  std::vector<SonarReading> body;
-  for (double y : {-0.55, -0.45, -0.35, -0.25, -0.15, -0.05}) {
-    SonarReading r;
-    r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
-    body.push_back(r);
-  }
-  for (int k = 0; k < 4; ++k) grid.update(seen_from, body);
+  const OccupancyGrid grid = grid_seeing({2, 1.2, 0}, front_of({-0.55, -0.45, -0.35, -0.25, -0.15, -0.05}));
   REQUIRE(grid.at({3.55, 0.7}) > 0.5);
   // The robot keeps right (y = 0.45), where it was: it still steers for the left side.
   BehaviorInputs in{{2, 0.45, 0}, &none, &desc, 0.25, nullptr, &grid};
@@ -159,24 +160,13 @@ TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerlin
   Follow f(kDir, kSpace, "C", {20, 1.2});
   // A smoker 1.5 m ahead, a little left of the centerline: the lane is on the right.
   const Pose2 seen_from{2, 1.2, 0};
-  auto grid_of = [&](std::initializer_list<double> ys) {
-    OccupancyGrid grid;
-    std::vector<SonarReading> body;
-    for (double y : ys) {
-      SonarReading r;
-      r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
-      body.push_back(r);
-    }
-    for (int k = 0; k < 4; ++k) grid.update(seen_from, body);
-    return grid;
-  };
-  const OccupancyGrid smoker = grid_of({0.0, 0.1, 0.2, 0.3});
+  const OccupancyGrid smoker = grid_seeing(seen_from, front_of({0.0, 0.1, 0.2, 0.3}));
   BehaviorInputs in{{2, 0.62, 0}, &none, &desc, 0.25, nullptr, &smoker};
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
   // Then the grid has the whole width blocked ahead (people, a cart beside them, echoes
   // smeared by the cones): no span fits. The lane stays where it was, beside the wall,
   // rather than going back to the centerline, into the middle of what blocks the way.
-  const OccupancyGrid blocked = grid_of({-0.7, -0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7});
+  const OccupancyGrid blocked = grid_seeing(seen_from, front_of({-0.7, -0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}));
   in.grid = &blocked;
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
 }
