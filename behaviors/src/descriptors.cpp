@@ -124,7 +124,7 @@ bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts,
   for (const auto& w : percepts.walls) {
     if (line_angle_diff(w.angle_rad, wall_angle) > def_.door_angle_rad) continue;
     const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)}, n{-dir.y(), dir.x()};
-    if (std::abs(c.dot(n) - w.rho_m) > 0.2) continue;
+    if (std::abs(c.dot(n) - w.rho_m) > def_.leaf_offset_m) continue;
     // Echoes across the opening on both sides of its middle: a leaf spans it, while an open
     // door believed a little off its place (a drifting estimate) shows wall on one side only.
     const double t = c.dot(dir), half = d.width_m / 2 - 0.1;

@@ -20,6 +20,14 @@ double ramp_down(double x, double a, double b) { return FuzzySet::ramp_down(a, b
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving
 constexpr double kNoProgress_s = 60.0;    // this long without progress, short of the goal: replan
 
+// A closed door's leaf is sought on the map's wall line as far off as the map may be,
+// besides what the estimate may be off: with the map's walls 0.3 m out, the main door's
+// leaf was never seen, and each time the robot paced 60 s in front of it.
+AnchoringDef anchoring_for(AnchoringDef def, const MindSetup& setup) {
+  def.leaf_offset_m += setup.localization.map_uncertainty_m;
+  return def;
+}
+
 }  // namespace
 
 FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
@@ -28,7 +36,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis (extract_features puts such echoes back, but
       // the more askew the beam, the less an echo says).
-      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, def_.anchoring), topo_(setup.map),
+      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)), topo_(setup.map),
       des_(space_) {
   features_.cone_rad = setup.body.sonar_cone_rad;
   view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;

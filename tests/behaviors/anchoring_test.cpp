@@ -140,6 +140,32 @@ TEST_CASE("anchoring: wall where the map has a door is a door seen closed", "[an
   CHECK(open.closed("D") == 0.0);
 }
 
+TEST_CASE("anchoring: a closed door's leaf is sought as far off the map's wall as the map may be", "[anchoring]") {
+  // The door's wall seen 1.4 m to the left where the map has it 1 m off: the map's wall is
+  // 0.4 m out (map errors of 0.3 m, and the estimate's).
+  Percepts p;
+  WallPercept w;
+  w.angle_rad = 0, w.rho_m = 1.4, w.support = 40;
+  for (double a = -2; a <= 2; a += 0.05) w.along.push_back(a);
+  w.a = {-2, 1.4}, w.b = {2, 1.4};
+  p.walls.push_back(w);
+  // With the default tolerance, it is another wall.
+  Descriptors strict(corridor_map());
+  strict.anchor(p, {10, 3.5, 0});
+  CHECK(strict.closed("D") == 0.0);
+  // With the map declared 0.3 m uncertain, the leaf is there.
+  AnchoringDef def;
+  def.leaf_offset_m += 0.3;
+  Descriptors loose(corridor_map(), def);
+  loose.anchor(p, {10, 3.5, 0});
+  CHECK(loose.closed("D") == 1.0);
+  // A wall 1 m beyond the map's (the corridor's other side, say) is still not the door's.
+  p.walls[0].rho_m = 2.0, p.walls[0].a = {-2, 2.0}, p.walls[0].b = {2, 2.0};
+  Descriptors far(corridor_map(), def);
+  far.anchor(p, {10, 3.5, 0});
+  CHECK(far.closed("D") == 0.0);
+}
+
 TEST_CASE("anchoring: a spot inside a corridor moves across with it, not along, and only near the robot", "[anchoring]") {
   PriorMap m = corridor_map();
   m.places.push_back({"End", PlaceKind::spot, {17.5, 3.0, 18.5, 4.0}, 0.0});  // on the map's centerline

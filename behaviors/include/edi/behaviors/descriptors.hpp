@@ -23,6 +23,9 @@ struct AnchoringDef {
   double corridor_width_m = 0.8;
   double door_distance_m = 1.0;
   double door_angle_rad = 0.35;
+  /// How far from the map's wall line a wall percept may lie and still be the wall a closed
+  /// door's leaf stands in: the estimate's error across the wall, plus the map's own.
+  double leaf_offset_m = 0.2;
   /// A door is seen as a gap only from the side: once the robot turns to cross it, no
   /// percept matches. Its anchoring lasts longer, so the crossing can finish.
   int door_grace_cycles = 20;
