@@ -113,6 +113,8 @@ std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, do
 
 }  // namespace
 
+constexpr double kBodyDepth_m = 0.5;  // how far a body goes on behind the face the sonars see: a person, a cart
+
 double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n) {
   // Lateral positions across the corridor (positive left of `dir`, 0 on the centerline)
   // where the robot's centre fits: inside the walls, and off everything ahead that is not
@@ -130,15 +132,19 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.15;
   if (std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad)) > deg_to_rad(50)) return lane_ = 0.0;
   std::vector<std::pair<double, double>> blocked;
+  const double robot_l = n.dot(in.pose.position() - c.point);
   occupied_cells(*in.grid, in.pose.position(), 4.0, [&](const Vec2& p) {
     const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
     if (s < -0.8 || s > 3.5 || std::abs(l) > half - 0.45) return;  // ahead, and alongside
     // The map explains it: a wall, a jamb, within what a cone this far away may put an
     // echo off its surface (a quarter of the range).
     if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) return;
-    blocked.emplace_back(l - grow, l + grow);
+    // An echo is the near face of a body: the body goes on behind it, away from the robot
+    // (the far side of a cart is never seen, and the strip behind its face is not free).
+    if (l >= robot_l) blocked.emplace_back(l - grow, l + grow + kBodyDepth_m);
+    else blocked.emplace_back(l - grow - kBodyDepth_m, l + grow);
   });
-  const auto span = free_span(std::move(blocked), -bound, bound, lane_, n.dot(in.pose.position() - c.point));
+  const auto span = free_span(std::move(blocked), -bound, bound, lane_, robot_l);
   // No way past: keep to the last lane (KEEP-OFF has what is close), not the centerline,
   // which runs into what blocks the corridor.
   if (!span) return lane_;

@@ -171,6 +171,21 @@ TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerlin
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
 }
 
+TEST_CASE("FOLLOW: the strip behind what it sees is not a lane", "[behaviors]") {
+  const PriorMap map = corridor_c(2.4);
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Follow f(kDir, kSpace, "C", {20, 1.2});
+  // The robot at y = 0.95, 0.25 m right of the centerline. 1.5 m ahead, the near face of a
+  // cart, y 0.95-1.05: the sonars see that face, not the half metre of cart behind it, to
+  // the left. Past the face there seems to be 0.6 m of floor on the left against 0.2 m on
+  // the right; it is cart. The lane is on the right, the robot's own side.
+  const OccupancyGrid cart = grid_seeing({2, 1.0, 0}, front_of({-0.05, 0.05}));
+  REQUIRE(cart.at({3.55, 1.0}) > 0.5);
+  BehaviorInputs in{{2, 0.95, 0}, &none, &desc, 0.25, nullptr, &cart};
+  CHECK(recommend(f, in).turn_dps < -5);
+}
+
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
   PriorMap map;
   map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});  // a door in a wall along y
