@@ -119,14 +119,22 @@ TEST_CASE("occupancy grid: echoes mark cells occupied, the beam before them free
   CHECK(g.occupied().size() >= 1);
 }
 
+namespace {
+// A wall along x, `left` m to the robot's left, with an echo every 5 cm over 4 m.
+WallPercept wall_on_left(double left) {
+  WallPercept w;
+  w.angle_rad = 0, w.rho_m = left, w.support = 40;
+  for (double a = -2; a <= 2; a += 0.05) w.along.push_back(a);
+  w.a = {-2, left}, w.b = {2, left};
+  return w;
+}
+}  // namespace
+
 TEST_CASE("anchoring: wall where the map has a door is a door seen closed", "[anchoring]") {
   Descriptors d(corridor_map());
   // The robot at (10, 3.5) facing +x: the door's wall is 1 m to the left, along x.
   Percepts p;
-  WallPercept w;
-  w.angle_rad = 0, w.rho_m = 1.0, w.support = 40;
-  for (double a = -2; a <= 2; a += 0.05) w.along.push_back(a);
-  w.a = {-2, 1}, w.b = {2, 1};
+  WallPercept w = wall_on_left(1.0);
   p.walls.push_back(w);
   d.anchor(p, {10, 3.5, 0});
   CHECK(d.closed("D") == 1.0);
@@ -144,11 +152,7 @@ TEST_CASE("anchoring: a closed door's leaf is sought as far off the map's wall a
   // The door's wall seen 1.4 m to the left where the map has it 1 m off: the map's wall is
   // 0.4 m out (map errors of 0.3 m, and the estimate's).
   Percepts p;
-  WallPercept w;
-  w.angle_rad = 0, w.rho_m = 1.4, w.support = 40;
-  for (double a = -2; a <= 2; a += 0.05) w.along.push_back(a);
-  w.a = {-2, 1.4}, w.b = {2, 1.4};
-  p.walls.push_back(w);
+  p.walls.push_back(wall_on_left(1.4));
   // With the default tolerance, it is another wall.
   Descriptors strict(corridor_map());
   strict.anchor(p, {10, 3.5, 0});
@@ -160,7 +164,7 @@ TEST_CASE("anchoring: a closed door's leaf is sought as far off the map's wall a
   loose.anchor(p, {10, 3.5, 0});
   CHECK(loose.closed("D") == 1.0);
   // A wall 1 m beyond the map's (the corridor's other side, say) is still not the door's.
-  p.walls[0].rho_m = 2.0, p.walls[0].a = {-2, 2.0}, p.walls[0].b = {2, 2.0};
+  p.walls[0] = wall_on_left(2.0);
   Descriptors far(corridor_map(), def);
   far.anchor(p, {10, 3.5, 0});
   CHECK(far.closed("D") == 0.0);

@@ -94,6 +94,13 @@ std::vector<SonarReading> front_of(std::initializer_list<double> ys) {
   }
   return out;
 }
+// FOLLOW in corridor "C", 2.4 m wide, heading for its far end, with no echoes in memory.
+struct CorridorC {
+  PriorMap map = corridor_c(2.4);
+  Descriptors desc{map};
+  SensingMemory none = memory_with({});
+  Follow follow{kDir, kSpace, "C", {20, 1.2}};
+};
 OccupancyGrid grid_seeing(const Pose2& from, const std::vector<SonarReading>& echoes) {
   OccupancyGrid grid;
   for (int k = 0; k < 4; ++k) grid.update(from, echoes);
@@ -114,10 +121,10 @@ TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[beha
 }
 
 TEST_CASE("FOLLOW: passes something standing on the centerline half-way between it and the wall", "[behaviors]") {
-  const PriorMap map = corridor_c(2.4);
-  Descriptors desc(map);
-  const SensingMemory none = memory_with({});
-  Follow f(kDir, kSpace, "C", {20, 1.2});
+  CorridorC fx;
+  Follow& f = fx.follow;
+  Descriptors& desc = fx.desc;
+  const SensingMemory& none = fx.none;
   const Pose2 on_line{2, 1.2, 0};
   CHECK(std::abs(recommend(f, {on_line, &none, &desc, 0.25}).turn_dps) < 2);
   // A smoker 1.5 m ahead, a little left of the centerline: the grid has seen it a few times.
@@ -140,10 +147,10 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
 }
 
 TEST_CASE("FOLLOW: beside a person, takes the wide side rather than a slot without clearance", "[behaviors]") {
-  const PriorMap map = corridor_c(2.4);
-  Descriptors desc(map);
-  const SensingMemory none = memory_with({});
-  Follow f(kDir, kSpace, "C", {20, 1.2});
+  CorridorC fx;
+  Follow& f = fx.follow;
+  Descriptors& desc = fx.desc;
+  const SensingMemory& none = fx.none;
   // Someone 1.5 m ahead of x = 2, just right of the centerline (y 0.65-1.15): the slot to
   // the right wall is 0.65 m, the robot 0.5 m wide; the left side has 1.25 m.
   const OccupancyGrid grid = grid_seeing({2, 1.2, 0}, front_of({-0.55, -0.45, -0.35, -0.25, -0.15, -0.05}));
@@ -154,10 +161,10 @@ TEST_CASE("FOLLOW: beside a person, takes the wide side rather than a slot witho
 }
 
 TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerline", "[behaviors]") {
-  const PriorMap map = corridor_c(2.4);
-  Descriptors desc(map);
-  const SensingMemory none = memory_with({});
-  Follow f(kDir, kSpace, "C", {20, 1.2});
+  CorridorC fx;
+  Follow& f = fx.follow;
+  Descriptors& desc = fx.desc;
+  const SensingMemory& none = fx.none;
   // A smoker 1.5 m ahead, a little left of the centerline: the lane is on the right.
   const Pose2 seen_from{2, 1.2, 0};
   const OccupancyGrid smoker = grid_seeing(seen_from, front_of({0.0, 0.1, 0.2, 0.3}));
@@ -172,10 +179,10 @@ TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerlin
 }
 
 TEST_CASE("FOLLOW: the strip behind what it sees is not a lane", "[behaviors]") {
-  const PriorMap map = corridor_c(2.4);
-  Descriptors desc(map);
-  const SensingMemory none = memory_with({});
-  Follow f(kDir, kSpace, "C", {20, 1.2});
+  CorridorC fx;
+  Follow& f = fx.follow;
+  Descriptors& desc = fx.desc;
+  const SensingMemory& none = fx.none;
   // The robot at y = 0.95, 0.25 m right of the centerline. 1.5 m ahead, the near face of a
   // cart, y 0.95-1.05: the sonars see that face, not the half metre of cart behind it, to
   // the left. Past the face there seems to be 0.6 m of floor on the left against 0.2 m on
