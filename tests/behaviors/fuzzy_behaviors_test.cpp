@@ -100,6 +100,7 @@ struct CorridorC {
   Descriptors desc{map};
   SensingMemory none = memory_with({});
   Follow follow{kDir, kSpace, "C", {20, 1.2}};
+  [[nodiscard]] BehaviorInputs inputs(const Pose2& pose, const OccupancyGrid* grid) { return {pose, &none, &desc, 0.25, nullptr, grid}; }
 };
 OccupancyGrid grid_seeing(const Pose2& from, const std::vector<SonarReading>& echoes) {
   OccupancyGrid grid;
@@ -123,16 +124,14 @@ TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[beha
 TEST_CASE("FOLLOW: passes something standing on the centerline half-way between it and the wall", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;
-  Descriptors& desc = fx.desc;
-  const SensingMemory& none = fx.none;
   const Pose2 on_line{2, 1.2, 0};
-  CHECK(std::abs(recommend(f, {on_line, &none, &desc, 0.25}).turn_dps) < 2);
+  CHECK(std::abs(recommend(f, fx.inputs(on_line, nullptr)).turn_dps) < 2);
   // A smoker 1.5 m ahead, a little left of the centerline: the grid has seen it a few times.
   // (A lone cell is a stray echo and moves no lane; a body fills a few.)
   const std::vector<SonarReading> smoker = front_of({0.0, 0.1, 0.2, 0.3});  // its front, a body's width
   const OccupancyGrid grid = grid_seeing(on_line, smoker);
   REQUIRE(grid.at({3.5, 1.35}) > 0.5);
-  BehaviorInputs in{on_line, &none, &desc, 0.25, nullptr, &grid};
+  BehaviorInputs in = fx.inputs(on_line, &grid);
   CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
   // Once beside the free side's middle (between the wall and the smoker), straight on.
   in.pose = {2, 0.62, 0};
@@ -149,26 +148,22 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
 TEST_CASE("FOLLOW: beside a person, takes the wide side rather than a slot without clearance", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;
-  Descriptors& desc = fx.desc;
-  const SensingMemory& none = fx.none;
   // Someone 1.5 m ahead of x = 2, just right of the centerline (y 0.65-1.15): the slot to
   // the right wall is 0.65 m, the robot 0.5 m wide; the left side has 1.25 m.
   const OccupancyGrid grid = grid_seeing({2, 1.2, 0}, front_of({-0.55, -0.45, -0.35, -0.25, -0.15, -0.05}));
   REQUIRE(grid.at({3.55, 0.7}) > 0.5);
   // The robot keeps right (y = 0.45), where it was: it still steers for the left side.
-  BehaviorInputs in{{2, 0.45, 0}, &none, &desc, 0.25, nullptr, &grid};
+  BehaviorInputs in = fx.inputs({2, 0.45, 0}, &grid);
   CHECK(recommend(f, in).turn_dps > 5);
 }
 
 TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerline", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;
-  Descriptors& desc = fx.desc;
-  const SensingMemory& none = fx.none;
   // A smoker 1.5 m ahead, a little left of the centerline: the lane is on the right.
   const Pose2 seen_from{2, 1.2, 0};
   const OccupancyGrid smoker = grid_seeing(seen_from, front_of({0.0, 0.1, 0.2, 0.3}));
-  BehaviorInputs in{{2, 0.62, 0}, &none, &desc, 0.25, nullptr, &smoker};
+  BehaviorInputs in = fx.inputs({2, 0.62, 0}, &smoker);
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
   // Then the grid has the whole width blocked ahead (people, a cart beside them, echoes
   // smeared by the cones): no span fits. The lane stays where it was, beside the wall,
@@ -181,15 +176,13 @@ TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerlin
 TEST_CASE("FOLLOW: the strip behind what it sees is not a lane", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;
-  Descriptors& desc = fx.desc;
-  const SensingMemory& none = fx.none;
   // The robot at y = 0.95, 0.25 m right of the centerline. 1.5 m ahead, the near face of a
   // cart, y 0.95-1.05: the sonars see that face, not the half metre of cart behind it, to
   // the left. Past the face there seems to be 0.6 m of floor on the left against 0.2 m on
   // the right; it is cart. The lane is on the right, the robot's own side.
   const OccupancyGrid cart = grid_seeing({2, 1.0, 0}, front_of({-0.05, 0.05}));
   REQUIRE(cart.at({3.55, 1.0}) > 0.5);
-  BehaviorInputs in{{2, 0.95, 0}, &none, &desc, 0.25, nullptr, &cart};
+  BehaviorInputs in = fx.inputs({2, 0.95, 0}, &cart);
   CHECK(recommend(f, in).turn_dps < -5);
 }
 
