@@ -31,6 +31,7 @@
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -214,13 +215,17 @@ int main(int argc, char** argv) {
       const std::string v = argv[++i];
       try {
         if (a == "--seconds") {
-          seconds = std::stod(v);
+          std::size_t used = 0;
+          seconds = std::stod(v, &used);
+          if (used != v.size()) throw std::invalid_argument(v);
           if (!(seconds > 0 && seconds <= 86400)) usage("--seconds " + v + ": expected a number of seconds in (0, 86400]");
         } else {
           counts.clear();
           std::stringstream in(v);
           for (std::string item; std::getline(in, item, ',');) {
-            const int c = std::stoi(item);
+            std::size_t used = 0;
+            const int c = std::stoi(item, &used);
+            if (used != item.size()) throw std::invalid_argument(item);
             if (c < 1 || c > 400) usage("--robots " + v + ": expected counts from 1 to 400");
             counts.push_back(c);
           }
