@@ -164,44 +164,82 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
   std::vector<std::size_t> which;
   const double cos_askew = std::cos(def.max_incidence_rad);
   const Cone cone(def.cone_rad);
-  for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
-    const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
-    const Vec2 nn{std::cos(normal), std::sin(normal)};
-    in.clear(), which.clear();
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      if (used[k]) continue;
-      Vec2 q = pts[k];
-      if (pass >= 2) {
-        // An echo from a beam far askew of the line says little of it: not fitted.
-        const Vec2 ray = pts[k] - (*origins)[k];
-        const double along_n = std::abs(ray.dot(nn)), r = ray.norm();
-        if (along_n < cos_askew * r) continue;
-        // Putting an echo back moves it along the normal by at most r - |ray . n|.
-        if (!may_be_on(pts[k].dot(nn) - rho, r - along_n, tol)) continue;
-        q = on_wall(pts[k], (*origins)[k], nn, cone);
+  // The echoes on the line, between `lo` and `hi` along it, and the line refitted to them.
+  const auto refine = [&](double lo, double hi) {
+    for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
+      const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
+      const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
+      in.clear(), which.clear();
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        if (used[k]) continue;
+        const double t = pts[k].dot(dd);
+        if (t < lo || t > hi) continue;
+        Vec2 q = pts[k];
+        if (pass >= 2) {
+          // An echo from a beam far askew of the line says little of it: not fitted.
+          const Vec2 ray = pts[k] - (*origins)[k];
+          const double along_n = std::abs(ray.dot(nn)), r = ray.norm();
+          if (along_n < cos_askew * r) continue;
+          // Putting an echo back moves it along the normal by at most r - |ray . n|.
+          if (!may_be_on(pts[k].dot(nn) - rho, r - along_n, tol)) continue;
+          q = on_wall(pts[k], (*origins)[k], nn, cone);
+        }
+        if (std::abs(q.dot(nn) - rho) < tol) in.push_back(q), which.push_back(k);
       }
-      if (std::abs(q.dot(nn) - rho) < tol) in.push_back(q), which.push_back(k);
+      if (static_cast<int>(in.size()) < def.min_support) return false;
+      Vec2 mean{0, 0};
+      for (const auto& p : in) mean += p;
+      mean /= static_cast<double>(in.size());
+      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+      for (const auto& p : in) cov += (p - mean) * (p - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+      Vec2 n = es.eigenvectors().col(0);  // smallest eigenvalue: the normal
+      // (Of the two normals, the one nearer the last: the window along the line keeps its
+      // sense.)
+      if (n.dot(nn) < 0) n = -n;
+      const double turned = std::abs(std::remainder(std::atan2(n.y(), n.x()) - normal, std::numbers::pi));
+      normal = std::atan2(n.y(), n.x());
+      rho = mean.dot(n);
+      if (pass >= 3 && turned < 1e-3) break;
     }
-    if (static_cast<int>(in.size()) < def.min_support) return std::nullopt;
-    Vec2 mean{0, 0};
-    for (const auto& p : in) mean += p;
-    mean /= static_cast<double>(in.size());
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    for (const auto& p : in) cov += (p - mean) * (p - mean).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
-    const Vec2 n = es.eigenvectors().col(0);  // smallest eigenvalue: the normal
-    const double turned = std::abs(std::remainder(std::atan2(n.y(), n.x()) - normal, std::numbers::pi));
-    normal = std::atan2(n.y(), n.x());
-    rho = mean.dot(n);
-    if (pass >= 3 && turned < 1e-3) break;
+    return true;
+  };
+  double lo = -INFINITY, hi = INFINITY;
+  if (!refine(lo, hi)) return std::nullopt;
+  // Echoes on one line with a gap wider than any door between them are not one wall: a
+  // cart's face in the corridor and a shelf's end in the library beyond, seen from the
+  // doorway, line up. The wall is the run with the most echoes, refitted alone; the other
+  // runs stay in for a line of their own.
+  {
+    const Vec2 dd{-std::sin(normal), std::cos(normal)};
+    std::vector<double> t;
+    t.reserve(in.size());
+    for (const auto& p : in) t.push_back(p.dot(dd));
+    std::sort(t.begin(), t.end());
+    std::size_t best_from = 0, best_n = 0, from = 0;
+    for (std::size_t k = 1; k <= t.size(); ++k)
+      if (k == t.size() || t[k] - t[k - 1] > def.max_door_m) {
+        if (k - from > best_n) best_n = k - from, best_from = from;
+        from = k;
+      }
+    if (best_n < t.size()) {
+      lo = t[best_from] - def.inlier_m, hi = t[best_from + best_n - 1] + def.inlier_m;
+      const std::vector<std::size_t> all = which;
+      if (!refine(lo, hi)) {
+        // Too few for a wall: the echoes are spent, and no wall is seen.
+        for (std::size_t k : all) used[k] = 1;
+        return WallPercept{};
+      }
+    }
   }
   for (std::size_t k : which) used[k] = 1;
   // The askew echoes left out of the fit are still this wall's: not to be fitted again as
   // a line of their own.
   if (origins) {
-    const Vec2 nn{std::cos(normal), std::sin(normal)};
+    const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
     for (std::size_t k = 0; k < pts.size(); ++k) {
       if (used[k]) continue;
+      if (const double t = pts[k].dot(dd); t < lo || t > hi) continue;
       const Vec2 ray = pts[k] - (*origins)[k];
       if (!may_be_on(pts[k].dot(nn) - rho, ray.norm() - std::abs(ray.dot(nn)), def.inlier_m)) continue;
       if (std::abs(on_wall(pts[k], (*origins)[k], nn, cone).dot(nn) - rho) < def.inlier_m) used[k] = 1;

@@ -106,3 +106,26 @@ TEST_CASE("features: scattered echoes give no walls", "[features]") {
   for (int i = 0; i < 60; ++i) pts.push_back({std::cos(i * 2.4) * (1 + (i % 7) * 0.4), std::sin(i * 2.4) * (1 + (i % 5) * 0.5)});
   CHECK(extract_features(pts).walls.empty());
 }
+
+TEST_CASE("features: echoes in line with a gap wider than any door are not one wall", "[features]") {
+  // Seen from a doorway, a cart's face in the corridor and a shelf's end in the room
+  // beyond line up, 2.4 m apart: fitted as one wall, it drew the robot's estimate 0.6 m
+  // off (coffee_run, map errors, seed 2).
+  //   ============          ======   y = 1   (1.2 m, a gap of 2.4 m, 0.7 m)
+  //          robot ->
+  std::deque<Vec2> pts;
+  wall(pts, 1.0, 0, -2.5, 1.8, -1.3, 1.1);
+  const Percepts p = extract_features(pts);
+  REQUIRE(p.walls.size() == 1);
+  const WallPercept& w = p.walls[0];
+  CHECK((w.b - w.a).norm() == Approx(1.2).margin(0.05));
+  CHECK(std::max(w.a.x(), w.b.x()) < -1.2);
+  CHECK(w.rho_m == Approx(1.0).margin(0.02));
+  // With a door's width between them, they are one wall with a door in it.
+  std::deque<Vec2> door;
+  wall(door, 1.0, 0, -2.5, 1.8, -1.3, -0.3);
+  const Percepts q = extract_features(door);
+  REQUIRE(q.walls.size() == 1);
+  CHECK((q.walls[0].b - q.walls[0].a).norm() == Approx(4.3).margin(0.05));
+  CHECK(q.doors.size() == 1);
+}

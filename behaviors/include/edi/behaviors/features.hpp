@@ -12,7 +12,7 @@
 namespace edi::behaviors {
 
 struct WallPercept {
-  Vec2 a, b;              ///< extent of the inliers along the line, robot frame
+  Vec2 a{0, 0}, b{0, 0};  ///< extent of the inliers along the line, robot frame
   double angle_rad = 0;   ///< direction of the line, in [0, pi)
   double rho_m = 0;       ///< the line is {p : p . (cos(angle + pi/2), sin(angle + pi/2)) = rho}
   int support = 0;        ///< inlier echoes
