@@ -159,6 +159,9 @@ void Follow::update(const BehaviorInputs& in) {
   const Vec2 n{-dir.y(), dir.x()};
   // The lane: the centerline, or beside it where something stands on it.
   set("lane_offset_m", c ? free_lane(in, *c, dir, n) + n.dot(c->point - in.pose.position()) : 0.0);
+  // How far the lane is off the centerline: something stands in the corridor, and the
+  // lane passes it.
+  set("lane_shift_m", c ? std::abs(lane_) : 0.0);
   set("lane_angle_deg", rad_to_deg(wrap_angle(axis - in.pose.theta_rad)));
   rules_mut().update_predicates();
 }

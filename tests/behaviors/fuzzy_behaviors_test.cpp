@@ -133,9 +133,14 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   REQUIRE(grid.at({3.5, 1.35}) > 0.5);
   BehaviorInputs in = fx.inputs(on_line, &grid);
   CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
-  // Once beside the free side's middle (between the wall and the smoker), straight on.
-  in.pose = {2, 0.62, 0};
+  // Once beside the free side's middle (between the wall and the smoker: the smoker's
+  // cells grown by 0.4 m end at y = 0.8, the wall's bound is at 0.325), straight on.
+  in.pose = {2, 0.56, 0};
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
+  // A few centimetres left of it, toward the smoker, it closes in: no dead band while
+  // passing, where those centimetres are the clearance.
+  in.pose = {2, 0.63, 0};
+  CHECK(recommend(f, in).turn_dps < -4);
   // Past it, the lane is the centerline again.
   in.pose = {5.0, 0.62, 0};
   CHECK(recommend(f, in).turn_dps > 10);
@@ -163,7 +168,7 @@ TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerlin
   // A smoker 1.5 m ahead, a little left of the centerline: the lane is on the right.
   const Pose2 seen_from{2, 1.2, 0};
   const OccupancyGrid smoker = grid_seeing(seen_from, front_of({0.0, 0.1, 0.2, 0.3}));
-  BehaviorInputs in = fx.inputs({2, 0.62, 0}, &smoker);
+  BehaviorInputs in = fx.inputs({2, 0.56, 0}, &smoker);
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
   // Then the grid has the whole width blocked ahead (people, a cart beside them, echoes
   // smeared by the cones): no span fits. The lane stays where it was, beside the wall,

@@ -35,23 +35,27 @@ TEST_CASE("oracle: FOLLOW equals fuzzylite's on a grid of inputs", "[oracle][fuz
     RuleSet follow = load_rules(test::source_path("behaviors/rules/follow.rules"), space);
     auto fl = test::to_fuzzylite(space, nullptr, {{&follow, "FOLLOW"}});
     int agreed = 0, no_rule = 0;
+    // The lane on the centerline, a little off it, and well off it (passing something).
+    for (const double shift : {0.0, 0.1, 0.3})
     for (int i = 0; i <= 24; ++i)
       for (int j = 0; j <= 24; ++j) {
         const double offset = -1.2 + 0.1 * i, angle = -90 + 7.5 * j;
         follow.set_input(follow.input("lane_offset_m"), offset);
         follow.set_input(follow.input("lane_angle_deg"), angle);
+        follow.set_input(follow.input("lane_shift_m"), shift);
         follow.update_predicates();
         Desirability d(space);
         follow.desirability(d);
         fl.inputs.at("lane_offset_m")->setValue(offset);
         fl.inputs.at("lane_angle_deg")->setValue(angle);
+        fl.inputs.at("lane_shift_m")->setValue(shift);
         fl.engine->process();
-        INFO("offset " << offset << " angle " << angle);
+        INFO("offset " << offset << " angle " << angle << " shift " << shift);
         for (int v = 0; v < space.size(); ++v)
           expect_same(defuzzify(space.var(v), d.values[static_cast<std::size_t>(v)], Defuzzifier::centroid), fl.outputs[static_cast<std::size_t>(v)]->getValue(),
                       agreed, no_rule);
       }
-    CHECK(agreed > 1000);
+    CHECK(agreed > 3000);
   }
 }
 
