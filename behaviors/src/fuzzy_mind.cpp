@@ -46,6 +46,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
   ld.kind = setup.localization.kind;
   ld.cell_m = setup.localization.cell_m;
   ld.map_uncertainty_m = setup.localization.map_uncertainty_m;
+  ld.sonar_cone_rad = setup.body.sonar_cone_rad;
   location_ = make_location(ApproximateMap::from(setup.map, ld.map_uncertainty_m), setup.belief, ld);
   if (!setup.task.plan_file.empty() || !setup.task.plan_text.empty()) {  // a hand-written plan, even an empty one
     install_plan(setup.task.plan_text);

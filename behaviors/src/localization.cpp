@@ -372,7 +372,7 @@ void GridLocation::fuse(const Localizer& l) {
 void GridLocation::observe(const Percepts& percepts) {
   rejected_now_ = fused_now_ = false;
   for (const auto& w : percepts.walls) {
-    if ((w.b - w.a).norm() < def_.min_wall_m) continue;
+    if (detail::surface_length(w, def_.sonar_cone_rad) < def_.min_wall_m) continue;
     Localizer l = blank_localizer(static_cast<float>(def_.bias), act_);
     wall_localizer(w, l);
     const bool was_rejected = rejected_now_;

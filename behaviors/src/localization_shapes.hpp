@@ -1,6 +1,8 @@
 #pragma once
 // Shapes shared by the two fuzzy locations (localization.cpp: the grid;
 // localization_triangular.cpp: three triangles). Internal to edi_behaviors.
+#include "edi/behaviors/features.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -13,6 +15,12 @@ inline double band(double e, double core, double slope) {
   if (e <= core) return 1.0;
   if (e >= core + slope) return 0.0;
   return 1.0 - 0.9 * (e - core) / slope;
+}
+
+// How long the surface behind a wall percept is: its echoes' extent, less half the cone's
+// footprint (at the wall's distance) at each end. See LocalizationDef::sonar_cone_rad.
+inline double surface_length(const WallPercept& w, double cone_rad) {
+  return (w.b - w.a).norm() - std::abs(w.rho_m) * std::tan(cone_rad / 2);
 }
 
 // Heading compatibility: 1 within the core, down to 0 over the support.

@@ -60,7 +60,7 @@ void TriangularLocation::observe(const Percepts& percepts) {
   const double core = map_.uncertainty_m + 0.1;
   const double axis_tol = deg_to_rad(20.0);
   for (const auto& w : percepts.walls) {
-    if ((w.b - w.a).norm() < def_.min_wall_m) continue;
+    if (detail::surface_length(w, def_.sonar_cone_rad) < def_.min_wall_m) continue;
     // The projections can only take walls along X or Y: such a wall constrains one axis.
     double best = 0.3;
     Tri bx{}, by{}, bt{};

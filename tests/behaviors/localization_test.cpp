@@ -243,3 +243,25 @@ TEST_CASE("localization: H carried off the floor starts again from ignorance", "
   CHECK_FALSE(g.estimate().vacuous);
   CHECK(g.estimate().pose.x_m == Approx(19.5).margin(0.15));
 }
+
+TEST_CASE("localization: a wall percept counts as long as its echoes less the cone's footprint", "[localization]") {
+  // A cart's face seen in passing is a streak of echoes longer than the face by what the
+  // cone covers at that distance. Taken for a wall, it drew H 0.8 m off (coffee_run).
+  LocalizationDef def;
+  def.sonar_cone_rad = deg_to_rad(25);  // a footprint of 0.53 m at 1.2 m: half of it is taken off
+  const Belief prior = at(6.4, 1.0, 0, 1.5, 0.6, deg_to_rad(5));
+  GridLocation g(corridor(), prior, def);
+  const double h0 = g.estimate().half_y_m;
+  Percepts streak;
+  streak.walls.push_back(wall_right(1.2, 1.6));  // 1.6 m of echoes: 1.33 m of surface
+  g.observe(streak);
+  CHECK(g.estimate().half_y_m == Approx(h0));
+  Percepts wall;
+  wall.walls.push_back(wall_right(1.2, 2.0));  // 1.73 m of surface
+  g.observe(wall);
+  CHECK(g.estimate().half_y_m < h0);
+  // Without the cone known, the streak is taken at its length, and used.
+  GridLocation bare(corridor(), prior, LocalizationDef{});
+  bare.observe(streak);
+  CHECK(bare.estimate().half_y_m < h0);
+}
