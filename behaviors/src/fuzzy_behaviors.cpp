@@ -188,6 +188,8 @@ void Cross::update(const BehaviorInputs& in) {
   const Vec2 u{-n.y(), n.x()};
   Vec2 center = d->center;
   const double before = -n.dot(in.pose.position() - d->center);
+  // In the doorway, or away from it: what the grid showed of the opening is forgotten.
+  if (before <= 0.2 || before > 2.5) opening_.reset();
   if (in.grid && before > 0.2 && before < 2.0 && n.dot(Vec2(std::cos(in.pose.theta_rad), std::sin(in.pose.theta_rad))) > std::cos(deg_to_rad(50))) {
     std::vector<std::pair<double, double>> jambs;
     const double grow = in.radius_m + 0.02;
@@ -200,8 +202,13 @@ void Cross::update(const BehaviorInputs& in) {
     });
     if (left && right)
       if (const auto span = free_span(std::move(jambs), -1.2, 1.2, 0.0, 0.0); span && std::abs((span->lo + span->hi) / 2) < 0.5)
-        center += u * ((span->lo + span->hi) / 2);
+        opening_ = (span->lo + span->hi) / 2;
   }
+  // Turned toward the opening past 50 deg, the jambs are not looked for: the opening stays
+  // where it was seen. (Going back to the descriptor's centre there, the
+  // robot turned back and forth across 50 deg in front of a door the map had 0.4 m off,
+  // and never went through: door_offset.)
+  if (opening_) center += u * *opening_;
   const double along = n.dot(in.pose.position() - center);          // < 0 before the door
   const double lateral = u.dot(in.pose.position() - center);
   // Off the axis and still before the door: aim at a point on the axis in front of it;

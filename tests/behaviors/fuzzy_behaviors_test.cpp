@@ -225,4 +225,13 @@ TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put
   Cross blind(kDir, kSpace, "D"), seeing(kDir, kSpace, "D");
   CHECK(std::abs(recommend(blind, {before, &none, &desc, 0.25}).turn_dps) < 2);  // on the map's axis
   CHECK(recommend(seeing, {before, &none, &desc, 0.25, nullptr, &grid}).turn_dps < -5);  // toward the real opening
+  // Turned toward it past 50 deg off the door's axis, the jambs are no longer looked for:
+  // the opening stays where the grid showed it. Above it and facing down to it, the robot
+  // keeps turning toward it, not back to the map's place for the door (where it once
+  // turned back and forth across 50 deg, and stayed).
+  const Pose2 above{4.55, 0.1, deg_to_rad(-55)};
+  const double to_map = recommend(blind, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
+  const double to_seen = recommend(seeing, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
+  CHECK(to_map > 5);    // the map's door, at y = 0, is on its left
+  CHECK(to_seen < -5);  // the opening it saw, at y = -0.4, on its right
 }

@@ -7,6 +7,7 @@
 #include "edi/behaviors/path_grid.hpp"
 #include "edi/behaviors/sensing_memory.hpp"
 
+#include <optional>
 #include <string>
 
 namespace edi::behaviors {
@@ -82,10 +83,13 @@ public:
 private:
   std::string door_;
   int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
+  /// Where the grid showed the opening, along the door's wall from the descriptor's centre:
+  /// kept while the robot turns toward it and goes through, when the jambs are out of view.
+  std::optional<double> opening_;
 
 public:
   /// Out of context: the next crossing picks its side afresh (a door crossed out and back).
-  void reset_side() { side_ = 0; }
+  void reset_side() { side_ = 0, opening_.reset(); }
 };
 
 /// SENSE(corridor): perceptual; slows in the corridor while its walls are not anchored.
