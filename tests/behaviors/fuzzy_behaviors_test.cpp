@@ -235,3 +235,16 @@ TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put
   CHECK(to_map > 5);    // the map's door, at y = 0, is on its left
   CHECK(to_seen < -5);  // the opening it saw, at y = -0.4, on its right
 }
+
+TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it", "[behaviors]") {
+  PriorMap map;
+  Descriptors desc(map);
+  KeepOff k(kDir, kSpace);
+  // A wall on the right, 0.4 m from the robot's edge, seen along its length; a person on
+  // the left, abreast, 0.15 m off. Ahead, clear.
+  const SensingMemory squeeze = memory_with({{0.4, -0.75}, {0.2, -0.66}, {0.0, -0.65}, {-0.1, -0.66}, {0.02, 0.4}});
+  CHECK(recommend(k, {{0, 0, 0}, &squeeze, &desc, 0.25}).turn_dps <= 0.0);
+  // The wall alone: the robot eases off it, to the left.
+  const SensingMemory wall = memory_with({{0.4, -0.75}, {0.2, -0.66}, {0.0, -0.65}, {-0.1, -0.66}});
+  CHECK(recommend(k, {{0, 0, 0}, &wall, &desc, 0.25}).turn_dps > 5);
+}
