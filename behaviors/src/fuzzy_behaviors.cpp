@@ -208,9 +208,9 @@ void Cross::update(const BehaviorInputs& in) {
         opening_ = (span->lo + span->hi) / 2;
   }
   // Turned toward the opening past 50 deg, the jambs are not looked for: the opening stays
-  // where it was seen. (Going back to the descriptor's centre there, the
-  // robot turned back and forth across 50 deg in front of a door the map had 0.4 m off,
-  // and never went through: door_offset.)
+  // where it was seen. (Going back to the descriptor's centre there, the robot turned back
+  // and forth across 50 deg in front of a door the map had 0.4 m off, and never went
+  // through: door_offset.)
   if (opening_) center += u * *opening_;
   const double along = n.dot(in.pose.position() - center);          // < 0 before the door
   const double lateral = u.dot(in.pose.position() - center);

@@ -18,7 +18,7 @@ inline double band(double e, double core, double slope) {
 }
 
 // How long the surface behind a wall percept is: its echoes' extent, less half the cone's
-// footprint (at the wall's distance) at each end. See LocalizationDef::sonar_cone_rad.
+// footprint at the wall's distance. See LocalizationDef::sonar_cone_rad.
 inline double surface_length(const WallPercept& w, double cone_rad) {
   return (w.b - w.a).norm() - std::abs(w.rho_m) * std::tan(cone_rad / 2);
 }

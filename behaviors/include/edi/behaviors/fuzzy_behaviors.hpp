@@ -84,7 +84,8 @@ private:
   std::string door_;
   int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
   /// Where the grid showed the opening, along the door's wall from the descriptor's centre:
-  /// kept while the robot turns toward it and goes through, when the jambs are out of view.
+  /// kept while the robot turns toward it, past where the jambs are looked for; forgotten
+  /// in the doorway.
   std::optional<double> opening_;
 
 public:

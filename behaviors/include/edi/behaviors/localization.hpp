@@ -39,13 +39,14 @@ struct LocalizationDef {
   double heading_widen_per_rad = 0.05;  ///< heading core widening per radian turned
   double heading_widen_per_m = 0.005;   ///< and per metre travelled
   double min_wall_m = 1.5;              ///< wall percepts shorter than this are not used
-  /// The sonar's cone: a percept's echoes run on past each end of what returned them, up
-  /// to half the cone's footprint there, so a wall percept counts as long as its echoes
-  /// less one footprint (half at each end). A cart's face 0.5 m wide, 2 m off, seen while
-  /// driving by, is a streak of echoes 1.5 m long: taken for the library's wall, it drew
-  /// the estimate 0.8 m off (coffee_run). Taking off the whole footprint at each end lost
-  /// real walls: the coffee run's disturbed passes fell (seeds 1-200: 61 -> 54, where half
-  /// at each end gives 74).
+  /// The sonar's cone: a percept's echoes run on past each end of what returned them, by
+  /// up to half the cone's footprint there (the axis is that far on when the cone's edge
+  /// first meets the end). A wall percept counts as long as its echoes less half the
+  /// footprint in all. A cart's face 0.5 m wide, 2 m off, seen while driving by, is a
+  /// streak of echoes 1.5 m long: taken for the library's wall, it drew the estimate 0.8 m
+  /// off (coffee_run). Taking off the whole footprint (all the geometry allows) lost real
+  /// walls: the coffee run's disturbed passes fell (seeds 1-200: 61 -> 54, where half of
+  /// it gives 74).
   double sonar_cone_rad = 0.0;
   bool use_doors = true;                ///< door percepts as localizers (Fig. 13)
 };
