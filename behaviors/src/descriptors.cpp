@@ -164,6 +164,20 @@ std::optional<Vec2> Descriptors::door_center(const std::string& id) const {
   return std::nullopt;
 }
 
+bool Descriptors::recenter_spot(const std::string& id, const Vec2& center) {
+  for (auto& p : places_) {
+    if (p.id != id || p.kind != PlaceKind::spot) continue;
+    const Vec2 d = center - p.rect.center();
+    p.rect = {p.rect.x0 + d.x(), p.rect.y0 + d.y(), p.rect.x1 + d.x(), p.rect.y1 + d.y()};
+    // Re-anchoring its corridor projects it from here on, at this offset across.
+    p.map_center = center;
+    for (const auto& c : corridors_)
+      if (c.id == p.corridor) p.across_m = Vec2(-std::sin(c.axis_rad), std::cos(c.axis_rad)).dot(center - c.point);
+    return true;
+  }
+  return false;
+}
+
 double Descriptors::closed(const std::string& id) const {
   for (const auto& d : doors_)
     if (d.id == id) return d.closed.degree;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace edi::behaviors {
 namespace {
@@ -17,8 +18,9 @@ std::pair<std::string, std::string> split_call(const std::string& s) {
 
 double ramp_down(double x, double a, double b) { return FuzzySet::ramp_down(a, b)(x); }
 
-constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving
+constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving, or trying elsewhere
 constexpr double kNoProgress_s = 60.0;    // this long without progress, short of the goal: replan
+constexpr double kNoPlanRetry_s = 20.0;   // this long without a way to the goal: look again
 
 // A closed door's leaf is sought on the map's wall line as far off as the map may be,
 // besides what the estimate may be off: with the map's walls 0.3 m out, the main door's
@@ -39,6 +41,18 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)), topo_(setup.map),
       des_(space_) {
   features_.cone_rad = setup.body.sonar_cone_rad;
+  // A robot that starts parked on a spot, knowing its pose, knows where that spot is
+  // better than its map does: where it stands (the map's spot may be 0.3 m out). The spot
+  // is the nearest one the start is on, as far as the map may be off.
+  if (setup.belief.kind == Belief::Kind::exact) {
+    const Vec2 start = setup.belief.pose.position();
+    const MapPlace* on = nullptr;
+    for (const auto& p : setup.map.places)
+      if (p.kind == PlaceKind::spot && p.rect.distance(start) <= setup.localization.map_uncertainty_m &&
+          (!on || p.rect.distance(start) < on->rect.distance(start)))
+        on = &p;
+    if (on) descriptors_.recenter_spot(on->id, start);
+  }
   view_.has_estimate = setup.belief.kind != Belief::Kind::ignorance;
   view_.estimate = odometry_.pose();
   localized_ = settled_ = view_.has_estimate;
@@ -59,6 +73,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
   } catch (const NoPlan& e) {
     note(e.what());
     install_plan("IF 1 THEN STILL\n");  // no way on the map: wait rather than wander
+    no_plan_since_s_ = 0.0;
   }
 }
 
@@ -131,6 +146,7 @@ void FuzzyMind::replan(double t) {
       task_plan_ = {};
       note(e.what());
       install_plan("IF 1 THEN STILL\n");
+      no_plan_since_s_ = t;
       return;
     }
   }
@@ -143,6 +159,14 @@ void FuzzyMind::replan(double t) {
 
 void FuzzyMind::monitor(double t) {
   const Plan* leg = current_leg();
+  // No way, as the doors are believed: wait, then try again. Doors open, and a door seen
+  // shut may have been a person standing in it; what was seen closed is forgotten unless
+  // it is still seen so (replan). Without this the robot waited for ever.
+  if (planner_ && !leg && no_plan_since_s_ && t - *no_plan_since_s_ >= kNoPlanRetry_s) {
+    no_plan_since_s_.reset();
+    replan(t);
+    return;
+  }
   if (!planner_ || !leg || phase_ == Phase::waiting) return;
   // How far along the plan the robot has got: the furthest step that has been in charge.
   const std::size_t was = step_reached_;
@@ -307,14 +331,55 @@ void FuzzyMind::update_task_phase(const Perception& p) {
   if (setup_.task.kind != TaskSpec::Kind::fetch) return;
   const double moved = std::hypot(p.odometry.dx_m, p.odometry.dy_m);
   still_cycles_ = (moved < 0.002 && std::abs(p.odometry.dtheta_rad) < 0.005) ? still_cycles_ + 1 : 0;
-  if (phase_ == Phase::fetching && predicate("reached(" + setup_.task.pickup + ")") > 0.5 && still_cycles_ >= 3) {
+  const std::string& pickup = setup_.task.pickup;
+  if (phase_ == Phase::fetching && predicate("reached(" + pickup + ")") > 0.5 && still_cycles_ >= 3) {
     phase_ = Phase::waiting;
     wait_started_s_ = p.time_s;
-  } else if (phase_ == Phase::waiting && p.time_s - wait_started_s_ >= setup_.task.handoff_s + kHandoffMargin_s) {
+    if (serve_tries_ == 0 && descriptors_.place(pickup)) {
+      serve_base_ = descriptors_.place(pickup)->rect.center();
+      // REACH stops short of the centre, on the side it came from: that way, further on.
+      const Vec2 d = serve_base_ - odometry_.pose().position();
+      serve_dir_ = d.norm() > 0.03 ? Vec2(d.normalized()) : Vec2(std::cos(odometry_.pose().theta_rad), std::sin(odometry_.pose().theta_rad));
+    }
+    return;
+  }
+  if (phase_ != Phase::waiting) return;
+  const double waited = p.time_s - wait_started_s_;
+  // With a load cell, the coffee is there when the cup says so; without, after the pour's time.
+  const bool served = p.cup_full ? *p.cup_full : waited >= setup_.task.handoff_s + kHandoffMargin_s;
+  if (!served && waited >= setup_.task.handoff_s + kHandoffMargin_s) {
+    // The pour should have come by now: not served here. The map's spot may be 0.3 m out,
+    // and the estimate too; stand elsewhere about it and wait again.
+    const auto next = next_serve_point();
+    if (!next) return;  // every spot about it tried: wait on here, the pour may yet come
+    descriptors_.recenter_spot(pickup, *next);
+    note("not served at " + pickup + ": trying " + std::to_string(static_cast<int>(std::lround(100 * (*next - serve_base_).norm()))) +
+         " cm from where it was believed");
+    phase_ = Phase::fetching;
+    progress_best_m_ = 1e9, progress_since_s_ = p.time_s;
+    return;
+  }
+  if (served) {
     phase_ = Phase::delivering;
     step_reached_ = 0;
     progress_best_m_ = 1e9, progress_since_s_ = p.time_s;
   }
+}
+
+std::optional<Vec2> FuzzyMind::next_serve_point() {
+  // Two rings about the spot as believed, a third of a metre and twice that out (the map's
+  // error, and the estimate's), each from the way it was approached and then alternately
+  // to either side of it. Points the map fills (the bar's counter) are skipped.
+  constexpr int kPerRing = 8;
+  constexpr double kRings[] = {0.35, 0.7};
+  while (serve_tries_ < kPerRing * 2) {
+    const int k = serve_tries_++;
+    const int i = k % kPerRing;
+    const double side = (i + 1) / 2 * (i % 2 ? 1.0 : -1.0);  // 0, +1, -1, +2, -2, ...
+    const Vec2 q = serve_base_ + rotate(serve_dir_ * kRings[k / kPerRing], side * std::numbers::pi / 4);
+    if (paths_.free(q)) return q;
+  }
+  return std::nullopt;
 }
 
 void FuzzyMind::localize(const OdometryIncrement& inc) {

@@ -1,5 +1,6 @@
 // Hosting the mind: each control cycle it gets a Perception (the sonar readings fired
-// since the last cycle and the odometry increment) and returns a Command. Nothing else.
+// since the last cycle, the odometry increment, and the load cell under the cup) and
+// returns a Command. Nothing else.
 #include "edi/engine/world.hpp"
 
 namespace edi::engine {
@@ -15,6 +16,7 @@ void mind_system(World& w) {
       s->pending.clear();
     }
     if (auto* o = w.odometries.find(e)) p.odometry = o->increment;
+    if (const auto* c = w.cups.find(e)) p.cup_full = c->filled;
     const behaviors::Command cmd = m.mind->step(p);
     if (auto* d = w.drives.find(e)) d->command = cmd;
     // What the mind noticed (a door found closed, a replan) goes into the episode's log.

@@ -6,6 +6,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <numbers>
+#include <optional>
+
 using namespace edi;
 using namespace edi::behaviors;
 
@@ -34,6 +38,85 @@ TEST_CASE("mind: without a plan in the level, the planner makes one", "[mind]") 
   CHECK_THAT(m.plan_text(), Catch::StartsWith("IF obstacle THEN KEEP-OFF\n"));
   CHECK_THAT(m.plan_text(), Catch::Contains("THEN REACH(A)"));
   CHECK_THAT(m.plan_text(), Catch::Contains("(reached(A)) THEN STILL"));
+}
+
+TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands; not so from a belief", "[mind]") {
+  MindSetup s;
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});
+  s.map.places.push_back({"Desk", PlaceKind::spot, {1, 1, 2, 2}, 0});
+  s.map.places.push_back({"Bar", PlaceKind::spot, {5, 5, 6, 6}, 0});
+  s.task.kind = TaskSpec::Kind::fetch;
+  s.task.pickup = "Bar", s.task.deliver = "Desk";
+  s.localization.map_uncertainty_m = 0.3;
+  s.belief.pose = {2.2, 1.3, 0};  // off the map's Desk, by less than the map may be off
+  const Vec2 desk = FuzzyMind(s).descriptors().place("Desk")->rect.center();
+  CHECK(desk.x() == Approx(2.2));
+  CHECK(desk.y() == Approx(1.3));
+  CHECK(FuzzyMind(s).descriptors().place("Bar")->rect.center().x() == Approx(5.5));
+  s.belief.pose = {2.5, 1.3, 0};  // further off than that: not on it
+  CHECK(FuzzyMind(s).descriptors().place("Desk")->rect.center().x() == Approx(1.5));
+  s.belief.pose = {1.2, 1.3, 0};
+  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.5;
+  CHECK(FuzzyMind(s).descriptors().place("Desk")->rect.center().x() == Approx(1.5));
+}
+
+TEST_CASE("mind: at the pickup, the load cell says whether the pour came; not served, the robot stands elsewhere", "[mind]") {
+  MindSetup s;
+  s.map.size = {8, 8};
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});
+  s.map.places.push_back({"Bar", PlaceKind::spot, {4, 4, 5, 5}, 0});
+  s.map.places.push_back({"Desk", PlaceKind::spot, {1, 1, 2, 2}, 0});
+  s.task.kind = TaskSpec::Kind::fetch;
+  s.task.pickup = "Bar", s.task.deliver = "Desk", s.task.handoff_s = 5;
+  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
+  s.belief.pose = {4.4, 4.5, 0};  // on the Bar, short of its centre coming from the west
+  auto wait = [&](FuzzyMind& m, std::optional<bool> full, double seconds) {
+    for (int k = 0; k < static_cast<int>(seconds * 10); ++k) {
+      Perception p;
+      p.time_s = 0.1 * (k + 1);
+      p.cup_full = full;
+      m.step(p);
+    }
+  };
+  auto tried_elsewhere = [](const FuzzyMind& m) {
+    return std::any_of(m.view().events.begin(), m.view().events.end(), [](const std::string& e) { return e.rfind("not served at Bar", 0) == 0; });
+  };
+  {
+    FuzzyMind m(s);
+    wait(m, false, 7.0);  // the pour's 5 s and a second's margin, and the cup still light
+    CHECK(tried_elsewhere(m));
+    const Vec2 next = m.descriptors().place("Bar")->rect.center();
+    CHECK((next - Vec2(4.5, 4.5)).norm() == Approx(0.35));
+    CHECK(next.x() > 4.8);  // first further on, the way it came
+  }
+  for (const std::optional<bool> full : {std::optional<bool>(true), std::optional<bool>()}) {
+    FuzzyMind m(s);  // served (or no load cell: the clock is trusted)
+    wait(m, full, 7.0);
+    CHECK_FALSE(tried_elsewhere(m));
+    CHECK(m.descriptors().place("Bar")->rect.center().x() == Approx(4.5));
+  }
+}
+
+TEST_CASE("mind: with no way to the goal, the robot waits and then plans again", "[mind]") {
+  MindSetup s;
+  s.map.size = {10, 5};
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
+  s.map.places.push_back({"B", PlaceKind::room, {5, 0, 10, 5}, 0});
+  MapDoor d;
+  d.id = "D", d.at = {5, 2.5}, d.wall_angle_rad = std::numbers::pi / 2, d.state = DoorState::closed, d.connects = {"A", "B"};
+  s.map.doors.push_back(d);
+  s.task.kind = TaskSpec::Kind::go_to;
+  s.task.place = "B";
+  s.belief.pose = {2, 2, 0};
+  FuzzyMind m(s);
+  auto no_plans = [&] { return std::count_if(m.view().events.begin(), m.view().events.end(), [](const std::string& e) { return e.rfind("no plan", 0) == 0; }); };
+  CHECK(no_plans() == 1);
+  for (int k = 1; k <= 250; ++k) {
+    Perception p;
+    p.time_s = 0.1 * k;
+    m.step(p);
+  }
+  CHECK(no_plans() == 2);  // tried again after 20 s (the door is still believed shut)
 }
 
 TEST_CASE("mind: a plan naming an unknown behavior or place is a rule error with its line", "[mind]") {

@@ -112,6 +112,9 @@ public:
   [[nodiscard]] std::optional<Vec2> door_center(const std::string& id) const;
   /// closed(X): how strongly door X has been seen closed.
   [[nodiscard]] double closed(const std::string& id) const;
+  /// Experience over the map: spot `id` is believed centred at `center` from now on (the
+  /// robot stood there, or was not served where the map put it). False for no such spot.
+  bool recenter_spot(const std::string& id, const Vec2& center);
 
 private:
   [[nodiscard]] bool seen_closed(const DoorDescriptor& d, const Percepts& percepts, const Pose2& pose) const;

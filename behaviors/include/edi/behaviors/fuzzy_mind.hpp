@@ -106,6 +106,7 @@ private:
   TopologicalMap topo_;
   TaskPlan task_plan_;
   double progress_best_m_ = 1e9;  ///< closest the robot has come to the current step's target
+  std::optional<double> no_plan_since_s_;  ///< when the planner last found no way (then the robot waits)
   double progress_since_s_ = 0.0;
   struct Search {
     std::string door;
@@ -126,6 +127,12 @@ private:
   enum class Phase { fetching, waiting, delivering } phase_ = Phase::fetching;
   double wait_started_s_ = 0.0;
   int still_cycles_ = 0;
+  // Not served where the map puts the pickup (the cup's load cell stayed light): stand a
+  // little further on, then round about, until the pour comes.
+  int serve_tries_ = 0;
+  Vec2 serve_base_{0, 0}, serve_dir_{1, 0};  ///< the spot as first believed, and the way it was approached
+  /// The spot the robot tries next, about the one first believed; nothing once all are tried.
+  [[nodiscard]] std::optional<Vec2> next_serve_point();
 };
 
 }  // namespace edi::behaviors

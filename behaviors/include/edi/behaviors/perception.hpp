@@ -2,6 +2,7 @@
 // What crosses the boundary between the world and the mind, and nothing else:
 // a Perception goes in every control cycle, a Command comes out.
 
+#include <optional>
 #include <vector>
 
 namespace edi::behaviors {
@@ -31,6 +32,9 @@ struct Perception {
   double time_s = 0.0;
   std::vector<SonarReading> sonar;  ///< readings fired since the previous cycle
   OdometryIncrement odometry;
+  /// The load cell under the cup on the robot's head: whether it holds coffee. Empty for a
+  /// robot that carries no cup (then the mind trusts the clock at the pickup).
+  std::optional<bool> cup_full;
 };
 
 /// What the mind asks of the robot's velocity layer. The engine enforces speed and
