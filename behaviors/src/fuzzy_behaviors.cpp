@@ -59,6 +59,7 @@ void KeepOff::update(const BehaviorInputs& in) {
   set("left_m", s.left_m);
   set("right_m", s.right_m);
   set("balance_m", (s.front_left_m + s.left_m) - (s.front_right_m + s.right_m));
+  set("side_balance_m", s.left_m - s.right_m);
   rules_mut().update_predicates();
 }
 

@@ -21,7 +21,7 @@ Out recommend(FuzzyBehavior& b, const BehaviorInputs& in) {
   b.desirability(d);
   return {defuzzify(kSpace.var(0), d, 0, Defuzzifier::mode_safe).value_or(0.0), defuzzify(kSpace.var(1), d, 1, Defuzzifier::centroid).value_or(0.0)};
 }
-SensingMemory memory_with(std::initializer_list<Vec2> pts) {
+SensingMemory memory_with(const std::vector<Vec2>& pts) {
   SensingMemory m(50);
   Perception p;
   for (const Vec2& q : pts) {
@@ -247,4 +247,21 @@ TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not e
   // The wall alone: the robot eases off it, to the left.
   const SensingMemory wall = memory_with({{0.4, -0.75}, {0.2, -0.66}, {0.0, -0.65}, {-0.1, -0.66}});
   CHECK(recommend(k, {{0, 0, 0}, &wall, &desc, 0.25}).turn_dps > 5);
+}
+
+TEST_CASE("KEEP-OFF: squeezed between a wall and a person abreast, the wall seen ahead does not swerve it into the person", "[behaviors]") {
+  PriorMap map;
+  Descriptors desc(map);
+  KeepOff k(kDir, kSpace);
+  // A corridor wall on the right, parallel, 0.29 m from the robot's edge: the front-right
+  // arc sees it ahead, obliquely, 0.6 m off. A person abreast on the left, 0.15 m off.
+  // Both sides near: the robot keeps to the middle by the sides (away from the person),
+  // rather than swerving from the wall ahead toward the person (coffee_run, smoker-3).
+  std::vector<Vec2> pts;
+  for (double x = -0.2; x <= 1.0; x += 0.1) pts.push_back({x, -0.535});
+  pts.push_back({0.05, 0.4});
+  const SensingMemory squeeze = memory_with(pts);
+  const double turn = recommend(k, {{0, 0, 0}, &squeeze, &desc, 0.25}).turn_dps;
+  CHECK(turn < 0);
+  CHECK(turn > -45);  // eased off the person (smooth_right peaks at -30), not swerved
 }

@@ -40,7 +40,7 @@ TEST_CASE("mind: without a plan in the level, the planner makes one", "[mind]") 
   CHECK_THAT(m.plan_text(), Catch::Contains("(reached(A)) THEN STILL"));
 }
 
-TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands; not so from a belief", "[mind]") {
+TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands, not so from a belief", "[mind]") {
   MindSetup s;
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});
   s.map.places.push_back({"Desk", PlaceKind::spot, {1, 1, 2, 2}, 0});
@@ -60,7 +60,7 @@ TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands;
   CHECK(FuzzyMind(s).descriptors().place("Desk")->rect.center().x() == Approx(1.5));
 }
 
-TEST_CASE("mind: at the pickup, the load cell says whether the pour came; not served, the robot stands elsewhere", "[mind]") {
+TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and not served the robot stands elsewhere", "[mind]") {
   MindSetup s;
   s.map.size = {8, 8};
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});

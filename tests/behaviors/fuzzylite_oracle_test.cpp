@@ -80,7 +80,7 @@ TEST_CASE("oracle: KEEP-OFF blended with CROSS equals the flattened fuzzylite en
           for (double aim : aims) {
             const double balance = fl_m + l_m - fr_m - r_m;
             const std::pair<const char*, double> in[] = {{"front_left_m", fl_m}, {"front_right_m", fr_m}, {"left_m", l_m},
-                                                         {"right_m", r_m},       {"balance_m", balance}};
+                                                         {"right_m", r_m},       {"balance_m", balance},  {"side_balance_m", l_m - r_m}};
             for (const auto& [name, value] : in) {
               keep_off.set_input(keep_off.input(name), value);
               fl.inputs.at(name)->setValue(value);
