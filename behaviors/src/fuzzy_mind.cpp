@@ -296,6 +296,11 @@ double FuzzyMind::predicate(const std::string& name) const {
   if (head == "delivering") return phase_ == Phase::delivering;
   if (head == "anchored") return descriptors_.anchored(arg);
   if (head == "closed") return descriptors_.closed(arg);
+  // Until its first step hands over, a leg's robot is where the leg was planned from: in
+  // a doorway, where a replan may find it, in() holds on neither side, and no step of the
+  // plan was in context (the robot stood wedged at the side door's jamb for ten minutes).
+  if (head == "in" && planner_ && step_reached_ == 0)
+    if (const Plan* leg = current_leg(); leg && leg->start == name) return 1.0;
   double d = 1e9;
   if (const auto* p = descriptors_.place(arg)) d = p->rect.distance(here);
   else if (const auto c = descriptors_.door_center(arg)) d = (*c - here).norm();  // nowhere yet for a door not found

@@ -182,6 +182,7 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
       queue.push({c, nk});
     }
   }
+  plan.start = reached_start;
   if (reached_start.empty()) throw NoPlan("no plan: '" + target + "' cannot be reached over the doors the map believes open (goal " + plan.goal + ")");
 
   // Forwards from the start: a step per instance, context = needs AND NOT effect.

@@ -119,6 +119,32 @@ TEST_CASE("mind: with no way to the goal, the robot waits and then plans again",
   CHECK(no_plans() == 2);  // tried again after 20 s (the door is still believed shut)
 }
 
+TEST_CASE("mind: a leg planned from a doorway starts: its first step is in context before the robot is through", "[mind]") {
+  // A replan may find the robot in a doorway (wedged at a jamb): the plan starts in the
+  // room beyond, but in() holds on neither side of a doorway. The first step must drive.
+  MindSetup s;
+  s.map.size = {10, 5};
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
+  s.map.places.push_back({"B", PlaceKind::room, {5, 0, 10, 5}, 0});
+  s.map.places.push_back({"S", PlaceKind::spot, {8, 2, 9, 3}, 0});
+  MapDoor d;
+  d.id = "D", d.at = {5, 2.5}, d.wall_angle_rad = std::numbers::pi / 2, d.connects = {"A", "B"};
+  s.map.doors.push_back(d);
+  s.task.kind = TaskSpec::Kind::go_to;
+  s.task.place = "S";
+  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
+  s.belief.pose = {5.05, 2.5, 0};  // on the door's line, just inside B
+  FuzzyMind m(s);
+  REQUIRE_THAT(m.plan_text(), Catch::Contains("(in(B) AND NOT reached(S)) THEN REACH(S)"));
+  Perception p;
+  p.time_s = 0.1;
+  m.step(p);
+  double reach = -1;
+  for (const auto& a : m.view().activations)
+    if (a.name == "REACH(S)") reach = a.degree;
+  CHECK(reach > 0.9);
+}
+
 TEST_CASE("mind: a plan naming an unknown behavior or place is a rule error with its line", "[mind]") {
   MindSetup s;
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});

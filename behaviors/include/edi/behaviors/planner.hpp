@@ -35,6 +35,7 @@ struct PlanStep {
 /// the goal), and the perceptual rules.
 struct Plan {
   std::string goal;  ///< the goal proposition, e.g. "reached(Room-5)"
+  std::string start;  ///< where the plan starts from, e.g. "in(Office)" (empty: anywhere)
   std::vector<PlanStep> steps;
   std::vector<PlanStep> perceptual;
   /// The doors the route goes through, in order.
