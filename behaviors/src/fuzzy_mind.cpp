@@ -335,7 +335,7 @@ double FuzzyMind::predicate(const std::string& name) const {
 void FuzzyMind::update_task_phase(const Perception& p) {
   if (setup_.task.kind != TaskSpec::Kind::fetch) return;
   const double moved = std::hypot(p.odometry.dx_m, p.odometry.dy_m);
-  still_cycles_ = (moved < 0.002 && std::abs(p.odometry.dtheta_rad) < 0.005) ? still_cycles_ + 1 : 0;
+  still_cycles_ = (moved < 0.01 && std::abs(p.odometry.dtheta_rad) < 0.02) ? still_cycles_ + 1 : 0;
   const std::string& pickup = setup_.task.pickup;
   if (phase_ == Phase::fetching && predicate("reached(" + pickup + ")") > 0.5 && still_cycles_ >= 3) {
     phase_ = Phase::waiting;

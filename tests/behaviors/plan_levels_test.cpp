@@ -134,14 +134,14 @@ TEST_CASE("levels: coffee_run undisturbed, seeds 1-3: round the closed main door
   }
 }
 
-TEST_CASE("levels: coffee_run with the map's Bar and Desk half a metre out: served after looking about, delivered where it started", "[levels][planner]") {
-  // As drawn, but the map puts the Bar 0.55 m short of the real one (toward the side door
+TEST_CASE("levels: coffee_run with the map's Bar and Desk half a metre out and more: served after looking about, delivered where it started", "[levels][planner]") {
+  // As drawn, but the map puts the Bar 0.7 m short of the real one (toward the side door
   // the robot comes from) and the Desk 0.48 m short, on the side it is come to from: standing on the map's spots, the
   // robot is off both. The cup's load cell says the pour did not come; the robot stands
   // further on. It started on the Desk, so it goes back to where it stood, not to the map's.
   auto lvl = engine::as_drawn(level("coffee_run.json"));
   for (auto& p : lvl.places) {
-    if (p.id == "Bar") p.map.offset = {-0.55, 0.0};
+    if (p.id == "Bar") p.map.offset = {-0.7, 0.0};
     if (p.id == "Desk") p.map.offset = {-0.48, 0.0};
   }
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
