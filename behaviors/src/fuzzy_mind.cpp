@@ -21,6 +21,11 @@ double ramp_down(double x, double a, double b) { return FuzzySet::ramp_down(a, b
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving, or trying elsewhere
 constexpr double kNoProgress_s = 60.0;    // this long without progress, short of the goal: replan
 constexpr double kNoPlanRetry_s = 20.0;   // this long without a way to the goal: look again
+// The way round the map's furniture keeps half the map's uncertainty more off it: with the
+// desk 0.3 m out in the map, the way round its corner, home, shaved the real one (a bump,
+// and spilled coffee). Coffee run, seeds 1-300 with disturbances: collisions in 43 of them
+// -> 24; more would close the gaps the way needs (a whole uncertainty: 125/200, against 137).
+constexpr double kFurnitureMargin = 0.5;
 
 // A closed door's leaf is sought on the map's wall line as far off as the map may be,
 // besides what the estimate may be off: with the map's walls 0.3 m out, the main door's
@@ -33,7 +38,7 @@ AnchoringDef anchoring_for(AnchoringDef def, const MindSetup& setup) {
 }  // namespace
 
 FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
-    : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), paths_(setup.map, setup.body.radius_m),
+    : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), paths_(setup.map, setup.body.radius_m, 0.1, kFurnitureMargin * setup.localization.map_uncertainty_m),
       recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis (extract_features puts such echoes back, but

@@ -8,7 +8,7 @@
 
 namespace edi::behaviors {
 
-PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m) : cell_m_(cell_m) {
+PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m, double furniture_margin_m) : cell_m_(cell_m) {
   nx_ = std::max(1, static_cast<int>(std::ceil(map.size.x() / cell_m)));
   ny_ = std::max(1, static_cast<int>(std::ceil(map.size.y() / cell_m)));
   blocked_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
@@ -35,11 +35,11 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m) : cell_m
       if (distance_to_segment(c, w.a, w.b) < w.thickness_m / 2 + radius_m + margin) b = true;
     for (const auto& f : map.furniture) {
       if (f.circle) {
-        b = b || (c - f.center).norm() < f.radius_m + radius_m + margin;
+        b = b || (c - f.center).norm() < f.radius_m + radius_m + margin + furniture_margin_m;
       } else {
         const Vec2 q = rotate(c - f.center, -f.angle_rad);
         const double dx = std::max(0.0, std::abs(q.x()) - f.size.x() / 2), dy = std::max(0.0, std::abs(q.y()) - f.size.y() / 2);
-        b = b || std::hypot(dx, dy) < radius_m + margin;
+        b = b || std::hypot(dx, dy) < radius_m + margin + furniture_margin_m;
       }
     }
     for (const auto& cut : cuts) {

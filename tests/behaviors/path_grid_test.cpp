@@ -79,3 +79,32 @@ TEST_CASE("path grid: no way through a door the map believes closed", "[path]") 
   const PathGrid grid(map, 0.25);
   CHECK(grid.path({4.1, 3.95}, {3.0, 7.8}).empty());
 }
+
+TEST_CASE("path grid: the way home round the desk keeps the furniture margin off its corner", "[path]") {
+  // From the office door to the Desk spot, round the desk's west end: the way's corners
+  // keep the furniture margin more off the desk (as the map has it) than the walls'.
+  const auto map = coffee_map();
+  const behaviors::MapObstacle* desk = nullptr;
+  for (const auto& f : map.furniture)
+    if (f.id == "desk") desk = &f;
+  REQUIRE(desk);
+  auto nearest = [&](const PathGrid& grid) {
+    const Vec2 from{3.0, 6.6}, to{4.1, 3.95};
+    const auto way = grid.path(from, to);
+    REQUIRE(way.size() >= 2);
+    double near = 1e9;
+    Vec2 at = from;
+    for (const auto& p : way) {
+      for (int s = 0; s <= 40; ++s) {
+        const Vec2 q = rotate(at + (p - at) * (s / 40.0) - desk->center, -desk->angle_rad);
+        near = std::min(near, std::hypot(std::max(0.0, std::abs(q.x()) - desk->size.x() / 2), std::max(0.0, std::abs(q.y()) - desk->size.y() / 2)));
+      }
+      at = p;
+    }
+    return near;
+  };
+  const double plain = nearest(PathGrid(map, 0.25)), wide = nearest(PathGrid(map, 0.25, 0.1, 0.2));
+  CHECK(plain >= 0.25);
+  CHECK(wide >= 0.25 + 0.2);
+  CHECK(wide > plain + 0.1);
+}

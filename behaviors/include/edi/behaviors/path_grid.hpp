@@ -13,7 +13,9 @@ namespace edi::behaviors {
 
 class PathGrid {
 public:
-  PathGrid(const PriorMap& map, double radius_m, double cell_m = 0.1);
+  /// Furniture is grown by `furniture_margin_m` more than walls: the map may have it off
+  /// (walls the robot follows and localizes on; a desk's corner it only passes).
+  PathGrid(const PriorMap& map, double radius_m, double cell_m = 0.1, double furniture_margin_m = 0.0);
 
   [[nodiscard]] bool free(const Vec2& p) const;
   /// The shortest way from `from` to `to` as corners (the last one is `to`), or nothing
