@@ -131,7 +131,15 @@ Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
 }
 
 void FuzzyMind::replan(double t) {
-  const Vec2 here = odometry_.pose().position();
+  Vec2 here = odometry_.pose().position();
+  // From the area the robot was last surely in, if the estimate has it just outside: pressed
+  // against a closed door, the estimate drifted half a metre on, into the room beyond as the
+  // map draws it, and the plan from there drove into the door.
+  for (const auto& n : topo_.nodes())
+    if (n.id == last_area_ && n.rect.distance(here) < 1.0) {
+      const Rect in{n.rect.x0 + 0.3, n.rect.y0 + 0.3, n.rect.x1 - 0.3, n.rect.y1 - 0.3};
+      if (in.x0 < in.x1 && in.y0 < in.y1) here = {std::clamp(here.x(), in.x0, in.x1), std::clamp(here.y(), in.y0, in.y1)};
+    }
   const bool delivering = setup_.task.kind == TaskSpec::Kind::fetch && phase_ == Phase::delivering;
   search_.reset();
   step_reached_ = 0;
@@ -451,6 +459,8 @@ Command FuzzyMind::step(const Perception& p) {
   descriptors_.anchor(percepts_, pose, known_);
   sectors_ = sectors(recent_, setup_.body.radius_m);
   update_task_phase(p);
+  for (const auto& n : topo_.nodes())
+    if (n.kind != PlaceKind::spot && predicate("in(" + n.id + ")") > 0.9) last_area_ = n.id;
 
   monitor(p.time_s);
 

@@ -145,6 +145,43 @@ TEST_CASE("mind: a leg planned from a doorway starts: its first step is in conte
   CHECK(reach > 0.9);
 }
 
+TEST_CASE("mind: a replan starts from the area the robot was last surely in, not one the estimate has drifted into", "[mind]") {
+  // The map's corridor C and room R overlap by 0.2 m (each a little off). The door D
+  // between them at x = 6 is believed shut; E, at x = 9.5, is open. The robot is in C and
+  // its estimate drifts up into the overlap (pressed against D): a replan from there must
+  // still go by E, not take the robot for in R already.
+  MindSetup s;
+  s.map.size = {12, 8};
+  s.map.places.push_back({"C", PlaceKind::corridor, {0, 0, 12, 2.5}, 0});
+  s.map.places.push_back({"R", PlaceKind::room, {4, 2.3, 12, 8}, 0});
+  s.map.places.push_back({"S", PlaceKind::spot, {6, 5, 7, 6}, 0});
+  MapDoor d;
+  d.id = "D", d.at = {6, 2.4}, d.wall_angle_rad = 0, d.state = DoorState::closed, d.connects = {"C", "R"};
+  s.map.doors.push_back(d);
+  d.id = "E", d.at = {9.5, 2.4}, d.state = DoorState::open;
+  s.map.doors.push_back(d);
+  s.task.kind = TaskSpec::Kind::go_to;
+  s.task.place = "S";
+  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
+  s.belief.pose = {6, 1.2, std::numbers::pi / 2};
+  FuzzyMind m(s);
+  REQUIRE(m.task_plan().legs.front().doors() == std::vector<std::string>{"E"});
+  double t = 0;
+  auto step = [&](double forward_m) {
+    Perception p;
+    p.time_s = (t += 0.1);
+    p.odometry.dx_m = forward_m;
+    m.step(p);
+  };
+  for (int k = 0; k < 10; ++k) step(0.0);
+  for (int k = 0; k < 100; ++k) step(0.0115);  // to y = 2.35: in both as the map has them
+  for (int k = 0; k < 650; ++k) step(0.0);      // no progress for 60 s: replan
+  std::string last;
+  for (const auto& e : m.view().events)
+    if (e.rfind("replan", 0) == 0) last = e;
+  CHECK(last == "replan via E");
+}
+
 TEST_CASE("mind: a plan naming an unknown behavior or place is a rule error with its line", "[mind]") {
   MindSetup s;
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});

@@ -107,6 +107,7 @@ private:
   TaskPlan task_plan_;
   double progress_best_m_ = 1e9;  ///< closest the robot has come to the current step's target
   std::optional<double> no_plan_since_s_;  ///< when the planner last found no way (then the robot waits)
+  std::string last_area_;  ///< the room or corridor the robot was last surely in (in() above 0.9)
   double progress_since_s_ = 0.0;
   struct Search {
     std::string door;
