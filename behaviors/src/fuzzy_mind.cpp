@@ -132,9 +132,10 @@ Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
 
 void FuzzyMind::replan(double t) {
   Vec2 here = odometry_.pose().position();
-  // From the area the robot was last surely in, if the estimate has it just outside: pressed
-  // against a closed door, the estimate drifted half a metre on, into the room beyond as the
-  // map draws it, and the plan from there drove into the door.
+  // From inside the area the robot was last surely in, when the estimate is near its edge
+  // or just past it: pressed against a closed door, the estimate drifted half a metre on,
+  // into the overlap of the map's corridor and the room beyond, and the plan from there
+  // had no door in it.
   for (const auto& n : topo_.nodes())
     if (n.id == last_area_ && n.rect.distance(here) < 1.0) {
       const Rect in{n.rect.x0 + 0.3, n.rect.y0 + 0.3, n.rect.x1 - 0.3, n.rect.y1 - 0.3};
@@ -300,6 +301,32 @@ std::optional<Vec2> FuzzyMind::into(const std::string& door, const std::string& 
   return p->rect.distance(md->at + 0.5 * n) <= p->rect.distance(md->at - 0.5 * n) ? n : Vec2(-n);
 }
 
+double FuzzyMind::inside(const std::string& id) const {
+  // How deep inside the place: the estimate drifts, so a place is entered for sure only
+  // some way past its edge (and a spot is "at" as soon as the robot is on it).
+  const Vec2 here = odometry_.pose().position();
+  const auto* p = descriptors_.place(id);
+  if (!p) {  // a door: at it
+    const auto c = descriptors_.door_center(id);
+    return c ? ramp_down((*c - here).norm(), 0.0, 0.5) : 0.0;
+  }
+  const double d = p->rect.distance(here);
+  if (p->kind == PlaceKind::spot) return ramp_down(d, 0.0, 0.5);
+  const double depth = d > 0 ? -d : std::min({here.x() - p->rect.x0, p->rect.x1 - here.x(), here.y() - p->rect.y0, p->rect.y1 - here.y()});
+  const auto through = FuzzySet::ramp_up(0.1, 0.6);  // the body clear of the doorway
+  double v = through(depth);
+  // In a doorway, the door as perceived says better than the drifting estimate how far
+  // through the robot is: past its line, on the place's side.
+  for (const auto& md : setup_.map.doors) {
+    if (std::find(md.connects.begin(), md.connects.end(), id) == md.connects.end()) continue;
+    const auto at = descriptors_.door_center(md.id);
+    const auto n = into(md.id, id);
+    if (!at || !n || (*at - here).norm() > 1.2) continue;
+    v = std::min(v, through(n->dot(here - *at)));
+  }
+  return v;
+}
+
 double FuzzyMind::predicate(const std::string& name) const {
   const auto [head, arg] = split_call(name);
   const Vec2 here = odometry_.pose().position();
@@ -314,28 +341,10 @@ double FuzzyMind::predicate(const std::string& name) const {
   // plan was in context (the robot stood wedged at the side door's jamb for ten minutes).
   if (head == "in" && planner_ && step_reached_ == 0)
     if (const Plan* leg = current_leg(); leg && leg->start == name) return 1.0;
+  if (head == "at" || head == "in") return inside(arg);
   double d = 1e9;
   if (const auto* p = descriptors_.place(arg)) d = p->rect.distance(here);
   else if (const auto c = descriptors_.door_center(arg)) d = (*c - here).norm();  // nowhere yet for a door not found
-  if (head == "at" || head == "in") {
-    // How deep inside the place: the estimate drifts, so a place is entered for sure only
-    // some way past its edge (and a spot is "at" as soon as the robot is on it).
-    const auto* p = descriptors_.place(arg);
-    if (!p || p->kind == PlaceKind::spot) return ramp_down(d, 0.0, 0.5);
-    const double depth = d > 0 ? -d : std::min({here.x() - p->rect.x0, p->rect.x1 - here.x(), here.y() - p->rect.y0, p->rect.y1 - here.y()});
-    const auto through = FuzzySet::ramp_up(0.1, 0.6);  // the body clear of the doorway
-    double v = through(depth);
-    // In a doorway, the door as perceived says better than the drifting estimate how far
-    // through the robot is: past its line, on the place's side.
-    for (const auto& md : setup_.map.doors) {
-      if (std::find(md.connects.begin(), md.connects.end(), arg) == md.connects.end()) continue;
-      const auto at = descriptors_.door_center(md.id);
-      const auto n = into(md.id, arg);
-      if (!at || !n || (*at - here).norm() > 1.2) continue;
-      v = std::min(v, through(n->dot(here - *at)));
-    }
-    return v;
-  }
   if (head == "near") return ramp_down(d, 1.0, 2.0);  // abreast of a door in a 2.4 m corridor is near it
   if (head == "reached") {
     for (const auto& b : behaviors_)
@@ -348,6 +357,8 @@ double FuzzyMind::predicate(const std::string& name) const {
 void FuzzyMind::update_task_phase(const Perception& p) {
   if (setup_.task.kind != TaskSpec::Kind::fetch) return;
   const double moved = std::hypot(p.odometry.dx_m, p.odometry.dy_m);
+  // On the spot and below 0.1 m/s is stopped enough to wait: braking on the bar spot facing
+  // the counter, KEEP-OFF (off while waiting) saw the counter and took the robot off the spot.
   still_cycles_ = (moved < 0.01 && std::abs(p.odometry.dtheta_rad) < 0.02) ? still_cycles_ + 1 : 0;
   const std::string& pickup = setup_.task.pickup;
   if (phase_ == Phase::fetching && predicate("reached(" + pickup + ")") > 0.5 && still_cycles_ >= 3) {
@@ -460,7 +471,7 @@ Command FuzzyMind::step(const Perception& p) {
   sectors_ = sectors(recent_, setup_.body.radius_m);
   update_task_phase(p);
   for (const auto& n : topo_.nodes())
-    if (n.kind != PlaceKind::spot && predicate("in(" + n.id + ")") > 0.9) last_area_ = n.id;
+    if (n.kind != PlaceKind::spot && inside(n.id) > 0.9) last_area_ = n.id;
 
   monitor(p.time_s);
 

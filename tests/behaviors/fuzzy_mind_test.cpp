@@ -18,6 +18,11 @@ engine::EpisodeResult run(const std::string& level, std::uint64_t seed, engine::
   opt.seed = seed;
   return engine::run_episode(engine::load_level(test::source_path("levels/" + level)).level, opt);
 }
+MapDoor door(const std::string& id, Vec2 at, double wall_angle_rad, DoorState state, std::vector<std::string> connects) {
+  MapDoor d;
+  d.id = id, d.at = at, d.wall_angle_rad = wall_angle_rad, d.state = state, d.connects = std::move(connects);
+  return d;
+}
 const engine::Check& check(const engine::EpisodeResult& r, const std::string& name) {
   for (const auto& c : r.checks)
     if (c.name == name) return c;
@@ -102,9 +107,7 @@ TEST_CASE("mind: with no way to the goal, the robot waits and then plans again",
   s.map.size = {10, 5};
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
   s.map.places.push_back({"B", PlaceKind::room, {5, 0, 10, 5}, 0});
-  MapDoor d;
-  d.id = "D", d.at = {5, 2.5}, d.wall_angle_rad = std::numbers::pi / 2, d.state = DoorState::closed, d.connects = {"A", "B"};
-  s.map.doors.push_back(d);
+  s.map.doors.push_back(door("D", {5, 2.5}, std::numbers::pi / 2, DoorState::closed, {"A", "B"}));
   s.task.kind = TaskSpec::Kind::go_to;
   s.task.place = "B";
   s.belief.pose = {2, 2, 0};
@@ -127,9 +130,7 @@ TEST_CASE("mind: a leg planned from a doorway starts: its first step is in conte
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
   s.map.places.push_back({"B", PlaceKind::room, {5, 0, 10, 5}, 0});
   s.map.places.push_back({"S", PlaceKind::spot, {8, 2, 9, 3}, 0});
-  MapDoor d;
-  d.id = "D", d.at = {5, 2.5}, d.wall_angle_rad = std::numbers::pi / 2, d.connects = {"A", "B"};
-  s.map.doors.push_back(d);
+  s.map.doors.push_back(door("D", {5, 2.5}, std::numbers::pi / 2, DoorState::open, {"A", "B"}));
   s.task.kind = TaskSpec::Kind::go_to;
   s.task.place = "S";
   s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
@@ -155,11 +156,8 @@ TEST_CASE("mind: a replan starts from the area the robot was last surely in, not
   s.map.places.push_back({"C", PlaceKind::corridor, {0, 0, 12, 2.5}, 0});
   s.map.places.push_back({"R", PlaceKind::room, {4, 2.3, 12, 8}, 0});
   s.map.places.push_back({"S", PlaceKind::spot, {6, 5, 7, 6}, 0});
-  MapDoor d;
-  d.id = "D", d.at = {6, 2.4}, d.wall_angle_rad = 0, d.state = DoorState::closed, d.connects = {"C", "R"};
-  s.map.doors.push_back(d);
-  d.id = "E", d.at = {9.5, 2.4}, d.state = DoorState::open;
-  s.map.doors.push_back(d);
+  s.map.doors.push_back(door("D", {6, 2.4}, 0, DoorState::closed, {"C", "R"}));
+  s.map.doors.push_back(door("E", {9.5, 2.4}, 0, DoorState::open, {"C", "R"}));
   s.task.kind = TaskSpec::Kind::go_to;
   s.task.place = "S";
   s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;

@@ -65,6 +65,9 @@ private:
   [[nodiscard]] Command velocity_layer(double speed, double turn);
   std::unique_ptr<FuzzyBehavior> make_behavior(const std::string& name, int line);
   [[nodiscard]] double predicate(const std::string& name) const;
+  /// in(X) or at(X) as the estimate and the doors perceived have it (predicate may take a
+  /// leg's start area as given).
+  [[nodiscard]] double inside(const std::string& id) const;
   [[nodiscard]] Vec2 place_point(const std::string& id, int line) const;
   void update_task_phase(const Perception& p);
   /// Parses a plan's text, builds the behaviors it names that do not exist yet, and blends
