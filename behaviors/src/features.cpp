@@ -78,7 +78,7 @@ class HoughVote {
       // divide, so each echo falls in the cell it would by division.
       const double c = table.cs[t], sn = table.sn[t], m = def.max_range_m;
       for (std::size_t k = 0; k < n_; ++k) at[k] = (xs[k] * c + ys[k] * sn + m) * kPerRhoBin;
-      int* cells = &cell_[static_cast<std::size_t>(t) * n_];
+      int* cells = cell_.data() + static_cast<std::size_t>(t) * n_;
       for (std::size_t k = 0; k < n_; ++k) {
         double x = at[k];
         if (!(x >= 0 && x < rho_bins_)) {
@@ -116,7 +116,7 @@ class HoughVote {
     for (int t = 0; t < kThetaBins; ++t) {
       if (row_most[t] != most) continue;
       const Count* row = &count_[static_cast<std::size_t>(t) * bins];
-      const int* cells = &cell_[static_cast<std::size_t>(t) * n_];
+      const int* cells = cell_.data() + static_cast<std::size_t>(t) * n_;
       for (int r = 0; r < rho_bins_; ++r) {
         if (row[r] != most) continue;
         std::size_t last = n_ - 1;
@@ -293,9 +293,10 @@ Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def,
       if ((w->b - w->a).norm() >= def.min_length_m) out.walls.push_back(std::move(*w));
     }
   };
-  if (pts.size() <= static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()))
+  // (No echoes on the trail yet, in the first cycles: no walls, and no vote.)
+  if (!pts.empty() && pts.size() <= static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()))
     fit_walls(HoughVote<std::int16_t>(pts, def));
-  else
+  else if (!pts.empty())
     fit_walls(HoughVote<int>(pts, def));
 
   // Corridor: the best-supported pair of parallel walls on either side of the robot.

@@ -37,6 +37,13 @@ TEST_CASE("features: two parallel walls around the robot are a corridor", "[feat
   CHECK(p.corridor->offset_m == Approx(-0.2 * c).margin(0.03));  // the centerline is on the right
 }
 
+TEST_CASE("features: no echoes yet, no features (and no vote over an empty set: make test-asan)", "[features]") {
+  const Percepts p = extract_features(std::deque<Vec2>{});
+  CHECK(p.walls.empty());
+  CHECK_FALSE(p.corridor);
+  CHECK(p.doors.empty());
+}
+
 TEST_CASE("features: one wall is not a corridor, nor are walls on the same side", "[features]") {
   std::deque<Vec2> one;
   wall(one, 1.0, 0, -2, 2);
