@@ -23,6 +23,11 @@ MapDoor door(const std::string& id, Vec2 at, double wall_angle_rad, DoorState st
   d.id = id, d.at = at, d.wall_angle_rad = wall_angle_rad, d.state = state, d.connects = std::move(connects);
   return d;
 }
+// A start known to a centimetre, but not `exact` (which would re-centre a spot it is on).
+void start_at(MindSetup& s, const Pose2& pose) {
+  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
+  s.belief.pose = pose;
+}
 const engine::Check& check(const engine::EpisodeResult& r, const std::string& name) {
   for (const auto& c : r.checks)
     if (c.name == name) return c;
@@ -73,8 +78,7 @@ TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and no
   s.map.places.push_back({"Desk", PlaceKind::spot, {1, 1, 2, 2}, 0});
   s.task.kind = TaskSpec::Kind::fetch;
   s.task.pickup = "Bar", s.task.deliver = "Desk", s.task.handoff_s = 5;
-  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
-  s.belief.pose = {4.4, 4.5, 0};  // on the Bar, short of its centre coming from the west
+  start_at(s, {4.4, 4.5, 0});  // on the Bar, short of its centre coming from the west
   auto wait = [&](FuzzyMind& m, std::optional<bool> full, double seconds) {
     for (int k = 0; k < static_cast<int>(seconds * 10); ++k) {
       Perception p;
@@ -133,8 +137,7 @@ TEST_CASE("mind: a leg planned from a doorway starts: its first step is in conte
   s.map.doors.push_back(door("D", {5, 2.5}, std::numbers::pi / 2, DoorState::open, {"A", "B"}));
   s.task.kind = TaskSpec::Kind::go_to;
   s.task.place = "S";
-  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
-  s.belief.pose = {5.05, 2.5, 0};  // on the door's line, just inside B
+  start_at(s, {5.05, 2.5, 0});  // on the door's line, just inside B
   FuzzyMind m(s);
   REQUIRE_THAT(m.plan_text(), Catch::Contains("(in(B) AND NOT reached(S)) THEN REACH(S)"));
   Perception p;
@@ -160,8 +163,7 @@ TEST_CASE("mind: a replan starts from the area the robot was last surely in, not
   s.map.doors.push_back(door("E", {9.5, 2.4}, 0, DoorState::open, {"C", "R"}));
   s.task.kind = TaskSpec::Kind::go_to;
   s.task.place = "S";
-  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
-  s.belief.pose = {6, 1.2, std::numbers::pi / 2};
+  start_at(s, {6, 1.2, std::numbers::pi / 2});
   FuzzyMind m(s);
   REQUIRE(m.task_plan().legs.front().doors() == std::vector<std::string>{"E"});
   double t = 0;
