@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace edi::engine {
 namespace {
@@ -25,6 +26,17 @@ private:
   const b2Body* self_;
 };
 
+// The echo of a ray that met a surface with `normal` at `fraction` of its length.
+RayEcho echo_of(const Vec2& dir, double range_m, double specular_rad, float fraction, const b2Vec2& normal) {
+  RayEcho r;
+  r.hit = true;
+  r.range_m = fraction * range_m;
+  const double cos_inc = std::clamp(-(dir.x() * normal.x + dir.y() * normal.y), -1.0, 1.0);
+  r.incidence_rad = std::acos(cos_inc);
+  r.echo = r.incidence_rad <= specular_rad;
+  return r;
+}
+
 }  // namespace
 
 RayEcho cast_sonar_ray(const b2World& physics, const Vec2& origin, double angle_rad, double range_m,
@@ -34,15 +46,59 @@ RayEcho cast_sonar_ray(const b2World& physics, const Vec2& origin, double angle_
   NearestHit cb(self);
   physics.RayCast(&cb, {static_cast<float>(origin.x()), static_cast<float>(origin.y())},
                   {static_cast<float>(end.x()), static_cast<float>(end.y())});
-  RayEcho r;
-  if (!cb.hit) return r;
-  r.hit = true;
-  r.range_m = cb.fraction * range_m;
-  const double cos_inc = std::clamp(-(dir.x() * cb.normal.x + dir.y() * cb.normal.y), -1.0, 1.0);
-  r.incidence_rad = std::acos(cos_inc);
-  r.echo = r.incidence_rad <= specular_rad;
-  return r;
+  if (!cb.hit) return {};
+  return echo_of(dir, range_m, specular_rad, cb.fraction, cb.normal);
 }
+
+namespace {
+
+// The fixtures whose boxes overlap a query box, in the order the broad phase gives them
+// (deterministic), each once; the robot itself and sensors (zones) left out.
+class Candidates final : public b2QueryCallback {
+ public:
+  explicit Candidates(const b2Body* self) : self_(self) {}
+  bool ReportFixture(b2Fixture* fixture) override {
+    if (fixture->GetBody() != self_ && !fixture->IsSensor() && std::find(found.begin(), found.end(), fixture) == found.end()) found.push_back(fixture);
+    return true;
+  }
+  std::vector<b2Fixture*> found;
+  std::vector<b2Vec2> ends;  // (the rays' ends, kept for the next cone)
+
+ private:
+  const b2Body* self_;
+};
+
+// The rays of one cone, from `origin` at `angles`: the box round them is asked of the broad
+// phase once, and each ray is cast against what is in it, as b2World::RayCast would cast it
+// against what its tree walk meets: each shape with the ray clipped at the nearest hit so
+// far. Every shape a ray can meet overlaps the box, so the nearest hit is the one
+// b2World::RayCast finds (two shapes hit at the very same fraction may give the other's
+// normal).
+void cast_cone(const b2World& physics, const Vec2& origin, const double* angles, int n, double range_m, double specular_rad, RayEcho* out,
+               Candidates& near) {
+  const b2Vec2 p1{static_cast<float>(origin.x()), static_cast<float>(origin.y())};
+  std::vector<b2Vec2>& ends = near.ends;
+  ends.resize(static_cast<std::size_t>(n));
+  b2AABB box{p1, p1};
+  for (int k = 0; k < n; ++k) {
+    const Vec2 end = origin + range_m * Vec2(std::cos(angles[k]), std::sin(angles[k]));
+    ends[k] = {static_cast<float>(end.x()), static_cast<float>(end.y())};
+    box.lowerBound = b2Min(box.lowerBound, ends[k]), box.upperBound = b2Max(box.upperBound, ends[k]);
+  }
+  near.found.clear();
+  physics.QueryAABB(&near, box);
+  for (int k = 0; k < n; ++k) {
+    b2RayCastInput input{p1, ends[k], 1.0f};
+    bool hit = false;
+    b2Vec2 normal{0, 0};
+    for (b2Fixture* f : near.found)
+      for (int child = 0; child < f->GetShape()->GetChildCount(); ++child)
+        if (b2RayCastOutput o; f->RayCast(&o, input, child)) hit = true, input.maxFraction = o.fraction, normal = o.normal;
+    out[k] = hit ? echo_of({std::cos(angles[k]), std::sin(angles[k])}, range_m, specular_rad, input.maxFraction, normal) : RayEcho{};
+  }
+}
+
+}  // namespace
 
 std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m) {
   const SonarDef& def = sonar.def;
@@ -50,16 +106,17 @@ std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar,
   std::vector<behaviors::SonarReading> out;
   out.reserve(def.transducers.size());
   const int n = sonar.rays_per_cone;
+  std::vector<double> angles(static_cast<std::size_t>(n));
+  std::vector<RayEcho> echoes(static_cast<std::size_t>(n));
+  Candidates near(robot_body);
   for (const auto& t : def.transducers) {
     const Vec2 mount_local = radius_m * Vec2(std::cos(t.mount_rad), std::sin(t.mount_rad));
     const Vec2 origin = pose.position() + rotate(mount_local, pose.theta_rad);
     double nearest = INFINITY;
-    for (int k = 0; k < n; ++k) {
-      const double off = def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
-      const RayEcho e = cast_sonar_ray(w.physics(), origin, pose.theta_rad + t.beam_rad + off, def.range_m,
-                                       def.specular_rad, robot_body);
-      if (e.echo) nearest = std::min(nearest, e.range_m);
-    }
+    for (int k = 0; k < n; ++k) angles[k] = pose.theta_rad + t.beam_rad + def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
+    cast_cone(w.physics(), origin, angles.data(), n, def.range_m, def.specular_rad, echoes.data(), near);
+    for (int k = 0; k < n; ++k)
+      if (echoes[k].echo) nearest = std::min(nearest, echoes[k].range_m);
     behaviors::SonarReading r;
     r.mount_x_m = mount_local.x();
     r.mount_y_m = mount_local.y();

@@ -1,10 +1,13 @@
 // The sonar model against known geometry. Readings are noise-free unless stated.
 #include "edi/engine/sonar.hpp"
+#include "edi/engine/level_loader.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace edi;
 using namespace edi::engine;
@@ -130,4 +133,41 @@ TEST_CASE("sonar: the ring fires at rate_hz after the bodies have moved", "[sona
   CHECK(s.latest.size() == 16);
   CHECK(s.latest.front().time_s == Approx(1.0).margin(1e-9));
   CHECK(s.pending.front().time_s == Approx(1.0 / 60).margin(1e-9));
+}
+
+TEST_CASE("sonar: each cone's rays, cast against what the box round the cone holds, read what b2World::RayCast reads", "[sonar]") {
+  // The coffee run (walls, doors, furniture, people, carts), the robot put at 400 poses
+  // over the floor: every transducer reads the nearest echo of its rays as casting each ray
+  // through the broad phase alone gives it.
+  Level L = load_level(test::source_path("levels/coffee_run.json")).level;
+  L.robot.sonar.noise_m = L.robot.sonar.noise_rel = 0;
+  World w(L, {1, false});
+  for (int i = 0; i < 120; ++i) w.step();  // (people and carts under way)
+  auto& sonar = w.sonars.get(w.robot());
+  b2Body* body = w.bodies.get(w.robot()).body;
+  const SonarDef& def = sonar.def;
+  const int n = sonar.rays_per_cone;
+  std::mt19937 poses(7);
+  const auto unit = [&] { return static_cast<double>(poses()) / static_cast<double>(std::mt19937::max()); };
+  int echoes = 0;
+  for (int k = 0; k < 400; ++k) {
+    body->SetTransform(b2Vec2(static_cast<float>(30 * unit()), static_cast<float>(16 * unit())), static_cast<float>(6.283 * unit()));
+    const auto got = fire_sonar_ring(w, sonar, body, L.robot.radius_m);
+    const double x = body->GetPosition().x, y = body->GetPosition().y, th = body->GetAngle();
+    for (std::size_t t = 0; t < def.transducers.size(); ++t) {
+      const auto& tr = def.transducers[t];
+      const Vec2 origin = Vec2(x, y) + rotate(L.robot.radius_m * Vec2(std::cos(tr.mount_rad), std::sin(tr.mount_rad)), th);
+      double nearest = INFINITY;
+      for (int r = 0; r < n; ++r) {
+        const double angle = th + tr.beam_rad + def.cone_rad * (static_cast<double>(r) / (n - 1) - 0.5);
+        const RayEcho e = cast_sonar_ray(w.physics(), origin, angle, def.range_m, def.specular_rad, body);
+        if (e.echo) nearest = std::min(nearest, e.range_m);
+      }
+      const double want = std::isfinite(nearest) ? std::clamp(nearest, def.min_range_m, std::nextafter(def.range_m, 0.0)) : def.range_m;
+      CAPTURE(k, t);
+      REQUIRE(got[t].range_m == want);
+      echoes += got[t].has_echo();
+    }
+  }
+  CHECK(echoes > 400 * 8);  // (most transducers see something, indoors)
 }
