@@ -70,16 +70,23 @@ namespace {
 
 // Occupied cells of the occupancy grid within `reach_m` of the robot, each with a neighbour
 // (a cell alone is a stray echo: a person, a cart or a jamb fills a few), calling
-// `f(point)` for each.
+// `f(point)` for each. Only cells about the corners `region` are looked at: the caller's
+// `f` takes nothing outside them (a cell's margin is kept for rounding).
 template <class F>
-void occupied_cells(const OccupancyGrid& grid, const Vec2& around, double reach_m, F f) {
+void occupied_cells(const OccupancyGrid& grid, const Vec2& around, double reach_m, std::initializer_list<Vec2> region, F f) {
   const auto& g = grid.def();
   const Vec2 o = grid.origin();
   const auto at = [&](int i, int j) { return grid.cells()[static_cast<std::size_t>(j) * g.cells + i]; };
   const int reach = static_cast<int>(std::ceil(reach_m / g.cell_m));
-  const int ci = static_cast<int>(std::floor((around.x() - o.x()) / g.cell_m)), cj = static_cast<int>(std::floor((around.y() - o.y()) / g.cell_m));
-  for (int j = std::max(0, cj - reach); j <= std::min(g.cells - 1, cj + reach); ++j)
-    for (int i = std::max(0, ci - reach); i <= std::min(g.cells - 1, ci + reach); ++i) {
+  const auto cell_of = [&](double x, double from) { return static_cast<int>(std::floor((x - from) / g.cell_m)); };
+  const int ci = cell_of(around.x(), o.x()), cj = cell_of(around.y(), o.y());
+  int i0 = std::max(0, ci - reach), i1 = std::min(g.cells - 1, ci + reach), j0 = std::max(0, cj - reach), j1 = std::min(g.cells - 1, cj + reach);
+  Vec2 lo = *region.begin(), hi = lo;
+  for (const Vec2& c : region) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  i0 = std::max(i0, cell_of(lo.x(), o.x()) - 1), i1 = std::min(i1, cell_of(hi.x(), o.x()) + 1);
+  j0 = std::max(j0, cell_of(lo.y(), o.y()) - 1), j1 = std::min(j1, cell_of(hi.y(), o.y()) + 1);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
       if (at(i, j) < 0.5f) continue;
       int neighbours = 0;
       for (int dj = -1; dj <= 1; ++dj)
@@ -137,9 +144,14 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   if (std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad)) > deg_to_rad(50)) return lane_ = 0.0;
   std::vector<std::pair<double, double>> blocked;
   const double robot_l = n.dot(in.pose.position() - c.point);
-  occupied_cells(*in.grid, in.pose.position(), 4.0, [&](const Vec2& p) {
+  // (Ahead, and alongside: from 0.8 m behind to 3.5 m ahead, and `side` off the centerline.)
+  const double side = half - 0.45;
+  const Vec2 foot = in.pose.position() - (robot_l * n);  // the robot's foot on the centerline
+  if (side >= 0)
+    occupied_cells(*in.grid, in.pose.position(), 4.0,
+                 {foot - 0.8 * dir - side * n, foot - 0.8 * dir + side * n, foot + 3.5 * dir - side * n, foot + 3.5 * dir + side * n}, [&](const Vec2& p) {
     const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
-    if (s < -0.8 || s > 3.5 || std::abs(l) > half - 0.45) return;  // ahead, and alongside
+    if (s < -0.8 || s > 3.5 || std::abs(l) > side) return;
     // The map explains it: a wall, a jamb, within what a cone this far away may put an
     // echo off its surface (a quarter of the range).
     if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) return;
@@ -198,7 +210,9 @@ void Cross::update(const BehaviorInputs& in) {
     std::vector<std::pair<double, double>> jambs;
     const double grow = in.radius_m + 0.02;
     bool left = false, right = false;
-    occupied_cells(*in.grid, in.pose.position(), 2.5, [&](const Vec2& p) {
+    occupied_cells(*in.grid, in.pose.position(), 2.5,
+                   {d->center - 0.25 * n - 1.2 * u, d->center - 0.25 * n + 1.2 * u, d->center + 0.25 * n - 1.2 * u, d->center + 0.25 * n + 1.2 * u},
+                   [&](const Vec2& p) {
       const double depth = n.dot(p - d->center), t = u.dot(p - d->center);
       if (std::abs(depth) > 0.25 || std::abs(t) > 1.2) return;
       jambs.emplace_back(t - grow, t + grow);
