@@ -7,12 +7,13 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace edi::behaviors {
 namespace {
 
-constexpr int kThetaBins = 90;   // 2 deg
-constexpr double kRhoBin = 0.05;
+constexpr int kThetaBins = WallVote::kThetaBins;
+constexpr double kRhoBin = WallVote::kRhoBin;
 constexpr double kPerRhoBin = 1.0 / kRhoBin;
 
 // The normal of a line with direction `angle`.
@@ -24,16 +25,24 @@ Vec2 normal_of(double angle) { return {-std::sin(angle), std::cos(angle)}; }
 // inside the cone; the echo sits on the axis at r, at D cos(a) / cos(a - h) from the line's
 // foot. Put back: moved along the normal by what the cone took off.
 struct Cone {
-  double half, cos_half;
-  explicit Cone(double full_rad) : half(full_rad / 2), cos_half(std::cos(full_rad / 2)) {}
+  double cos_half, sin_half;
+  explicit Cone(double full_rad) : cos_half(std::cos(full_rad / 2)), sin_half(std::sin(full_rad / 2)) {}
 };
-Vec2 on_wall(const Vec2& p, const Vec2& origin, const Vec2& n, const Cone& cone) {
-  const Vec2 ray = p - origin;
-  const double r = ray.norm();
+// The beams behind the echoes: from each transducer to its echo, and its length.
+struct Rays {
+  std::vector<Vec2> ray;
+  std::vector<double> r;
+  Rays(const std::vector<Vec2>& pts, const std::vector<Vec2>& from) {
+    ray.reserve(pts.size()), r.reserve(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k) ray.push_back(pts[k] - from[k]), r.push_back(ray.back().norm());
+  }
+};
+Vec2 on_wall(const Vec2& p, const Vec2& ray, double r, const Vec2& n, const Cone& cone) {
   if (r < 1e-6) return p;
   const double along_n = ray.dot(n), c = std::min(1.0, std::abs(along_n) / r);
-  // With the normal well inside the cone, acos(c) < half and D is r: no need to ask.
-  const double depth = c > cone.cos_half + 1e-12 ? r : r * std::cos(std::max(0.0, std::acos(c) - cone.half));  // D
+  // With the normal inside the cone (acos(c) <= h), D is r; else D = r cos(acos(c) - h),
+  // which is r (c cos h + sqrt(1 - c^2) sin h).
+  const double depth = c >= cone.cos_half ? r : r * (c * cone.cos_half + std::sqrt(1.0 - c * c) * cone.sin_half);  // D
   return p + (along_n >= 0 ? 1.0 : -1.0) * (depth - std::abs(along_n)) * n;
 }
 
@@ -47,101 +56,82 @@ struct ThetaTable {
     }
   }
 };
+const ThetaTable& theta_table() {
+  static const ThetaTable table;
+  return table;
+}
 
-// The Hough vote over the echoes not yet used: the (theta, rho) cell with the most votes,
-// ties going to the cell that reached that count first, voting echo by echo and, for each
-// echo, angle by angle. Each echo's cells are found once, and the votes counted once; the
-// echoes a wall takes are then taken out of the counts. A cell reached its count with the
-// vote of the last echo in it, so among the fullest cells the earliest (last echo, angle)
-// is the one a vote in echo order would have found first.
+// One round of the fit over a vote: the cell with the most votes among the echoes not yet
+// used by a wall, ties going to the cell that reached that count first, voting echo by echo
+// and, for each echo, angle by angle. The echoes a wall takes are taken out of a copy of
+// the counts. A cell reached its count with the vote of the last echo in it, so among the
+// fullest cells the earliest (last echo, angle) is the one a vote in echo order would have
+// found first.
 struct Vote {
   int count = 0, theta = 0, rho = 0;
 };
-// Counts are 16 bits wide for up to 32,767 echoes (the mind keeps 300): the scans for the
-// fullest cell then take eight at a time.
-template <typename Count>
-class HoughVote {
+class Round {
  public:
-  HoughVote(const std::vector<Vec2>& pts, const FeatureDef& def)
-      : n_(pts.size()), rho_bins_(static_cast<int>(2 * def.max_range_m / kRhoBin) + 2),
-        cell_(static_cast<std::size_t>(kThetaBins) * n_), count_(static_cast<std::size_t>(kThetaBins * rho_bins_)), out_(n_, 0) {
-    static const ThetaTable table;
-    std::vector<double> xs(n_), ys(n_), at(n_);
-    for (std::size_t k = 0; k < n_; ++k) xs[k] = pts[k].x(), ys[k] = pts[k].y();
-    // Four partial counts, echo k in count k % 4: successive echoes of one wall fall in
-    // one cell, and a single count would wait on its own last increment.
-    std::vector<Count> part(4 * static_cast<std::size_t>(rho_bins_));
-    const auto bins = static_cast<std::size_t>(rho_bins_);
-    for (int t = 0; t < kThetaBins; ++t) {
-      // floor((rho + max_range) / kRhoBin) is the cell. The product by the reciprocal is
-      // within a few ulps of the quotient: only that close to a cell's edge does it
-      // divide, so each echo falls in the cell it would by division.
-      const double c = table.cs[t], sn = table.sn[t], m = def.max_range_m;
-      for (std::size_t k = 0; k < n_; ++k) at[k] = (xs[k] * c + ys[k] * sn + m) * kPerRhoBin;
-      int* cells = cell_.data() + static_cast<std::size_t>(t) * n_;
-      for (std::size_t k = 0; k < n_; ++k) {
-        double x = at[k];
-        if (!(x >= 0 && x < rho_bins_)) {
-          cells[k] = -1;
-          continue;
-        }
-        const double frac = x - static_cast<int>(x), edge = 1e-9 * (1.0 + x);
-        if (frac < edge || frac > 1.0 - edge) x = (xs[k] * c + ys[k] * sn + m) / kRhoBin;
-        cells[k] = x >= 0 && x < rho_bins_ ? static_cast<int>(x) : -1;
-      }
-      std::fill(part.begin(), part.end(), 0);
-      for (std::size_t k = 0; k < n_; ++k)
-        if (cells[k] >= 0) ++part[(k % 4) * bins + static_cast<std::size_t>(cells[k])];
-      Count* row = &count_[static_cast<std::size_t>(t) * bins];
-      for (std::size_t r = 0; r < bins; ++r) row[r] = static_cast<Count>(part[r] + part[bins + r] + part[2 * bins + r] + part[3 * bins + r]);
-    }
-  }
+  // `echoes`: the voting echoes, in the order of the points fitted.
+  Round(const WallVote& vote, std::vector<const WallVote::Echo*> echoes)
+      : vote_(vote), echoes_(std::move(echoes)), count_(vote.counts()), out_(echoes_.size(), 0) {}
 
-  // The winning cell among the echoes not `used`.
   Vote best(const std::vector<char>& used) {
-    for (std::size_t k = 0; k < n_; ++k)
+    const std::size_t n = echoes_.size();
+    // The echoes newly used come out of the counts, or, when fewer are left in, the counts
+    // are voted again from those (the same counts; clearing them costs about the votes of
+    // kClearAsEchoes echoes).
+    constexpr std::size_t kClearAsEchoes = 16;
+    std::size_t leaving = 0, staying = 0;
+    for (std::size_t k = 0; k < n; ++k) leaving += used[k] && !out_[k], staying += !used[k];
+    if (leaving > staying + kClearAsEchoes) {
+      std::fill(count_.begin(), count_.end(), 0);
+      for (std::size_t k = 0; k < n; ++k)
+        if (used[k]) out_[k] = 1;
+        else
+          for (const std::int32_t c : echoes_[k]->cell) ++count_[static_cast<std::size_t>(c)];
+    }
+    for (std::size_t k = 0; k < n; ++k)
       if (used[k] && !out_[k]) take_out(k);
-    const auto bins = static_cast<std::size_t>(rho_bins_);
-    Count most = 0;
-    Count row_most[kThetaBins];
+    const auto bins = static_cast<std::size_t>(vote_.rho_bins());
+    std::int16_t most = 0;
+    std::int16_t row_most[kThetaBins];
     for (int t = 0; t < kThetaBins; ++t) {
-      const Count* row = &count_[static_cast<std::size_t>(t) * bins];
-      Count m = 0;
+      const std::int16_t* row = &count_[static_cast<std::size_t>(t) * bins];
+      std::int16_t m = 0;
       for (std::size_t r = 0; r < bins; ++r) m = std::max(m, row[r]);
       row_most[t] = m, most = std::max(most, m);
     }
     Vote win;
     if (most == 0) return win;
-    std::size_t win_last = n_;
+    std::size_t win_last = n;
     for (int t = 0; t < kThetaBins; ++t) {
       if (row_most[t] != most) continue;
-      const Count* row = &count_[static_cast<std::size_t>(t) * bins];
-      const int* cells = cell_.data() + static_cast<std::size_t>(t) * n_;
-      for (int r = 0; r < rho_bins_; ++r) {
+      const std::int16_t* row = &count_[static_cast<std::size_t>(t) * bins];
+      for (std::size_t r = 0; r < bins; ++r) {
         if (row[r] != most) continue;
-        std::size_t last = n_ - 1;
-        while (out_[last] || cells[last] != r) --last;
+        std::size_t last = n - 1;
+        const auto at = static_cast<std::int32_t>(static_cast<std::size_t>(t) * bins + r);
+        while (out_[last] || echoes_[last]->cell[static_cast<std::size_t>(t)] != at) --last;
         // One angle's cells never share their last echo; a later angle loses a tie.
-        if (last < win_last) win = {static_cast<int>(most), t, r}, win_last = last;
+        if (last < win_last) win = {static_cast<int>(most), t, static_cast<int>(r)}, win_last = last;
       }
     }
     return win;
   }
 
+  std::pair<double, double> line(const Vote& v) const { return vote_.line(v.theta, v.rho); }
+
  private:
   void take_out(std::size_t k) {
     out_[k] = 1;
-    for (int t = 0; t < kThetaBins; ++t) {
-      const int r = cell_[static_cast<std::size_t>(t) * n_ + k];
-      if (r >= 0) --count_[static_cast<std::size_t>(t * rho_bins_ + r)];
-    }
+    for (const std::int32_t c : echoes_[k]->cell) --count_[static_cast<std::size_t>(c)];
   }
 
-  std::size_t n_;
-  int rho_bins_;
-  std::vector<int> cell_;   // [theta][echo]: the rho cell, -1 off the grid
-  std::vector<Count> count_;  // [theta][rho]: votes of the echoes still in
-  std::vector<char> out_;   // echoes taken out of count_
+  const WallVote& vote_;
+  std::vector<const WallVote::Echo*> echoes_;
+  std::vector<std::int16_t> count_;  // votes of the echoes still in
+  std::vector<char> out_;            // echoes taken out of count_
 };
 
 // Whether an echo `off` from a line (along its normal) can come within `tol` of it once
@@ -149,41 +139,50 @@ class HoughVote {
 // spares on_wall for the echoes of other walls. The margin covers rounding.
 bool may_be_on(double off, double shift, double tol) { return std::abs(off) < tol + shift + 1e-9; }
 
-template <typename Count>
-std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::vector<Vec2>* origins, std::vector<char>& used, HoughVote<Count>& hough,
+std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* origins, std::vector<char>& used, Round& round,
                                      const FeatureDef& def) {
-  const Vote vote = hough.best(used);
-  const int best = vote.count, best_t = vote.theta, best_r = vote.rho;
-  if (best < def.min_support / 2) return std::nullopt;
+  const Vote vote = round.best(used);
+  if (vote.count < def.min_support / 2) return std::nullopt;
   // Refine: total least squares on the points near the voted line, twice; with the
   // transducers' places known, then on the echoes put back where the cones saw them, each
   // pass putting them back to a better line, until the line stands still.
-  double normal = best_t * std::numbers::pi / kThetaBins;
-  double rho = (best_r + 0.5) * kRhoBin - def.max_range_m;
+  auto [normal, rho] = round.line(vote);
   std::vector<Vec2> in;
   std::vector<std::size_t> which;
   const double cos_askew = std::cos(def.max_incidence_rad);
   const Cone cone(def.cone_rad);
   // The echoes on the line, between `lo` and `hi` along it, and the line refitted to them.
+  // (The echoes not yet used, once: only they are looked at.)
+  std::vector<std::uint32_t> unused;
+  unused.reserve(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    if (!used[k]) unused.push_back(static_cast<std::uint32_t>(k));
+  in.reserve(unused.size()), which.reserve(unused.size());
   const auto refine = [&](double lo, double hi) {
+    const bool window = std::isfinite(lo) || std::isfinite(hi);
     for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
       const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
       const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
       in.clear(), which.clear();
-      for (std::size_t k = 0; k < pts.size(); ++k) {
-        if (used[k]) continue;
-        const double t = pts[k].dot(dd);
-        if (t < lo || t > hi) continue;
-        Vec2 q = pts[k];
-        if (pass >= 2) {
-          // An echo from a beam far askew of the line says little of it: not fitted.
-          const Vec2 ray = pts[k] - (*origins)[k];
-          const double along_n = std::abs(ray.dot(nn)), r = ray.norm();
-          if (along_n < cos_askew * r) continue;
-          // Putting an echo back moves it along the normal by at most r - |ray . n|.
-          if (!may_be_on(pts[k].dot(nn) - rho, r - along_n, tol)) continue;
-          q = on_wall(pts[k], (*origins)[k], nn, cone);
+      for (const std::uint32_t k : unused) {
+        const Vec2& p = pts[k];
+        if (window)
+          if (const double t = p.dot(dd); t < lo || t > hi) continue;
+        const double off = p.dot(nn) - rho;
+        if (pass < 2) {
+          if (std::abs(off) < tol) in.push_back(p), which.push_back(k);
+          continue;
         }
+        // Putting an echo back moves it along the normal by at most r - |ray . n|, so at
+        // most r: an echo farther off cannot be on the line (may_be_on, below, would say).
+        const double r = origins->r[k];
+        if (std::abs(off) >= tol + r + 1e-9) continue;
+        // An echo from a beam far askew of the line says little of it: not fitted.
+        const Vec2& ray = origins->ray[k];
+        const double along_n = std::abs(ray.dot(nn));
+        if (along_n < cos_askew * r) continue;
+        if (!may_be_on(off, r - along_n, tol)) continue;
+        const Vec2 q = on_wall(p, ray, r, nn, cone);
         if (std::abs(q.dot(nn) - rho) < tol) in.push_back(q), which.push_back(k);
       }
       if (static_cast<int>(in.size()) < def.min_support) return false;
@@ -197,8 +196,8 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
       // (Of the two normals, the one nearer the last: the window along the line keeps its
       // sense.)
       if (n.dot(nn) < 0) n = -n;
-      const double turned = std::abs(std::remainder(std::atan2(n.y(), n.x()) - normal, std::numbers::pi));
-      normal = std::atan2(n.y(), n.x());
+      const double now = std::atan2(n.y(), n.x()), turned = std::abs(std::remainder(now - normal, std::numbers::pi));
+      normal = now;
       rho = mean.dot(n);
       if (pass >= 3 && turned < 1e-3) break;
     }
@@ -240,9 +239,9 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const std::ve
     for (std::size_t k = 0; k < pts.size(); ++k) {
       if (used[k]) continue;
       if (const double t = pts[k].dot(dd); t < lo || t > hi) continue;
-      const Vec2 ray = pts[k] - (*origins)[k];
-      if (!may_be_on(pts[k].dot(nn) - rho, ray.norm() - std::abs(ray.dot(nn)), def.inlier_m)) continue;
-      if (std::abs(on_wall(pts[k], (*origins)[k], nn, cone).dot(nn) - rho) < def.inlier_m) used[k] = 1;
+      const Vec2& ray = origins->ray[k];
+      if (!may_be_on(pts[k].dot(nn) - rho, origins->r[k] - std::abs(ray.dot(nn)), def.inlier_m)) continue;
+      if (std::abs(on_wall(pts[k], ray, origins->r[k], nn, cone).dot(nn) - rho) < def.inlier_m) used[k] = 1;
     }
   }
   WallPercept w;
@@ -274,30 +273,26 @@ bool seen_through(const std::deque<Segment>& beams, const Vec2& dir, const Vec2&
   return false;
 }
 
-}  // namespace
-
-Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def, const std::deque<Segment>* beams,
-                          const std::deque<Vec2>* origins) {
+// The fit over `pts` (the echoes within range, oldest first: the vote's echoes that are in,
+// in order), given their transducers' places `from` (or none) and the beams (or none).
+Percepts fit(const std::vector<Vec2>& pts, const std::vector<Vec2>* from, const std::deque<Segment>* beams, const WallVote& vote) {
+  const FeatureDef& def = vote.def();
   Percepts out;
-  std::vector<Vec2> pts, from;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (points[k].norm() >= def.max_range_m) continue;
-    pts.push_back(points[k]);
-    if (origins) from.push_back((*origins)[k]);
-  }
-  std::vector<char> used(pts.size(), 0);
-  const auto fit_walls = [&](auto&& hough) {
+  std::vector<const WallVote::Echo*> voting;
+  voting.reserve(pts.size());
+  for (const auto& e : vote.echoes())
+    if (e.in) voting.push_back(&e);
+  // (No echoes on the trail yet, in the first cycles: no walls.)
+  if (!pts.empty()) {
+    std::vector<char> used(pts.size(), 0);
+    Round round(vote, std::move(voting));
+    const std::optional<Rays> rays = from ? std::optional<Rays>(std::in_place, pts, *from) : std::nullopt;
     for (int k = 0; k < def.max_walls; ++k) {
-      auto w = best_line(pts, origins ? &from : nullptr, used, hough, def);
+      auto w = best_line(pts, rays ? &*rays : nullptr, used, round, def);
       if (!w) break;
       if ((w->b - w->a).norm() >= def.min_length_m) out.walls.push_back(std::move(*w));
     }
-  };
-  // (No echoes on the trail yet, in the first cycles: no walls, and no vote.)
-  if (!pts.empty() && pts.size() <= static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()))
-    fit_walls(HoughVote<std::int16_t>(pts, def));
-  else if (!pts.empty())
-    fit_walls(HoughVote<int>(pts, def));
+  }
 
   // Corridor: the best-supported pair of parallel walls on either side of the robot.
   for (std::size_t i = 0; i < out.walls.size(); ++i)
@@ -341,6 +336,108 @@ Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def,
     }
   }
   return out;
+}
+
+}  // namespace
+
+Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def, const std::deque<Segment>* beams,
+                          const std::deque<Vec2>* origins) {
+  std::vector<Vec2> pts, from;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (points[k].norm() >= def.max_range_m) continue;
+    pts.push_back(points[k]);
+    if (origins) from.push_back((*origins)[k]);
+  }
+  WallVote vote(def);
+  vote.assign(pts);
+  return fit(pts, origins ? &from : nullptr, beams, vote);
+}
+
+Percepts extract_features(const SensingMemory& trail, WallVote& vote, std::optional<double> axis_rad) {
+  vote.update(trail, axis_rad);
+  const auto& points = trail.points();
+  const auto& origins = trail.origins();
+  std::vector<Vec2> pts, from;
+  pts.reserve(points.size()), from.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (vote.echoes()[k].in) pts.push_back(points[k]), from.push_back(origins[k]);
+  return fit(pts, &from, &trail.beams(), vote);
+}
+
+WallVote::WallVote(const FeatureDef& def)
+    : def_(def), extent_m_(def.max_range_m + kReanchorM + kRhoBin), rho_bins_(static_cast<int>(2 * extent_m_ / kRhoBin) + 2),
+      count_(static_cast<std::size_t>(kThetaBins) * static_cast<std::size_t>(rho_bins_) + 1, 0) {}
+
+std::pair<double, double> WallVote::line(int theta, int rho) const {
+  const double normal = theta * std::numbers::pi / kThetaBins, at_rho = (rho + 0.5) * kRhoBin - extent_m_;
+  // In the anchor's frame n . p = rho; a robot-frame point q is at R q + t there, so
+  // (R^T n) . q = rho - n . t.
+  double robot_normal = wrap_angle(normal - robot_.theta_rad), robot_rho = at_rho - (std::cos(normal) * robot_.x_m + std::sin(normal) * robot_.y_m);
+  if (robot_normal < 0) robot_normal += std::numbers::pi, robot_rho = -robot_rho;
+  return {robot_normal, robot_rho};
+}
+
+void WallVote::place(Echo& e) const {
+  const ThetaTable& table = theta_table();
+  const Vec2 p = rotate(e.at - anchor_.position(), -anchor_.theta_rad);
+  for (int t = 0; t < kThetaBins; ++t) {
+    const double x = (p.x() * table.cs[t] + p.y() * table.sn[t] + extent_m_) * kPerRhoBin;
+    e.cell[static_cast<std::size_t>(t)] = x >= 0 && x < rho_bins_ ? t * rho_bins_ + static_cast<int>(x) : kThetaBins * rho_bins_;
+  }
+}
+
+void WallVote::cast(const Echo& e, int by) {
+  for (const std::int32_t c : e.cell) count_[static_cast<std::size_t>(c)] += static_cast<std::int16_t>(by);
+}
+
+void WallVote::reanchor(const Pose2& at) {
+  anchor_ = at, anchored_ = true;
+  std::fill(count_.begin(), count_.end(), 0);
+  for (auto& e : echoes_) {
+    place(e);
+    if (e.in) cast(e, +1);
+  }
+}
+
+void WallVote::assign(const std::vector<Vec2>& points) {
+  // Counts are 16 bits wide (the scans for the fullest cell then take eight at a time).
+  if (points.size() > static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()))
+    throw std::length_error("WallVote: more than 32767 echoes to vote");
+  echoes_.clear();
+  for (const auto& p : points) echoes_.push_back({p, true, {}});
+  robot_ = {}, seen_ = 0;
+  reanchor({});
+}
+
+void WallVote::update(const SensingMemory& trail, std::optional<double> axis_rad) {
+  if (trail.capacity() > static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()))
+    throw std::length_error("WallVote: a memory of more than 32767 echoes");
+  const auto& pts = trail.points();
+  if (trail.added() < seen_) echoes_.clear(), anchored_ = false;  // another memory
+  const std::uint64_t fresh = trail.added() - std::min(seen_, trail.added());
+  seen_ = trail.added();
+  // The memory holds its newest pts.size() echoes: of ours, the last `kept`.
+  const std::size_t kept = pts.size() > fresh ? pts.size() - static_cast<std::size_t>(fresh) : 0;
+  while (echoes_.size() > kept) {
+    if (echoes_.front().in) cast(echoes_.front(), -1);
+    echoes_.pop_front();
+  }
+  const Pose2& pose = trail.pose();
+  // (The vote's angles are 2 degrees apart: an axis off by a whole number of them is as good.)
+  const double bin_rad = std::numbers::pi / kThetaBins;
+  const bool moved = !anchored_ || (pose.position() - anchor_.position()).norm() > kReanchorM ||
+                     (axis_rad && std::abs(std::remainder(anchor_.theta_rad - *axis_rad, bin_rad)) > kAxisSlackRad);
+  for (std::size_t k = kept; k < pts.size(); ++k) {
+    echoes_.push_back({pose.position() + rotate(pts[k], pose.theta_rad), false, {}});
+    if (!moved) place(echoes_.back());
+  }
+  if (moved) reanchor({pose.x_m, pose.y_m, axis_rad ? wrap_angle(*axis_rad) : pose.theta_rad});
+  const Vec2 at = rotate(pose.position() - anchor_.position(), -anchor_.theta_rad);
+  robot_ = {at.x(), at.y(), wrap_angle(pose.theta_rad - anchor_.theta_rad)};
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const bool in = pts[k].norm() < def_.max_range_m;
+    if (in != echoes_[k].in) cast(echoes_[k], in ? +1 : -1), echoes_[k].in = in;
+  }
 }
 
 }  // namespace edi::behaviors

@@ -43,9 +43,8 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis (extract_features puts such echoes back, but
       // the more askew the beam, the less an echo says).
-      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)), topo_(setup.map),
-      des_(space_) {
-  features_.cone_rad = setup.body.sonar_cone_rad;
+      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)),
+      wall_vote_(FeatureDef{.cone_rad = setup.body.sonar_cone_rad}), topo_(setup.map), des_(space_) {
   // A robot that starts parked on a spot, knowing its pose, knows where that spot is
   // better than its map does: where it stands (the map's spot may be 0.3 m out). The spot
   // is the nearest one the start is on, as far as the map may be off.
@@ -463,7 +462,9 @@ Command FuzzyMind::step(const Perception& p) {
   odometry_.apply(p.odometry);
   recent_.update(p);
   trail_.update(p);
-  percepts_ = extract_features(trail_.points(), features_, &trail_.beams(), &trail_.origins());
+  // (The map's x axis, in the trail's frame, as far as the mind knows its heading: the
+  // wall vote's angles are laid on the map's walls.)
+  percepts_ = extract_features(trail_, wall_vote_, trail_.pose().theta_rad - odometry_.pose().theta_rad);
   localize(p.odometry);
   const Pose2 pose = odometry_.pose();
   grid_.update(pose, p.sonar);

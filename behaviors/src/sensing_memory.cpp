@@ -16,6 +16,7 @@ void SensingMemory::update(const Perception& p) {
   for (Vec2& q : points_) carry(q);
   for (Segment& b : beams_) carry(b.a), carry(b.b);
   for (Vec2& o : origins_) carry(o);
+  pose_ = compose(pose_, {d.dx_m, d.dy_m, d.dtheta_rad});
   for (const auto& r : p.sonar) {
     const double beam = std::abs(wrap_angle(r.angle_rad));
     if (beam < min_beam_ || beam > max_beam_) continue;
@@ -25,6 +26,7 @@ void SensingMemory::update(const Perception& p) {
     if (!r.has_echo()) continue;
     points_.push_back(end);
     origins_.push_back(mount);
+    ++added_;
     if (points_.size() > capacity_) points_.pop_front(), origins_.pop_front();
   }
 }

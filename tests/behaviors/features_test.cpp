@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -135,4 +136,120 @@ TEST_CASE("features: echoes in line with a gap wider than any door are not one w
   REQUIRE(q.walls.size() == 1);
   CHECK((q.walls[0].b - q.walls[0].a).norm() == Approx(4.3).margin(0.05));
   CHECK(q.doors.size() == 1);
+}
+
+namespace {
+// A robot driving down a corridor (walls y = 1.0 and y = -1.2, an end wall at x = 9), with
+// a slow weave, its side sonars reading the nearest surface in their cones (plus a 1 cm
+// zig-zag): one control cycle.
+struct CorridorDrive {
+  Pose2 pose{0, 0, 0};
+  double weave = 0.004;
+  int cycle = 0;
+  static double range(const Vec2& from, double angle) {
+    const Vec2 d{std::cos(angle), std::sin(angle)};
+    double best = 5.0;
+    if (d.y() > 1e-9) best = std::min(best, (1.0 - from.y()) / d.y());
+    if (d.y() < -1e-9) best = std::min(best, (-1.2 - from.y()) / d.y());
+    if (d.x() > 1e-9) best = std::min(best, (9.0 - from.x()) / d.x());
+    return best;
+  }
+  Perception next() {
+    Perception p;
+    const double turn = weave * std::cos(cycle * 0.05);  // the weave: 4.6 degrees each way
+    p.odometry = {0.03, 0.0, turn};
+    pose = compose(pose, {0.03, 0.0, turn});
+    for (const double deg : {65.0, 75.0, 90.0, 105.0, 115.0, -65.0, -75.0, -90.0, -105.0, -115.0}) {
+      SonarReading r;
+      r.mount_x_m = 0.2 * std::cos(deg_to_rad(deg)), r.mount_y_m = 0.2 * std::sin(deg_to_rad(deg));
+      r.angle_rad = deg_to_rad(deg);
+      const Vec2 mount = pose.position() + rotate({r.mount_x_m, r.mount_y_m}, pose.theta_rad);
+      double d = 5.0;  // the nearest surface in the 25 deg cone, as the engine's six rays find it
+      for (int ray = 0; ray < 6; ++ray) d = std::min(d, range(mount, pose.theta_rad + r.angle_rad + deg_to_rad(25) * (ray / 5.0 - 0.5)));
+      r.range_m = d < 5.0 ? d + ((cycle % 2) ? 0.01 : -0.01) : 5.0;
+      p.sonar.push_back(r);
+    }
+    ++cycle;
+    return p;
+  }
+};
+}  // namespace
+
+TEST_CASE("features: the vote kept across cycles counts what a vote of the kept echoes counts, through re-anchoring", "[features]") {
+  // 240 cycles (7 m), weaving and askew, anchored on the robot and on the map's axis: the
+  // memory lets echoes go, far ones leave the fit's range, and the vote is taken again
+  // every metre. Each cycle the counts are those of the echoes in range, and every cell an
+  // echo votes for is, in the robot frame, a line within half a cell of that echo.
+  for (const Pose2& start : {Pose2{0, 0, 0}, Pose2{0, -0.8, deg_to_rad(15)}})
+    for (const bool on_axis : {false, true}) {
+      CAPTURE(start.y_m, on_axis);
+      CorridorDrive drive{start, start.theta_rad == 0 ? 0.004 : 0.0};
+      SensingMemory trail(300, deg_to_rad(65), deg_to_rad(115));
+      WallVote vote(FeatureDef{.max_range_m = 1.25});  // (a short range: echoes also go out of it)
+      int went_out = 0;
+      for (int k = 0; k < 240; ++k) {
+        trail.update(drive.next());
+        if (on_axis) vote.update(trail, -start.theta_rad);
+        else vote.update(trail);
+        REQUIRE(vote.echoes().size() == trail.points().size());
+        std::vector<std::int16_t> recount(vote.counts().size(), 0);
+        double worst = 0;  // how far an echo is from the lines of the cells it votes for
+        bool rows = true;  // each angle's cell in its row
+        for (std::size_t i = 0; i < vote.echoes().size(); ++i) {
+          const auto& e = vote.echoes()[i];
+          const Vec2& q = trail.points()[i];
+          REQUIRE((e.at - (trail.pose().position() + rotate(q, trail.pose().theta_rad))).norm() < 1e-9);
+          REQUIRE(e.in == (q.norm() < 1.25));
+          went_out += !e.in;
+          if (!e.in) continue;
+          for (int t = 0; t < WallVote::kThetaBins; ++t) {
+            const std::int32_t c = e.cell[static_cast<std::size_t>(t)];
+            ++recount[static_cast<std::size_t>(c)];
+            rows = rows && c / vote.rho_bins() == t;
+            const auto [normal, rho] = vote.line(t, c % vote.rho_bins());
+            worst = std::max(worst, std::abs(q.dot(Vec2(std::cos(normal), std::sin(normal))) - rho));
+          }
+        }
+        REQUIRE(rows);
+        REQUIRE(recount == vote.counts());
+        REQUIRE(worst <= WallVote::kRhoBin / 2 + 1e-9);
+        REQUIRE(vote.robot().position().norm() <= WallVote::kReanchorM);
+      }
+      CHECK(went_out > 0);
+    }
+}
+
+TEST_CASE("features: a vote kept across cycles finds the corridor as a one-off vote does", "[features]") {
+  // Both kinds of anchor (the robot's heading where the vote was taken, and the map's
+  // axis), and a vote of the trail alone each cycle, against the corridor as it is: the
+  // robot weaving down the middle, and crossing the corridor askew (then the walls come
+  // nearer and go farther as it drives, and a vote taken a metre back is off by that).
+  const Pose2 starts[] = {{0, 0, 0}, {0, -0.8, deg_to_rad(15)}};
+  for (const Pose2& start : starts) {
+    CAPTURE(start.y_m);
+    CorridorDrive drive{start, start.theta_rad == 0 ? 0.004 : 0.0};
+    SensingMemory trail(300, deg_to_rad(65), deg_to_rad(115));
+    WallVote kept, on_axis;
+    int seen[3] = {0, 0, 0};
+    for (int k = 0; k < 200; ++k) {
+      trail.update(drive.next());
+      // (The trail's frame is where the robot started: the corridor's axis there is -start.)
+      const Percepts p[3] = {extract_features(trail, kept), extract_features(trail, on_axis, -start.theta_rad),
+                             extract_features(trail.points(), {}, &trail.beams(), &trail.origins())};
+      if (k < 40) continue;  // (the trail fills)
+      // The corridor in the robot frame: along -heading, its centerline (y = -0.1) on the right.
+      const double heading = drive.pose.theta_rad, offset = -0.1 - drive.pose.y_m;
+      for (int v = 0; v < 3; ++v) {
+        if (!p[v].corridor) continue;
+        ++seen[v];
+        CHECK(p[v].corridor->width_m == Approx(2.2).margin(0.03));
+        CHECK(p[v].corridor->axis_rad == Approx(-heading).margin(deg_to_rad(1)));
+        CHECK(p[v].corridor->offset_m == Approx(offset).margin(0.03));
+      }
+    }
+    // (Of 160 cycles: now and then the walls found are not the pair.)
+    CHECK(seen[0] >= 155);
+    CHECK(seen[1] >= 155);
+    CHECK(seen[2] >= 155);
+  }
 }

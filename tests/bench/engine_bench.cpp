@@ -59,3 +59,18 @@ static void BM_ExtractFeatures_CoffeeRun(benchmark::State& state) {
   state.counters["walls"] = static_cast<double>(mind.percepts().walls.size());
 }
 BENCHMARK(BM_ExtractFeatures_CoffeeRun);
+
+// The same fit as the mind makes it, with the vote kept from the cycles before (WallVote):
+// only the few new echoes of a cycle vote, so what is left is the search for walls among
+// the counts and the refits (here the trail stands still: none are new).
+static void BM_ExtractFeatures_CoffeeRun_KeptVote(benchmark::State& state) {
+  const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
+  World w(L, {1, true});
+  for (int i = 0; i < 40 * 60; ++i) w.step();
+  const auto& mind = dynamic_cast<const behaviors::FuzzyMind&>(*w.minds.at(0).mind);
+  behaviors::WallVote vote(behaviors::FeatureDef{.cone_rad = L.robot.sonar.cone_rad});
+  const auto& trail = mind.trail();
+  for (auto _ : state) benchmark::DoNotOptimize(behaviors::extract_features(trail, vote));
+  state.counters["echoes"] = static_cast<double>(trail.points().size());
+}
+BENCHMARK(BM_ExtractFeatures_CoffeeRun_KeptVote);

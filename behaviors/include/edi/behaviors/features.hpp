@@ -4,9 +4,13 @@
 // parallel walls with the robot between them) and door openings (gaps in a wall).
 
 #include "edi/behaviors/geometry.hpp"
+#include "edi/behaviors/sensing_memory.hpp"
 
+#include <array>
+#include <cstdint>
 #include <deque>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace edi::behaviors {
@@ -63,5 +67,70 @@ struct FeatureDef {
 /// toward itself, nor one it drives along diagonally nearer than it is.
 [[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {}, const std::deque<Segment>* beams = nullptr,
                                         const std::deque<Vec2>* origins = nullptr);
+
+/// The Hough vote behind the wall fit, kept from one control cycle to the next over a
+/// sensing memory: only the echoes new in the memory, and those that came within or went
+/// beyond `max_range_m` of the robot, change the counts. The vote is taken in a frame fixed
+/// where the robot was (its anchor), taken again once the robot has gone a metre from
+/// there; the line a cell stands for is brought into the robot frame. The anchor's heading
+/// is the map's axis when the caller gives it (the vote's angles then fall on the map's
+/// walls, as a vote in the robot frame's angles falls on the walls the robot runs along),
+/// else the robot's heading where it was taken.
+class WallVote {
+ public:
+  static constexpr int kThetaBins = 90;  ///< 2 degrees
+  static constexpr double kRhoBin = 0.05;
+  static constexpr double kReanchorM = 1.0;
+  static constexpr double kAxisSlackRad = 0.25 * 3.14159265358979 / 180;  ///< taken again past this off the axis
+
+  struct Echo {
+    Vec2 at{0, 0};  ///< in the memory's fixed frame (SensingMemory::pose)
+    bool in = false;  ///< within max_range_m of the robot: it votes
+    /// Its cell at each angle, as an index into counts(): theta * rho_bins() + rho, or
+    /// past the grid's last cell when off the grid.
+    std::array<std::int32_t, kThetaBins> cell{};
+  };
+
+  explicit WallVote(const FeatureDef& def = {});
+  /// Brings the vote up to the memory (extract_features does this): echoes the memory let
+  /// go out, its new ones in, and each echo's vote as it is now within range or not.
+  /// `axis_rad`: the direction of the map's x axis in the memory's frame, if known.
+  void update(const SensingMemory& trail, std::optional<double> axis_rad = std::nullopt);
+  /// A vote over `points` alone, in their frame (no memory): what a one-off fit uses. At
+  /// most 32,767 of them (counts are 16 bits wide: the scans for the fullest cell take eight
+  /// at a time); more throw std::length_error, as a memory that can hold more does.
+  void assign(const std::vector<Vec2>& points);
+
+  [[nodiscard]] const FeatureDef& def() const { return def_; }
+  [[nodiscard]] const std::deque<Echo>& echoes() const { return echoes_; }
+  /// [theta][rho] votes of the echoes within range, and then one more count for those off
+  /// the grid.
+  [[nodiscard]] const std::vector<std::int16_t>& counts() const { return count_; }
+  [[nodiscard]] int rho_bins() const { return rho_bins_; }
+  [[nodiscard]] double extent_m() const { return extent_m_; }
+  /// The robot's pose in the anchor's frame.
+  [[nodiscard]] const Pose2& robot() const { return robot_; }
+  /// The line of cell (theta, rho) in the robot frame: its normal's angle, in [0, pi), and
+  /// its distance along that normal, {p : p . (cos a, sin a) = rho}.
+  [[nodiscard]] std::pair<double, double> line(int theta, int rho) const;
+
+ private:
+  void place(Echo& e) const;
+  void cast(const Echo& e, int by);
+  void reanchor(const Pose2& at);
+
+  FeatureDef def_;
+  double extent_m_;
+  int rho_bins_;
+  std::deque<Echo> echoes_;  ///< aligned with the memory's points, oldest first
+  std::vector<std::int16_t> count_;
+  std::uint64_t seen_ = 0;  ///< SensingMemory::added() at the last update
+  bool anchored_ = false;
+  Pose2 anchor_, robot_;
+};
+
+/// The same fit over a sensing memory, with a vote kept across cycles (updated here): the
+/// memory's points, beams and origins, as above.
+[[nodiscard]] Percepts extract_features(const SensingMemory& trail, WallVote& vote, std::optional<double> axis_rad = std::nullopt);
 
 }  // namespace edi::behaviors

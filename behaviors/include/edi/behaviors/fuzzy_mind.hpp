@@ -98,7 +98,7 @@ private:
   SensingMemory recent_, trail_;
   OccupancyGrid grid_;
   Descriptors descriptors_;
-  FeatureDef features_;  ///< wall fitting, for this robot's sonar cone
+  WallVote wall_vote_;  ///< wall fitting (for this robot's sonar cone), its vote kept across cycles
   Percepts percepts_;
   Sectors sectors_;
   std::vector<std::unique_ptr<FuzzyBehavior>> behaviors_;

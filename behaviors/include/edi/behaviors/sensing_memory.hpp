@@ -6,6 +6,7 @@
 #include "edi/behaviors/geometry.hpp"
 #include "edi/behaviors/perception.hpp"
 
+#include <cstdint>
 #include <deque>
 
 namespace edi::behaviors {
@@ -28,10 +29,19 @@ public:
   /// points()): the beam's axis and range, for fitting walls to what a cone really saw.
   [[nodiscard]] const std::deque<Vec2>& origins() const { return origins_; }
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
+  /// Echoes kept since the memory began (points() holds the last of them): how many are new
+  /// since a reader last looked.
+  [[nodiscard]] std::uint64_t added() const { return added_; }
+  /// The robot's pose in a frame fixed where the memory began, from the same odometry that
+  /// carries the points: a point p of points() is at compose(pose(), p) in that frame, for
+  /// as long as it is kept.
+  [[nodiscard]] const Pose2& pose() const { return pose_; }
 
 private:
   std::size_t capacity_;
   double min_beam_, max_beam_;
+  std::uint64_t added_ = 0;
+  Pose2 pose_;
   std::deque<Vec2> points_;  ///< oldest first, robot frame
   std::deque<Segment> beams_;
   std::deque<Vec2> origins_;
