@@ -53,7 +53,7 @@ void FuzzyBehavior::set(const char* input, double value) {
 KeepOff::KeepOff(const std::string& dir, const ControlSpace& space) : FuzzyBehavior("KEEP-OFF", load(dir, "keep_off.rules", space)) {}
 
 void KeepOff::update(const BehaviorInputs& in) {
-  const Sectors s = sectors(*in.recent, in.radius_m);
+  const Sectors s = in.sectors ? *in.sectors : sectors(*in.recent, in.radius_m);
   set("front_left_m", s.front_left_m);
   set("front_right_m", s.front_right_m);
   set("left_m", s.left_m);

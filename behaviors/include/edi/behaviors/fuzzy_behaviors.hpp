@@ -12,6 +12,13 @@
 
 namespace edi::behaviors {
 
+/// Clearances (from the robot's edge) in the 40 deg arcs at +20, -20, +60 and -60 deg.
+struct Sectors {
+  double front_left_m = 5, front_right_m = 5, left_m = 5, right_m = 5;
+  [[nodiscard]] double front_m() const { return std::min(front_left_m, front_right_m); }
+};
+[[nodiscard]] Sectors sectors(const SensingMemory& memory, double radius_m);
+
 /// What a behavior may look at this cycle.
 struct BehaviorInputs {
   Pose2 pose;                     ///< the mind's pose estimate (its own frame)
@@ -20,14 +27,8 @@ struct BehaviorInputs {
   double radius_m = 0.25;
   const PathGrid* paths = nullptr;  ///< the prior map's free space, for REACH's way round what it knows
   const OccupancyGrid* grid = nullptr;  ///< what the sonars have found, hits against misses, over time
+  const Sectors* sectors = nullptr;     ///< sectors(*recent, radius_m), when the caller has them already
 };
-
-/// Clearances (from the robot's edge) in the 40 deg arcs at +20, -20, +60 and -60 deg.
-struct Sectors {
-  double front_left_m = 5, front_right_m = 5, left_m = 5, right_m = 5;
-  [[nodiscard]] double front_m() const { return std::min(front_left_m, front_right_m); }
-};
-[[nodiscard]] Sectors sectors(const SensingMemory& memory, double radius_m);
 
 /// Where the rule files are: $EDI_RULES_DIR, else behaviors/rules in the source tree.
 [[nodiscard]] std::string default_rules_dir();
