@@ -39,3 +39,5 @@ target_link_libraries(edi_engine
   PUBLIC edi_behaviors box2d::box2d nlohmann_json::nlohmann_json
   PRIVATE valijson)
 edi_target_warnings(edi_engine)
+# Box2D's profiling timer, made free (see the file): in every program that links the engine.
+target_sources(edi_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/box2d_timer.cpp)

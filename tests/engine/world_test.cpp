@@ -69,3 +69,11 @@ TEST_CASE("world: a second robot is an obstacle the first one's sonar sees, with
   const double apart = (w.robot_pose().position() - Vec2{w.bodies.get(other).body->GetPosition().x, w.bodies.get(other).body->GetPosition().y}).norm();
   CHECK(apart > 2 * L.robot.radius_m - 0.02);
 }
+
+TEST_CASE("world: Box2D's step timers are Edi's free stand-ins (engine/src/box2d_timer.cpp), so its profile reads zero", "[world]") {
+  // With libbox2d's own timer each step's profile holds the milliseconds it took (more than
+  // zero: a step with a robot and its walls takes microseconds).
+  World w(test::level_from_json(test::room_json(6, 6, 2, 3, 0)), {1, false});
+  for (int i = 0; i < 10; ++i) w.step();
+  CHECK(w.physics().GetProfile().step == 0.0f);
+}
