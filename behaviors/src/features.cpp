@@ -73,31 +73,32 @@ struct Vote {
 class Round {
  public:
   // `echoes`: the voting echoes, in the order of the points fitted.
-  Round(const WallVote& vote, std::vector<const WallVote::Echo*> echoes)
-      : vote_(vote), echoes_(std::move(echoes)), count_(vote.counts()), out_(echoes_.size(), 0) {}
+  Round(const WallVote& vote, std::vector<const WallVote::Echo*> echoes) : vote_(vote), echoes_(std::move(echoes)), out_(echoes_.size(), 0) {}
 
   Vote best(const std::vector<char>& used) {
     const std::size_t n = echoes_.size();
-    // The echoes newly used come out of the counts, or, when fewer are left in, the counts
-    // are voted again from those (the same counts; clearing them costs about the votes of
-    // kClearAsEchoes echoes).
+    // The echoes newly used come out of a copy of the counts, or, when fewer are left in,
+    // the counts are voted again from those (the same counts; clearing them costs about
+    // the votes of kClearAsEchoes echoes). Until an echo is used, the vote's own counts.
     constexpr std::size_t kClearAsEchoes = 16;
     std::size_t leaving = 0, staying = 0;
     for (std::size_t k = 0; k < n; ++k) leaving += used[k] && !out_[k], staying += !used[k];
     if (leaving > staying + kClearAsEchoes) {
-      std::fill(count_.begin(), count_.end(), 0);
+      count_.assign(vote_.counts().size(), 0);
       for (std::size_t k = 0; k < n; ++k)
         if (used[k]) out_[k] = 1;
         else
           for (const std::int32_t c : echoes_[k]->cell) ++count_[static_cast<std::size_t>(c)];
     }
+    if (leaving > 0 && count_.empty()) count_ = vote_.counts();
     for (std::size_t k = 0; k < n; ++k)
       if (used[k] && !out_[k]) take_out(k);
+    const std::int16_t* counts = count_.empty() ? vote_.counts().data() : count_.data();
     const auto bins = static_cast<std::size_t>(vote_.rho_bins());
     std::int16_t most = 0;
     std::int16_t row_most[kThetaBins];
     for (int t = 0; t < kThetaBins; ++t) {
-      const std::int16_t* row = &count_[static_cast<std::size_t>(t) * bins];
+      const std::int16_t* row = counts + static_cast<std::size_t>(t) * bins;
       std::int16_t m = 0;
       for (std::size_t r = 0; r < bins; ++r) m = std::max(m, row[r]);
       row_most[t] = m, most = std::max(most, m);
@@ -107,7 +108,7 @@ class Round {
     std::size_t win_last = n;
     for (int t = 0; t < kThetaBins; ++t) {
       if (row_most[t] != most) continue;
-      const std::int16_t* row = &count_[static_cast<std::size_t>(t) * bins];
+      const std::int16_t* row = counts + static_cast<std::size_t>(t) * bins;
       for (std::size_t r = 0; r < bins; ++r) {
         if (row[r] != most) continue;
         std::size_t last = n - 1;
@@ -130,7 +131,7 @@ class Round {
 
   const WallVote& vote_;
   std::vector<const WallVote::Echo*> echoes_;
-  std::vector<std::int16_t> count_;  // votes of the echoes still in
+  std::vector<std::int16_t> count_;  // votes of the echoes still in, once one is out (else the vote's)
   std::vector<char> out_;            // echoes taken out of count_
 };
 

@@ -185,10 +185,12 @@ void FuzzyMind::monitor(double t) {
   const std::size_t was = step_reached_;
   // Not the goal-holding STILL: the same behavior held the robot at the pickup while the
   // coffee was poured, and is still in charge the moment the leg home begins.
-  for (std::size_t k = 0; k < leg->steps.size(); ++k)
-    for (std::size_t i = 0; i < behaviors_.size(); ++i)
-      if (behaviors_[i]->name() == leg->steps[k].behavior && leg->steps[k].behavior != "STILL" && plan_->activations()[i].context > 0.5)
-        step_reached_ = std::max(step_reached_, k);
+  for (std::size_t i = 0; i < behaviors_.size(); ++i) {
+    if (plan_->activations()[i].context <= 0.5) continue;
+    const std::string name = behaviors_[i]->name();
+    for (std::size_t k = 0; k < leg->steps.size(); ++k)
+      if (name == leg->steps[k].behavior && name != "STILL") step_reached_ = std::max(step_reached_, k);
+  }
   if (step_reached_ != was) progress_best_m_ = 1e9;
   // A door ahead on the route that the map believes open is seen closed (anchored as a
   // closed door). Not one being crossed: from inside a doorway its jambs fool the test.

@@ -62,7 +62,8 @@ class Candidates final : public b2QueryCallback {
     return true;
   }
   std::vector<b2Fixture*> found;
-  std::vector<b2Vec2> ends;  // (the rays' ends, kept for the next cone)
+  std::vector<b2Vec2> ends;  // (the rays' ends and directions, kept for the next cone)
+  std::vector<Vec2> dirs;
 
  private:
   const b2Body* self_;
@@ -78,10 +79,12 @@ void cast_cone(const b2World& physics, const Vec2& origin, const double* angles,
                Candidates& near) {
   const b2Vec2 p1{static_cast<float>(origin.x()), static_cast<float>(origin.y())};
   std::vector<b2Vec2>& ends = near.ends;
-  ends.resize(static_cast<std::size_t>(n));
+  std::vector<Vec2>& dirs = near.dirs;
+  ends.resize(static_cast<std::size_t>(n)), dirs.resize(static_cast<std::size_t>(n));
   b2AABB box{p1, p1};
   for (int k = 0; k < n; ++k) {
-    const Vec2 end = origin + range_m * Vec2(std::cos(angles[k]), std::sin(angles[k]));
+    dirs[k] = {std::cos(angles[k]), std::sin(angles[k])};
+    const Vec2 end = origin + range_m * dirs[k];
     ends[k] = {static_cast<float>(end.x()), static_cast<float>(end.y())};
     box.lowerBound = b2Min(box.lowerBound, ends[k]), box.upperBound = b2Max(box.upperBound, ends[k]);
   }
@@ -94,7 +97,7 @@ void cast_cone(const b2World& physics, const Vec2& origin, const double* angles,
     for (b2Fixture* f : near.found)
       for (int child = 0; child < f->GetShape()->GetChildCount(); ++child)
         if (b2RayCastOutput o; f->RayCast(&o, input, child)) hit = true, input.maxFraction = o.fraction, normal = o.normal;
-    out[k] = hit ? echo_of({std::cos(angles[k]), std::sin(angles[k])}, range_m, specular_rad, input.maxFraction, normal) : RayEcho{};
+    out[k] = hit ? echo_of(dirs[k], range_m, specular_rad, input.maxFraction, normal) : RayEcho{};
   }
 }
 
