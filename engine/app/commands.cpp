@@ -125,6 +125,10 @@ extern "C" void on_interrupt(int sig) {
 }  // namespace
 
 int run_command(const RunArgs& args) {
+  // From the start: a Ctrl-C while the level loads and the recorder opens (a second or more
+  // on a busy machine) stops the run after its first step, as one later does.
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   const auto loaded = engine::load_level(args.level);
   for (const auto& w : loaded.warnings) std::cerr << w << "\n";
   const engine::Level level = args.as_drawn ? engine::as_drawn(loaded.level) : loaded.level;
@@ -150,8 +154,6 @@ int run_command(const RunArgs& args) {
       }
     };
   opt.stop = [] { return g_interrupted != 0; };
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
   const engine::EpisodeResult r = engine::run_episode(level, opt);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
