@@ -174,10 +174,11 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
           if (std::abs(off) < tol) in.push_back(p), which.push_back(k);
           continue;
         }
-        // Putting an echo back moves it along the normal by at most r - |ray . n|, so at
-        // most r: an echo farther off cannot be on the line (may_be_on, below, would say).
+        // Putting an echo back moves it along the normal by at most r - |ray . n|, and the
+        // echoes fitted have |ray . n| >= r cos(askew): an echo farther off than that can
+        // take it cannot be on the line (the two tests below would say so).
         const double r = origins->r[k];
-        if (std::abs(off) >= tol + r + 1e-9) continue;
+        if (std::abs(off) >= tol + (r - cos_askew * r) + 1e-9) continue;
         // An echo from a beam far askew of the line says little of it: not fitted.
         const Vec2& ray = origins->ray[k];
         const double along_n = std::abs(ray.dot(nn));
