@@ -159,26 +159,45 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
   for (std::size_t k = 0; k < pts.size(); ++k)
     if (!used[k]) unused.push_back(static_cast<std::uint32_t>(k));
   in.reserve(unused.size()), which.reserve(unused.size());
+  // From the third pass on, the line moves little from pass to pass. A pass that looks at
+  // every echo keeps a list of those within kSlack of being looked at further (|off| under
+  // the bound below); while the line has moved less than kSlack from that pass's line (an
+  // echo's |off| changes by at most |p| |dn| + |d rho|), the others cannot come nearer than
+  // the bound, and the passes look at the list alone, in the same order.
+  constexpr double kSlack = 0.3;
+  double far_m = 0;
+  for (const std::uint32_t k : unused) far_m = std::max(far_m, pts[k].norm());
+  std::vector<std::uint32_t> near;
+  near.reserve(unused.size());
   const auto refine = [&](double lo, double hi) {
     const bool window = std::isfinite(lo) || std::isfinite(hi);
+    bool have_near = false;
+    Vec2 near_n{0, 0};
+    double near_rho = 0;
     for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
       const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
       const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
+      const bool use_near = pass >= 2 && have_near && far_m * (nn - near_n).norm() + std::abs(rho - near_rho) + 1e-6 < kSlack;
+      const bool build = pass >= 2 && !use_near;
+      if (build) near.clear(), near_n = nn, near_rho = rho, have_near = true;
       in.clear(), which.clear();
-      for (const std::uint32_t k : unused) {
+      for (const std::uint32_t k : use_near ? near : unused) {
         const Vec2& p = pts[k];
-        if (window)
-          if (const double t = p.dot(dd); t < lo || t > hi) continue;
         const double off = p.dot(nn) - rho;
         if (pass < 2) {
+          if (window)
+            if (const double t = p.dot(dd); t < lo || t > hi) continue;
           if (std::abs(off) < tol) in.push_back(p), which.push_back(k);
           continue;
         }
         // Putting an echo back moves it along the normal by at most r - |ray . n|, and the
         // echoes fitted have |ray . n| >= r cos(askew): an echo farther off than that can
         // take it cannot be on the line (the two tests below would say so).
-        const double r = origins->r[k];
-        if (std::abs(off) >= tol + (r - cos_askew * r) + 1e-9) continue;
+        const double r = origins->r[k], bound = tol + (r - cos_askew * r) + 1e-9;
+        if (build && std::abs(off) < bound + kSlack) near.push_back(k);
+        if (std::abs(off) >= bound) continue;
+        if (window)
+          if (const double t = p.dot(dd); t < lo || t > hi) continue;
         // An echo from a beam far askew of the line says little of it: not fitted.
         const Vec2& ray = origins->ray[k];
         const double along_n = std::abs(ray.dot(nn));
