@@ -147,7 +147,10 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
   // Refine: total least squares on the points near the voted line, twice; with the
   // transducers' places known, then on the echoes put back where the cones saw them, each
   // pass putting them back to a better line, until the line stands still.
-  auto [normal, rho] = round.line(vote);
+  // (Plain variables, not a structured binding: the refits' lambda captures them, which
+  // clang 14, the fuzz build's compiler, does not allow of a binding.)
+  const auto voted = round.line(vote);
+  double normal = voted.first, rho = voted.second;
   std::vector<Vec2> in;
   std::vector<std::size_t> which;
   const double cos_askew = std::cos(def.max_incidence_rad);
