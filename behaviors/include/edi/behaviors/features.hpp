@@ -81,7 +81,7 @@ class WallVote {
   static constexpr int kThetaBins = 90;  ///< 2 degrees
   static constexpr double kRhoBin = 0.05;
   static constexpr double kReanchorM = 1.0;
-  static constexpr double kAxisSlackRad = 0.25 * 3.14159265358979 / 180;  ///< taken again past this off the axis
+  static constexpr double kAxisSlackRad = 0.25 * std::numbers::pi / 180;  ///< taken again past this off the axis
 
   struct Echo {
     Vec2 at{0, 0};  ///< in the memory's fixed frame (SensingMemory::pose)
