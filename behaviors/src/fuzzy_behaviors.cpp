@@ -122,6 +122,23 @@ std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, do
   return best;
 }
 
+// The widest stretch of [lo, hi] between the `taken` spans, the first of equals; nothing
+// when they cover it.
+std::optional<Span> widest_gap(std::vector<std::pair<double, double>> taken, double lo, double hi) {
+  std::sort(taken.begin(), taken.end());
+  std::optional<Span> best;
+  double from = lo;
+  auto consider = [&](double a, double b) {
+    if (b > a && (!best || b - a > best->hi - best->lo)) best = Span{a, b};
+  };
+  for (const auto& [a, b] : taken) {
+    consider(from, std::min(a, hi));
+    from = std::max(from, b);
+  }
+  consider(from, hi);
+  return best;
+}
+
 }  // namespace
 
 constexpr double kBodyDepth_m = 0.5;  // how far a body goes on behind the face the sonars see: a person, a cart
@@ -142,7 +159,7 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   // a clearance (0.1 m at least, the coffee run says), and cells are 0.1 m.
   const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.15;
   if (std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad)) > deg_to_rad(50)) return lane_ = 0.0;
-  std::vector<std::pair<double, double>> blocked;
+  std::vector<std::pair<double, double>> body;  // across the corridor, what the bodies seen take
   const double robot_l = n.dot(in.pose.position() - c.point);
   // (Ahead, and alongside: from 0.8 m behind to 3.5 m ahead, and `side` off the centerline.)
   const double side = half - 0.45;
@@ -156,15 +173,28 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
     // echo off its surface (a quarter of the range).
     if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) return;
     // An echo is the near face of a body: the body goes on behind it, away from the robot
-    // (the far side of a cart is never seen, and the strip behind its face is not free).
-    if (l >= robot_l) blocked.emplace_back(l - grow, l + grow + kBodyDepth_m);
-    else blocked.emplace_back(l - grow - kBodyDepth_m, l + grow);
+    // along the beam (the far side of a cart is never seen, and the strip behind its face
+    // is not free). Across the corridor that is the whole depth for what is abeam, and
+    // little for what is straight ahead: a person's face seen head-on does not make the
+    // strip beside the person a body.
+    const double depth = kBodyDepth_m * std::abs(l - robot_l) / std::max(0.1, (p - in.pose.position()).norm());
+    if (l >= robot_l) body.emplace_back(l, l + depth);
+    else body.emplace_back(l - depth, l);
   });
-  const auto span = free_span(std::move(blocked), -bound, bound, lane_, robot_l);
+  std::vector<std::pair<double, double>> blocked;
+  blocked.reserve(body.size());
+  for (const auto& [a, b] : body) blocked.emplace_back(a - grow, b + grow);
+  if (const auto span = free_span(std::move(blocked), -bound, bound, lane_, robot_l)) return lane_ = (span->lo + span->hi) / 2;
+  // No lane with the clearance wanted: the one with the most there is, half-way between
+  // the bodies (or a body and a wall) furthest apart, when the robot fits there at all (a
+  // gap of 0.9 m between a smoker and the wall is 0.2 m each side). The echoes are smeared
+  // over the cone, and what is seen reaches further than the body: the middle is the
+  // safest guess.
+  if (const auto gap = widest_gap(std::move(body), -half, half); gap && (gap->hi - gap->lo) / 2 > in.radius_m)
+    return lane_ = (gap->lo + gap->hi) / 2;
   // No way past: keep to the last lane (KEEP-OFF has what is close), not the centerline,
   // which runs into what blocks the corridor.
-  if (!span) return lane_;
-  return lane_ = (span->lo + span->hi) / 2;
+  return lane_;
 }
 
 void Follow::update(const BehaviorInputs& in) {

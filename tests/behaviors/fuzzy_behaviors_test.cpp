@@ -171,24 +171,51 @@ TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerlin
   BehaviorInputs in = fx.inputs({2, 0.56, 0}, &smoker);
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
   // Then the grid has the whole width blocked ahead (people, a cart beside them, echoes
-  // smeared by the cones): no span fits. The lane stays where it was, beside the wall,
-  // rather than going back to the centerline, into the middle of what blocks the way.
-  const OccupancyGrid blocked = grid_seeing(seen_from, front_of({-0.7, -0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}));
+  // smeared by the cones), but for 0.4 m at either wall: no span fits, nor does the robot.
+  // The lane stays where it was, beside the wall, rather than going back to the
+  // centerline, into the middle of what blocks the way.
+  std::vector<double> across;
+  for (int k = -16; k <= 16; ++k) across.push_back(0.05 * k);
+  std::vector<SonarReading> wall_of_echoes;
+  for (double y : across) wall_of_echoes.push_back(front_of({y}).front());
+  const OccupancyGrid blocked = grid_seeing(seen_from, wall_of_echoes);
+  REQUIRE(blocked.at({3.55, 0.45}) > 0.5);
+  REQUIRE(blocked.at({3.55, 1.95}) > 0.5);
   in.grid = &blocked;
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
 }
 
-TEST_CASE("FOLLOW: the strip behind what it sees is not a lane", "[behaviors]") {
+TEST_CASE("FOLLOW: a person seen head-on takes the width of its face, not the strip beside it", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;
-  // The robot at y = 0.95, 0.25 m right of the centerline. 1.5 m ahead, the near face of a
-  // cart, y 0.95-1.05: the sonars see that face, not the half metre of cart behind it, to
-  // the left. Past the face there seems to be 0.6 m of floor on the left against 0.2 m on
-  // the right; it is cart. The lane is on the right, the robot's own side.
-  const OccupancyGrid cart = grid_seeing({2, 1.0, 0}, front_of({-0.05, 0.05}));
-  REQUIRE(cart.at({3.55, 1.0}) > 0.5);
-  BehaviorInputs in = fx.inputs({2, 0.95, 0}, &cart);
+  // The robot at y = 1.0, a little right of the centerline; 1.5 m ahead, a smoker's front
+  // from y = 0.9 to 1.4, across the robot's line. The body goes on behind that face, away
+  // from the robot along the beams: ahead, not sideways. The right side, 0.9 m from the
+  // wall to the smoker, is the lane (the robot is 0.5 m wide). Taking each echo's body
+  // sideways, off the robot's line, closed that side too (coffee_run, smoker-3 passed at
+  // 0.04 m): no lane, and the robot held straight on, into the smoker.
+  const OccupancyGrid smoker = grid_seeing({2, 1.0, 0}, front_of({-0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4}));
+  REQUIRE(smoker.at({3.55, 0.95}) > 0.5);
+  REQUIRE(smoker.at({3.55, 1.45}) > 0.5);
+  BehaviorInputs in = fx.inputs({2, 1.0, 0}, &smoker);
   CHECK(recommend(f, in).turn_dps < -5);
+}
+
+TEST_CASE("FOLLOW: with no lane of the clearance wanted, the middle of the widest gap", "[behaviors]") {
+  CorridorC fx;
+  Follow& f = fx.follow;
+  // People 1.5 m ahead, their fronts from y = 0.6 to 1.7 (the grid's cells): 0.6 m to the
+  // right wall, 0.7 m to the left one. Neither side has the robot's radius and 0.15 m each
+  // side of it, but both have room for it: the left, the wider, is the lane, at its middle
+  // (y = 2.05), not the centerline into the people.
+  const OccupancyGrid people = grid_seeing({2, 1.15, 0}, front_of({-0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5}));
+  REQUIRE(people.at({3.55, 0.65}) > 0.5);
+  REQUIRE(people.at({3.55, 1.65}) > 0.5);
+  BehaviorInputs in = fx.inputs({2, 1.2, 0}, &people);
+  CHECK(recommend(f, in).turn_dps > 10);
+  // There, straight on.
+  in.pose = {2, 2.0, 0};
+  CHECK(std::abs(recommend(f, in).turn_dps) < 5);
 }
 
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
