@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <vector>
 
 namespace edi::behaviors {
 namespace {
@@ -17,6 +19,27 @@ using detail::kPi;
 // cart along a corridor, 0.8 m before its wall, fitted the edge of an H grown to 0.4 m
 // across, and drew it 0.3 m toward the wall each time, a metre in all (coffee_run).
 constexpr float kMinMatch = 0.75f;
+
+// How far, along `n` (world frame), the robot would have to be from `est` for the wall
+// percept `w` to be the face of a wall of the map: the nearest such wall on its side,
+// parallel to it and overlapping it along; nothing when none is.
+std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, const Vec2& n, const ApproximateMap& map) {
+  const Vec2 a = est.position() + rotate(w.a, est.theta_rad), b = est.position() + rotate(w.b, est.theta_rad);
+  const double seen = n.dot(a - est.position());
+  const Vec2 dir{-n.y(), n.x()};
+  const double s0 = std::min(dir.dot(a), dir.dot(b)), s1 = std::max(dir.dot(a), dir.dot(b)), tol = map.uncertainty_m + 0.6;
+  std::optional<double> best;
+  for (const auto& mw : map.walls) {
+    if (std::abs(std::remainder(mw.angle_rad - (est.theta_rad + w.angle_rad), kPi)) > deg_to_rad(10)) continue;
+    const double t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)), t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
+    if (t1 + tol < s0 || t0 - tol > s1) continue;
+    const double line = n.dot(mw.a - est.position());
+    if (line * seen <= 0) continue;  // the other side of the robot
+    const double shift = line - std::copysign(mw.thickness_m / 2, line) - seen;
+    if (!best || std::abs(shift) < std::abs(*best)) best = shift;
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -371,8 +394,27 @@ void GridLocation::fuse(const Localizer& l) {
 
 void GridLocation::observe(const Percepts& percepts) {
   rejected_now_ = fused_now_ = false;
-  for (const auto& w : percepts.walls) {
-    if (detail::surface_length(w, def_.sonar_cone_rad) < def_.min_wall_m) continue;
+  // Two walls seen at once on either side, parallel, are the map's walls only if they put
+  // the robot about the same place: each may be off by the map's uncertainty, no more. When
+  // they put it further apart, one is something the map lacks standing along the corridor
+  // (a row of people and a cart, before its wall), and fused alone it would draw H across
+  // to its edge (a band as wide as the map's uncertainty overlaps a band a metre off).
+  // The one that would move the robot further is left out.
+  std::vector<char> left_out(percepts.walls.size(), 0);
+  if (!estimate_.vacuous)
+    for (std::size_t i = 0; i < percepts.walls.size(); ++i)
+      for (std::size_t j = i + 1; j < percepts.walls.size(); ++j) {
+        const WallPercept &u = percepts.walls[i], &v = percepts.walls[j];
+        if (std::abs(std::remainder(u.angle_rad - v.angle_rad, kPi)) > deg_to_rad(10) || u.rho_m * v.rho_m >= 0) continue;
+        const double angle = estimate_.pose.theta_rad + u.angle_rad;
+        const Vec2 n{-std::sin(angle), std::cos(angle)};
+        const auto su = implied_shift(u, estimate_.pose, n, map_), sv = implied_shift(v, estimate_.pose, n, map_);
+        if (!su || !sv || std::abs(*su - *sv) <= 2 * map_.uncertainty_m + 2 * def_.cell_m) continue;
+        left_out[std::abs(*su) > std::abs(*sv) ? i : j] = 1;
+      }
+  for (std::size_t k = 0; k < percepts.walls.size(); ++k) {
+    const WallPercept& w = percepts.walls[k];
+    if (left_out[k] || detail::surface_length(w, def_.sonar_cone_rad) < def_.min_wall_m) continue;
     Localizer l = blank_localizer(static_cast<float>(def_.bias), act_);
     wall_localizer(w, l);
     const bool was_rejected = rejected_now_;
