@@ -535,7 +535,13 @@ Command FuzzyMind::velocity_layer(double speed, double turn) {
   if (target > 0) target = std::min(target, cap);
   constexpr double dt = 0.1;
   Command cmd;
-  cmd.speed_mps = speed_ramp_.step(target, def_.max_accel_mps2, def_.max_jerk_mps3, dt);
+  // With the coffee on board, gentler: the drive takes each cycle's change of speed at its
+  // own acceleration limit, in a pulse, and a change of sign every cycle or two (KEEP-OFF's
+  // "slow" and FOLLOW's "medium" trading places beside a person) pumps the slosh, whose
+  // period is 0.3 s. A low jerk keeps the speed's acceleration from swinging that fast.
+  const bool carrying = phase_ == Phase::delivering;
+  cmd.speed_mps = speed_ramp_.step(target, carrying ? def_.carry_accel_mps2 : def_.max_accel_mps2,
+                                   carrying ? def_.carry_jerk_mps3 : def_.max_jerk_mps3, dt);
   if (cmd.speed_mps > cap) cmd.speed_mps = speed_ramp_.value = cap, speed_ramp_.rate = 0;
   cmd.turn_rps = turn_ramp_.step(std::clamp(turn, -setup_.body.max_turn_rps, setup_.body.max_turn_rps), def_.max_turn_accel_rps2,
                                  def_.max_turn_jerk_rps3, dt);

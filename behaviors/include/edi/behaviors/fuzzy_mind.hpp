@@ -28,6 +28,8 @@ struct FuzzyMindDef {
   // and a cup that does not slosh), except when braking for what is ahead.
   double max_accel_mps2 = 0.5;
   double max_jerk_mps3 = 2.5;
+  double carry_accel_mps2 = 0.35;  ///< the same, with a full cup on board
+  double carry_jerk_mps3 = 1.0;
   double max_turn_accel_rps2 = 2.0;
   double max_turn_jerk_rps3 = 20.0;
   std::size_t trail_points = 300;   ///< side echoes, for fitting walls
