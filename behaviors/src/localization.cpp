@@ -19,6 +19,8 @@ using detail::kPi;
 // cart along a corridor, 0.8 m before its wall, fitted the edge of an H grown to 0.4 m
 // across, and drew it 0.3 m toward the wall each time, a metre in all (coffee_run).
 constexpr float kMinMatch = 0.75f;
+// How far a wall fitted to sonar echoes may be from the face that returned them.
+constexpr double kWallFit_m = 0.1;
 
 // How far, along `n` (world frame), the robot would have to be from `est` for the wall
 // percept `w` to be the face of a wall of the map: the nearest such wall on its side,
@@ -409,7 +411,7 @@ void GridLocation::observe(const Percepts& percepts) {
         const double angle = estimate_.pose.theta_rad + u.angle_rad;
         const Vec2 n{-std::sin(angle), std::cos(angle)};
         const auto su = implied_shift(u, estimate_.pose, n, map_), sv = implied_shift(v, estimate_.pose, n, map_);
-        if (!su || !sv || std::abs(*su - *sv) <= 2 * map_.uncertainty_m + 2 * def_.cell_m) continue;
+        if (!su || !sv || std::abs(*su - *sv) <= 2 * map_.uncertainty_m + kWallFit_m) continue;
         left_out[std::abs(*su) > std::abs(*sv) ? i : j] = 1;
       }
   for (std::size_t k = 0; k < percepts.walls.size(); ++k) {

@@ -226,6 +226,43 @@ TEST_CASE("localization: a row of things before a wall does not pull H onto the 
   CHECK(g.estimate().pose.y_m == Approx(1.2).margin(0.12));
 }
 
+TEST_CASE("localization: a row of things seen with the far wall across is not both walls", "[localization]") {
+  LocalizationDef def;
+  // A map whose walls may each be 0.3 m off (the coffee run's): a wall's band is 0.8 m
+  // wide, and H, 0.5 m either way across, overlaps the band of a percept that would put
+  // the robot 0.8 m away. Truly at y = 1.0. On the left, 0.5 m off, people and a cart
+  // along the corridor; as the top wall (face at 2.325) they put the robot at 1.825.
+  PriorMap m;
+  m.size = {20, 4};
+  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
+  m.walls.push_back({{0, 2.4}, {20, 2.4}, 0.15});
+  const ApproximateMap map = ApproximateMap::from(m, 0.3);
+  WallPercept row;
+  row.angle_rad = 0, row.rho_m = 0.5, row.a = {-1.2, 0.5}, row.b = {1.2, 0.5}, row.support = 30;
+  // Seen alone, the row is fused (H's edge and the band's overlap): H is drawn across.
+  {
+    GridLocation g(map, at(6, 1.0, 0, 1.0, 0.5, deg_to_rad(5)), def);
+    Percepts p;
+    p.walls.push_back(row);
+    g.observe(p);
+    REQUIRE(g.estimate().pose.y_m > 1.2);
+  }
+  // Seen with the bottom wall 0.925 m off on the right, where H has it: the two put the
+  // robot 0.825 m apart, more than two walls each 0.3 m off can. The row is left out,
+  // the wall is fused.
+  GridLocation g(map, at(6, 1.0, 0, 1.0, 0.5, deg_to_rad(5)), def);
+  Percepts p;
+  p.walls.push_back(row);
+  p.walls.push_back(wall_right(0.925));
+  for (int k = 0; k < 5; ++k) g.observe(p);
+  CHECK(g.estimate().pose.y_m == Approx(1.0).margin(0.1));
+  // The other way round (the wall first in the list) the same.
+  GridLocation h(map, at(6, 1.0, 0, 1.0, 0.5, deg_to_rad(5)), def);
+  std::swap(p.walls[0], p.walls[1]);
+  for (int k = 0; k < 5; ++k) h.observe(p);
+  CHECK(h.estimate().pose.y_m == Approx(1.0).margin(0.1));
+}
+
 TEST_CASE("localization: H carried off the floor starts again from ignorance", "[localization]") {
   LocalizationDef def;
   // 1 m from the corridor's end, driven on by dead reckoning: nowhere H allows is on the
