@@ -21,23 +21,32 @@ using detail::kPi;
 constexpr float kMinMatch = 0.75f;
 // How far a wall fitted to sonar echoes may be from the face that returned them.
 constexpr double kWallFit_m = 0.1;
+// How far apart, in map uncertainties, two walls of the map may put the robot. Each wall
+// is off on its own, by up to the uncertainty, but both at the bound and opposite ways is
+// rare: for errors spread over a disc of that radius, their difference across has a
+// standard deviation of about half the uncertainty, and 1.5 is three of them.
+constexpr double kPairSpread = 1.5;
 
 // How far, along `n` (world frame), the robot would have to be from `est` for the wall
-// percept `w` to be the face of a wall of the map: the nearest such wall on its side,
-// parallel to it and overlapping it along; nothing when none is.
-std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, const Vec2& n, const ApproximateMap& map) {
+// percept `w` to be the face of a wall of the map: the nearest such wall on its side, in
+// a direction the localizer would match it to (within `tol_rad`) and overlapping it
+// along; nothing when none is.
+std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, const Vec2& n, const ApproximateMap& map, double tol_rad) {
+  const double angle = est.theta_rad + w.angle_rad;
+  const Vec2 np{-std::sin(angle), std::cos(angle)};  // the percept's normal: rho is along it
   const Vec2 a = est.position() + rotate(w.a, est.theta_rad), b = est.position() + rotate(w.b, est.theta_rad);
-  const double seen = n.dot(a - est.position());
-  const Vec2 dir{-n.y(), n.x()};
-  const double s0 = std::min(dir.dot(a), dir.dot(b)), s1 = std::max(dir.dot(a), dir.dot(b)), tol = map.uncertainty_m + 0.6;
+  const double tol = map.uncertainty_m + 0.6;
   std::optional<double> best;
   for (const auto& mw : map.walls) {
-    if (std::abs(std::remainder(mw.angle_rad - (est.theta_rad + w.angle_rad), kPi)) > deg_to_rad(10)) continue;
+    if (std::abs(std::remainder(mw.angle_rad - angle, kPi)) > tol_rad) continue;
+    const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, nm{-dir.y(), dir.x()};
     const double t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)), t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
+    const double s0 = std::min(dir.dot(a), dir.dot(b)), s1 = std::max(dir.dot(a), dir.dot(b));
     if (t1 + tol < s0 || t0 - tol > s1) continue;
-    const double line = n.dot(mw.a - est.position());
+    const double seen = np.dot(nm) >= 0 ? w.rho_m : -w.rho_m;  // along nm
+    const double line = nm.dot(mw.a - est.position());
     if (line * seen <= 0) continue;  // the other side of the robot
-    const double shift = line - std::copysign(mw.thickness_m / 2, line) - seen;
+    const double shift = (line - std::copysign(mw.thickness_m / 2, line) - seen) * (nm.dot(n) >= 0 ? 1.0 : -1.0);
     if (!best || std::abs(shift) < std::abs(*best)) best = shift;
   }
   return best;
@@ -403,17 +412,26 @@ void GridLocation::observe(const Percepts& percepts) {
   // to its edge (a band as wide as the map's uncertainty overlaps a band a metre off).
   // The one that would move the robot further is left out.
   std::vector<char> left_out(percepts.walls.size(), 0);
-  if (!estimate_.vacuous)
+  if (!estimate_.vacuous) {
+    // "Parallel" as far as the localizer cares: it matches a wall to the map's within H's
+    // heading uncertainty and the heading fit's support.
+    const double tol = estimate_.half_theta_rad + def_.theta_core_rad + def_.theta_support_rad;
     for (std::size_t i = 0; i < percepts.walls.size(); ++i)
       for (std::size_t j = i + 1; j < percepts.walls.size(); ++j) {
         const WallPercept &u = percepts.walls[i], &v = percepts.walls[j];
-        if (std::abs(std::remainder(u.angle_rad - v.angle_rad, kPi)) > deg_to_rad(10) || u.rho_m * v.rho_m >= 0) continue;
+        if (std::abs(std::remainder(u.angle_rad - v.angle_rad, kPi)) > tol) continue;
         const double angle = estimate_.pose.theta_rad + u.angle_rad;
         const Vec2 n{-std::sin(angle), std::cos(angle)};
-        const auto su = implied_shift(u, estimate_.pose, n, map_), sv = implied_shift(v, estimate_.pose, n, map_);
-        if (!su || !sv || std::abs(*su - *sv) <= 2 * map_.uncertainty_m + kWallFit_m) continue;
+        // Which side each is on, along u's normal (line angles are modulo pi: v's normal
+        // may point the other way).
+        const double angle_v = estimate_.pose.theta_rad + v.angle_rad;
+        const double side_v = (Vec2(-std::sin(angle_v), std::cos(angle_v)).dot(n) >= 0 ? 1.0 : -1.0) * v.rho_m;
+        if (u.rho_m * side_v >= 0) continue;
+        const auto su = implied_shift(u, estimate_.pose, n, map_, tol), sv = implied_shift(v, estimate_.pose, n, map_, tol);
+        if (!su || !sv || std::abs(*su - *sv) <= kPairSpread * map_.uncertainty_m + kWallFit_m) continue;
         left_out[std::abs(*su) > std::abs(*sv) ? i : j] = 1;
       }
+  }
   for (std::size_t k = 0; k < percepts.walls.size(); ++k) {
     const WallPercept& w = percepts.walls[k];
     if (left_out[k] || detail::surface_length(w, def_.sonar_cone_rad) < def_.min_wall_m) continue;
