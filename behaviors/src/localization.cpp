@@ -21,11 +21,17 @@ using detail::kPi;
 constexpr float kMinMatch = 0.75f;
 // How far a wall fitted to sonar echoes may be from the face that returned them.
 constexpr double kWallFit_m = 0.1;
+// How far past a map wall's ends, beyond the map's uncertainty, a wall seen may reach
+// and still be that wall.
+constexpr double kAlongSlack_m = 0.6;
 // How far apart, in map uncertainties, two walls of the map may put the robot. Each wall
 // is off on its own, by up to the uncertainty, but both at the bound and opposite ways is
 // rare: for errors spread over a disc of that radius, their difference across has a
 // standard deviation of about half the uncertainty, and 1.5 is three of them.
 constexpr double kPairSpread = 1.5;
+
+// How far off H's heading a wall seen may be matched to a wall of the map.
+double match_heading_tol(const LocationEstimate& e, const LocalizationDef& d) { return e.half_theta_rad + d.theta_core_rad + d.theta_support_rad; }
 
 // How far, along `n` (world frame), the robot would have to be from `est` for the wall
 // percept `w` to be the face of a wall of the map: the nearest such wall on its side, in
@@ -35,7 +41,7 @@ std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, cons
   const double angle = est.theta_rad + w.angle_rad;
   const Vec2 np{-std::sin(angle), std::cos(angle)};  // the percept's normal: rho is along it
   const Vec2 a = est.position() + rotate(w.a, est.theta_rad), b = est.position() + rotate(w.b, est.theta_rad);
-  const double tol = map.uncertainty_m + 0.6;
+  const double tol = map.uncertainty_m + kAlongSlack_m;
   std::optional<double> best;
   for (const auto& mw : map.walls) {
     if (std::abs(std::remainder(mw.angle_rad - angle, kPi)) > tol_rad) continue;
@@ -292,8 +298,7 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
     const double dw = n.dot(mw.a), t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)), t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
     for (int k = 0; k < 2; ++k) {
       const double theta = wrap_angle(mw.angle_rad - phi + k * kPi);
-      if (!estimate_.vacuous && std::abs(wrap_angle(theta - estimate_.pose.theta_rad)) > estimate_.half_theta_rad + def_.theta_core_rad + def_.theta_support_rad)
-        continue;
+      if (!estimate_.vacuous && std::abs(wrap_angle(theta - estimate_.pose.theta_rad)) > match_heading_tol(estimate_, def_)) continue;
       // The robot is on the line n . r = dw -+ rho, placed along the wall so that the
       // percept overlaps the wall.
       // (The percept is the wall's face: the robot is half a thickness further from the line.)
@@ -301,7 +306,7 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
       const double target = dw - (k == 0 ? 1.0 : -1.0) * rho;
       const double s1 = dir.dot(rotate(w.a, theta)), s2 = dir.dot(rotate(w.b, theta));
       // A wall seen is a part of a wall of the map: it lies within it, give or take.
-      const double tol = map_.uncertainty_m + 0.6;
+      const double tol = map_.uncertainty_m + kAlongSlack_m;
       const double lo = t0 - std::min(s1, s2) - tol, hi = t1 - std::max(s1, s2) + tol;
       if (hi < lo) continue;
       // The band's corners, for the cells to visit.
@@ -415,7 +420,7 @@ void GridLocation::observe(const Percepts& percepts) {
   if (!estimate_.vacuous) {
     // "Parallel" as far as the localizer cares: it matches a wall to the map's within H's
     // heading uncertainty and the heading fit's support.
-    const double tol = estimate_.half_theta_rad + def_.theta_core_rad + def_.theta_support_rad;
+    const double tol = match_heading_tol(estimate_, def_);
     for (std::size_t i = 0; i < percepts.walls.size(); ++i)
       for (std::size_t j = i + 1; j < percepts.walls.size(); ++j) {
         const WallPercept &u = percepts.walls[i], &v = percepts.walls[j];
