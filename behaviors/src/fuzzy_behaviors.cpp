@@ -102,40 +102,39 @@ struct Span {
   double lo = 0, hi = 0;
 };
 
+// The stretches of [lo, hi] left between the `taken` spans, in order.
+std::vector<Span> free_gaps(std::vector<std::pair<double, double>> taken, double lo, double hi) {
+  std::sort(taken.begin(), taken.end());
+  std::vector<Span> out;
+  double from = lo;
+  for (const auto& [a, b] : taken) {
+    if (std::min(a, hi) > from) out.push_back({from, std::min(a, hi)});
+    from = std::max(from, b);
+  }
+  if (hi > from) out.push_back({from, hi});
+  return out;
+}
+
 // The free stretch of [lo, hi] between the blocked spans: the one holding `keep`, else the
 // nearest to `near`, a wider one rather than a narrower (up to a metre); nothing when none
 // is left.
 std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, double lo, double hi, double keep, double near) {
-  std::sort(blocked.begin(), blocked.end());
   std::optional<Span> best;
-  double best_cost = 1e9, from = lo;
-  auto consider = [&](double a, double b) {
-    if (b - a < 0.05) return;
-    const double cost = (keep >= a && keep <= b ? -1.0 : 0.0) + std::max({0.0, a - near, near - b}) - 0.5 * std::min(b - a, 1.0);
-    if (cost < best_cost) best_cost = cost, best = Span{a, b};
-  };
-  for (const auto& [a, b] : blocked) {
-    if (a > from) consider(from, std::min(a, hi));
-    from = std::max(from, b);
+  double best_cost = 1e9;
+  for (const Span& g : free_gaps(std::move(blocked), lo, hi)) {
+    if (g.hi - g.lo < 0.05) continue;
+    const double cost = (keep >= g.lo && keep <= g.hi ? -1.0 : 0.0) + std::max({0.0, g.lo - near, near - g.hi}) - 0.5 * std::min(g.hi - g.lo, 1.0);
+    if (cost < best_cost) best_cost = cost, best = g;
   }
-  consider(from, hi);
   return best;
 }
 
 // The widest stretch of [lo, hi] between the `taken` spans, the first of equals; nothing
 // when they cover it.
 std::optional<Span> widest_gap(std::vector<std::pair<double, double>> taken, double lo, double hi) {
-  std::sort(taken.begin(), taken.end());
   std::optional<Span> best;
-  double from = lo;
-  auto consider = [&](double a, double b) {
-    if (b > a && (!best || b - a > best->hi - best->lo)) best = Span{a, b};
-  };
-  for (const auto& [a, b] : taken) {
-    consider(from, std::min(a, hi));
-    from = std::max(from, b);
-  }
-  consider(from, hi);
+  for (const Span& g : free_gaps(std::move(taken), lo, hi))
+    if (!best || g.hi - g.lo > best->hi - best->lo) best = g;
   return best;
 }
 
