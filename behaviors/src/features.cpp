@@ -277,9 +277,24 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
   w.rho_m /= static_cast<double>(in.size());
   for (const auto& p : in) w.along.push_back(p.dot(dir));
   std::sort(w.along.begin(), w.along.end());
+  // An echo or two beyond a door's width of nothing, at an end, are not wall: too few to
+  // be wall past a door (which needs three each side), and as the extent they made a
+  // shelf's face a metre longer than it is, which the localizer then fitted inside the
+  // map's shelf by moving the robot half a metre along it (coffee_run, the library).
+  auto strays = [&](auto first, auto last) {
+    long k = 0;
+    for (auto it = first; it + 1 != last && k < 2; ++it, ++k)
+      if (std::abs(*(it + 1) - *it) >= def.min_door_m) return k + 1;
+    return 0L;
+  };
+  if (w.along.size() > 6) {
+    const long front = strays(w.along.begin(), w.along.end()), back = strays(w.along.rbegin(), w.along.rend());
+    w.along.erase(w.along.end() - back, w.along.end());
+    w.along.erase(w.along.begin(), w.along.begin() + front);
+  }
   w.a = w.rho_m * n + w.along.front() * dir;
   w.b = w.rho_m * n + w.along.back() * dir;
-  w.support = static_cast<int>(in.size());
+  w.support = static_cast<int>(w.along.size());
   return w;
 }
 

@@ -258,10 +258,12 @@ void Cross::update(const BehaviorInputs& in) {
   if (opening_) center += u * *opening_;
   const double along = n.dot(in.pose.position() - center);          // < 0 before the door
   const double lateral = u.dot(in.pose.position() - center);
-  // Off the axis and still before the door: aim at a point on the axis in front of it;
-  // on the axis, aim through the opening.
+  // Off the axis and still before the door: aim at a point on the axis ahead, half the way
+  // to the door and at least 0.35 m on (so that close in, it is not beside or behind the
+  // robot: it turned round there, and paced the doorway's front for a minute); on the axis,
+  // aim through the opening.
   Vec2 aim = center + 1.0 * n;
-  if (along < -0.3 && std::abs(lateral) > 0.12) aim = center + std::max(0.3, 0.5 * -along) * -n;
+  if (along < -0.3 && std::abs(lateral) > 0.12) aim = center + (along + std::max(0.35, 0.5 * -along)) * n;
   set("aim_bearing_deg", bearing_deg(in.pose, aim));
   rules_mut().update_predicates();
 }

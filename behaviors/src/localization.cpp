@@ -37,10 +37,11 @@ double match_heading_tol(const LocationEstimate& e, const LocalizationDef& d) { 
 // percept `w` to be the face of a wall of the map: the nearest such wall on its side, in
 // a direction the localizer would match it to (within `tol_rad`) and overlapping it
 // along; nothing when none is.
-std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, const Vec2& n, const ApproximateMap& map, double tol_rad) {
+std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, const Vec2& n, const ApproximateMap& map, double tol_rad, double cone_rad) {
   const double angle = est.theta_rad + w.angle_rad;
   const Vec2 np{-std::sin(angle), std::cos(angle)};  // the percept's normal: rho is along it
-  const Vec2 a = est.position() + rotate(w.a, est.theta_rad), b = est.position() + rotate(w.b, est.theta_rad);
+  const auto [wa, wb] = detail::surface_ends(w, cone_rad);
+  const Vec2 a = est.position() + rotate(wa, est.theta_rad), b = est.position() + rotate(wb, est.theta_rad);
   const double tol = map.uncertainty_m + kAlongSlack_m;
   std::optional<double> best;
   for (const auto& mw : map.walls) {
@@ -293,6 +294,11 @@ void GridLocation::predict(const OdometryIncrement& inc) {
 void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
   const double phi = w.angle_rad;
   const double core = map_.uncertainty_m + def_.cell_m, slope = 2 * def_.cell_m;
+  // While tracking, a wall seen lies within the map's wall as far as its surface may end
+  // (a false clip of H along the wall drew a good estimate half a metre off, at the side
+  // door); from ignorance, as far as its echoes go: a tight test is what tells one place
+  // from another there (localize_ignorance lost seeds with the looser one).
+  const auto ends = estimate_.vacuous ? std::make_pair(w.a, w.b) : detail::surface_ends(w, def_.sonar_cone_rad);
   for (const auto& mw : map_.walls) {
     const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
     const double dw = n.dot(mw.a), t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)), t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
@@ -304,7 +310,7 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
       // (The percept is the wall's face: the robot is half a thickness further from the line.)
       const double rho = w.rho_m + (w.rho_m >= 0 ? 1.0 : -1.0) * mw.thickness_m / 2;
       const double target = dw - (k == 0 ? 1.0 : -1.0) * rho;
-      const double s1 = dir.dot(rotate(w.a, theta)), s2 = dir.dot(rotate(w.b, theta));
+      const double s1 = dir.dot(rotate(ends.first, theta)), s2 = dir.dot(rotate(ends.second, theta));
       // A wall seen is a part of a wall of the map: it lies within it, give or take.
       const double tol = map_.uncertainty_m + kAlongSlack_m;
       const double lo = t0 - std::min(s1, s2) - tol, hi = t1 - std::max(s1, s2) + tol;
@@ -432,7 +438,8 @@ void GridLocation::observe(const Percepts& percepts) {
         const double angle_v = estimate_.pose.theta_rad + v.angle_rad;
         const double side_v = (Vec2(-std::sin(angle_v), std::cos(angle_v)).dot(n) >= 0 ? 1.0 : -1.0) * v.rho_m;
         if (u.rho_m * side_v >= 0) continue;
-        const auto su = implied_shift(u, estimate_.pose, n, map_, tol), sv = implied_shift(v, estimate_.pose, n, map_, tol);
+        const auto su = implied_shift(u, estimate_.pose, n, map_, tol, def_.sonar_cone_rad);
+        const auto sv = implied_shift(v, estimate_.pose, n, map_, tol, def_.sonar_cone_rad);
         if (!su || !sv || std::abs(*su - *sv) <= kPairSpread * map_.uncertainty_m + kWallFit_m) continue;
         left_out[std::abs(*su) > std::abs(*sv) ? i : j] = 1;
       }

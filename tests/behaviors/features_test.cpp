@@ -115,6 +115,26 @@ TEST_CASE("features: scattered echoes give no walls", "[features]") {
   CHECK(extract_features(pts).walls.empty());
 }
 
+TEST_CASE("features: an echo or two past a door's width of nothing do not lengthen a wall", "[features]") {
+  // A shelf's face, 2.5 m of echoes, and one stray echo in line with it a metre beyond its
+  // end (a cone that caught the room's wall). As the wall's end, it made the face a metre
+  // longer than the map's shelf, and the localizer moved the robot half a metre along it
+  // to fit (coffee_run, the library's side door).
+  std::deque<Vec2> pts;
+  wall(pts, 1.0, 0, -2.5, 0.0);
+  pts.push_back({1.0, 1.0});
+  const Percepts p = extract_features(pts);
+  REQUIRE(p.walls.size() == 1);
+  CHECK(std::max(p.walls[0].a.x(), p.walls[0].b.x()) < 0.05);
+  CHECK(std::min(p.walls[0].a.x(), p.walls[0].b.x()) < -2.4);
+  // Three beyond the gap are wall past a door: kept, and the gap is a door.
+  for (const double x : {1.03, 1.06}) pts.push_back({x, 1.0});
+  const Percepts q = extract_features(pts);
+  REQUIRE(q.walls.size() == 1);
+  CHECK(std::max(q.walls[0].a.x(), q.walls[0].b.x()) > 1.0);
+  CHECK(q.doors.size() == 1);
+}
+
 TEST_CASE("features: echoes in line with a gap wider than any door are not one wall", "[features]") {
   // Seen from a doorway, a cart's face in the corridor and a shelf's end in the room
   // beyond line up, 2.4 m apart: fitted as one wall, it drew the robot's estimate 0.6 m

@@ -232,6 +232,22 @@ TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[b
   CHECK(on_axis.speed_mps > 0.1);
 }
 
+TEST_CASE("CROSS: close before the door and a little off its axis, aims on ahead, not back", "[behaviors]") {
+  // 0.37 m before the door, 0.15 m to its side, facing through. The point on the axis it
+  // lines up on is ahead of it, not 0.3 m before the door (beside the robot, 65 deg to its
+  // right): turning to that, it stopped, turned away and paced the doorway's front for a
+  // minute (coffee_run, Door-Office on the way home).
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Cross c(kDir, kSpace, "D");
+  const Out o = recommend(c, {{4.63, 0.15, 0}, &none, &desc, 0.25});
+  CHECK(o.speed_mps > 0.02);
+  CHECK(o.turn_dps < -2);   // easing onto the axis ...
+  CHECK(o.turn_dps > -30);  // ... not turning hard toward a point beside it
+}
+
 TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put the door", "[behaviors]") {
   // The map has the door at y = 0 in the wall x = 5; the jambs the sonars see are at
   // y = -0.85 and y = 0.05: the opening is centred 0.4 m to the right.
@@ -260,7 +276,7 @@ TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put
   const double to_map = recommend(blind, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
   const double to_seen = recommend(seeing, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
   CHECK(to_map > 5);    // the map's door, at y = 0, is on its left
-  CHECK(to_seen < -5);  // the opening it saw, at y = -0.4, on its right
+  CHECK(to_seen < 1);   // the opening it saw, at y = -0.4: straight on or to its right, not left
 }
 
 TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it", "[behaviors]") {

@@ -302,3 +302,30 @@ TEST_CASE("localization: a wall percept counts as long as its echoes less the co
   bare.observe(streak);
   CHECK(bare.estimate().half_y_m < h0);
 }
+
+TEST_CASE("localization: while tracking, a wall seen may run past the map's wall end by the cone's smear", "[localization]") {
+  // A shelf's face ends at x = 4 (the map's wall y = 2.4 stops there); the robot, at x = 3,
+  // sees it on its left with echoes to 1.9 m ahead: the last beams' cones grazed the end.
+  // As far as the echoes go, the wall would reach 0.9 m past the shelf's end, more than
+  // the slack allows, and H would be clipped back along it, though the robot is where it
+  // believes (coffee_run: the library's shelf, at the side door, half a metre).
+  PriorMap m;
+  m.size = {20, 4};
+  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
+  m.walls.push_back({{0, 2.4}, {4, 2.4}, 0.15});
+  const ApproximateMap map = ApproximateMap::from(m, 0.05);
+  WallPercept shelf;
+  shelf.angle_rad = 0, shelf.rho_m = 1.125, shelf.a = {-2.0, 1.125}, shelf.b = {1.9, 1.125}, shelf.support = 60;
+  Percepts p;
+  p.walls.push_back(shelf);
+  auto after = [&](double cone_deg) {
+    LocalizationDef def;
+    def.sonar_cone_rad = deg_to_rad(cone_deg);
+    GridLocation g(map, at(3.0, 1.2, 0, 0.25, 0.1, deg_to_rad(3)), def);
+    for (int k = 0; k < 5; ++k) g.observe(p);
+    return g.estimate().pose.x_m;
+  };
+  CHECK(after(25) == Approx(3.0).margin(0.1));
+  // Without the cone's smear, the echoes' extent is the wall's: H is drawn back.
+  CHECK(after(0) < 2.85);
+}
