@@ -140,6 +140,9 @@ std::optional<Span> widest_gap(std::vector<std::pair<double, double>> taken, dou
 
 }  // namespace
 
+constexpr double kLaneSought_deg = 50.0;  // the lane is sought while the robot heads this near the corridor's way ...
+constexpr double kLaneKept_deg = 80.0;    // ... or this near while passing something ...
+constexpr double kCloseAhead_m = 1.5;     // ... this close ahead (or beside: from 0.8 m behind)
 constexpr double kBodyDepth_m = 0.5;  // how far a body goes on behind the face the sonars see: a person, a cart
 
 double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n) {
@@ -157,7 +160,19 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   // Things ahead are grown by the robot's radius and 0.15 m: a person is to be passed with
   // a clearance (0.1 m at least, the coffee run says), and cells are 0.1 m.
   const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.15;
-  if (std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad)) > deg_to_rad(50)) return lane_ = 0.0;
+  // Running along it means heading within 50 deg of its way, or within 80 while passing
+  // something close ahead: sidestepping round the walker standing in the corridor, the
+  // robot was often 50 deg off, and with the lane sought only within 50 deg it went back
+  // to the centerline, into the walker's path. Turning into the corridor (out of a
+  // doorway, round a corner) with nothing close, 50: from 80, the robot swung wide into
+  // room5's corridor (Fig. 10's SENSE(Corr-1) no longer came back beside the boxes), and
+  // from 90 the coffee run's stalled in doorways.
+  const double off = std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad));
+  if (off > deg_to_rad(kLaneKept_deg) || (!passing_close_ && off > deg_to_rad(kLaneSought_deg))) {
+    passing_close_ = false;
+    return lane_ = 0.0;
+  }
+  passing_close_ = false;
   std::vector<std::pair<double, double>> body;  // across the corridor, what the bodies seen take
   const double robot_l = n.dot(in.pose.position() - c.point);
   // (Ahead, and alongside: from 0.8 m behind to 3.5 m ahead, and `side` off the centerline.)
@@ -179,6 +194,7 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
     const double depth = kBodyDepth_m * std::abs(l - robot_l) / std::max(0.1, (p - in.pose.position()).norm());
     if (l >= robot_l) body.emplace_back(l, l + depth);
     else body.emplace_back(l - depth, l);
+    if (s < kCloseAhead_m) passing_close_ = true;
   });
   std::vector<std::pair<double, double>> blocked;
   blocked.reserve(body.size());

@@ -27,8 +27,11 @@ constexpr double kAlongSlack_m = 0.6;
 // How far apart, in map uncertainties, two walls of the map may put the robot. Each wall
 // is off on its own, by up to the uncertainty, but both at the bound and opposite ways is
 // rare: for errors spread over a disc of that radius, their difference across has a
-// standard deviation of about half the uncertainty, and 1.5 is three of them.
-constexpr double kPairSpread = 1.5;
+// standard deviation of about half the uncertainty, and 1.0 is two of them. (At three, a
+// cart and smokers 0.6-0.7 m before the far wall passed as the wall, with the near wall
+// seen across: H drawn 0.4 m across, and the closed main door not seen closed. Leaving
+// out a true wall of a rare pair costs a cycle's fusion.)
+constexpr double kPairSpread = 1.0;
 
 // How far off H's heading a wall seen may be matched to a wall of the map.
 double match_heading_tol(const LocationEstimate& e, const LocalizationDef& d) { return e.half_theta_rad + d.theta_core_rad + d.theta_support_rad; }

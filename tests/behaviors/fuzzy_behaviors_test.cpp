@@ -201,6 +201,33 @@ TEST_CASE("FOLLOW: a person seen head-on takes the width of its face, not the st
   CHECK(recommend(f, in).turn_dps < -5);
 }
 
+TEST_CASE("FOLLOW: turned 60 deg off its way beside a person close ahead, it keeps to the lane past them", "[behaviors]") {
+  // A person standing on the centerline, 1.5 m ahead of where the robot first sees it.
+  // Sidestepping to the left of them, KEEP-OFF has turned the robot 60 deg to the right,
+  // toward them. The lane is still the one beside them, on the left: FOLLOW turns back to
+  // it. (Sought only within 50 deg of the corridor's way, the lane was the centerline,
+  // into the person: the walker standing in the coffee run's corridor, passed at 0.02 m.)
+  CorridorC fx;
+  Follow& f = fx.follow;
+  const Pose2 on_line{2, 1.2, 0};
+  const OccupancyGrid person = grid_seeing(on_line, front_of({-0.2, -0.1, 0.0, 0.1, 0.2}));
+  REQUIRE(person.at({3.55, 1.25}) > 0.5);
+  BehaviorInputs in = fx.inputs({2.3, 1.5, 0}, &person);
+  CHECK(recommend(f, in).turn_dps > 5);  // the lane is on the left, beyond the person's grown cells
+  in.pose = {2.6, 1.6, deg_to_rad(-60)};
+  const double kept = recommend(f, in).turn_dps;
+  CHECK(kept > 10);
+  // With nothing close ahead, 60 deg off is turning into the corridor, not running along
+  // it: no lane is sought there, and FOLLOW only eases the robot round.
+  Follow g(kDir, kSpace, "C", {20, 1.2});
+  const OccupancyGrid far = grid_seeing({4.5, 1.2, 0}, front_of({-0.2, -0.1, 0.0, 0.1, 0.2}));  // 3.4 m on
+  REQUIRE(far.at({6.05, 1.25}) > 0.5);
+  BehaviorInputs away = fx.inputs({2.3, 1.5, 0}, &far);
+  recommend(g, away);
+  away.pose = {2.6, 1.6, deg_to_rad(-60)};
+  CHECK(recommend(g, away).turn_dps < kept - 5);
+}
+
 TEST_CASE("FOLLOW: with no lane of the clearance wanted, the middle of the widest gap", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;

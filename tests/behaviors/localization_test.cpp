@@ -248,7 +248,7 @@ TEST_CASE("localization: a row of things seen with the far wall across is not bo
     REQUIRE(g.estimate().pose.y_m > 1.2);
   }
   // Seen with the bottom wall 0.925 m off on the right, where H has it: the two put the
-  // robot 0.825 m apart, more than two walls each up to 0.3 m off do (0.55 m). The row is
+  // robot 0.825 m apart, more than two walls each up to 0.3 m off do (0.4 m). The row is
   // left out, the wall is fused.
   GridLocation g(map, at(6, 1.0, 0, 1.0, 0.5, deg_to_rad(5)), def);
   Percepts p;

@@ -73,6 +73,7 @@ private:
   std::string corridor_;
   Vec2 toward_;
   double lane_ = 0;  ///< the lane chosen last cycle, kept while it stays free
+  bool passing_close_ = false;  ///< last cycle's lane had something within kCloseAhead_m ahead
 };
 
 /// CROSS(door): through the door descriptor's opening.
