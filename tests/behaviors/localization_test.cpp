@@ -23,6 +23,15 @@ ApproximateMap corridor(double d1_x = 6, double d2_x = 14) {
   m.doors = {a, b};
   return ApproximateMap::from(m, 0.05);
 }
+// The corridor's two walls and nothing else, the top one ending at x = `top_end`, the map
+// `uncertainty_m` out.
+ApproximateMap walls_only(double top_end, double uncertainty_m) {
+  PriorMap m;
+  m.size = {20, 4};
+  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
+  m.walls.push_back({{0, 2.4}, {top_end, 2.4}, 0.15});
+  return ApproximateMap::from(m, uncertainty_m);
+}
 Belief at(double x, double y, double th, double ex = 0, double ey = 0, double eth = 0) {
   Belief b;
   b.kind = ex > 0 || ey > 0 ? Belief::Kind::uncertain : Belief::Kind::exact;
@@ -232,11 +241,7 @@ TEST_CASE("localization: a row of things seen with the far wall across is not bo
   // wide, and H, 0.5 m either way across, overlaps the band of a percept that would put
   // the robot 0.8 m away. Truly at y = 1.0. On the left, 0.5 m off, people and a cart
   // along the corridor; as the top wall (face at 2.325) they put the robot at 1.825.
-  PriorMap m;
-  m.size = {20, 4};
-  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
-  m.walls.push_back({{0, 2.4}, {20, 2.4}, 0.15});
-  const ApproximateMap map = ApproximateMap::from(m, 0.3);
+  const ApproximateMap map = walls_only(20, 0.3);
   WallPercept row;
   row.angle_rad = 0, row.rho_m = 0.5, row.a = {-1.2, 0.5}, row.b = {1.2, 0.5}, row.support = 30;
   // Seen alone, the row is fused (H's edge and the band's overlap): H is drawn across.
@@ -309,11 +314,7 @@ TEST_CASE("localization: while tracking, a wall seen may run past the map's wall
   // As far as the echoes go, the wall would reach 0.9 m past the shelf's end, more than
   // the slack allows, and H would be clipped back along it, though the robot is where it
   // believes (coffee_run: the library's shelf, at the side door, half a metre).
-  PriorMap m;
-  m.size = {20, 4};
-  m.walls.push_back({{0, 0}, {20, 0}, 0.15});
-  m.walls.push_back({{0, 2.4}, {4, 2.4}, 0.15});
-  const ApproximateMap map = ApproximateMap::from(m, 0.05);
+  const ApproximateMap map = walls_only(4, 0.05);
   WallPercept shelf;
   shelf.angle_rad = 0, shelf.rho_m = 1.125, shelf.a = {-2.0, 1.125}, shelf.b = {1.9, 1.125}, shelf.support = 60;
   Percepts p;
