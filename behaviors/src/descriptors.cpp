@@ -63,22 +63,15 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
         c.width_m = pc.width_m;
         c.anchor.matched();
         hit = true;
-        // Spots in this corridor keep their place across it: onto the anchored centerline.
-        const Vec2 dir{std::cos(axis), std::sin(axis)}, left{-dir.y(), dir.x()};
-        for (auto& p : places_) {
-          if (p.corridor != c.id) continue;
-          // Only near the robot: a wall fitted over a few metres says little of where the
-          // centerline is twenty metres on (a degree there is a third of a metre).
-          if ((p.map_center - pose.position()).norm() > 4.0) continue;
-          // Projected from the map's position, not the last one: repeated small turns of
-          // the axis would otherwise creep the spot toward the robot.
-          const Vec2 old = p.rect.center();
-          const Vec2 moved = point + dir * dir.dot(p.map_center - point) + left * p.across_m;
-          p.rect = {p.rect.x0 + moved.x() - old.x(), p.rect.y0 + moved.y() - old.y(), p.rect.x1 + moved.x() - old.x(),
-                    p.rect.y1 + moved.y() - old.y()};
-        }
+        carry_spots(c, pose);
       }
     }
+    // Only one wall in view (smokers, a cart, a person hide the other): the corridor is as
+    // wide as the map says, so that wall alone places the centerline across. This is not a
+    // match (the corridor itself is not seen, and SENSE still looks for it); it keeps the
+    // lanes FOLLOW picks between a wall and what stands beside it off that wall by what
+    // the map's corridor, drawn up to a few tenths off its walls, would make them.
+    if (!hit && def_.enabled) hold_to_wall(c, percepts, pose, known);
     if (!hit) c.anchor.unmatched(def_);
   }
   for (auto& d : doors_) {
@@ -113,6 +106,50 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
     if (def_.enabled && d.position_known && seen_closed(d, percepts, pose)) d.closed.matched();
     else d.closed.unmatched(def_);
   }
+}
+
+void Descriptors::carry_spots(const CorridorDescriptor& c, const Pose2& pose) {
+  // Spots in this corridor keep their place across it: onto the anchored centerline.
+  const Vec2 dir{std::cos(c.axis_rad), std::sin(c.axis_rad)}, left{-dir.y(), dir.x()};
+  for (auto& p : places_) {
+    if (p.corridor != c.id) continue;
+    // Only near the robot: a wall fitted over a few metres says little of where the
+    // centerline is twenty metres on (a degree there is a third of a metre).
+    if ((p.map_center - pose.position()).norm() > 4.0) continue;
+    // Projected from the map's position, not the last one: repeated small turns of the
+    // axis would otherwise creep the spot toward the robot.
+    const Vec2 old = p.rect.center();
+    const Vec2 moved = c.point + dir * dir.dot(p.map_center - c.point) + left * p.across_m;
+    p.rect = {p.rect.x0 + moved.x() - old.x(), p.rect.y0 + moved.y() - old.y(), p.rect.x1 + moved.x() - old.x(),
+              p.rect.y1 + moved.y() - old.y()};
+  }
+}
+
+void Descriptors::hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known) {
+  if (c.area.distance(pose.position()) > 0.3) return;  // in the corridor (give or take the map's error), not beside it
+  const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};
+  // Half the width last seen, not the map's: walls are fitted a little inside their surfaces
+  // (the cone), and the centerline is where a corridor percept would put it.
+  const double robot_l = n.dot(pose.position() - c.point), half = c.width_m / 2;
+  if (std::abs(robot_l) > half) return;
+  std::optional<double> best;  // the shift across that puts the centerline half the width off the wall
+  for (const auto& w : percepts.walls) {
+    if (line_angle_diff(pose.theta_rad + w.angle_rad, c.axis_rad) > def_.one_wall_angle_rad) continue;
+    if ((w.b - w.a).norm() < def_.one_wall_length_m) continue;
+    const Vec2 mid = pose.position() + rotate((w.a + w.b) / 2, pose.theta_rad);
+    const double l = n.dot(mid - c.point);
+    // A wall the robot has room to stand off: the far side of a person passed close is not.
+    if (std::abs(l - robot_l) < 0.3) continue;
+    const double expected = l > robot_l ? half : -half, shift = l - expected;
+    // Near where the descriptor has that wall, and, the pose known, where the map has it:
+    // a row of smokers and a cart 0.6 m before the far wall is not the wall.
+    if (std::abs(shift) > def_.one_wall_offset_m) continue;
+    if (known && std::abs(n.dot(mid - c.map_point) - expected) > std::min(def_.corridor_offset_m, known->half_position_m + 0.3)) continue;
+    if (!best || std::abs(shift) < std::abs(*best)) best = shift;
+  }
+  if (!best) return;
+  c.point += *best * n;
+  carry_spots(c, pose);
 }
 
 bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts, const Pose2& pose) const {

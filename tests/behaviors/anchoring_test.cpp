@@ -72,6 +72,30 @@ TEST_CASE("anchoring: with the pose known, an askew corridor percept does not dr
   CHECK(d.corridor("Corr-1")->point.y() == Approx(3.0).margin(0.01));
 }
 
+TEST_CASE("anchoring: one wall alone holds the centerline across, without anchoring the corridor", "[anchoring]") {
+  // The robot at y 3.3; its right-hand wall seen 1.0 m off, along 2.5 m: at y 2.3, where the
+  // map's corridor (y 2.5 to 4.5) has it at 2.5. The far wall is hidden.
+  const auto wall = [](double y, double from, double to) {
+    WallPercept w;
+    w.a = {from, y}, w.b = {to, y}, w.angle_rad = 0.0, w.rho_m = y, w.support = 20;
+    return w;
+  };
+  Descriptors d(corridor_map());
+  Percepts right;
+  right.walls.push_back(wall(-1.0, -1.0, 1.5));
+  d.anchor(right, {5, 3.3, 0});
+  CHECK(d.corridor("Corr-1")->point.y() == Approx(3.3));  // half the corridor's width off the wall
+  CHECK(d.anchored("Corr-1") == 0.0);                       // SENSE still looks for the corridor
+  // A line 0.6 m before the far wall (a row of smokers and a cart) is not that wall, and a
+  // stretch of wall 1 m long is too little to go by.
+  Descriptors e(corridor_map());
+  Percepts row;
+  row.walls.push_back(wall(0.6, -1.0, 1.5));
+  row.walls.push_back(wall(-1.0, 0.0, 1.0));
+  e.anchor(row, {5, 3.3, 0});
+  CHECK(e.corridor("Corr-1")->point.y() == Approx(3.5));
+}
+
 TEST_CASE("anchoring: a door is anchored to the opening seen near it", "[anchoring]") {
   Descriptors d(corridor_map());
   Percepts p;

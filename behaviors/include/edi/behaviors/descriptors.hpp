@@ -21,6 +21,12 @@ struct AnchoringDef {
   double corridor_angle_rad = 0.44;  ///< 25 deg
   double corridor_offset_m = 1.2;
   double corridor_width_m = 0.8;
+  /// One wall alone (the other hidden) holds a corridor's centerline across: a wall this
+  /// long, within this angle of the corridor's axis and this far off where the descriptor
+  /// has that side.
+  double one_wall_length_m = 1.5;
+  double one_wall_angle_rad = 0.17;  ///< 10 deg
+  double one_wall_offset_m = 0.35;
   double door_distance_m = 1.0;
   double door_angle_rad = 0.35;
   /// How far from the map's wall line a wall percept may lie and still be the wall a closed
@@ -117,6 +123,8 @@ public:
   bool recenter_spot(const std::string& id, const Vec2& center);
 
 private:
+  void carry_spots(const CorridorDescriptor& c, const Pose2& pose);
+  void hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known);
   [[nodiscard]] bool seen_closed(const DoorDescriptor& d, const Percepts& percepts, const Pose2& pose) const;
   AnchoringDef def_;
   std::vector<CorridorDescriptor> corridors_;
