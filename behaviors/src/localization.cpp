@@ -32,6 +32,9 @@ constexpr double kAlongSlack_m = 0.6;
 // seen across: H drawn 0.4 m across, and the closed main door not seen closed. Leaving
 // out a true wall of a rare pair costs a cycle's fusion.)
 constexpr double kPairSpread = 1.0;
+// How far apart in direction two walls seen at once may be from the map's two walls they
+// are matched to: what a line fitted to sonar echoes over a metre or two is off, and more.
+constexpr double kPairAngle_rad = 0.14;  // 8 deg
 
 // How far off H's heading a wall seen may be matched to a wall of the map.
 double match_heading_tol(const LocationEstimate& e, const LocalizationDef& d) { return e.half_theta_rad + d.theta_core_rad + d.theta_support_rad; }
@@ -58,6 +61,17 @@ std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, cons
     if (line * seen <= 0) continue;  // the other side of the robot
     const double shift = (line - std::copysign(mw.thickness_m / 2, line) - seen) * (nm.dot(n) >= 0 ? 1.0 : -1.0);
     if (!best || std::abs(shift) < std::abs(*best)) best = shift;
+  }
+  return best;
+}
+
+// How far (signed, radians) the percept `w` seen from `est` turns off the direction of the
+// map's wall nearest it in direction (within `tol_rad`); nothing when none is that near.
+std::optional<double> off_map_direction(const WallPercept& w, const Pose2& est, const ApproximateMap& map, double tol_rad) {
+  std::optional<double> best;
+  for (const auto& mw : map.walls) {
+    const double d = std::remainder(est.theta_rad + w.angle_rad - mw.angle_rad, kPi);
+    if (std::abs(d) <= tol_rad && (!best || std::abs(d) < std::abs(*best))) best = d;
   }
   return best;
 }
@@ -434,6 +448,19 @@ void GridLocation::observe(const Percepts& percepts) {
       for (std::size_t j = i + 1; j < percepts.walls.size(); ++j) {
         const WallPercept &u = percepts.walls[i], &v = percepts.walls[j];
         if (std::abs(std::remainder(u.angle_rad - v.angle_rad, kPi)) > tol) continue;
+        // Two walls of the map seen at once turn off the map's directions alike (by H's
+        // heading error): their angle to each other is the map's, within a fit's error. A
+        // line further off than that is not a wall of the map: a row of smokers and the
+        // corner of a cart make a line 20 deg off the corridor's walls, and matched to the
+        // far wall (H's heading known within 5 deg lets a match 35 deg off, heading fit and
+        // all) it drew H 0.3 m across and 15 deg round. The one further off is left out.
+        {
+          const auto du = off_map_direction(u, estimate_.pose, map_, tol), dv = off_map_direction(v, estimate_.pose, map_, tol);
+          if (du && dv && std::abs(*du - *dv) > kPairAngle_rad) {
+            left_out[std::abs(*du) > std::abs(*dv) ? i : j] = 1;
+            continue;
+          }
+        }
         const double angle = estimate_.pose.theta_rad + u.angle_rad;
         const Vec2 n{-std::sin(angle), std::cos(angle)};
         // Which side each is on, along u's normal (line angles are modulo pi: v's normal

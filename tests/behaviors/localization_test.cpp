@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <numbers>
 
 using namespace edi;
@@ -266,6 +267,41 @@ TEST_CASE("localization: a row of things seen with the far wall across is not bo
   std::swap(p.walls[0], p.walls[1]);
   for (int k = 0; k < 5; ++k) h.observe(p);
   CHECK(h.estimate().pose.y_m == Approx(1.0).margin(0.1));
+}
+
+TEST_CASE("localization: a line 20 deg off the wall seen with it is not a wall of the map", "[localization]") {
+  LocalizationDef def;
+  // The coffee run's map (walls each up to 0.3 m off); truly at y = 1.0 heading along the
+  // corridor, H 0.5 m either way across and 5 deg round. On the left a line through a
+  // smoker's face and a cart's corner to the top wall: 20 deg off the corridor, 1.8 m long.
+  const ApproximateMap map = walls_only(20, 0.3);
+  WallPercept slant;
+  const double a = std::atan2(0.63, 1.75);
+  slant.angle_rad = a, slant.rho_m = 1.1 * std::cos(a), slant.a = {0.0, 1.1}, slant.b = {1.75, 1.73}, slant.support = 40;
+  const auto pulled = [](const GridLocation& g) {
+    return std::abs(g.estimate().pose.y_m - 1.0) > 0.15 || std::abs(rad_to_deg(g.estimate().pose.theta_rad)) > 3.0;
+  };
+  // Seen alone it is matched to the top wall, and draws H across or round.
+  {
+    GridLocation g(map, at(6, 1.0, 0, 1.0, 0.5, deg_to_rad(5)), def);
+    Percepts p;
+    p.walls.push_back(slant);
+    for (int k = 0; k < 5; ++k) g.observe(p);
+    REQUIRE(pulled(g));
+  }
+  // Seen with the bottom wall, straight along the corridor, 0.925 m off on the right: the
+  // two put the robot only 0.3 m apart across (within what two walls 0.3 m off may), but
+  // they are 20 deg apart where the map's walls are parallel. The line is left out, in
+  // either order.
+  for (int order = 0; order < 2; ++order) {
+    GridLocation g(map, at(6, 1.0, 0, 1.0, 0.5, deg_to_rad(5)), def);
+    Percepts p;
+    p.walls.push_back(slant);
+    p.walls.push_back(wall_right(0.925));
+    if (order == 1) std::swap(p.walls[0], p.walls[1]);
+    for (int k = 0; k < 5; ++k) g.observe(p);
+    CHECK_FALSE(pulled(g));
+  }
 }
 
 TEST_CASE("localization: H carried off the floor starts again from ignorance", "[localization]") {
