@@ -67,7 +67,7 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       }
     }
     // Only one wall in view (smokers, a cart, a person hide the other): the corridor is as
-    // wide as the map says, so that wall alone places the centerline across. This is not a
+    // wide as it was last seen, so that wall alone places the centerline across. This is not a
     // match (the corridor itself is not seen, and SENSE still looks for it); it keeps the
     // lanes FOLLOW picks between a wall and what stands beside it off that wall by what
     // the map's corridor, drawn up to a few tenths off its walls, would make them.

@@ -32,8 +32,9 @@ constexpr double kAlongSlack_m = 0.6;
 // seen across: H drawn 0.4 m across, and the closed main door not seen closed. Leaving
 // out a true wall of a rare pair costs a cycle's fusion.)
 constexpr double kPairSpread = 1.0;
-// How far apart in direction two walls seen at once may be from the map's two walls they
-// are matched to: what a line fitted to sonar echoes over a metre or two is off, and more.
+// How much more two walls seen at once may turn off the directions of the map's walls they
+// are matched to than each other: what a line fitted to sonar echoes over a metre or two
+// is off, and more.
 constexpr double kPairAngle_rad = 0.14;  // 8 deg
 
 // How far off H's heading a wall seen may be matched to a wall of the map.
@@ -454,12 +455,10 @@ void GridLocation::observe(const Percepts& percepts) {
         // corner of a cart make a line 20 deg off the corridor's walls, and matched to the
         // far wall (H's heading known within 5 deg lets a match 35 deg off, heading fit and
         // all) it drew H 0.3 m across and 15 deg round. The one further off is left out.
-        {
-          const auto du = off_map_direction(u, estimate_.pose, map_, tol), dv = off_map_direction(v, estimate_.pose, map_, tol);
-          if (du && dv && std::abs(*du - *dv) > kPairAngle_rad) {
-            left_out[std::abs(*du) > std::abs(*dv) ? i : j] = 1;
-            continue;
-          }
+        const auto du = off_map_direction(u, estimate_.pose, map_, tol), dv = off_map_direction(v, estimate_.pose, map_, tol);
+        if (du && dv && std::abs(*du - *dv) > kPairAngle_rad) {
+          left_out[std::abs(*du) > std::abs(*dv) ? i : j] = 1;
+          continue;
         }
         const double angle = estimate_.pose.theta_rad + u.angle_rad;
         const Vec2 n{-std::sin(angle), std::cos(angle)};
