@@ -157,9 +157,12 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   // the walls (a jamb, a closed door's leaf, a wall seen askew), and the lane is sought
   // only while the robot runs along the corridor, not while it turns into it.
   if (!in.grid) return lane_ = 0.0;
-  // Things ahead are grown by the robot's radius and 0.15 m: a person is to be passed with
-  // a clearance (0.1 m at least, the coffee run says), and cells are 0.1 m.
-  const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.15;
+  // Things ahead are grown by the robot's radius and 0.1 m: a person is to be passed with
+  // that clearance at least (the coffee run says). No more: the grid already shows a body
+  // wider than it is on the robot's side, by the cones' smear (the walker, 0.5 m across, is
+  // 0.8-1.1 m in the grid), and with 0.15 m the lane past the walker closed on the side the
+  // robot was on, and it crossed in front of him to the other.
+  const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.10;
   // Running along it means heading within 50 deg of its way, or within 80 while passing
   // something close ahead: sidestepping round the walker standing in the corridor, the
   // robot was often 50 deg off, and with the lane sought only within 50 deg it went back

@@ -134,12 +134,12 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   BehaviorInputs in = fx.inputs(on_line, &grid);
   CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
   // Once beside the free side's middle (between the wall and the smoker: the smoker's
-  // cells grown by 0.4 m end at y = 0.8, the wall's bound is at 0.325), straight on.
-  in.pose = {2, 0.56, 0};
+  // cells grown by 0.35 m end at y = 0.85, the wall's bound is at 0.325), straight on.
+  in.pose = {2, 0.59, 0};
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
   // A few centimetres left of it, toward the smoker, it closes in: no dead band while
   // passing, where those centimetres are the clearance.
-  in.pose = {2, 0.63, 0};
+  in.pose = {2, 0.66, 0};
   CHECK(recommend(f, in).turn_dps < -4);
   // Past it, the lane is the centerline again.
   in.pose = {5.0, 0.62, 0};
@@ -168,7 +168,7 @@ TEST_CASE("FOLLOW: with no way past, keeps to the lane it had, not the centerlin
   // A smoker 1.5 m ahead, a little left of the centerline: the lane is on the right.
   const Pose2 seen_from{2, 1.2, 0};
   const OccupancyGrid smoker = grid_seeing(seen_from, front_of({0.0, 0.1, 0.2, 0.3}));
-  BehaviorInputs in = fx.inputs({2, 0.56, 0}, &smoker);
+  BehaviorInputs in = fx.inputs({2, 0.59, 0}, &smoker);
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
   // Then the grid has the whole width blocked ahead (people, a cart beside them, echoes
   // smeared by the cones), but for 0.4 m at either wall: no span fits, nor does the robot.
@@ -231,17 +231,17 @@ TEST_CASE("FOLLOW: turned 60 deg off its way beside a person close ahead, it kee
 TEST_CASE("FOLLOW: with no lane of the clearance wanted, the middle of the widest gap", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;
-  // People 1.5 m ahead, their fronts from y = 0.6 to 1.7 (the grid's cells): 0.6 m to the
-  // right wall, 0.7 m to the left one. Neither side has the robot's radius and 0.15 m each
-  // side of it, but both have room for it: the left, the wider, is the lane, at its middle
-  // (y = 2.05), not the centerline into the people.
-  const OccupancyGrid people = grid_seeing({2, 1.15, 0}, front_of({-0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5}));
-  REQUIRE(people.at({3.55, 0.65}) > 0.5);
+  // People 1.5 m ahead, their fronts from y = 0.5 to 1.7 (the grid's cells), each body
+  // going on behind its face along the beam. Neither side has the robot's radius and 0.1 m
+  // each side of it; only the left has room for the robot at all, and it is the lane, at
+  // its middle, not the centerline into the people.
+  const OccupancyGrid people = grid_seeing({2, 1.15, 0}, front_of({-0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5}));
+  REQUIRE(people.at({3.55, 0.55}) > 0.5);
   REQUIRE(people.at({3.55, 1.65}) > 0.5);
   BehaviorInputs in = fx.inputs({2, 1.2, 0}, &people);
   CHECK(recommend(f, in).turn_dps > 10);
   // There, straight on.
-  in.pose = {2, 2.0, 0};
+  in.pose = {2, 2.04, 0};
   CHECK(std::abs(recommend(f, in).turn_dps) < 5);
 }
 
