@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 #ifndef EDI_RULES_DIR
 #define EDI_RULES_DIR "behaviors/rules"
@@ -171,11 +172,8 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   // room5's corridor (Fig. 10's SENSE(Corr-1) no longer came back beside the boxes), and
   // from 90 the coffee run's stalled in doorways.
   const double off = std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad));
-  if (off > deg_to_rad(kLaneKept_deg) || (!passing_close_ && off > deg_to_rad(kLaneSought_deg))) {
-    passing_close_ = false;
-    return lane_ = 0.0;
-  }
-  passing_close_ = false;
+  const bool was_close = std::exchange(passing_close_, false);  // this cycle's scan sets it again
+  if (off > deg_to_rad(kLaneKept_deg) || (!was_close && off > deg_to_rad(kLaneSought_deg))) return lane_ = 0.0;
   std::vector<std::pair<double, double>> body;  // across the corridor, what the bodies seen take
   const double robot_l = n.dot(in.pose.position() - c.point);
   // (Ahead, and alongside: from 0.8 m behind to 3.5 m ahead, and `side` off the centerline.)
