@@ -231,6 +231,8 @@ void Follow::update(const BehaviorInputs& in) {
 Cross::Cross(const std::string& dir, const ControlSpace& space, std::string door)
     : FuzzyBehavior("CROSS(" + door + ")", load(dir, "cross.rules", space)), door_(std::move(door)) {}
 
+constexpr double kWallBand_m = 0.55;  // CROSS: how far off the descriptor's line a door's wall is sought
+
 void Cross::update(const BehaviorInputs& in) {
   const DoorDescriptor* d = in.descriptors->door(door_);
   if (!d) {
@@ -250,20 +252,39 @@ void Cross::update(const BehaviorInputs& in) {
   const Vec2 u{-n.y(), n.x()};
   Vec2 center = d->center;
   const double before = -n.dot(in.pose.position() - d->center);
-  // In the doorway, or away from it: what the grid showed of the opening is forgotten.
-  if (before <= 0.2 || before > 2.5) opening_.reset();
+  // Away from the door, or through it: what the grid showed of the opening is forgotten.
+  // Not in the doorway, where the jambs are beside the robot and no longer sought: there,
+  // going back to the descriptor's centre (the map's door, up to 0.3 m off) turned the
+  // robot into the jamb.
+  if (before < -0.5 || before > 2.5) opening_.reset();
   if (in.grid && before > 0.2 && before < 2.0 && n.dot(Vec2(std::cos(in.pose.theta_rad), std::sin(in.pose.theta_rad))) > std::cos(deg_to_rad(50))) {
-    std::vector<std::pair<double, double>> jambs;
-    const double grow = in.radius_m + 0.02;
-    bool left = false, right = false;
+    // The wall's line is looked for as far either side of the descriptor's as the map's
+    // error and the estimate's together may put it (the side door, 0.23 m off in the map,
+    // with the estimate 0.25 m off the other way, was 0.4 m from where the descriptor had
+    // it, and no jamb was found where it was sought): the jambs are the cells on the line
+    // most of them lie on, near their median depth.
+    std::vector<Vec2> cells;  // (along the wall, across it)
     occupied_cells(*in.grid, in.pose.position(), 2.5,
-                   {d->center - 0.25 * n - 1.2 * u, d->center - 0.25 * n + 1.2 * u, d->center + 0.25 * n - 1.2 * u, d->center + 0.25 * n + 1.2 * u},
+                   {d->center - kWallBand_m * n - 1.2 * u, d->center - kWallBand_m * n + 1.2 * u, d->center + kWallBand_m * n - 1.2 * u,
+                    d->center + kWallBand_m * n + 1.2 * u},
                    [&](const Vec2& p) {
       const double depth = n.dot(p - d->center), t = u.dot(p - d->center);
-      if (std::abs(depth) > 0.25 || std::abs(t) > 1.2) return;
-      jambs.emplace_back(t - grow, t + grow);
-      (t > 0 ? left : right) = true;
+      if (std::abs(depth) <= kWallBand_m && std::abs(t) <= 1.2 && depth > -before) cells.emplace_back(t, depth);
     });
+    std::vector<std::pair<double, double>> jambs;
+    bool left = false, right = false;
+    if (!cells.empty()) {
+      std::vector<double> depths;
+      for (const Vec2& c : cells) depths.push_back(c.y());
+      std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+      const double line = depths[depths.size() / 2];
+      const double grow = in.radius_m + 0.02;
+      for (const Vec2& c : cells) {
+        if (std::abs(c.y() - line) > 0.25) continue;
+        jambs.emplace_back(c.x() - grow, c.x() + grow);
+        (c.x() > 0 ? left : right) = true;
+      }
+    }
     if (left && right)
       if (const auto span = free_span(std::move(jambs), -1.2, 1.2, 0.0, 0.0); span && std::abs((span->lo + span->hi) / 2) < 0.5)
         opening_ = (span->lo + span->hi) / 2;
@@ -334,6 +355,8 @@ void Face::update(const BehaviorInputs& in) {
 Reach::Reach(const std::string& dir, const ControlSpace& space, std::string place, Vec2 fallback)
     : FuzzyBehavior("REACH(" + place + ")", load(dir, "reach.rules", space)), place_(std::move(place)), fallback_(fallback) {}
 
+constexpr double kSensedReach_m = 3.0;  // REACH plans round what the grid holds this near
+
 void Reach::update(const BehaviorInputs& in) {
   const Vec2 p = target_point(*in.descriptors, place_, fallback_);
   const Vec2 here = in.pose.position();
@@ -343,6 +366,14 @@ void Reach::update(const BehaviorInputs& in) {
   if (in.paths && context_ > 0.05) {
     if (++since_plan_ >= 20 || (p - planned_for_).norm() > 0.3) {
       way_.clear();
+      // Round what the sonars have found near by, too: the map's desk may be 0.3 m off the
+      // real one, and a way round the map's corner passed 0.2 m from the real one.
+      std::vector<Vec2> sensed;
+      if (in.grid && in.plan_round_sensed) {
+        const Vec2 r{kSensedReach_m, kSensedReach_m};
+        occupied_cells(*in.grid, here, kSensedReach_m, {here - r, here + r}, [&](const Vec2& q) { sensed.push_back(q); });
+      }
+      const auto plan = [&](const Vec2& a, const Vec2& b) { return in.paths->path(a, b, sensed); };
       // A door is reached to be crossed: the way comes to it along its axis, from a point
       // some way out in front (where the room leaves space for one), and goes on through,
       // so that CROSS takes over a robot lined up with the opening, not one sliding along
@@ -354,12 +385,12 @@ void Reach::update(const BehaviorInputs& in) {
           for (double out : {1.5, 1.0}) {
             const Vec2 front = d->center + out * n;
             if (n.dot(here - d->center) < out + 0.3 || !in.paths->free(front)) continue;
-            way_ = in.paths->path(here, front);
+            way_ = plan(here, front);
             if (!way_.empty()) break;
           }
           way_.push_back(d->center - 0.8 * n);
         }
-      if (way_.size() <= 1) way_ = in.paths->path(here, way_.empty() ? p : way_.back());
+      if (way_.size() <= 1) way_ = plan(here, way_.empty() ? p : way_.back());
       planned_for_ = p, since_plan_ = 0;
     }
     while (way_.size() > 1 && (way_.front() - here).norm() < 0.35) way_.erase(way_.begin());

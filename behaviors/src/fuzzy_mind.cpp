@@ -490,7 +490,7 @@ Command FuzzyMind::step(const Perception& p) {
     for (auto& b : behaviors_)
       if (auto* f = dynamic_cast<Follow*>(b.get())) f->set_toward(target_point(descriptors_, goal, f->toward()));
   }
-  const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m, &paths_, &grid_, &sectors_};
+  const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m, &paths_, &grid_, &sectors_, def_.plan_round_sensed};
   for (auto& b : behaviors_) b->update(in);
   RuleSet& cxt = plan_->context();
   for (std::size_t i = 0; i < cxt.predicates().size(); ++i)

@@ -12,7 +12,9 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m, double f
   nx_ = std::max(1, static_cast<int>(std::ceil(map.size.x() / cell_m)));
   ny_ = std::max(1, static_cast<int>(std::ceil(map.size.y() / cell_m)));
   blocked_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
+  near_wall_.assign(blocked_.size(), 0);
   const double margin = 0.05;
+  grow_m_ = radius_m + margin;
   // Doors the map believes open: the gap is cut through the wall the door is on. The map
   // puts door and wall each a little off on their own, so the cut is centred where the
   // door projects onto its wall (the nearest one of its direction), not at the door.
@@ -31,8 +33,11 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m, double f
   for (int k = 0; k < nx_ * ny_; ++k) {
     const Vec2 c = center(k);
     bool b = false;
-    for (const auto& w : map.walls)
-      if (distance_to_segment(c, w.a, w.b) < w.thickness_m / 2 + radius_m + margin) b = true;
+    for (const auto& w : map.walls) {
+      const double d = distance_to_segment(c, w.a, w.b) - w.thickness_m / 2;
+      if (d < radius_m + margin) b = true;
+      if (d < kNearWallM) near_wall_[static_cast<std::size_t>(k)] = 1;
+    }
     for (const auto& f : map.furniture) {
       if (f.circle) {
         b = b || (c - f.center).norm() < f.radius_m + radius_m + margin + furniture_margin_m;
@@ -79,8 +84,8 @@ int PathGrid::cell(const Vec2& p) const {
 Vec2 PathGrid::center(int k) const { return {(k % nx_ + 0.5) * cell_m_, (k / nx_ + 0.5) * cell_m_}; }
 bool PathGrid::free(const Vec2& p) const { return !blocked_[static_cast<std::size_t>(cell(p))]; }
 
-int PathGrid::nearest_free(int k) const {
-  if (!blocked_[static_cast<std::size_t>(k)]) return k;
+int PathGrid::nearest_free(int k, const std::vector<char>& blocked) const {
+  if (!blocked[static_cast<std::size_t>(k)]) return k;
   // Rings outwards, up to half a metre: a target beside a counter is reached from beside it.
   const int i0 = k % nx_, j0 = k / nx_, reach = static_cast<int>(std::ceil(0.5 / cell_m_));
   int best = -1;
@@ -88,27 +93,44 @@ int PathGrid::nearest_free(int k) const {
   for (int dj = -reach; dj <= reach; ++dj)
     for (int di = -reach; di <= reach; ++di) {
       const int i = i0 + di, j = j0 + dj;
-      if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || blocked_[static_cast<std::size_t>(j * nx_ + i)]) continue;
+      if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || blocked[static_cast<std::size_t>(j * nx_ + i)]) continue;
       const double d = di * di + dj * dj;
       if (d < bd) bd = d, best = j * nx_ + i;
     }
   return best;
 }
 
-bool PathGrid::clear(const Vec2& a, const Vec2& b, double min_clearance_m) const {
+bool PathGrid::clear(const Vec2& a, const Vec2& b, double min_clearance_m) const { return clear(a, b, min_clearance_m, blocked_); }
+
+bool PathGrid::clear(const Vec2& a, const Vec2& b, double min_clearance_m, const std::vector<char>& blocked) const {
   const double len = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(len / (cell_m_ / 2))));
   for (int s = 0; s <= n; ++s) {
     const Vec2 q = a + (b - a) * (static_cast<double>(s) / n);
-    if (!free(q) || clearance(q) < min_clearance_m) return false;
+    if (blocked[static_cast<std::size_t>(cell(q))] || clearance(q) < min_clearance_m) return false;
   }
   return true;
 }
 
-std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to) const {
-  const int s = nearest_free(cell(from)), g = nearest_free(cell(to));
+std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to) const { return search(from, to, blocked_); }
+
+std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to, const std::vector<Vec2>& sensed) const {
+  std::vector<char> blocked = blocked_;
+  const int reach = static_cast<int>(std::ceil(grow_m_ / cell_m_));
+  for (const Vec2& p : sensed) {
+    if (p.x() < 0 || p.y() < 0 || near_wall_[static_cast<std::size_t>(cell(p))]) continue;
+    const int i0 = static_cast<int>(p.x() / cell_m_), j0 = static_cast<int>(p.y() / cell_m_);
+    for (int j = std::max(0, j0 - reach); j <= std::min(ny_ - 1, j0 + reach); ++j)
+      for (int i = std::max(0, i0 - reach); i <= std::min(nx_ - 1, i0 + reach); ++i)
+        if ((center(j * nx_ + i) - p).norm() < grow_m_) blocked[static_cast<std::size_t>(j * nx_ + i)] = 1;
+  }
+  return search(from, to, blocked);
+}
+
+std::vector<Vec2> PathGrid::search(const Vec2& from, const Vec2& to, const std::vector<char>& blocked) const {
+  const int s = nearest_free(cell(from), blocked), g = nearest_free(cell(to), blocked);
   if (s < 0 || g < 0) return {};
-  const std::size_t n = blocked_.size();
+  const std::size_t n = blocked.size();
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
   std::vector<int> prev(n, -1);
   using Item = std::pair<double, int>;
@@ -131,8 +153,8 @@ std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to) const {
         const int u = i + di, v = j + dj;
         if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
         const int q = v * nx_ + u;
-        if (blocked_[static_cast<std::size_t>(q)]) continue;
-        if (di && dj && (blocked_[static_cast<std::size_t>(j * nx_ + u)] || blocked_[static_cast<std::size_t>(v * nx_ + i)])) continue;  // no corner cutting
+        if (blocked[static_cast<std::size_t>(q)]) continue;
+        if (di && dj && (blocked[static_cast<std::size_t>(j * nx_ + u)] || blocked[static_cast<std::size_t>(v * nx_ + i)])) continue;  // no corner cutting
         // A step near what the map knows costs more, up to three times at the inflated edge:
         // the way keeps to the middle of a gap when there is room, and squeezes when not.
         const double near = 1.0 - clearance_[static_cast<std::size_t>(q)] / kComfortM;
@@ -155,7 +177,7 @@ std::vector<Vec2> PathGrid::path(const Vec2& from, const Vec2& to) const {
     double tightest = kComfortM;
     for (std::size_t k = i; k < cells.size(); ++k) {
       tightest = std::min(tightest, clearance(cells[k]));
-      if (clear(at, cells[k], std::min(tightest, clearance(at)) - cell_m_)) far = k;
+      if (clear(at, cells[k], std::min(tightest, clearance(at)) - cell_m_, blocked)) far = k;
     }
     at = cells[far];
     corners.push_back(at);

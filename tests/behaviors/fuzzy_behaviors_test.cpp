@@ -306,6 +306,57 @@ TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put
   CHECK(to_seen < 1);   // the opening it saw, at y = -0.4: straight on or to its right, not left
 }
 
+namespace {
+// A grid that has seen, from `at`, the wall x = wall_x with an opening from y = lo to hi.
+OccupancyGrid seen_wall(const Pose2& at, double wall_x, double lo, double hi) {
+  OccupancyGrid grid;
+  std::vector<SonarReading> wall;
+  const double d = wall_x - at.x_m;
+  for (double y = -1.4; y < 1.4; y += 0.05) {
+    if (y > lo && y < hi) continue;
+    SonarReading r;
+    r.angle_rad = std::atan2(y - at.y_m, d), r.range_m = std::hypot(d, y - at.y_m), r.max_range_m = 5;
+    wall.push_back(r);
+  }
+  for (int k = 0; k < 4; ++k) grid.update(at, wall);
+  return grid;
+}
+}  // namespace
+
+TEST_CASE("CROSS: finds the opening on a wall 0.4 m beyond where the descriptor has it", "[behaviors]") {
+  // The map has the door at (5, 0); the wall the sonars see is at x = 5.4 (the map's error
+  // and the estimate's, on the same side), its opening centred at y = -0.35. Sought only
+  // 0.25 m either side of the descriptor's line, no jamb was found, and the robot aimed at
+  // the map's door, into the real wall beside the opening (the side door, coffee_run).
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  const Pose2 before{4, 0, 0};
+  const OccupancyGrid grid = seen_wall(before, 5.4, -0.8, 0.1);
+  Cross blind(kDir, kSpace, "D"), seeing(kDir, kSpace, "D");
+  CHECK(std::abs(recommend(blind, {before, &none, &desc, 0.25}).turn_dps) < 2);
+  CHECK(recommend(seeing, {before, &none, &desc, 0.25, nullptr, &grid}).turn_dps < -5);
+}
+
+TEST_CASE("CROSS: in the doorway, keeps to the opening it saw rather than the map's door", "[behaviors]") {
+  // The opening the grid showed is centred at y = -0.4, the map's door at y = 0. In the
+  // doorway (where the jambs are beside the robot and no longer sought), the robot on the
+  // opening's axis goes straight on; going back to the map's door there turned it into
+  // the jamb (coffee_run, Door-Office on the way home).
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  const Pose2 before{4, -0.4, 0}, in_doorway{4.95, -0.4, 0};
+  const OccupancyGrid grid = seen_wall(before, 5.0, -0.85, 0.05);
+  Cross c(kDir, kSpace, "D");
+  recommend(c, {before, &none, &desc, 0.25, nullptr, &grid});
+  CHECK(std::abs(recommend(c, {in_doorway, &none, &desc, 0.25, nullptr, &grid}).turn_dps) < 2);
+  Cross fresh(kDir, kSpace, "D");  // never saw the opening: the map's door, on its left
+  CHECK(recommend(fresh, {in_doorway, &none, &desc, 0.25, nullptr, &grid}).turn_dps > 5);
+}
+
 TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it", "[behaviors]") {
   PriorMap map;
   Descriptors desc(map);

@@ -212,11 +212,14 @@ TEST_CASE("levels: corridor_follow (Fig. 5) passes, and only thanks to anchoring
   }
   // The same run with the descriptor left where the 0.5 m-off map put it, and the pose by
   // dead reckoning alone (self-localization against the same wrong map would put the robot
-  // in the map's frame, which makes up for the corridor's offset as anchoring does).
+  // in the map's frame, which makes up for the corridor's offset as anchoring does), and
+  // REACH's way planned on the map alone (round the walls the sonars find, it too keeps
+  // off the real ones).
   engine::EpisodeOptions blind;
   blind.mind_factory = [](const MindSetup& s) {
     FuzzyMindDef def;
     def.anchoring.enabled = false;
+    def.plan_round_sensed = false;
     MindSetup dead_reckoning = s;
     dead_reckoning.localization.kind = LocalizationSpec::Kind::none;
     return std::make_unique<FuzzyMind>(dead_reckoning, def);

@@ -108,3 +108,53 @@ TEST_CASE("path grid: the way home round the desk keeps the furniture margin off
   CHECK(wide >= 0.25 + 0.2);
   CHECK(wide > plain + 0.1);
 }
+
+namespace {
+// How near the way from `from` comes to any of `points`.
+double nearest_to(const Vec2& from, const std::vector<Vec2>& way, const std::vector<Vec2>& points) {
+  double near = 1e9;
+  Vec2 at = from;
+  for (const auto& p : way) {
+    for (int s = 0; s <= 40; ++s)
+      for (const auto& q : points) near = std::min(near, (at + (p - at) * (s / 40.0) - q).norm());
+    at = p;
+  }
+  return near;
+}
+}  // namespace
+
+TEST_CASE("path grid: round what the sonars found where the map does not have it, not round echoes off its walls", "[path]") {
+  // The desk's outline as the sonars found it, 0.35 m west of where the map has it: the
+  // way home round the map's desk passes nearer its real corner than the robot's radius.
+  const auto map = coffee_map();
+  const behaviors::MapObstacle* desk = nullptr;
+  for (const auto& f : map.furniture)
+    if (f.id == "desk") desk = &f;
+  REQUIRE(desk);
+  std::vector<Vec2> sensed;
+  const Vec2 c = desk->center + Vec2(-0.35, 0), h = desk->size / 2;
+  for (double t = -1; t <= 1 + 1e-9; t += 0.1) {
+    sensed.push_back(c + Vec2(t * h.x(), -h.y())), sensed.push_back(c + Vec2(t * h.x(), h.y()));
+    sensed.push_back(c + Vec2(-h.x(), t * h.y())), sensed.push_back(c + Vec2(h.x(), t * h.y()));
+  }
+  const PathGrid grid(map, 0.25);
+  const Vec2 from{3.0, 6.6}, to{4.1, 3.95};
+  const auto plain = grid.path(from, to), round = grid.path(from, to, sensed);
+  REQUIRE(plain.size() >= 2);
+  REQUIRE(round.size() >= 2);
+  CHECK((round.back() - to).norm() < 1e-9);
+  CHECK(nearest_to(from, plain, sensed) < 0.2);
+  CHECK(nearest_to(from, round, sensed) >= 0.25);
+  // Echoes on the map's walls are those walls: the cones' smear narrows Door-Office's
+  // opening to 0.4 m in the grid, and taken for obstacles those echoes would close it.
+  const behaviors::MapDoor* door = nullptr;
+  for (const auto& d : map.doors)
+    if (d.id == "Door-Office") door = &d;
+  REQUIRE(door);
+  const std::vector<Vec2> jambs{door->at + Vec2(-0.2, 0), door->at + Vec2(0.2, 0)};
+  const Vec2 office{3.0, 6.0}, corridor{3.0, 7.8};
+  const auto out = grid.path(office, corridor, jambs);
+  REQUIRE(out.size() >= 1);
+  CHECK((out.back() - corridor).norm() < 1e-9);
+  CHECK(length(office, out) < 2.5);
+}

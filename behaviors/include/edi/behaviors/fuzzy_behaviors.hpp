@@ -28,6 +28,7 @@ struct BehaviorInputs {
   const PathGrid* paths = nullptr;  ///< the prior map's free space, for REACH's way round what it knows
   const OccupancyGrid* grid = nullptr;  ///< what the sonars have found, hits against misses, over time
   const Sectors* sectors = nullptr;     ///< sectors(*recent, radius_m), when the caller has them already
+  bool plan_round_sensed = true;        ///< REACH's way goes round what the grid holds as well as the map
 };
 
 /// Where the rule files are: $EDI_RULES_DIR, else behaviors/rules in the source tree.

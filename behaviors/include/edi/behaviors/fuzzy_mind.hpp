@@ -35,6 +35,9 @@ struct FuzzyMindDef {
   std::size_t trail_points = 300;   ///< side echoes, for fitting walls
   std::string rules_dir = default_rules_dir();
   AnchoringDef anchoring;
+  /// REACH plans its way round what the sonars found (off the map's walls) as well as what
+  /// the map knows. Off, it plans on the map alone (to show what anchoring does by itself).
+  bool plan_round_sensed = true;
 };
 
 class FuzzyMind final : public Mind {
