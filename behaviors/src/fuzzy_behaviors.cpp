@@ -392,11 +392,15 @@ void Reach::update(const BehaviorInputs& in) {
         }
       if (way_.size() <= 1) way_ = plan(here, way_.empty() ? p : way_.back());
       planned_for_ = p, since_plan_ = 0;
+      // A place is reached where the way ends: beside the spot when the spot itself is
+      // not free. With the estimate 0.47 m off, the Desk spot as believed lay against the
+      // real desk, and the robot circled it for ten minutes with KEEP-OFF turning it away.
+      goal_ = in.descriptors->place(place_) && !way_.empty() ? std::optional<Vec2>(way_.back()) : std::nullopt;
     }
     while (way_.size() > 1 && (way_.front() - here).norm() < 0.35) way_.erase(way_.begin());
     if (!way_.empty()) aim = way_.front();
   } else {
-    way_.clear(), planned_for_ = {1e9, 1e9};
+    way_.clear(), planned_for_ = {1e9, 1e9}, goal_.reset();
   }
   // A target behind: turn round the free way, not through the desk beside the robot.
   // Which way is chosen once, when the target first falls behind, and kept until it is
@@ -414,7 +418,7 @@ void Reach::update(const BehaviorInputs& in) {
   }
   if (turn_sign_ != 0) bearing = turn_sign_ * std::abs(bearing);
   set("target_bearing_deg", bearing);
-  set("target_distance_m", (p - here).norm());
+  set("target_distance_m", (goal_.value_or(p) - here).norm());
   rules_mut().update_predicates();
 }
 

@@ -507,8 +507,7 @@ Command FuzzyMind::step(const Perception& p) {
   view_.estimate = pose;
   for (std::size_t i = 0; i < plan_->activations().size(); ++i) {
     view_.activations[i].degree = plan_->activations()[i].context;
-    // A crossing out of context picks its side afresh next time (out and back through a door).
-    if (auto* c = dynamic_cast<Cross*>(behaviors_[i].get()); c && plan_->activations()[i].context < 0.02) c->reset_side();
+    if (auto* c = dynamic_cast<Cross*>(behaviors_[i].get())) c->set_context(plan_->activations()[i].context);
     if (auto* r = dynamic_cast<Reach*>(behaviors_[i].get())) r->set_context(plan_->activations()[i].context);
   }
   return cmd;

@@ -166,7 +166,7 @@ std::vector<Vec2> PathGrid::search(const Vec2& from, const Vec2& to, const std::
   std::vector<Vec2> cells;
   for (int k = g; k != s; k = prev[static_cast<std::size_t>(k)]) cells.push_back(center(k));
   std::reverse(cells.begin(), cells.end());
-  if (cells.empty()) return {to};
+  if (cells.empty()) return {blocked[static_cast<std::size_t>(cell(to))] ? center(g) : to};
   // The visible corners: from each, the farthest cell in sight through floor no tighter
   // than the way itself passes there (a shortcut must not shave the desk the way avoided).
   std::vector<Vec2> corners;
@@ -183,7 +183,9 @@ std::vector<Vec2> PathGrid::search(const Vec2& from, const Vec2& to, const std::
     corners.push_back(at);
     i = far + 1;
   }
-  corners.back() = to;
+  // The target itself, or, where it is not free (the robot cannot stand there), the free
+  // cell nearest to it: a spot the sonars find against the desk is reached from beside it.
+  corners.back() = blocked[static_cast<std::size_t>(cell(to))] ? center(g) : to;
   return corners;
 }
 

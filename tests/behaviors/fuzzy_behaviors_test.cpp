@@ -1,6 +1,7 @@
 // Each behavior alone: its inputs from the state, its recommendation by its rules.
 #include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
+#include "edi/behaviors/path_grid.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
@@ -64,6 +65,41 @@ TEST_CASE("REACH: turns toward the target, drives, and stops on it", "[behaviors
   const Out there = recommend(r, {{2.95, 0, 0}, &none, &desc, 0.25});
   CHECK(there.speed_mps < 0.02);
   CHECK(r.here() > 0.9);
+}
+
+TEST_CASE("REACH: a spot the sonars find against something is reached from beside it", "[behaviors]") {
+  // The spot P is centred at (5, 5); the grid holds a desk's face 0.2 m beyond its centre
+  // (the estimate 0.47 m off, the real desk lies across the spot as believed). The robot
+  // stands where the way round what was found ends, 0.2 m short of P's centre: that is
+  // there. Measured to P's centre, it was not, and the robot circled the spot with KEEP-OFF
+  // turning it off the desk until the time ran out (coffee_run).
+  PriorMap map;
+  map.size = {10, 10};
+  map.places.push_back({"P", PlaceKind::spot, {4.5, 4.5, 5.5, 5.5}, 0});
+  Descriptors desc(map);
+  const PathGrid paths(map, 0.25);
+  const SensingMemory none = memory_with({});
+  const Pose2 below{5, 3, deg_to_rad(90)};
+  OccupancyGrid grid;
+  std::vector<SonarReading> face;
+  for (double x = -1.0; x <= 1.0; x += 0.05) {
+    SonarReading r;
+    r.angle_rad = std::atan2(-x, 2.2), r.range_m = std::hypot(2.2, x), r.max_range_m = 5;
+    face.push_back(r);
+  }
+  for (int k = 0; k < 4; ++k) grid.update(below, face);
+  Reach r(kDir, kSpace, "P", {5, 5});
+  recommend(r, {below, &none, &desc, 0.25, &paths, &grid});  // out of context: no way planned
+  r.set_context(1.0);
+  recommend(r, {below, &none, &desc, 0.25, &paths, &grid});
+  const Pose2 beside{5, 4.8, deg_to_rad(90)};
+  recommend(r, {beside, &none, &desc, 0.25, &paths, &grid});
+  CHECK(r.here() > 0.5);
+  Reach blind(kDir, kSpace, "P", {5, 5});  // without the grid: P's centre, 0.2 m on
+  blind.set_context(1.0);
+  recommend(blind, {beside, &none, &desc, 0.25, &paths});
+  CHECK(blind.here() < 0.9);
+  CHECK(r.here() > blind.here() + 0.3);
 }
 
 TEST_CASE("FACE: turns on the spot toward the target", "[behaviors]") {
@@ -355,6 +391,29 @@ TEST_CASE("CROSS: in the doorway, keeps to the opening it saw rather than the ma
   CHECK(std::abs(recommend(c, {in_doorway, &none, &desc, 0.25, nullptr, &grid}).turn_dps) < 2);
   Cross fresh(kDir, kSpace, "D");  // never saw the opening: the map's door, on its left
   CHECK(recommend(fresh, {in_doorway, &none, &desc, 0.25, nullptr, &grid}).turn_dps > 5);
+}
+
+TEST_CASE("CROSS: out of context for a blink in the doorway, it goes on the way it was going", "[behaviors]") {
+  // Just past the door's line, in() wavers and the plan's CROSS drops out of context for a
+  // cycle. Picking its side afresh there, CROSS took the side the robot had just come from
+  // for the one to leave, and took it back out of the doorway (coffee_run, Door-Office on
+  // the way home, seven minutes). Only out of context for 3 s is the side forgotten.
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Cross c(kDir, kSpace, "D");
+  c.set_context(1.0);
+  recommend(c, {{4, 0, 0}, &none, &desc, 0.25});  // before the door: through means +x
+  const Pose2 past{5.05, 0, 0};
+  c.set_context(0.0);
+  c.set_context(1.0);
+  const Out on = recommend(c, {past, &none, &desc, 0.25});
+  CHECK(std::abs(on.turn_dps) < 2);
+  CHECK(on.speed_mps > 0.05);
+  for (int k = 0; k < Cross::kForgetCycles; ++k) c.set_context(0.0);
+  c.set_context(1.0);
+  CHECK(std::abs(recommend(c, {past, &none, &desc, 0.25}).turn_dps) > 20);  // forgotten: back through, behind it
 }
 
 TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it", "[behaviors]") {

@@ -87,13 +87,21 @@ private:
   std::string door_;
   int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
   /// Where the grid showed the opening, along the door's wall from the descriptor's centre:
-  /// kept while the robot turns toward it, past where the jambs are looked for; forgotten
-  /// in the doorway.
+  /// kept while the robot turns toward it, past where the jambs are looked for, and through
+  /// the doorway.
   std::optional<double> opening_;
+  int idle_cycles_ = 0;  ///< control cycles out of context in a row
 
 public:
-  /// Out of context: the next crossing picks its side afresh (a door crossed out and back).
-  void reset_side() { side_ = 0, opening_.reset(); }
+  /// How much the plan blends it in now. Out of context for a while (3 s), the next
+  /// crossing picks its side afresh (a door crossed out and back); not at a blink: in the
+  /// doorway, where in() wavers, the side picked afresh was the one the robot had just
+  /// come from, and it turned round and went back out.
+  void set_context(double c) {
+    idle_cycles_ = c < 0.02 ? idle_cycles_ + 1 : 0;
+    if (idle_cycles_ >= kForgetCycles) side_ = 0, opening_.reset();
+  }
+  static constexpr int kForgetCycles = 30;
 };
 
 /// SENSE(corridor): perceptual; slows in the corridor while its walls are not anchored.
@@ -145,6 +153,7 @@ private:
   Vec2 fallback_;
   double context_ = 0;
   std::vector<Vec2> way_;  ///< corners still to pass, the target last
+  std::optional<Vec2> goal_;  ///< where the way to a place ends (the place, or beside it where it is not free)
   int turn_sign_ = 0;      ///< turning round to a target behind: +1 left, -1 right
   Vec2 planned_for_{1e9, 1e9};
   int since_plan_ = 0;

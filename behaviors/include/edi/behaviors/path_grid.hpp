@@ -20,8 +20,9 @@ public:
   PathGrid(const PriorMap& map, double radius_m, double cell_m = 0.1, double furniture_margin_m = 0.0);
 
   [[nodiscard]] bool free(const Vec2& p) const;
-  /// The shortest way from `from` to `to` as corners (the last one is `to`), or nothing
-  /// when the map has no way (then the caller heads straight for `to`).
+  /// The shortest way from `from` to `to` as corners (the last one is `to`, or the free
+  /// cell nearest to it within half a metre when `to` is not free), or nothing when the map
+  /// has no way (then the caller heads straight for `to`).
   [[nodiscard]] std::vector<Vec2> path(const Vec2& from, const Vec2& to) const;
   /// The same, round what the sonars found as well: `sensed` points (a desk's corner where
   /// the map has the desk 0.3 m off, a table the map does not know), each grown by the
