@@ -43,7 +43,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis (extract_features puts such echoes back, but
       // the more askew the beam, the less an echo says).
-      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)),
+      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), grid_(OccupancyGrid::Def{.cone_rad = setup.body.sonar_cone_rad}), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)),
       wall_vote_(FeatureDef{.cone_rad = setup.body.sonar_cone_rad}), topo_(setup.map), des_(space_) {
   // A robot that starts parked on a spot, knowing its pose, knows where that spot is
   // better than its map does: where it stands (the map's spot may be 0.3 m out). The spot

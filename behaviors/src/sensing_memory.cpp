@@ -78,8 +78,12 @@ void OccupancyGrid::update(const Pose2& pose, const std::vector<SonarReading>& r
     const Vec2 mount = rotate({r.mount_x_m, r.mount_y_m}, pose.theta_rad) + pose.position();
     const Vec2 dir{std::cos(pose.theta_rad + r.angle_rad), std::sin(pose.theta_rad + r.angle_rad)};
     const double free_to = r.has_echo() ? r.range_m - def_.cell_m : std::min(r.range_m, 3.0);
-    for (double t = 0; t < free_to; t += def_.cell_m)
-      if (float* c = cell(mount + t * dir)) *c = std::max(0.0f, *c - static_cast<float>(def_.miss));
+    for (const double off : {0.0, -0.35 * def_.cone_rad, 0.35 * def_.cone_rad}) {
+      if (off != 0.0 && def_.cone_rad <= 0.0) break;
+      const Vec2 ray = rotate(dir, off);
+      for (double t = 0; t < free_to; t += def_.cell_m)
+        if (float* c = cell(mount + t * ray)) *c = std::max(0.0f, *c - static_cast<float>(def_.miss));
+    }
     if (r.has_echo())
       if (float* c = cell(mount + r.range_m * dir)) *c = std::min(1.0f, *c + static_cast<float>(def_.hit));
   }
