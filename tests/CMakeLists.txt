@@ -22,7 +22,6 @@ add_executable(edi_tests
   behaviors/planner_test.cpp
   behaviors/plan_levels_test.cpp
   behaviors/rule_parser_test.cpp
-  behaviors/sensing_memory_test.cpp
   behaviors/topology_test.cpp
   engine/cup_test.cpp
   engine/determinism_test.cpp

@@ -1,7 +1,9 @@
 #include "edi/behaviors/descriptors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <utility>
 #include <numbers>
 
 namespace edi::behaviors {
@@ -36,6 +38,19 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
     dd.onto_wall = door_on_wall(map, d) - d.at;
     doors_.push_back(dd);
   }
+}
+
+double depth_in(const Rect& r, const Vec2& p) {
+  const double d = r.distance(p);
+  return d > 0 ? -d : std::min({p.x() - r.x0, r.x1 - p.x(), p.y() - r.y0, r.y1 - p.y()});
+}
+
+double corridor_depth(const CorridorDescriptor& c, const Vec2& p) {
+  const Rect& r = c.area;
+  const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};
+  const bool along_x = std::abs(std::cos(c.axis_rad)) >= std::abs(std::sin(c.axis_rad));
+  const double along = along_x ? std::min(p.x() - r.x0, r.x1 - p.x()) : std::min(p.y() - r.y0, r.y1 - p.y());
+  return std::max(depth_in(r, p), std::min(along, c.width_m / 2 - std::abs(n.dot(p - c.point))));
 }
 
 void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known) {
@@ -176,10 +191,15 @@ bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts,
 }
 
 CorridorDescriptor* Descriptors::corridor(const std::string& id) {
-  for (auto& c : corridors_)
+  return const_cast<CorridorDescriptor*>(std::as_const(*this).corridor(id));
+}
+
+const CorridorDescriptor* Descriptors::corridor(const std::string& id) const {
+  for (const auto& c : corridors_)
     if (c.id == id) return &c;
   return nullptr;
 }
+
 DoorDescriptor* Descriptors::door(const std::string& id) {
   for (auto& d : doors_)
     if (d.id == id) return &d;

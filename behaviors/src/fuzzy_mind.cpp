@@ -313,7 +313,8 @@ double FuzzyMind::inside(const std::string& id) const {
   }
   const double d = p->rect.distance(here);
   if (p->kind == PlaceKind::spot) return ramp_down(d, 0.0, 0.5);
-  const double depth = d > 0 ? -d : std::min({here.x() - p->rect.x0, p->rect.x1 - here.x(), here.y() - p->rect.y0, p->rect.y1 - here.y()});
+  const CorridorDescriptor* c = p->kind == PlaceKind::corridor ? descriptors_.corridor(id) : nullptr;
+  const double depth = c ? corridor_depth(*c, here) : depth_in(p->rect, here);
   const auto through = FuzzySet::ramp_up(0.1, 0.6);  // the body clear of the doorway
   double v = through(depth);
   // In a doorway, the door as perceived says better than the drifting estimate how far

@@ -214,3 +214,55 @@ TEST_CASE("anchoring: a spot inside a corridor moves across with it, not along, 
   CHECK(c.y() == Approx(3.0).margin(1e-6));
   CHECK(c.x() == Approx(18.0).margin(1e-6));
 }
+
+namespace {
+SonarReading cone_beam(double angle_rad, double range_m) {
+  SonarReading r;
+  r.angle_rad = angle_rad, r.range_m = range_m, r.max_range_m = 5;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("occupancy grid: nothing in the cone was nearer than the echo, off its axis too", "[memory]") {
+  // A cone that grazed a person 2.5 m ahead put its echo on its axis, 0.44 m to the side
+  // of him: a smeared cell. A later beam, its axis 9 deg off that cell (inside its 25 deg
+  // cone), echoes off a wall 4 m away: nothing was within that cone nearer than 4 m. Taking
+  // its misses along its axis only, the smeared cell stood, and FOLLOW saw the walker 0.4 m
+  // wider than he is, on the side where the wider lane was (coffee_run).
+  const Pose2 at{0, 0, 0};
+  const double cone = 0.436;
+  const Vec2 smear{2.5, 0.0};
+  auto run = [&](double cone_rad) {
+    OccupancyGrid g(OccupancyGrid::Def{.cone_rad = cone_rad});
+    for (int k = 0; k < 3; ++k) g.update(at, {cone_beam(0.0, 2.5)});
+    const double before = g.at(smear);
+    for (int k = 0; k < 6; ++k) g.update(at, {cone_beam(0.35 * cone, 4.0)});
+    return std::pair{before, g.at(smear)};
+  };
+  const auto [axis_before, axis_after] = run(0.0);
+  const auto [cone_before, cone_after] = run(cone);
+  CHECK(axis_before > 0.5);
+  CHECK(cone_before > 0.5);
+  CHECK(axis_after > 0.5);   // along the axis only: it stands
+  CHECK(cone_after < 0.5);   // through the cone: cleared
+  // The wall the later beam hit is a hit either way.
+  OccupancyGrid g(OccupancyGrid::Def{.cone_rad = cone});
+  for (int k = 0; k < 3; ++k) g.update(at, {cone_beam(0.35 * cone, 4.0)});
+  CHECK(g.at(Vec2(4.0 * std::cos(0.35 * cone), 4.0 * std::sin(0.35 * cone))) > 0.5);
+}
+
+TEST_CASE("anchoring: inside a corridor across from its walls as anchored, along from the map's ends", "[anchoring]") {
+  // The map's corridor is y 2.5-4.5; the walls were anchored 0.5 m lower (centerline y 3.0,
+  // 2 m wide). At y = 2.3 the robot is outside the map's rectangle but 0.3 m inside the
+  // walls; at y = 4.3 it is 0.2 m inside the map's rectangle: whichever is further in.
+  Descriptors d(corridor_map());
+  Percepts p;
+  p.corridor = CorridorPercept{0.0, -0.5, 2.0, 50};
+  d.anchor(p, {5, 3.5, 0});
+  const auto& c = *d.corridor("Corr-1");
+  CHECK(corridor_depth(c, {5, 2.3}) == Approx(0.3));
+  CHECK(depth_in(c.area, {5, 2.3}) == Approx(-0.2));
+  CHECK(corridor_depth(c, {5, 4.3}) == Approx(0.2));
+  CHECK(corridor_depth(c, {0.4, 3.0}) == Approx(0.4));  // along: the map's end at x = 0
+  CHECK(corridor_depth(c, {-0.5, 3.0}) < 0);
+}

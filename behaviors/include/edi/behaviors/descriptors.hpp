@@ -90,6 +90,15 @@ struct PlaceDescriptor {
   Vec2 map_center{0, 0};  ///< where the map put it: its place along the corridor comes from here
 };
 
+/// How far inside a rectangle a point is, to its nearest edge (negative outside).
+[[nodiscard]] double depth_in(const Rect& r, const Vec2& p);
+/// How far inside a corridor a point is: along it, from the map's ends; across it, from
+/// its walls as anchored or from the map's rectangle, whichever has the point further in.
+/// The map's corridor may be 0.3 m off its walls: passing smoker-3 close by the wall, the
+/// robot was 0.1 m inside the map's rectangle, `in(Corr-1)` fell, FOLLOW dropped out of
+/// context, and nothing kept the robot off the smoker.
+[[nodiscard]] double corridor_depth(const CorridorDescriptor& c, const Vec2& p);
+
 class Descriptors {
 public:
   Descriptors(const PriorMap& map, AnchoringDef def = {});
@@ -105,6 +114,7 @@ public:
   void anchor(const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known = std::nullopt);
 
   [[nodiscard]] CorridorDescriptor* corridor(const std::string& id);
+  [[nodiscard]] const CorridorDescriptor* corridor(const std::string& id) const;
   [[nodiscard]] DoorDescriptor* door(const std::string& id);
   [[nodiscard]] const DoorDescriptor* door(const std::string& id) const;
   [[nodiscard]] const PlaceDescriptor* place(const std::string& id) const;
