@@ -311,37 +311,6 @@ TEST_CASE("CROSS: close before the door and a little off its axis, aims on ahead
   CHECK(o.turn_dps > -30);  // ... not turning hard toward a point beside it
 }
 
-TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put the door", "[behaviors]") {
-  // The map has the door at y = 0 in the wall x = 5; the jambs the sonars see are at
-  // y = -0.85 and y = 0.05: the opening is centred 0.4 m to the right.
-  PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
-  Descriptors desc(map);
-  const SensingMemory none = memory_with({});
-  const Pose2 before{4, 0, 0};
-  OccupancyGrid grid;
-  std::vector<SonarReading> wall;
-  for (double y = -1.2; y < 0.45; y += 0.05) {  // wall either side of the true opening
-    if (y > -0.9 && y < 0.05) continue;
-    SonarReading r;
-    r.angle_rad = std::atan2(y, 1.0), r.range_m = std::hypot(1.0, y), r.max_range_m = 5;
-    wall.push_back(r);
-  }
-  for (int k = 0; k < 4; ++k) grid.update(before, wall);
-  Cross blind(kDir, kSpace, "D"), seeing(kDir, kSpace, "D");
-  CHECK(std::abs(recommend(blind, {before, &none, &desc, 0.25}).turn_dps) < 2);  // on the map's axis
-  CHECK(recommend(seeing, {before, &none, &desc, 0.25, nullptr, &grid}).turn_dps < -5);  // toward the real opening
-  // Turned toward it past 50 deg off the door's axis, the jambs are no longer looked for:
-  // the opening stays where the grid showed it. Above it and facing down to it, the robot
-  // keeps turning toward it, not back to the map's place for the door (where it once
-  // turned back and forth across 50 deg, and stayed).
-  const Pose2 above{4.55, 0.1, deg_to_rad(-55)};
-  const double to_map = recommend(blind, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
-  const double to_seen = recommend(seeing, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
-  CHECK(to_map > 5);    // the map's door, at y = 0, is on its left
-  CHECK(to_seen < 1);   // the opening it saw, at y = -0.4: straight on or to its right, not left
-}
-
 namespace {
 // A grid that has seen, from `at`, the wall x = wall_x with an opening from y = lo to hi.
 OccupancyGrid seen_wall(const Pose2& at, double wall_x, double lo, double hi) {
@@ -358,6 +327,29 @@ OccupancyGrid seen_wall(const Pose2& at, double wall_x, double lo, double hi) {
   return grid;
 }
 }  // namespace
+
+TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put the door", "[behaviors]") {
+  // The map has the door at y = 0 in the wall x = 5; the jambs the sonars see are at
+  // y = -0.85 and y = 0.05: the opening is centred 0.4 m to the right.
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  const Pose2 before{4, 0, 0};
+  const OccupancyGrid grid = seen_wall(before, 5.0, -0.9, 0.05);  // wall either side of the true opening
+  Cross blind(kDir, kSpace, "D"), seeing(kDir, kSpace, "D");
+  CHECK(std::abs(recommend(blind, {before, &none, &desc, 0.25}).turn_dps) < 2);  // on the map's axis
+  CHECK(recommend(seeing, {before, &none, &desc, 0.25, nullptr, &grid}).turn_dps < -5);  // toward the real opening
+  // Turned toward it past 50 deg off the door's axis, the jambs are no longer looked for:
+  // the opening stays where the grid showed it. Above it and facing down to it, the robot
+  // keeps turning toward it, not back to the map's place for the door (where it once
+  // turned back and forth across 50 deg, and stayed).
+  const Pose2 above{4.55, 0.1, deg_to_rad(-55)};
+  const double to_map = recommend(blind, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
+  const double to_seen = recommend(seeing, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
+  CHECK(to_map > 5);    // the map's door, at y = 0, is on its left
+  CHECK(to_seen < 1);   // the opening it saw, at y = -0.4: straight on or to its right, not left
+}
 
 TEST_CASE("CROSS: finds the opening on a wall 0.4 m beyond where the descriptor has it", "[behaviors]") {
   // The map has the door at (5, 0); the wall the sonars see is at x = 5.4 (the map's error

@@ -56,8 +56,8 @@ public:
     int cells = 100;            ///< the grid is cells x cells (10 m square by default)
     double hit = 0.35, miss = 0.08, decay = 0.01;
     /// The sonar's full cone width. Nothing in the cone was nearer than the echo: the misses
-    /// go along rays at half the cone's half-width either side of the axis as well as along
-    /// it. 0: along the axis only.
+    /// go along rays 0.35 of the cone's width either side of the axis as well as along it.
+    /// 0: along the axis only.
     double cone_rad = 0.0;
   };
   OccupancyGrid();
