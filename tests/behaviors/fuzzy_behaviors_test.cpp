@@ -33,6 +33,12 @@ SensingMemory memory_with(const std::vector<Vec2>& pts) {
   m.update(p);
   return m;
 }
+// A map with one open door, D, at (5, 0) in a wall along y: through it is along +x.
+PriorMap door_at_5() {
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  return map;
+}
 }  // namespace
 
 TEST_CASE("KEEP-OFF: an obstacle ahead-right turns the robot left and slows it", "[behaviors]") {
@@ -300,9 +306,7 @@ TEST_CASE("CROSS: close before the door and a little off its axis, aims on ahead
   // lines up on is ahead of it, not 0.3 m before the door (beside the robot, 65 deg to its
   // right): turning to that, it stopped, turned away and paced the doorway's front for a
   // minute (coffee_run, Door-Office on the way home).
-  PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
-  Descriptors desc(map);
+  Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   Cross c(kDir, kSpace, "D");
   const Out o = recommend(c, {{4.63, 0.15, 0}, &none, &desc, 0.25});
@@ -331,9 +335,7 @@ OccupancyGrid seen_wall(const Pose2& at, double wall_x, double lo, double hi) {
 TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put the door", "[behaviors]") {
   // The map has the door at y = 0 in the wall x = 5; the jambs the sonars see are at
   // y = -0.85 and y = 0.05: the opening is centred 0.4 m to the right.
-  PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
-  Descriptors desc(map);
+  Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   const Pose2 before{4, 0, 0};
   const OccupancyGrid grid = seen_wall(before, 5.0, -0.9, 0.05);  // wall either side of the true opening
@@ -356,9 +358,7 @@ TEST_CASE("CROSS: finds the opening on a wall 0.4 m beyond where the descriptor 
   // and the estimate's, on the same side), its opening centred at y = -0.35. Sought only
   // 0.25 m either side of the descriptor's line, no jamb was found, and the robot aimed at
   // the map's door, into the real wall beside the opening (the side door, coffee_run).
-  PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
-  Descriptors desc(map);
+  Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   const Pose2 before{4, 0, 0};
   const OccupancyGrid grid = seen_wall(before, 5.4, -0.8, 0.1);
@@ -372,9 +372,7 @@ TEST_CASE("CROSS: in the doorway, keeps to the opening it saw rather than the ma
   // doorway (where the jambs are beside the robot and no longer sought), the robot on the
   // opening's axis goes straight on; going back to the map's door there turned it into
   // the jamb (coffee_run, Door-Office on the way home).
-  PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
-  Descriptors desc(map);
+  Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   const Pose2 before{4, -0.4, 0}, in_doorway{4.95, -0.4, 0};
   const OccupancyGrid grid = seen_wall(before, 5.0, -0.85, 0.05);
@@ -390,9 +388,7 @@ TEST_CASE("CROSS: out of context for a blink in the doorway, it goes on the way 
   // cycle. Picking its side afresh there, CROSS took the side the robot had just come from
   // for the one to leave, and took it back out of the doorway (coffee_run, Door-Office on
   // the way home, seven minutes). Only out of context for 3 s is the side forgotten.
-  PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});
-  Descriptors desc(map);
+  Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   Cross c(kDir, kSpace, "D");
   c.set_context(1.0);

@@ -13,6 +13,31 @@ namespace {
 behaviors::PriorMap coffee_map() {
   return engine::build_prior_map(engine::load_level(test::source_path("levels/coffee_run.json")).level, 1);
 }
+// How near the way from `from` comes to something, by `distance` from a point of it
+// (sampled 40 times a leg).
+template <class F>
+double nearest_along(const Vec2& from, const std::vector<Vec2>& way, F distance) {
+  double near = 1e9;
+  Vec2 at = from;
+  for (const auto& p : way) {
+    for (int s = 0; s <= 40; ++s) near = std::min(near, distance(at + (p - at) * (s / 40.0)));
+    at = p;
+  }
+  return near;
+}
+// How near it comes to any of `points`.
+double nearest_to(const Vec2& from, const std::vector<Vec2>& way, const std::vector<Vec2>& points) {
+  return nearest_along(from, way, [&](const Vec2& q) {
+    double d = 1e9;
+    for (const auto& x : points) d = std::min(d, (q - x).norm());
+    return d;
+  });
+}
+const behaviors::MapObstacle* desk_of(const behaviors::PriorMap& map) {
+  for (const auto& f : map.furniture)
+    if (f.id == "desk") return &f;
+  return nullptr;
+}
 double length(const Vec2& from, const std::vector<Vec2>& way) {
   double l = 0;
   Vec2 at = from;
@@ -84,24 +109,16 @@ TEST_CASE("path grid: the way home round the desk keeps the furniture margin off
   // From the office door to the Desk spot, round the desk's west end: the way's corners
   // keep the furniture margin more off the desk (as the map has it) than the walls'.
   const auto map = coffee_map();
-  const behaviors::MapObstacle* desk = nullptr;
-  for (const auto& f : map.furniture)
-    if (f.id == "desk") desk = &f;
+  const behaviors::MapObstacle* desk = desk_of(map);
   REQUIRE(desk);
   auto nearest = [&](const PathGrid& grid) {
     const Vec2 from{3.0, 6.6}, to{4.1, 3.95};
     const auto way = grid.path(from, to);
     REQUIRE(way.size() >= 2);
-    double near = 1e9;
-    Vec2 at = from;
-    for (const auto& p : way) {
-      for (int s = 0; s <= 40; ++s) {
-        const Vec2 q = rotate(at + (p - at) * (s / 40.0) - desk->center, -desk->angle_rad);
-        near = std::min(near, std::hypot(std::max(0.0, std::abs(q.x()) - desk->size.x() / 2), std::max(0.0, std::abs(q.y()) - desk->size.y() / 2)));
-      }
-      at = p;
-    }
-    return near;
+    return nearest_along(from, way, [&](const Vec2& point) {
+      const Vec2 q = rotate(point - desk->center, -desk->angle_rad);
+      return std::hypot(std::max(0.0, std::abs(q.x()) - desk->size.x() / 2), std::max(0.0, std::abs(q.y()) - desk->size.y() / 2));
+    });
   };
   const double plain = nearest(PathGrid(map, 0.25)), wide = nearest(PathGrid(map, 0.25, 0.1, 0.2));
   CHECK(plain >= 0.25);
@@ -109,27 +126,11 @@ TEST_CASE("path grid: the way home round the desk keeps the furniture margin off
   CHECK(wide > plain + 0.1);
 }
 
-namespace {
-// How near the way from `from` comes to any of `points`.
-double nearest_to(const Vec2& from, const std::vector<Vec2>& way, const std::vector<Vec2>& points) {
-  double near = 1e9;
-  Vec2 at = from;
-  for (const auto& p : way) {
-    for (int s = 0; s <= 40; ++s)
-      for (const auto& q : points) near = std::min(near, (at + (p - at) * (s / 40.0) - q).norm());
-    at = p;
-  }
-  return near;
-}
-}  // namespace
-
 TEST_CASE("path grid: round what the sonars found where the map does not have it, not round echoes off its walls", "[path]") {
   // The desk's outline as the sonars found it, 0.35 m west of where the map has it: the
   // way home round the map's desk passes nearer its real corner than the robot's radius.
   const auto map = coffee_map();
-  const behaviors::MapObstacle* desk = nullptr;
-  for (const auto& f : map.furniture)
-    if (f.id == "desk") desk = &f;
+  const behaviors::MapObstacle* desk = desk_of(map);
   REQUIRE(desk);
   std::vector<Vec2> sensed;
   const Vec2 c = desk->center + Vec2(-0.35, 0), h = desk->size / 2;
