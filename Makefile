@@ -13,7 +13,7 @@ DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench levels pictures test-asan fuzz soak clean
+.PHONY: all deps configure build test demo bench levels pictures golden format test-asan fuzz soak clean
 
 all: build
 
@@ -43,6 +43,19 @@ build: configure
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600
+
+# Regenerates tests/data/golden_hashes.tsv, the state hash of every shipped level's
+# episodes for seeds 1-3, after a deliberate change of behavior: its diff shows the change
+# in review (the ctest `golden:` compares against it).
+golden: build
+	EDI_GOLDEN_WRITE=$(CURDIR)/tests/data/golden_hashes.tsv $(BUILD)/tests/edi_tests "[golden]"
+	@git --no-pager diff --stat -- tests/data/golden_hashes.tsv 2>/dev/null || true
+
+# clang-format (.clang-format) over every C++ file of the tree.
+FORMAT_PACKAGES := clang-format
+format:
+	$(call install_missing,$(FORMAT_PACKAGES))
+	git ls-files '*.cpp' '*.hpp' '*.cpp.in' | xargs clang-format -i
 
 # The main job: record the coffee-fetch episode. A failed level (exit 1) still leaves its
 # recording in out/; only bad input (exit 2) or a crash fails the demo.

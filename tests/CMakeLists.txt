@@ -25,6 +25,7 @@ add_executable(edi_tests
   behaviors/topology_test.cpp
   engine/cup_test.cpp
   engine/determinism_test.cpp
+  engine/golden_test.cpp
   engine/disturbances_test.cpp
   engine/doors_test.cpp
   engine/drive_test.cpp
