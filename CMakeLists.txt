@@ -61,7 +61,7 @@ endif()
 add_subdirectory(behaviors)
 add_subdirectory(engine)
 add_subdirectory(render)
-add_subdirectory(engine/app)
+add_subdirectory(app)
 
 if(EDI_TESTS)
   enable_testing()

@@ -1,6 +1,6 @@
 # edi_engine: the office world (Box2D), sensors, level loading and episodes.
 # It may depend on edi_behaviors (the mind it hosts), Box2D, Eigen, nlohmann-json and
-# valijson; never on rendering or the app.
+# valijson; never on rendering or the app (app/).
 
 # The level schema is compiled in, so `edi` validates levels from any directory.
 set(EDI_SCHEMA_FILE ${PROJECT_SOURCE_DIR}/levels/level.schema.json)
@@ -35,9 +35,10 @@ add_library(edi_engine
 )
 target_include_directories(edi_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Box2D is private: nothing above the engine (render, the app) sees its types.
 target_link_libraries(edi_engine
-  PUBLIC edi_behaviors box2d::box2d nlohmann_json::nlohmann_json
-  PRIVATE valijson)
+  PUBLIC edi_behaviors nlohmann_json::nlohmann_json
+  PRIVATE box2d::box2d valijson)
 edi_target_warnings(edi_engine)
 # Box2D's profiling timer, made free (see the file): in every program that links the engine.
 target_sources(edi_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/box2d_timer.cpp)

@@ -47,7 +47,8 @@ target_compile_definitions(edi_tests PRIVATE
   EDI_BINARY="$<TARGET_FILE:edi>")
 # fuzzylite is GPL: it is linked into tests and benchmarks only, never into edi.
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
-target_link_libraries(edi_tests PRIVATE edi_engine edi_render Catch2::Catch2 PkgConfig::FUZZYLITE)
+# The engine tests look into its Box2D world (sonar, timers): the one place outside engine/.
+target_link_libraries(edi_tests PRIVATE edi_engine edi_render box2d::box2d Catch2::Catch2 PkgConfig::FUZZYLITE)
 add_dependencies(edi_tests edi)
 edi_target_warnings(edi_tests)
 catch_discover_tests(edi_tests
@@ -59,7 +60,7 @@ if(EDI_BENCH)
   add_executable(edi_bench bench/bench_main.cpp bench/engine_bench.cpp bench/fuzzy_bench.cpp bench/render_bench.cpp bench/scale_bench.cpp support/scale_level.cpp support/test_world.cpp support/fuzzylite_bridge.cpp)
   target_include_directories(edi_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(edi_bench PRIVATE EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(edi_bench PRIVATE edi_engine edi_render benchmark::benchmark PkgConfig::FUZZYLITE)
+  target_link_libraries(edi_bench PRIVATE edi_engine edi_render box2d::box2d benchmark::benchmark PkgConfig::FUZZYLITE)
   edi_target_warnings(edi_bench)
   # The scaling curves, as a table and a PNG (make bench).
   add_executable(edi_scale bench/scale_plot.cpp support/scale_level.cpp)
@@ -79,7 +80,7 @@ if(EDI_BENCH)
   if(ENKI_INCLUDE_DIR AND ENKI_LIBRARY)
     add_executable(edi_vs_enki bench/enki_side_by_side.cpp)
     target_include_directories(edi_vs_enki SYSTEM PRIVATE ${ENKI_INCLUDE_DIR})
-    target_link_libraries(edi_vs_enki PRIVATE edi_engine ${ENKI_LIBRARY})
+    target_link_libraries(edi_vs_enki PRIVATE edi_engine box2d::box2d ${ENKI_LIBRARY})
     edi_target_warnings(edi_vs_enki)
     # Both simulators' robots must wander (a few seconds, 2 and 10 robots).
     add_test(NAME bench.edi_vs_enki_robots_move COMMAND edi_vs_enki --robots 2,10 --seconds 10 --check)

@@ -548,6 +548,20 @@ Command FuzzyMind::velocity_layer(double speed, double turn) {
   return cmd;
 }
 
+std::string FuzzyMind::rule_for(const std::string& behavior) const {
+  // The last of the plan's rules that names it: the one a reader of the plan sees in charge.
+  std::string rule;
+  const auto& cxt = plan_->context();
+  for (const auto& r : cxt.rules())
+    if (r.behavior == behavior) rule = "IF " + r.antecedent.to_string(cxt.predicate_names()) + " THEN " + r.behavior;
+  return rule;
+}
+
+std::optional<double> FuzzyMind::location_possibility(const Pose2& pose) const {
+  if (!location_) return std::nullopt;
+  return location_->membership(pose);
+}
+
 std::unique_ptr<Mind> make_mind(const MindSetup& setup) { return std::make_unique<FuzzyMind>(setup); }
 
 }  // namespace edi::behaviors

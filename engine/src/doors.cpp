@@ -1,6 +1,8 @@
 // Doors: an open door is a gap; a closed one is a solid leaf. Timed events switch them.
 #include "edi/engine/world.hpp"
 
+#include <box2d/box2d.h>
+
 namespace edi::engine {
 
 void door_system(World& w) {

@@ -5,6 +5,8 @@
 // wheels: it slips, and odometry, which counts wheel turns, drifts.
 #include "edi/engine/world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <Eigen/QR>
 
 #include <algorithm>

@@ -1,6 +1,5 @@
 #include "edi/engine/episode.hpp"
 
-#include "edi/behaviors/fuzzy_mind.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -143,9 +142,9 @@ struct Metrics {
     }
     if (const auto* m = w.minds.find(w.robot())) {
       // Ground truth against the mind's H (scoring only: the mind never sees this).
-      if (const auto* fuzzy = dynamic_cast<const behaviors::FuzzyMind*>(m->mind.get()); fuzzy && fuzzy->location()) {
+      if (const auto possibility = m->mind->location_possibility(truth)) {
         ++located_samples;
-        if (fuzzy->location()->membership(truth) >= 0.5) ++in_core;
+        if (*possibility >= 0.5) ++in_core;
       }
     }
     const auto& odo = w.odometries.get(w.robot());

@@ -3,6 +3,8 @@
 // stopped by walls and can nudge a cart, like people.
 #include "edi/engine/world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>

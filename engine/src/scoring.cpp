@@ -2,6 +2,8 @@
 // Collisions are counted by the world's contact listener.
 #include "edi/engine/world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 
 namespace edi::engine {

@@ -1,5 +1,7 @@
 #include "edi/engine/sonar.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>

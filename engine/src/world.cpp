@@ -3,6 +3,8 @@
 #include "edi/engine/level_geometry.hpp"
 #include "edi/engine/prior_map.hpp"
 
+#include <box2d/box2d.h>
+
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -242,6 +244,33 @@ DoorComp* World::door(const std::string& id) {
     if (d.def.id == id) return &d;
   return nullptr;
 }
+
+void body_shapes(const BodyComp& b, std::vector<BodyShape>& out) {
+  out.clear();
+  const b2Transform& xf = b.body->GetTransform();
+  for (const b2Fixture* f = b.body->GetFixtureList(); f; f = f->GetNext()) {
+    BodyShape shape;
+    if (f->GetType() == b2Shape::e_circle) {
+      const auto* c = static_cast<const b2CircleShape*>(f->GetShape());
+      const b2Vec2 p = b2Mul(xf, c->m_p);
+      shape.circle = true;
+      shape.center = {p.x, p.y};
+      shape.radius_m = c->m_radius;
+    } else if (f->GetType() == b2Shape::e_polygon) {
+      const auto* poly = static_cast<const b2PolygonShape*>(f->GetShape());
+      shape.corner_count = std::min<int>(poly->m_count, static_cast<int>(shape.corners.size()));
+      for (int i = 0; i < shape.corner_count; ++i) {
+        const b2Vec2 p = b2Mul(xf, poly->m_vertices[i]);
+        shape.corners[static_cast<std::size_t>(i)] = {p.x, p.y};
+      }
+    } else {
+      continue;
+    }
+    out.push_back(shape);
+  }
+}
+
+bool body_solid(const BodyComp& b) { return b.body->IsEnabled(); }
 
 void World::command_robot(const behaviors::Command& cmd) { drives.get(robot_).command = cmd; }
 

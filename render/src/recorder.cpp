@@ -1,6 +1,5 @@
 #include "edi/render/recorder.hpp"
 
-#include "edi/behaviors/fuzzy_mind.hpp"
 #include "edi/engine/atomic_file.hpp"
 
 #include <algorithm>
@@ -107,12 +106,8 @@ Recorder::Hud Recorder::hud_of(const engine::World& world) const {
       if (view->activations[i].degree > view->activations[top].degree) top = i;
     if (!view->activations.empty()) {
       h.rule = "... THEN " + view->activations[top].name;
-      const auto* host = world.minds.find(world.robot());
-      if (const auto* fuzzy = host ? dynamic_cast<const behaviors::FuzzyMind*>(host->mind.get()) : nullptr) {
-        const auto& cxt = fuzzy->plan().context();
-        for (const auto& r : cxt.rules())
-          if (r.behavior == view->activations[top].name) h.rule = "IF " + r.antecedent.to_string(cxt.predicate_names()) + " THEN " + r.behavior;
-      }
+      if (const auto* host = world.minds.find(world.robot()))
+        if (std::string rule = host->mind->rule_for(view->activations[top].name); !rule.empty()) h.rule = std::move(rule);
     }
   }
   if (const auto* cup = world.cups.find(world.robot())) {

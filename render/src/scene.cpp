@@ -1,6 +1,8 @@
 #include "edi/render/scene.hpp"
 
-#include "edi/behaviors/fuzzy_mind.hpp"
+#include "edi/behaviors/descriptors.hpp"
+#include "edi/behaviors/features.hpp"
+#include "edi/behaviors/sensing_memory.hpp"
 #include "edi/engine/level_geometry.hpp"
 #include "edi/render/canvas.hpp"
 
@@ -67,23 +69,16 @@ void dashed(const Vec2& a, const Vec2& b, double dash_m, double width_px) {
   for (double t = 0; t < len; t += 2 * dash_m) segment(a + t * d, a + std::min(len, t + dash_m) * d, width_px);
 }
 
-// Every fixture of a body, as it lies in the world.
-void body_shapes(const b2Body* body) {
-  for (const b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
-    const b2Transform& xf = body->GetTransform();
-    if (f->GetType() == b2Shape::e_circle) {
-      const auto* c = static_cast<const b2CircleShape*>(f->GetShape());
-      const b2Vec2 p = b2Mul(xf, c->m_p);
-      disc({p.x, p.y}, c->m_radius);
-    } else if (f->GetType() == b2Shape::e_polygon) {
-      const auto* poly = static_cast<const b2PolygonShape*>(f->GetShape());
-      glBegin(GL_POLYGON);
-      for (int i = 0; i < poly->m_count; ++i) {
-        const b2Vec2 p = b2Mul(xf, poly->m_vertices[i]);
-        glVertex2d(p.x, p.y);
-      }
-      glEnd();
+// A body's shapes, as the engine has them now.
+void draw_shapes(const std::vector<engine::BodyShape>& shapes) {
+  for (const auto& shape : shapes) {
+    if (shape.circle) {
+      disc(shape.center, shape.radius_m);
+      continue;
     }
+    glBegin(GL_POLYGON);
+    for (int i = 0; i < shape.corner_count; ++i) glVertex2d(shape.corners[static_cast<std::size_t>(i)].x(), shape.corners[static_cast<std::size_t>(i)].y());
+    glEnd();
   }
 }
 
@@ -136,25 +131,27 @@ void SceneRenderer::draw_world(const engine::World& world) {
     const engine::BodyComp& b = world.bodies.at(i);
     switch (b.kind) {
       case engine::BodyKind::wall: color(kWall); break;
-      case engine::BodyKind::door: color(b.body->IsEnabled() ? kDoorClosed : kDoorOpen); break;
+      case engine::BodyKind::door: color(engine::body_solid(b) ? kDoorClosed : kDoorOpen); break;
       case engine::BodyKind::furniture: color(kFurniture); break;
       case engine::BodyKind::cart: color(kCart); break;
       case engine::BodyKind::person: color(kPerson); break;
       case engine::BodyKind::robot: continue;  // drawn last, over everything
     }
-    body_shapes(b.body);
+    engine::body_shapes(b, shapes_);
+    draw_shapes(shapes_);
   }
 }
 
 void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay, CpuLayer& layer) {
   const Pose2 truth = world.robot_pose();
   const auto* host = world.minds.find(world.robot());
-  const auto* fuzzy = host ? dynamic_cast<const behaviors::FuzzyMind*>(host->mind.get()) : nullptr;
-  if (overlay.mind && fuzzy) {
+  const behaviors::Mind* mind = host ? host->mind.get() : nullptr;
+  const behaviors::OccupancyGrid* grid = mind ? mind->occupancy() : nullptr;
+  if (overlay.mind && grid) {
     // The occupancy grid, faintly, in the mind's frame (drawn as if that were the world's):
     // the occupied cells, a few hundred, as one batch of quads. (A texture over the whole
     // grid cost llvmpipe a blended fragment per pixel of 10 m square, mostly empty.)
-    const auto& g = fuzzy->grid();
+    const auto& g = *grid;
     const int n = g.def().cells;
     const double cm = g.def().cell_m;
     const Vec2 o = g.origin();
@@ -215,33 +212,37 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     color(0.85f, 0.1f, 0.1f, 1);
     discs(echoes, 0.035, 8);
   }
-  if (overlay.mind && fuzzy) {
-    const Pose2 est = fuzzy->view().estimate;
+  if (overlay.mind && mind) {
+    const Pose2 est = mind->view().estimate;
     // Descriptors as double lines (Fig. 5): a corridor's two walls as the mind places them.
-    for (const auto& c : fuzzy->descriptors().corridors()) {
-      const Vec2 dir{std::cos(c.axis_rad), std::sin(c.axis_rad)}, n{-dir.y(), dir.x()};
-      const double half_len = std::max(c.area.width(), c.area.height()) / 2;
-      const Vec2 mid = c.point + dir * dir.dot(c.area.center() - c.point);
-      color(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(c.anchor.degree));
-      for (double side : {-1.0, 1.0}) {
-        const Vec2 edge = mid + side * n * (c.width_m / 2);
-        segment(edge - dir * half_len, edge + dir * half_len, 2);
+    const behaviors::Descriptors* descriptors = mind->descriptors();
+    if (descriptors) {
+      for (const auto& c : descriptors->corridors()) {
+        const Vec2 dir{std::cos(c.axis_rad), std::sin(c.axis_rad)}, n{-dir.y(), dir.x()};
+        const double half_len = std::max(c.area.width(), c.area.height()) / 2;
+        const Vec2 mid = c.point + dir * dir.dot(c.area.center() - c.point);
+        color(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(c.anchor.degree));
+        for (double side : {-1.0, 1.0}) {
+          const Vec2 edge = mid + side * n * (c.width_m / 2);
+          segment(edge - dir * half_len, edge + dir * half_len, 2);
+        }
       }
-    }
-    for (const auto& d : fuzzy->descriptors().doors()) {
-      const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, n{-dir.y(), dir.x()};
-      color(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(d.anchor.degree));
-      for (double side : {-1.0, 1.0}) {
-        const Vec2 jamb = d.center + side * dir * (d.width_m / 2);
-        segment(jamb - n * 0.3, jamb + n * 0.3, 2);
+      for (const auto& d : descriptors->doors()) {
+        const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, n{-dir.y(), dir.x()};
+        color(0.1f, 0.55f, 0.25f, 0.5f + 0.5f * static_cast<float>(d.anchor.degree));
+        for (double side : {-1.0, 1.0}) {
+          const Vec2 jamb = d.center + side * dir * (d.width_m / 2);
+          segment(jamb - n * 0.3, jamb + n * 0.3, 2);
+        }
       }
     }
     // Walls it perceives now, placed through its own pose estimate.
     color(0.0f, 0.6f, 0.9f, 0.9f);
-    for (const auto& w : fuzzy->percepts().walls)
-      segment(est.position() + rotate(w.a, est.theta_rad), est.position() + rotate(w.b, est.theta_rad), 3);
+    if (const behaviors::Percepts* percepts = mind->percepts())
+      for (const auto& w : percepts->walls)
+        segment(est.position() + rotate(w.a, est.theta_rad), est.position() + rotate(w.b, est.theta_rad), 3);
     // The fuzzy location (Figs. 12-13): its core as an ellipse, and a cone for the heading.
-    const auto& loc = fuzzy->view().location;
+    const auto& loc = mind->view().location;
     if (loc.present && !loc.vacuous) {
       const Vec2 c = loc.pose.position();
       const double rx = std::max(0.05, loc.half_x_m), ry = std::max(0.05, loc.half_y_m);

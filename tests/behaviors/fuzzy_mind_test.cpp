@@ -2,6 +2,7 @@
 #include "edi/behaviors/fuzzy_mind.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/level_loader.hpp"
+#include "edi/engine/prior_map.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
@@ -59,15 +60,15 @@ TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands,
   s.task.pickup = "Bar", s.task.deliver = "Desk";
   s.localization.map_uncertainty_m = 0.3;
   s.belief.pose = {2.2, 1.3, 0};  // off the map's Desk, by less than the map may be off
-  const Vec2 desk = FuzzyMind(s).descriptors().place("Desk")->rect.center();
+  const Vec2 desk = FuzzyMind(s).descriptors()->place("Desk")->rect.center();
   CHECK(desk.x() == Approx(2.2));
   CHECK(desk.y() == Approx(1.3));
-  CHECK(FuzzyMind(s).descriptors().place("Bar")->rect.center().x() == Approx(5.5));
+  CHECK(FuzzyMind(s).descriptors()->place("Bar")->rect.center().x() == Approx(5.5));
   s.belief.pose = {2.5, 1.3, 0};  // further off than that: not on it
-  CHECK(FuzzyMind(s).descriptors().place("Desk")->rect.center().x() == Approx(1.5));
+  CHECK(FuzzyMind(s).descriptors()->place("Desk")->rect.center().x() == Approx(1.5));
   s.belief.pose = {1.2, 1.3, 0};
   s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.5;
-  CHECK(FuzzyMind(s).descriptors().place("Desk")->rect.center().x() == Approx(1.5));
+  CHECK(FuzzyMind(s).descriptors()->place("Desk")->rect.center().x() == Approx(1.5));
 }
 
 TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and not served the robot stands elsewhere", "[mind]") {
@@ -94,7 +95,7 @@ TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and no
     FuzzyMind m(s);
     wait(m, false, 7.0);  // the pour's 5 s and a second's margin, and the cup still light
     CHECK(tried_elsewhere(m));
-    const Vec2 next = m.descriptors().place("Bar")->rect.center();
+    const Vec2 next = m.descriptors()->place("Bar")->rect.center();
     CHECK((next - Vec2(4.5, 4.5)).norm() == Approx(0.35));
     CHECK(next.x() > 4.8);  // first further on, the way it came
   }
@@ -102,7 +103,7 @@ TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and no
     FuzzyMind m(s);  // served (or no load cell: the clock is trusted)
     wait(m, full, 7.0);
     CHECK_FALSE(tried_elsewhere(m));
-    CHECK(m.descriptors().place("Bar")->rect.center().x() == Approx(4.5));
+    CHECK(m.descriptors()->place("Bar")->rect.center().x() == Approx(4.5));
   }
 }
 
@@ -243,4 +244,31 @@ TEST_CASE("levels: door_offset (Fig. 8): through a door 0.4 m off its map positi
     CHECK(r.passed);
     CHECK(check(r, "max_collisions").passed);
   }
+}
+
+TEST_CASE("mind: the fuzzy mind shows its descriptors, grid, rules and H through MindInspection", "[mind]") {
+  MindSetup s;
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
+  s.task.kind = TaskSpec::Kind::go_to;
+  s.task.place = "A";
+  s.belief.pose = {1, 1, 0};
+  const FuzzyMind fuzzy(s);
+  const Mind& m = fuzzy;  // what the engine and render hold
+  REQUIRE(m.descriptors() != nullptr);
+  CHECK(m.descriptors()->place("A") != nullptr);
+  CHECK(m.percepts() != nullptr);
+  CHECK(m.occupancy() != nullptr);
+  CHECK(m.rule_for("KEEP-OFF") == "IF obstacle THEN KEEP-OFF");
+  CHECK_THAT(m.rule_for("REACH(A)"), Catch::StartsWith("IF ") && Catch::EndsWith(" THEN REACH(A)"));
+  CHECK(m.rule_for("CROSS(nowhere)").empty());
+  // H, on a level's floor: the start is possible, a pose 3 m off is not.
+  const engine::Level L = engine::load_level(test::source_path("levels/empty_room.json")).level;
+  MindSetup room = engine::build_mind_setup(L, 1);
+  const Pose2 start = room.belief.pose;
+  const FuzzyMind located(room);
+  REQUIRE(located.location_possibility(start).has_value());
+  CHECK(*located.location_possibility(start) > 0.5);
+  CHECK(*located.location_possibility({start.x_m + 3, start.y_m, start.theta_rad}) < 0.5);
+  room.localization.kind = LocalizationSpec::Kind::none;
+  CHECK_FALSE(FuzzyMind(room).location_possibility(start).has_value());
 }

@@ -6,10 +6,24 @@
 #include "edi/engine/world.hpp"
 #include "support/test_world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <benchmark/benchmark.h>
 
 using namespace edi;
 using namespace edi::engine;
+
+namespace {
+// A mind factory that builds the fuzzy mind and keeps a pointer to it, so that a benchmark
+// can read its parts without casting the world's Mind.
+auto keeping(const behaviors::FuzzyMind*& kept) {
+  return [&kept](const behaviors::MindSetup& setup) -> std::unique_ptr<behaviors::Mind> {
+    auto mind = std::make_unique<behaviors::FuzzyMind>(setup);
+    kept = mind.get();
+    return mind;
+  };
+}
+}  // namespace
 
 static void BM_WorldStep_CoffeeRun(benchmark::State& state) {
   const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
@@ -48,15 +62,16 @@ BENCHMARK(BM_FuzzyMindCycle_Corridor);
 // costliest part, once per control cycle.
 static void BM_ExtractFeatures_CoffeeRun(benchmark::State& state) {
   const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
-  World w(L, {1, true});
+  const behaviors::FuzzyMind* fuzzy = nullptr;
+  World w(L, {1, true, keeping(fuzzy)});
   for (int i = 0; i < 40 * 60; ++i) w.step();
-  const auto& mind = dynamic_cast<const behaviors::FuzzyMind&>(*w.minds.at(0).mind);
+  const behaviors::FuzzyMind& mind = *fuzzy;
   behaviors::FeatureDef def;
   def.cone_rad = L.robot.sonar.cone_rad;
   const auto& trail = mind.trail();
   for (auto _ : state) benchmark::DoNotOptimize(behaviors::extract_features(trail.points(), def, &trail.beams(), &trail.origins()));
   state.counters["echoes"] = static_cast<double>(trail.points().size());
-  state.counters["walls"] = static_cast<double>(mind.percepts().walls.size());
+  state.counters["walls"] = static_cast<double>(mind.percepts()->walls.size());
 }
 BENCHMARK(BM_ExtractFeatures_CoffeeRun);
 
@@ -65,9 +80,10 @@ BENCHMARK(BM_ExtractFeatures_CoffeeRun);
 // the counts and the refits (here the trail stands still: none are new).
 static void BM_ExtractFeatures_CoffeeRun_KeptVote(benchmark::State& state) {
   const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
-  World w(L, {1, true});
+  const behaviors::FuzzyMind* fuzzy = nullptr;
+  World w(L, {1, true, keeping(fuzzy)});
   for (int i = 0; i < 40 * 60; ++i) w.step();
-  const auto& mind = dynamic_cast<const behaviors::FuzzyMind&>(*w.minds.at(0).mind);
+  const behaviors::FuzzyMind& mind = *fuzzy;
   behaviors::WallVote vote(behaviors::FeatureDef{.cone_rad = L.robot.sonar.cone_rad});
   const auto& trail = mind.trail();
   for (auto _ : state) benchmark::DoNotOptimize(behaviors::extract_features(trail, vote));

@@ -16,6 +16,8 @@
 #include "edi/engine/level_loader.hpp"
 #include "edi/engine/world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <enki/PhysicalEngine.h>
 #include <enki/robots/e-puck/EPuck.h>
 

@@ -2,6 +2,8 @@
 #include "edi/engine/cup.hpp"
 #include "support/test_world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,6 +1,8 @@
 // People: walkers follow their waypoints and yield to the robot; standing people sway.
 #include "support/test_world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -3,6 +3,8 @@
 #include "edi/engine/level_loader.hpp"
 #include "support/test_world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -52,9 +52,14 @@ public:
   [[nodiscard]] const MindView& view() const override { return view_; }
   [[nodiscard]] std::string name() const override { return "fuzzy"; }
 
-  // Read-only state, for pictures and tests.
-  [[nodiscard]] const Descriptors& descriptors() const { return descriptors_; }
-  [[nodiscard]] const Percepts& percepts() const { return percepts_; }
+  // MindInspection: what pictures, traces and metrics read.
+  [[nodiscard]] const Descriptors* descriptors() const override { return &descriptors_; }
+  [[nodiscard]] const Percepts* percepts() const override { return &percepts_; }
+  [[nodiscard]] const OccupancyGrid* occupancy() const override { return &grid_; }
+  [[nodiscard]] std::string rule_for(const std::string& behavior) const override;
+  [[nodiscard]] std::optional<double> location_possibility(const Pose2& pose) const override;
+
+  // Read-only state, for tests.
   [[nodiscard]] const SensingMemory& recent() const { return recent_; }
   /// The side echoes walls are fitted to (extract_features' input).
   [[nodiscard]] const SensingMemory& trail() const { return trail_; }

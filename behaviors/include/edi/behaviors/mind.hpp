@@ -1,16 +1,21 @@
 #pragma once
 // The robot's mind: a Perception in, a Command out, once per control cycle.
-// It never sees ground truth. What it believes can be read (for rendering and metrics)
-// through MindView, which is output only.
+// It never sees ground truth. What it believes can be read (for rendering, traces and
+// metrics) through MindView and MindInspection, which are output only.
 
 #include "edi/behaviors/perception.hpp"
 #include "edi/behaviors/prior_map.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace edi::behaviors {
+
+class Descriptors;
+struct Percepts;
+class OccupancyGrid;
 
 /// A named activation level, e.g. a behavior's context degree this cycle.
 struct Activation {
@@ -34,9 +39,32 @@ struct MindView {
   } location;
 };
 
-class Mind {
+/// What a mind shows of its workings beyond MindView, read-only. The engine and render
+/// read a mind through this and MindView alone, never by casting to a concrete mind
+/// (compare Box2D's b2Draw and nav2_core's plugin interfaces). Every part is optional: a
+/// mind without it returns nothing, and pictures and metrics then leave it out.
+/// Pinned by "mind: the fuzzy mind shows its descriptors, grid, rules and H through
+/// MindInspection" (tests/behaviors/fuzzy_mind_test.cpp).
+class MindInspection {
 public:
-  virtual ~Mind() = default;
+  virtual ~MindInspection() = default;
+  /// The descriptors (corridors, doors, places) as anchored now, in the mind's frame.
+  [[nodiscard]] virtual const Descriptors* descriptors() const { return nullptr; }
+  /// What perception extracted this cycle (walls, doors), robot frame.
+  [[nodiscard]] virtual const Percepts* percepts() const { return nullptr; }
+  /// The local occupancy grid, in the mind's frame.
+  [[nodiscard]] virtual const OccupancyGrid* occupancy() const { return nullptr; }
+  /// The context rule that blends `behavior` in, in the paper's notation
+  /// ("IF ... THEN B"), or "" when no rule names it.
+  [[nodiscard]] virtual std::string rule_for(const std::string& /*behavior*/) const { return {}; }
+  /// The possibility, in [0, 1], of `pose` (map frame) under the mind's fuzzy location H;
+  /// nothing when the mind keeps no H.
+  [[nodiscard]] virtual std::optional<double> location_possibility(const Pose2& /*pose*/) const { return std::nullopt; }
+};
+
+class Mind : public MindInspection {
+public:
+  ~Mind() override = default;
   /// One control cycle. Called at 10 Hz.
   virtual Command step(const Perception& perception) = 0;
   [[nodiscard]] virtual const MindView& view() const = 0;

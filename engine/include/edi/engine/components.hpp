@@ -5,6 +5,7 @@
 #include "edi/engine/level.hpp"
 #include "edi/engine/rng.hpp"
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,23 @@ struct BodyComp {
   BodyKind kind = BodyKind::wall;
   std::string id;  ///< the level's id, or "" for walls
 };
+
+/// One of a body's shapes as it lies in the world now, in the engine's own types (what
+/// render draws): a circle, or a convex polygon of up to 8 corners (Box2D's limit).
+struct BodyShape {
+  bool circle = false;
+  Vec2 center{0, 0};      ///< a circle's centre
+  double radius_m = 0.0;  ///< a circle's radius
+  std::array<Vec2, 8> corners{};
+  int corner_count = 0;   ///< a polygon's corners, counter-clockwise
+};
+
+/// Every shape of the body, world frame, into `out` (cleared first; reused by callers that
+/// draw every frame).
+void body_shapes(const BodyComp& body, std::vector<BodyShape>& out);
+/// Whether the body takes part in the world now: a door's leaf is out of it while the door
+/// is open.
+[[nodiscard]] bool body_solid(const BodyComp& body);
 
 /// The sonar ring and its pending readings.
 struct SonarComp {

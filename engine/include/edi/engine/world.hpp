@@ -1,18 +1,21 @@
 #pragma once
 // The simulated office: a Box2D world (zero gravity, top-down) plus the entity pools, and
-// the fixed-order systems that advance it by one physics step.
+// the fixed-order systems that advance it by one physics step. Box2D's types stay inside
+// the engine: this header only names them, and what render draws comes from
+// body_shapes() in the engine's own types.
 
 #include "edi/engine/components.hpp"
 #include "edi/engine/ecs.hpp"
 #include "edi/engine/level.hpp"
-
-#include <box2d/box2d.h>
 
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
+
+class b2World;
+class b2Body;
 
 namespace edi::engine {
 

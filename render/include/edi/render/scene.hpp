@@ -76,6 +76,7 @@ private:
   void draw_mind(const engine::World& world, const Overlay& overlay, CpuLayer& layer);
   View view_;
   GlContext gl_;
+  std::vector<engine::BodyShape> shapes_;  ///< one body's shapes, reused from body to body
 };
 
 }  // namespace edi::render
