@@ -41,7 +41,8 @@ add_executable(edi_tests
   render/scene_test.cpp
   cli/cli_test.cpp
 )
-target_include_directories(edi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# (behaviors/src: the tests build single behaviors, behaviors/follow.hpp and the like.)
+target_include_directories(edi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/behaviors/src)
 target_compile_definitions(edi_tests PRIVATE
   EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EDI_BINARY="$<TARGET_FILE:edi>")
@@ -58,7 +59,7 @@ catch_discover_tests(edi_tests
 if(EDI_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(edi_bench bench/bench_main.cpp bench/engine_bench.cpp bench/fuzzy_bench.cpp bench/render_bench.cpp bench/scale_bench.cpp support/scale_level.cpp support/test_world.cpp support/fuzzylite_bridge.cpp)
-  target_include_directories(edi_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(edi_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/behaviors/src)
   target_compile_definitions(edi_bench PRIVATE EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(edi_bench PRIVATE edi_engine edi_render box2d::box2d benchmark::benchmark PkgConfig::FUZZYLITE)
   edi_target_warnings(edi_bench)

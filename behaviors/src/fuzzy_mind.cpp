@@ -85,12 +85,16 @@ void FuzzyMind::install_plan(const std::string& text) {
   const std::string plan_file = setup_.task.plan_file.empty() ? "(default plan)" : setup_.task.plan_file;
   RuleParseOptions opt;
   auto known_head = [](const std::string& head) {
-    return head == "at" || head == "near" || head == "in" || head == "anchored" || head == "reached" || head == "closed";
+    const PredicateType* t = predicate_type(head);
+    return t && t->takes_id;
   };
   auto known_id = [this](const std::string& id) { return descriptors_.place(id) || descriptors_.door(id) || descriptors_.corridor(id); };
   opt.external_predicate = [&](const std::string& n) {
     const auto [head, arg] = split_call(n);
-    if (arg.empty()) return head == "obstacle" || head == "fetching" || head == "waiting" || head == "delivering";
+    if (arg.empty()) {
+      const PredicateType* t = predicate_type(head);
+      return t && !t->takes_id;
+    }
     return known_head(head) && known_id(arg);
   };
   opt.refusal = [&](const std::string& n) {
@@ -270,24 +274,23 @@ Vec2 FuzzyMind::place_point(const std::string& id, int line) const {
 
 std::unique_ptr<FuzzyBehavior> FuzzyMind::make_behavior(const std::string& name, int line) {
   const auto [head, arg] = split_call(name);
-  const std::string& dir = def_.rules_dir;
-  if (head == "KEEP-OFF" && arg.empty()) return std::make_unique<KeepOff>(dir, space_);
-  if (head == "STILL" && arg.empty()) return std::make_unique<Still>(dir, space_);
-  if (head == "FOLLOW" && descriptors_.corridor(arg)) {
-    const std::string& goal = setup_.task.kind == TaskSpec::Kind::fetch ? setup_.task.pickup : setup_.task.place;
-    const Vec2 toward = goal.empty() ? odometry_.pose().position() + rotate({100, 0}, odometry_.pose().theta_rad) : place_point(goal, line);
-    return std::make_unique<Follow>(dir, space_, arg, toward);
-  }
-  if (head == "CROSS" && descriptors_.door(arg)) return std::make_unique<Cross>(dir, space_, arg);
-  if (head == "SENSE" && descriptors_.corridor(arg)) return std::make_unique<Sense>(dir, space_, arg);
-  if (head == "FIND" && descriptors_.door(arg)) return std::make_unique<Find>(dir, space_, arg);
-  if (head == "FACE" && !arg.empty()) return std::make_unique<Face>(dir, space_, arg, place_point(arg, line));
-  if ((head == "REACH" || head == "GOTO" || head == "GO-TO") && !arg.empty())
-    return std::make_unique<Reach>(dir, space_, arg, place_point(arg, line));
-  throw RuleError(setup_.task.plan_file.empty() ? "(default plan)" : setup_.task.plan_file, line, 1,
-                  "found behavior '" + name +
-                      "'; expected KEEP-OFF, STILL, FOLLOW(corridor), CROSS(door), SENSE(corridor), FIND(door), FACE(place), or REACH(place) "
-                      "with ids from the map");
+  const BehaviorType* type = find_behavior_type(head);
+  bool fits = false;
+  if (type) switch (type->arg) {
+      case BehaviorArg::none: fits = arg.empty(); break;
+      case BehaviorArg::corridor: fits = descriptors_.corridor(arg) != nullptr; break;
+      case BehaviorArg::door: fits = descriptors_.door(arg) != nullptr; break;
+      case BehaviorArg::target: fits = !arg.empty(); break;
+    }
+  if (!fits)
+    throw RuleError(setup_.task.plan_file.empty() ? "(default plan)" : setup_.task.plan_file, line, 1,
+                    "found behavior '" + name + "'; expected " + behavior_names_expected() + " with ids from the map");
+  BehaviorArgs args{def_.rules_dir, space_, arg, {0, 0}, [&] {
+                      const std::string& goal = setup_.task.kind == TaskSpec::Kind::fetch ? setup_.task.pickup : setup_.task.place;
+                      return goal.empty() ? Vec2(odometry_.pose().position() + rotate({100, 0}, odometry_.pose().theta_rad)) : place_point(goal, line);
+                    }};
+  if (type->arg == BehaviorArg::target) args.target = place_point(arg, line);
+  return type->make(args);
 }
 
 std::optional<Vec2> FuzzyMind::into(const std::string& door, const std::string& place) const {
@@ -329,31 +332,60 @@ double FuzzyMind::inside(const std::string& id) const {
   return v;
 }
 
+double FuzzyMind::distance_to(const std::string& id) const {
+  const Vec2 here = odometry_.pose().position();
+  if (const auto* p = descriptors_.place(id)) return p->rect.distance(here);
+  if (const auto c = descriptors_.door_center(id)) return (*c - here).norm();
+  return 1e9;  // nowhere yet for a door not found
+}
+
+const std::vector<FuzzyMind::PredicateType>& FuzzyMind::predicate_types() {
+  using M = const FuzzyMind&;
+  using S = const std::string&;
+  static const std::vector<PredicateType> types = {
+      // Something close ahead (reference: alpha, tightened for doorways).
+      {"obstacle", false, [](M m, S, S) { return ramp_down(m.sectors_.front_m(), 0.25, 0.7); }},
+      // The fetch's phases.
+      {"fetching", false, [](M m, S, S) { return m.phase_ == Phase::fetching ? 1.0 : 0.0; }},
+      {"waiting", false, [](M m, S, S) { return m.phase_ == Phase::waiting ? 1.0 : 0.0; }},
+      {"delivering", false, [](M m, S, S) { return m.phase_ == Phase::delivering ? 1.0 : 0.0; }},
+      {"anchored", true, [](M m, S, S id) { return m.descriptors_.anchored(id); }},
+      {"closed", true, [](M m, S, S id) { return m.descriptors_.closed(id); }},
+      {"at", true, [](M m, S, S id) { return m.inside(id); }},
+      // Until its first step hands over, a leg's robot is where the leg was planned from:
+      // in a doorway, where a replan may find it, in() holds on neither side, and no step
+      // of the plan would be in context (fuzzy_mind_test: "a leg starts where it was
+      // planned from").
+      {"in", true,
+       [](M m, S name, S id) {
+         if (m.planner_ && m.step_reached_ == 0)
+           if (const Plan* leg = m.current_leg(); leg && leg->start == name) return 1.0;
+         return m.inside(id);
+       }},
+      // Abreast of a door in a 2.4 m corridor is near it.
+      {"near", true, [](M m, S, S id) { return ramp_down(m.distance_to(id), 1.0, 2.0); }},
+      // REACH's own degree of achievement, where a REACH of it is built; else on it.
+      {"reached", true,
+       [](M m, S, S id) {
+         for (const auto& b : m.behaviors_)
+           if (b->name() == "REACH(" + id + ")")
+             if (const auto achieved = b->achieved()) return *achieved;
+         return ramp_down(m.distance_to(id), 0.0, 0.3);
+       }},
+  };
+  return types;
+}
+
+const FuzzyMind::PredicateType* FuzzyMind::predicate_type(const std::string& head) {
+  for (const auto& t : predicate_types())
+    if (head == t.head) return &t;
+  return nullptr;
+}
+
 double FuzzyMind::predicate(const std::string& name) const {
   const auto [head, arg] = split_call(name);
-  const Vec2 here = odometry_.pose().position();
-  if (head == "obstacle") return ramp_down(sectors_.front_m(), 0.25, 0.7);  // reference: alpha, tightened for doorways
-  if (head == "fetching") return phase_ == Phase::fetching;
-  if (head == "waiting") return phase_ == Phase::waiting;
-  if (head == "delivering") return phase_ == Phase::delivering;
-  if (head == "anchored") return descriptors_.anchored(arg);
-  if (head == "closed") return descriptors_.closed(arg);
-  // Until its first step hands over, a leg's robot is where the leg was planned from: in
-  // a doorway, where a replan may find it, in() holds on neither side, and no step of the
-  // plan was in context (the robot stood wedged at the side door's jamb for ten minutes).
-  if (head == "in" && planner_ && step_reached_ == 0)
-    if (const Plan* leg = current_leg(); leg && leg->start == name) return 1.0;
-  if (head == "at" || head == "in") return inside(arg);
-  double d = 1e9;
-  if (const auto* p = descriptors_.place(arg)) d = p->rect.distance(here);
-  else if (const auto c = descriptors_.door_center(arg)) d = (*c - here).norm();  // nowhere yet for a door not found
-  if (head == "near") return ramp_down(d, 1.0, 2.0);  // abreast of a door in a 2.4 m corridor is near it
-  if (head == "reached") {
-    for (const auto& b : behaviors_)
-      if (b->name() == "REACH(" + arg + ")") return static_cast<const Reach&>(*b).here();
-    return ramp_down(d, 0.0, 0.3);
-  }
-  return 0.0;
+  const PredicateType* type = predicate_type(head);
+  return type ? type->eval(*this, name, arg) : 0.0;
 }
 
 void FuzzyMind::update_task_phase(const Perception& p) {
@@ -482,14 +514,14 @@ Command FuzzyMind::step(const Perception& p) {
   if (const Plan* leg = current_leg()) {
     // FOLLOW goes along its corridor toward what its step achieves: a door, an area.
     for (auto& b : behaviors_)
-      if (auto* f = dynamic_cast<Follow*>(b.get()))
+      if (b->toward())
         for (const auto& s : leg->steps)
-          if (s.behavior == f->name()) f->set_toward(step_target(s, f->toward()));
+          if (s.behavior == b->name()) b->set_toward(step_target(s, *b->toward()));
   } else if (setup_.task.kind == TaskSpec::Kind::fetch) {
     // A hand-written plan: FOLLOW heads for the current goal, the pickup, then the delivery.
     const std::string& goal = phase_ == Phase::delivering ? setup_.task.deliver : setup_.task.pickup;
     for (auto& b : behaviors_)
-      if (auto* f = dynamic_cast<Follow*>(b.get())) f->set_toward(target_point(descriptors_, goal, f->toward()));
+      if (const auto toward = b->toward()) b->set_toward(target_point(descriptors_, goal, *toward));
   }
   const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m, &paths_, &grid_, &sectors_, def_.plan_round_sensed};
   for (auto& b : behaviors_) b->update(in);
@@ -508,8 +540,7 @@ Command FuzzyMind::step(const Perception& p) {
   view_.estimate = pose;
   for (std::size_t i = 0; i < plan_->activations().size(); ++i) {
     view_.activations[i].degree = plan_->activations()[i].context;
-    if (auto* c = dynamic_cast<Cross*>(behaviors_[i].get())) c->set_context(plan_->activations()[i].context);
-    if (auto* r = dynamic_cast<Reach*>(behaviors_[i].get())) r->set_context(plan_->activations()[i].context);
+    behaviors_[i]->set_context(plan_->activations()[i].context);
   }
   return cmd;
 }

@@ -1,10 +1,18 @@
 // Each behavior alone: its inputs from the state, its recommendation by its rules.
 #include "edi/behaviors/defuzzify.hpp"
+#include "behaviors/cross.hpp"
+#include "behaviors/face.hpp"
+#include "behaviors/follow.hpp"
+#include "behaviors/keep_off.hpp"
+#include "behaviors/reach.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "edi/behaviors/path_grid.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
 
 using namespace edi;
 using namespace edi::behaviors;
@@ -432,4 +440,42 @@ TEST_CASE("KEEP-OFF: squeezed between a wall and a person abreast, the wall seen
   const double turn = recommend(k, {{0, 0, 0}, &squeeze, &desc, 0.25}).turn_dps;
   CHECK(turn < 0);
   CHECK(turn > -45);  // eased off the person (smooth_right peaks at -30), not swerved
+}
+
+TEST_CASE("registry: every behavior a plan may name is built by name, and every rule file is one's", "[behaviors][registry]") {
+  std::vector<std::string> files;
+  for (const auto& t : behavior_types()) {
+    BehaviorArgs args{kDir, kSpace, t.arg == BehaviorArg::none ? "" : "X", {1, 2}, [] { return Vec2(10, 0); }};
+    const auto b = t.make(args);
+    REQUIRE(b != nullptr);
+    const std::string expected = t.arg == BehaviorArg::none ? t.name : (t.alias ? std::string("REACH") : std::string(t.name)) + "(X)";
+    CHECK(b->name() == expected);
+    files.push_back(b->rules().file());
+  }
+  CHECK(find_behavior_type("FOLLOW")->arg == BehaviorArg::corridor);
+  CHECK(find_behavior_type("DANCE") == nullptr);
+  CHECK(behavior_names_expected() ==
+        "KEEP-OFF, STILL, FOLLOW(corridor), CROSS(door), SENSE(corridor), FIND(door), FACE(place), or REACH(place)");
+  // No rule file of a behavior that cannot be named (terms.rules is the shared output terms).
+  for (const auto& e : std::filesystem::directory_iterator(kDir)) {
+    if (e.path().extension() != ".rules" || e.path().filename() == "terms.rules") continue;
+    const bool used = std::any_of(files.begin(), files.end(), [&](const std::string& f) { return std::filesystem::path(f).filename() == e.path().filename(); });
+    CHECK(used);
+  }
+}
+
+TEST_CASE("registry: a behavior's interface says where it heads, what it achieved, and shows its inputs", "[behaviors][registry]") {
+  Follow f(kDir, kSpace, "C", {20, 1});
+  FuzzyBehavior& b = f;
+  REQUIRE(b.toward().has_value());
+  b.set_toward({3, 4});
+  CHECK(b.toward()->x() == 3);
+  CHECK_FALSE(b.achieved().has_value());
+  Reach r(kDir, kSpace, "P", {3, 0});
+  CHECK(static_cast<FuzzyBehavior&>(r).achieved().has_value());
+  CHECK_FALSE(static_cast<FuzzyBehavior&>(r).toward().has_value());
+  // The debug view: every input and predicate of the rules, by name.
+  const auto shown = b.debug();
+  CHECK(shown.size() == f.rules().inputs().size() + f.rules().predicate_names().size());
+  CHECK(std::any_of(shown.begin(), shown.end(), [](const auto& kv) { return kv.first == "lane_offset_m"; }));
 }

@@ -1,14 +1,21 @@
 #pragma once
-// The fuzzy behaviors. Each is a rule file (behaviors/rules/NAME.rules) plus the code that
-// computes its inputs each cycle from the sensing memory or from its descriptor.
+// The fuzzy behaviors' interface and registry. Each behavior is a rule file
+// (behaviors/rules/NAME.rules), a schema for the planner (NAME.schema, for those a plan
+// chains), and a class (behaviors/src/behaviors/NAME.{hpp,cpp}) that computes its inputs
+// each cycle from the sensing memory or from its descriptor. The mind asks of a behavior
+// only what this interface offers; behavior_types() builds them by name.
 
 #include "edi/behaviors/blending.hpp"
 #include "edi/behaviors/descriptors.hpp"
 #include "edi/behaviors/path_grid.hpp"
 #include "edi/behaviors/sensing_memory.hpp"
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace edi::behaviors {
 
@@ -43,6 +50,19 @@ public:
   [[nodiscard]] std::string name() const override { return name_; }
   [[nodiscard]] const RuleSet& rules() const { return rules_; }
 
+  /// The plan's context degree for it this cycle, once blended (eq. 4). A behavior that
+  /// keeps state across cycles (a side of a door, a way planned) keys it on this.
+  virtual void set_context(double /*degree*/) {}
+  /// Where it heads when the executive chooses that (FOLLOW: toward what its plan step
+  /// achieves); nothing for a behavior that finds its own way.
+  [[nodiscard]] virtual std::optional<Vec2> toward() const { return std::nullopt; }
+  virtual void set_toward(const Vec2& /*p*/) {}
+  /// How far it has achieved its goal, in [0, 1], when it knows (REACH: its target_here);
+  /// the plan's reached(X) reads it.
+  [[nodiscard]] virtual std::optional<double> achieved() const { return std::nullopt; }
+  /// Its debug view: each input and predicate of its rules with this cycle's value.
+  [[nodiscard]] std::vector<std::pair<std::string, double>> debug() const;
+
 protected:
   void set(const char* input, double value);
   RuleSet& rules_mut() { return rules_; }
@@ -52,118 +72,44 @@ private:
   RuleSet rules_;
 };
 
-/// KEEP-OFF: reactive obstacle avoidance on the sensing memory.
-class KeepOff final : public FuzzyBehavior {
-public:
-  KeepOff(const std::string& rules_dir, const ControlSpace& space);
-  void update(const BehaviorInputs& in) override;
-};
-
-/// FOLLOW(corridor): the rules of Fig. 4 on the corridor descriptor, toward `toward`.
-class Follow final : public FuzzyBehavior {
-public:
-  Follow(const std::string& rules_dir, const ControlSpace& space, std::string corridor, Vec2 toward);
-  void update(const BehaviorInputs& in) override;
-  void set_toward(const Vec2& p) { toward_ = p; }
-  [[nodiscard]] const Vec2& toward() const { return toward_; }
-
-private:
-  /// Where across the corridor to drive: 0 (the centerline) unless something ahead stands
-  /// there; then the middle of the free part beside it.
-  double free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n);
-  std::string corridor_;
-  Vec2 toward_;
-  double lane_ = 0;  ///< the lane chosen last cycle, kept while it stays free
-  bool passing_close_ = false;  ///< last cycle's lane had something within kCloseAhead_m ahead
-};
-
-/// CROSS(door): through the door descriptor's opening.
-class Cross final : public FuzzyBehavior {
-public:
-  Cross(const std::string& rules_dir, const ControlSpace& space, std::string door);
-  void update(const BehaviorInputs& in) override;
-
-private:
-  std::string door_;
-  int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
-  /// Where the grid showed the opening, along the door's wall from the descriptor's centre:
-  /// kept while the robot turns toward it, past where the jambs are looked for, and through
-  /// the doorway.
-  std::optional<double> opening_;
-  int idle_cycles_ = 0;  ///< control cycles out of context in a row
-
-public:
-  /// How much the plan blends it in now. Out of context for a while (3 s), the next
-  /// crossing picks its side afresh (a door crossed out and back); not at a blink: in the
-  /// doorway, where in() wavers, the side picked afresh was the one the robot had just
-  /// come from, and it turned round and went back out.
-  void set_context(double c) {
-    idle_cycles_ = c < 0.02 ? idle_cycles_ + 1 : 0;
-    if (idle_cycles_ >= kForgetCycles) side_ = 0, opening_.reset();
-  }
-  static constexpr int kForgetCycles = 30;
-};
-
-/// SENSE(corridor): perceptual; slows in the corridor while its walls are not anchored.
-class Sense final : public FuzzyBehavior {
-public:
-  Sense(const std::string& rules_dir, const ControlSpace& space, std::string corridor);
-  void update(const BehaviorInputs& in) override;
-
-private:
-  std::string corridor_;
-};
-
-/// FIND(door): perceptual; a search pace alongside the stretch of wall where the door is.
-class Find final : public FuzzyBehavior {
-public:
-  Find(const std::string& rules_dir, const ControlSpace& space, std::string door);
-  void update(const BehaviorInputs& in) override;
-
-private:
-  std::string door_;
-};
-
 /// Where a target named by id is now: a place descriptor's centre, a door descriptor's
 /// centre, or else `fallback`. Descriptors move as they are anchored, so targets do too.
 [[nodiscard]] Vec2 target_point(const Descriptors& d, const std::string& id, const Vec2& fallback);
 
-/// FACE(target): turn on the spot toward a place or door.
-class Face final : public FuzzyBehavior {
-public:
-  Face(const std::string& rules_dir, const ControlSpace& space, std::string target, Vec2 fallback);
-  void update(const BehaviorInputs& in) override;
+// ---- The registry: a behavior's name in a plan ("FOLLOW(Corr-1)") to the code that builds it.
 
-private:
-  std::string target_;
-  Vec2 fallback_;
+/// What the id in NAME(id) must name for a behavior to be built.
+enum class BehaviorArg {
+  none,      ///< no id: KEEP-OFF
+  corridor,  ///< a corridor of the map: FOLLOW(Corr-1)
+  door,      ///< a door of the map: CROSS(Door-5)
+  target,    ///< a place or a door of the map: REACH(Desk)
 };
 
-/// GO-TO/REACH(place): drive to the place's centre and stop on it.
-class Reach final : public FuzzyBehavior {
-public:
-  Reach(const std::string& rules_dir, const ControlSpace& space, std::string place, Vec2 fallback);
-  void update(const BehaviorInputs& in) override;
-  [[nodiscard]] double here() const;  ///< TargetHere: the degree of goal achievement
-  /// How much the plan blends it in now: it plans its way only when it matters.
-  void set_context(double c) { context_ = c; }
-
-private:
-  std::string place_;
-  Vec2 fallback_;
-  double context_ = 0;
-  std::vector<Vec2> way_;  ///< corners still to pass, the target last
-  std::optional<Vec2> goal_;  ///< where the way to a place ends (the place, or beside it where it is not free)
-  int turn_sign_ = 0;      ///< turning round to a target behind: +1 left, -1 right
-  Vec2 planned_for_{1e9, 1e9};
-  int since_plan_ = 0;
+/// What a factory is given to build a behavior.
+struct BehaviorArgs {
+  const std::string& rules_dir;
+  const ControlSpace& space;
+  std::string id;           ///< the id in NAME(id); empty for BehaviorArg::none
+  Vec2 target{0, 0};        ///< for BehaviorArg::target: where the map has the place or door
+  /// Where the task's goal is (the goto place, the fetch's pickup), or a point far ahead
+  /// when the task has none: what a behavior that heads somewhere starts out toward.
+  std::function<Vec2()> task_goal;
 };
 
-/// STILL: stop and hold.
-class Still final : public FuzzyBehavior {
-public:
-  Still(const std::string& rules_dir, const ControlSpace& space);
-  void update(const BehaviorInputs&) override { rules_mut().update_predicates(); }
+struct BehaviorType {
+  const char* name;  ///< as plans write it: "FOLLOW"
+  BehaviorArg arg;
+  std::unique_ptr<FuzzyBehavior> (*make)(const BehaviorArgs&);
+  bool alias = false;  ///< another spelling of one listed before it ("GOTO" for "REACH"); not offered in errors
 };
+
+/// Every behavior a plan may name, in the order errors list them
+/// (behaviors/src/behavior_registry.cpp; docs/mind.md says how to add one).
+[[nodiscard]] const std::vector<BehaviorType>& behavior_types();
+/// The type with this name, or nullptr.
+[[nodiscard]] const BehaviorType* find_behavior_type(const std::string& name);
+/// "KEEP-OFF, STILL, FOLLOW(corridor), ..., or REACH(place)": what a plan may name.
+[[nodiscard]] std::string behavior_names_expected();
 
 }  // namespace edi::behaviors

@@ -74,7 +74,18 @@ public:
 private:
   [[nodiscard]] Command velocity_layer(double speed, double turn);
   std::unique_ptr<FuzzyBehavior> make_behavior(const std::string& name, int line);
+  /// A predicate a plan may use, by name ("near(Door-5)"): predicate_types() is the one
+  /// table of them (docs/mind.md lists them).
   [[nodiscard]] double predicate(const std::string& name) const;
+  struct PredicateType {
+    const char* head;  ///< "near"
+    bool takes_id;     ///< head(X) with X an id of the map; else the bare head
+    double (*eval)(const FuzzyMind& mind, const std::string& name, const std::string& id);
+  };
+  [[nodiscard]] static const std::vector<PredicateType>& predicate_types();
+  [[nodiscard]] static const PredicateType* predicate_type(const std::string& head);
+  /// How far the robot is from a place (its rect) or a door (its descriptor's centre).
+  [[nodiscard]] double distance_to(const std::string& id) const;
   /// in(X) or at(X) as the estimate and the doors perceived have it (predicate may take a
   /// leg's start area as given).
   [[nodiscard]] double inside(const std::string& id) const;

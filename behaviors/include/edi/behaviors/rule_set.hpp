@@ -83,6 +83,7 @@ public:
   [[nodiscard]] const std::vector<std::string>& predicate_names() const { return predicate_names_; }
   [[nodiscard]] const std::vector<double>& predicate_values() const { return predicate_values_; }
   [[nodiscard]] const std::vector<std::string>& inputs() const { return inputs_; }
+  [[nodiscard]] const std::vector<double>& input_values() const { return input_values_; }
   [[nodiscard]] const std::vector<Term>& terms() const { return terms_; }
   /// The rules in the file's notation, one per line.
   [[nodiscard]] std::string to_text(const ControlSpace& space) const;

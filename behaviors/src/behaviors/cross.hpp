@@ -1,0 +1,36 @@
+#pragma once
+// CROSS(door): through the door descriptor's opening, as the grid shows it close in.
+#include "edi/behaviors/fuzzy_behaviors.hpp"
+
+#include <optional>
+
+namespace edi::behaviors {
+
+/// CROSS(door): through the door descriptor's opening.
+class Cross final : public FuzzyBehavior {
+public:
+  Cross(const std::string& rules_dir, const ControlSpace& space, std::string door);
+  void update(const BehaviorInputs& in) override;
+
+private:
+  std::string door_;
+  int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
+  /// Where the grid showed the opening, along the door's wall from the descriptor's centre:
+  /// kept while the robot turns toward it, past where the jambs are looked for, and through
+  /// the doorway.
+  std::optional<double> opening_;
+  int idle_cycles_ = 0;  ///< control cycles out of context in a row
+
+public:
+  /// How much the plan blends it in now. Out of context for a while (3 s), the next
+  /// crossing picks its side afresh (a door crossed out and back); not at a blink: in the
+  /// doorway, where in() wavers, the side picked afresh was the one the robot had just
+  /// come from, and it turned round and went back out.
+  void set_context(double c) override {
+    idle_cycles_ = c < 0.02 ? idle_cycles_ + 1 : 0;
+    if (idle_cycles_ >= kForgetCycles) side_ = 0, opening_.reset();
+  }
+  static constexpr int kForgetCycles = 30;
+};
+
+}  // namespace edi::behaviors

@@ -1,0 +1,18 @@
+#pragma once
+// FACE(target): turn on the spot toward a place or door.
+#include "edi/behaviors/fuzzy_behaviors.hpp"
+
+namespace edi::behaviors {
+
+/// FACE(target): turn on the spot toward a place or door.
+class Face final : public FuzzyBehavior {
+public:
+  Face(const std::string& rules_dir, const ControlSpace& space, std::string target, Vec2 fallback);
+  void update(const BehaviorInputs& in) override;
+
+private:
+  std::string target_;
+  Vec2 fallback_;
+};
+
+}  // namespace edi::behaviors
