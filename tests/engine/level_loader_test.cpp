@@ -5,10 +5,12 @@
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -150,4 +152,95 @@ TEST_CASE("loader: an unreachable target opened later by a door event is a warni
   const auto loaded = load_level_text(j, "w.json");
   REQUIRE(loaded.warnings.size() == 1);
   CHECK_THAT(loaded.warnings[0], Catch::StartsWith("w.json: /task/place: warning:"));
+}
+
+TEST_CASE("level format: the schema's defaults are the values a level without those keys gets", "[level]") {
+  // level.hpp's initializers are the format's defaults, and the parser keeps them where a
+  // key is absent; the schema's `default` keys must say the same, and every one of them
+  // must be in this table (so a default added to either side shows here).
+  using nlohmann::json;
+  std::ifstream in(test::source_path("levels/level.schema.json"));
+  const json schema = json::parse(in);
+  std::map<std::string, json> declared;  // "definition/property" ("/property" at the top) -> default
+  for (const auto& [k, v] : schema["properties"].items())
+    if (v.contains("default")) declared["/" + k] = v["default"];
+  for (const auto& [def, body] : schema["definitions"].items())
+    if (body.contains("properties"))
+      for (const auto& [k, v] : body["properties"].items())
+        if (v.contains("default")) declared[def + "/" + k] = v["default"];
+
+  const Level L = test::level_from_json(R"({
+    "format": "edi-level/1", "name": "defaults", "size": [10, 6],
+    "walls": [{"points": [[0, 0], [10, 0], [10, 6], [0, 6]], "closed": true}, {"points": [[5, 0], [5, 6]]}],
+    "places": [{"id": "A", "kind": "room", "rect": [0, 0, 5, 6]}, {"id": "B", "kind": "room", "rect": [5, 0, 10, 6]},
+               {"id": "Bar", "kind": "spot", "rect": [7, 2, 8, 3]}, {"id": "Desk", "kind": "spot", "rect": [1, 4, 2, 5]}],
+    "doors": [{"id": "D", "at": [5, 3]}],
+    "furniture": [{"center": [2, 1.5]}], "carts": [{"center": [8, 5]}], "people": [{"at": [9, 1]}],
+    "zones": [{"rect": [1, 1, 2, 2]}],
+    "robot": {"at": [1.5, 3]},
+    "task": {"kind": "fetch", "pickup": "Bar", "deliver": "Desk"}
+  })");
+  const auto deg = [](double rad) { return rad_to_deg(rad); };
+  const auto pt = [](const Vec2& v) { return json::array({v.x(), v.y()}); };
+  const auto& W = L.walls.at(1);
+  const auto& D = L.doors.at(0);
+  const auto& F = L.furniture.at(0);
+  const auto& C = L.carts.at(0);
+  const auto& P = L.people.at(0);
+  const auto& R = L.robot;
+  const std::map<std::string, json> got = {
+      {"/title", L.title}, {"/description", L.description}, {"/seed", L.seed},
+      {"object_map/offset", pt(W.map.offset)}, {"object_map/rotate_deg", deg(W.map.rotate_rad)},
+      {"door_map/known", D.map.known}, {"door_map/offset", pt(D.map.offset)},
+      {"door_map/position", D.map.position_unknown ? "unknown" : "known"},
+      {"wall/closed", W.closed}, {"wall/thickness", W.thickness_m},
+      {"door/width", D.width_m}, {"door/state", D.state == DoorState::open ? "open" : "closed"},
+      {"obstacle/shape", F.circle ? "circle" : "box"}, {"obstacle/size", pt(F.size)}, {"obstacle/radius", F.radius_m},
+      {"obstacle/angle_deg", deg(F.angle_rad)},
+      {"cart/size", pt(C.size)}, {"cart/angle_deg", deg(C.angle_rad)}, {"cart/mass_kg", C.mass_kg},
+      {"person/radius", P.radius_m}, {"person/speed_mps", P.speed_mps}, {"person/loop", P.loop}, {"person/pause_s", P.pause_s},
+      {"person/start_s", P.start_s}, {"person/sway_m", P.sway_m},
+      {"zone/kind", L.zones.at(0).kind},
+      {"sonar/layout", R.sonar.transducers.size() == ring16().size() ? "ring16" : "custom"}, {"sonar/range_m", R.sonar.range_m},
+      {"sonar/min_range_m", R.sonar.min_range_m}, {"sonar/cone_deg", deg(R.sonar.cone_rad)}, {"sonar/noise_m", R.sonar.noise_m},
+      {"sonar/noise_rel", R.sonar.noise_rel}, {"sonar/specular_deg", deg(R.sonar.specular_rad)}, {"sonar/rate_hz", R.sonar.rate_hz},
+      {"odometry/noise_rel", R.odometry.noise_rel}, {"odometry/heading_noise_deg_per_m", deg(R.odometry.heading_noise_rad_per_m)},
+      {"robot/heading_deg", deg(R.heading_rad)}, {"robot/radius", R.radius_m}, {"robot/max_speed_mps", R.max_speed_mps},
+      {"robot/max_turn_dps", deg(R.max_turn_rps)},
+      {"robot/belief", R.belief.kind == behaviors::Belief::Kind::exact ? "exact" : "other"},
+      {"robot/localization", R.localization.kind == behaviors::LocalizationSpec::Kind::grid ? "grid" : "other"},
+      {"disturbances/people_m", L.disturbances.people_m}, {"disturbances/carts_m", L.disturbances.carts_m},
+      {"disturbances/map_m", L.map_noise.max_offset_m}, {"disturbances/zones_m", L.disturbances.zones_m},
+      {"global_map/position_noise_m", L.map_noise.position_noise_m}, {"global_map/heading_noise_deg", deg(L.map_noise.heading_noise_rad)},
+      {"coffee/poured_c", L.task.coffee.poured_c}, {"coffee/ambient_c", L.task.coffee.ambient_c},
+      {"coffee/cooling_tau_s", L.task.coffee.cooling_tau_s}, {"coffee/cup_radius_m", L.task.coffee.cup_radius_m},
+      {"coffee/fill_m", L.task.coffee.fill_m}, {"coffee/freeboard_m", L.task.coffee.freeboard_m},
+      {"task/handoff_s", L.task.spec.handoff_s},
+      {"pass/time_limit_s", L.pass.time_limit_s}, {"pass/max_collisions", L.pass.max_collisions},
+      {"pass/min_clearance_people_m", L.pass.min_clearance_people_m}, {"pass/no_spill", L.pass.no_spill},
+      {"pass/min_coffee_c", L.pass.min_coffee_c}, {"pass/min_distance_m", L.pass.min_distance_m},
+  };
+  const auto same = [](const json& a, const json& b) {
+    if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>()) < 1e-9;
+    if (a.is_array() && b.is_array() && a.size() == b.size()) {
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::abs(a[i].get<double>() - b[i].get<double>()) >= 1e-9) return false;
+      return true;
+    }
+    return a == b;
+  };
+  for (const auto& [key, value] : declared) {
+    INFO(key << ": the schema says " << value.dump());
+    REQUIRE(got.count(key) == 1);
+    INFO("a level without it gets " << got.at(key).dump());
+    CHECK(same(value, got.at(key)));
+  }
+  for (const auto& [key, value] : got) {
+    INFO(key << " is in the table but has no default in the schema");
+    CHECK(declared.count(key) == 1);
+  }
+  // The defaults that hang on another key.
+  CHECK(L.task.spec.duration_s == TaskDef::kDuration_s);
+  CHECK(L.zones.at(0).friction == ZoneDef::kWetFriction);
+  CHECK_FALSE(F.map.known);
 }

@@ -1,6 +1,17 @@
 #pragma once
-// The level, as loaded from an `edi-level/1` file (see README "Authoring a level").
+// The level, as loaded from an `edi-level/1` file (levels/level.schema.json).
 // File units are meters, seconds and degrees; everything here is already in radians.
+// The members' initializers are the format's defaults, the one C++ table of them: the
+// parser (level_parse.cpp) keeps them where a key is absent, and the schema's `default`
+// keys are held against them by "level format: the schema's defaults are the values a
+// level without those keys gets" (tests/engine/level_loader_test.cpp). Defaults that
+// depend on another key (a zone's friction on its kind, a task's duration on its kind,
+// furniture absent from the map) are named constants here.
+//
+// Which parts are whose: the true world (walls, doors, furniture, carts, people, zones,
+// the robot's body, sonar and odometry) is the World's; the map notes, map_noise,
+// robot.belief, robot.localization and task.spec go to the mind, through the prior map
+// and MindSetup (prior_map.hpp); pass and task.coffee are scoring's and the cup's.
 
 #include "edi/behaviors/geometry.hpp"
 #include "edi/behaviors/prior_map.hpp"
@@ -91,7 +102,9 @@ struct PersonDef {
 struct ZoneDef {
   std::string kind = "wet";
   Rect rect;
-  double friction = 0.15;
+  double friction = kWetFriction;
+  static constexpr double kWetFriction = 0.15;  ///< a wet zone's friction, unless it says
+  static constexpr double kFloorFriction = 0.8;  ///< any other zone's: the floor's own
 };
 
 struct Transducer {
@@ -103,16 +116,16 @@ struct SonarDef {
   std::vector<Transducer> transducers;
   double range_m = 5.0;
   double min_range_m = 0.15;
-  double cone_rad = 0.436;   ///< full cone width (25 deg)
+  double cone_rad = deg_to_rad(25.0);  ///< full cone width
   double noise_m = 0.01;
   double noise_rel = 0.01;
-  double specular_rad = 1.047;  ///< 60 deg
+  double specular_rad = deg_to_rad(60.0);
   double rate_hz = 10.0;
 };
 
 struct OdometryDef {
   double noise_rel = 0.01;
-  double heading_noise_rad_per_m = 0.00873;  ///< 0.5 deg per meter
+  double heading_noise_rad_per_m = deg_to_rad(0.5);
 };
 
 struct RobotDef {
@@ -120,7 +133,7 @@ struct RobotDef {
   double heading_rad = 0.0;
   double radius_m = 0.25;
   double max_speed_mps = 0.6;
-  double max_turn_rps = 1.745;  ///< 100 deg/s
+  double max_turn_rps = deg_to_rad(100.0);
   SonarDef sonar;
   OdometryDef odometry;
   behaviors::Belief belief;  ///< pose is the true start unless the level says otherwise
@@ -155,6 +168,10 @@ struct CoffeeDef {
 struct TaskDef {
   behaviors::TaskSpec spec;
   CoffeeDef coffee;
+  // The format's defaults for what `spec` holds (TaskSpec is the mind's type, with none).
+  static constexpr double kHandoff_s = 5.0;
+  static constexpr double kDuration_s = 300.0;          ///< wander
+  static constexpr double kLocalizeDuration_s = 120.0;  ///< localize
 };
 
 struct PassDef {

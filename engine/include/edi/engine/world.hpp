@@ -22,7 +22,7 @@ namespace edi::engine {
 inline constexpr double kPhysicsDt = 1.0 / 60.0;  ///< fixed physics step, s
 inline constexpr int kStepsPerControl = 6;        ///< control cycle every 6 steps: 10 Hz
 inline constexpr double kGravity = 9.81;          ///< for wheel normal forces, m/s^2
-inline constexpr double kFloorFriction = 0.8;     ///< friction off any zone
+inline constexpr double kFloorFriction = ZoneDef::kFloorFriction;  ///< friction off any zone
 
 struct Event {
   double t_s = 0.0;
