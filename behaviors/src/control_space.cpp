@@ -1,5 +1,7 @@
 #include "edi/behaviors/control_space.hpp"
 
+#include "edi/behaviors/rule_set.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -16,9 +18,13 @@ std::vector<double> ControlVariable::sampled(const FuzzySet& set) const {
   return out;
 }
 
-ControlSpace::ControlSpace(ControlSpaceDef def) {
-  vars_.push_back({"turn", "deg/s", -110.0, 110.0, def.turn_resolution, 0.0});
-  vars_.push_back({"speed", "m/s", -0.2, 0.8, def.speed_resolution, 0.0});
+ControlSpace::ControlSpace(ControlSpaceDef def) : ControlSpace(from_file(default_rules_dir() + "/terms.rules", def)) {}
+
+ControlSpace ControlSpace::from_file(const std::string& path, ControlSpaceDef def) {
+  std::vector<ControlVariable> vars = load_outputs(path);
+  if (def.turn_resolution > 0) vars[kTurn].resolution = def.turn_resolution;
+  if (def.speed_resolution > 0) vars[kSpeed].resolution = def.speed_resolution;
+  return ControlSpace(std::move(vars));
 }
 
 int ControlSpace::find(const std::string& name) const {

@@ -9,16 +9,7 @@
 #include <optional>
 #include <utility>
 
-#ifndef EDI_RULES_DIR
-#define EDI_RULES_DIR "behaviors/rules"
-#endif
-
 namespace edi::behaviors {
-
-std::string default_rules_dir() {
-  if (const char* env = std::getenv("EDI_RULES_DIR"); env && *env) return env;
-  return EDI_RULES_DIR;
-}
 
 Sectors sectors(const SensingMemory& memory, double radius_m) {
   Sectors s;

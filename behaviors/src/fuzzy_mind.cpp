@@ -38,7 +38,7 @@ AnchoringDef anchoring_for(AnchoringDef def, const MindSetup& setup) {
 }  // namespace
 
 FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
-    : setup_(setup), def_(std::move(def)), space_(def_.resolution), odometry_(setup.belief.pose), paths_(setup.map, setup.body.radius_m, 0.1, kFurnitureMargin * setup.localization.map_uncertainty_m),
+    : setup_(setup), def_(std::move(def)), space_(ControlSpace::from_file(def_.rules_dir + "/terms.rules", def_.resolution)), odometry_(setup.belief.pose), paths_(setup.map, setup.body.radius_m, 0.1, kFurnitureMargin * setup.localization.map_uncertainty_m),
       recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis (extract_features puts such echoes back, but
@@ -531,8 +531,8 @@ Command FuzzyMind::step(const Perception& p) {
 
   des_.clear();
   plan_->desirability(des_);
-  const auto turn = defuzzify(space_.var(ControlSpace::kTurn), des_, ControlSpace::kTurn, def_.turn_defuzzifier);
-  const auto speed = defuzzify(space_.var(ControlSpace::kSpeed), des_, ControlSpace::kSpeed, def_.speed_defuzzifier);
+  const auto turn = defuzzify(space_.var(ControlSpace::kTurn), des_, ControlSpace::kTurn, space_.var(ControlSpace::kTurn).defuzzifier);
+  const auto speed = defuzzify(space_.var(ControlSpace::kSpeed), des_, ControlSpace::kSpeed, space_.var(ControlSpace::kSpeed).defuzzifier);
 
   const Command cmd = velocity_layer(speed.value_or(space_.var(ControlSpace::kSpeed).fallback),
                                      deg_to_rad(turn.value_or(space_.var(ControlSpace::kTurn).fallback)));

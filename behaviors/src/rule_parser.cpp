@@ -5,11 +5,22 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#ifndef EDI_RULES_DIR
+#define EDI_RULES_DIR "behaviors/rules"
+#endif
+
 namespace edi::behaviors {
+
+std::string default_rules_dir() {
+  if (const char* env = std::getenv("EDI_RULES_DIR"); env && *env) return env;
+  return EDI_RULES_DIR;
+}
+
 namespace {
 
 struct Token {
@@ -106,6 +117,22 @@ public:
              int include_depth)
       : toks_(lex(text, file)), file_(std::move(file)), space_(space), options_(options), rs_(out), include_depth_(include_depth) {}
 
+  /// Only the `output` statements, into `outputs` (the control space itself is read so).
+  void parse_outputs(std::vector<ControlVariable>& outputs) {
+    outputs_ = &outputs;
+    while (true) {
+      skip_newlines();
+      const Token& t = peek();
+      if (t.kind == Token::Kind::end) break;
+      if (keyword(t, "output")) {
+        output();
+        end_of_statement();
+      } else {
+        while (peek().kind != Token::Kind::newline && peek().kind != Token::Kind::end) ++pos_;
+      }
+    }
+  }
+
   void set_file_of_result(const std::string& f) { rs_.file_ = f; }
 
   void parse() {
@@ -114,12 +141,13 @@ public:
       const Token& t = peek();
       if (t.kind == Token::Kind::end) break;
       if (keyword(t, "input")) input();
+      else if (keyword(t, "output")) output();
       else if (keyword(t, "predicate")) predicate();
       else if (keyword(t, "term")) term();
       else if (keyword(t, "logic")) logic();
       else if (keyword(t, "include")) include();
       else if (keyword(t, "IF")) rule();
-      else fail(t, "a statement: input, predicate, term, logic, include or IF");
+      else fail(t, "a statement: input, output, predicate, term, logic, include or IF");
       end_of_statement();
     }
   }
@@ -258,6 +286,54 @@ private:
     rs_.terms_.push_back(std::move(t));
   }
 
+  // output NAME "UNITS" range MIN MAX resolution N defuzzifier centroid|mode-safe default X
+  void output() {
+    next();
+    ControlVariable v;
+    const Token& name = next();
+    if (name.kind != Token::Kind::name) fail(name, "the control variable's name");
+    v.name = name.text;
+    const Token& units = next();
+    if (units.kind != Token::Kind::string) fail(units, "its units in double quotes");
+    v.units = units.text;
+    const auto number = [&] {
+      const Token& n = next();
+      if (n.kind != Token::Kind::number) fail(n, "a number");
+      return n;
+    };
+    const auto word = [&](const char* w) {
+      const Token& k = next();
+      if (!keyword(k, w)) fail(k, std::string("'") + w + "'");
+    };
+    word("range");
+    v.min = number().number;
+    const Token& hi = number();
+    v.max = hi.number;
+    if (!(v.min < v.max)) throw RuleError(file_, hi.line, hi.col, "found a range that is empty; expected MIN < MAX");
+    word("resolution");
+    const Token& res = number();
+    if (res.number < 2 || res.number > 100000 || res.number != std::floor(res.number))
+      throw RuleError(file_, res.line, res.col, "found resolution " + res.text + "; expected a whole number from 2 to 100000");
+    v.resolution = static_cast<int>(res.number);
+    word("defuzzifier");
+    const Token& d = next();
+    if (keyword(d, "centroid")) v.defuzzifier = Defuzzifier::centroid;
+    else if (keyword(d, "mode-safe")) v.defuzzifier = Defuzzifier::mode_safe;
+    else fail(d, "centroid or mode-safe");
+    word("default");
+    v.fallback = number().number;
+    if (outputs_) {
+      outputs_->push_back(std::move(v));
+      return;
+    }
+    // A behavior's file (through its include) declares the space it was parsed over.
+    const int i = space_.find(v.name);
+    if (i < 0) throw RuleError(file_, name.line, name.col, "found output '" + v.name + "'; expected one of the control space's variables");
+    const ControlVariable& have = space_.var(i);
+    if (have.min != v.min || have.max != v.max)
+      throw RuleError(file_, name.line, name.col, "found output '" + v.name + "' over another range than the control space's; expected the same range");
+  }
+
   void logic() {
     next();
     const Token& t = next();
@@ -386,7 +462,22 @@ private:
   const RuleParseOptions& options_;
   RuleSet& rs_;
   int include_depth_;
+  std::vector<ControlVariable>* outputs_ = nullptr;  ///< set: only the outputs are read
 };
+
+std::vector<ControlVariable> load_outputs(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RuleError(path, 1, 1, "cannot read the rule file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const ControlSpace none{std::vector<ControlVariable>{}};
+  RuleSet unused;
+  std::vector<ControlVariable> vars;
+  RuleParser(ss.str(), path, none, RuleParseOptions{}, unused, 0).parse_outputs(vars);
+  if (vars.size() != 2 || vars[0].name != "turn" || vars[1].name != "speed")
+    throw RuleError(path, 1, 1, "found " + std::to_string(vars.size()) + " output statements; expected two: turn, then speed");
+  return vars;
+}
 
 RuleSet parse_rules(const std::string& text, const std::string& file, const ControlSpace& space, const RuleParseOptions& options) {
   RuleSet rs;

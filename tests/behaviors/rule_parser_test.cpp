@@ -4,6 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+
 using namespace edi::behaviors;
 
 namespace {
@@ -111,4 +114,62 @@ TEST_CASE("rules: parse errors give file:line:col and what was expected", "[rule
     CHECK_THAT(e.what(), Catch::Contains(r.fragment));
     CHECK_THAT(e.what(), Catch::StartsWith("bad.rules:" + std::to_string(r.line) + ":" + std::to_string(r.col) + ": "));
   }
+}
+
+TEST_CASE("rules: the control space is what terms.rules declares with output, as fuzzylite's FLL does", "[rules]") {
+  // The shipped rules: turn -110..110 deg/s mode-safe, speed -0.2..0.8 m/s by centroid.
+  const ControlSpace shipped = ControlSpace::from_file(edi::test::source_path("behaviors/rules/terms.rules"));
+  REQUIRE(shipped.size() == 2);
+  const ControlVariable& turn = shipped.var(ControlSpace::kTurn);
+  const ControlVariable& speed = shipped.var(ControlSpace::kSpeed);
+  CHECK(turn.name == "turn");
+  CHECK(turn.units == "deg/s");
+  CHECK(turn.min == -110);
+  CHECK(turn.max == 110);
+  CHECK(turn.resolution == 220);
+  CHECK(turn.defuzzifier == Defuzzifier::mode_safe);
+  CHECK(speed.min == -0.2);
+  CHECK(speed.max == 0.8);
+  CHECK(speed.defuzzifier == Defuzzifier::centroid);
+  CHECK(speed.fallback == 0);
+  // Another file's space, and a resolution given by the caller.
+  const std::string dir = std::filesystem::temp_directory_path() / "edi_rules_test";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const std::string wide = write("wide.rules",
+                                 "output turn \"deg/s\" range -90 90 resolution 180 defuzzifier centroid default 0\n"
+                                 "output speed \"m/s\" range 0 1.5 resolution 150 defuzzifier centroid default 0.1\n"
+                                 "term turn zero = triangle(-30, 0, 30)\n");
+  const ControlSpace w = ControlSpace::from_file(wide, ControlSpaceDef{0, 30});
+  CHECK(w.var(ControlSpace::kTurn).max == 90);
+  CHECK(w.var(ControlSpace::kTurn).defuzzifier == Defuzzifier::centroid);
+  CHECK(w.var(ControlSpace::kSpeed).resolution == 30);
+  CHECK(w.var(ControlSpace::kSpeed).fallback == 0.1);
+  // A behavior's file that declares another range than the space it is parsed over.
+  const std::string other = "output turn \"deg/s\" range -90 90 resolution 180 defuzzifier centroid default 0\n";
+  CHECK_THAT(parse_error(other).message(), Catch::Contains("over another range"));
+  // Bad declarations: one line each, with the line and column.
+  try {
+    (void)ControlSpace::from_file(write("bad.rules", "# the space\noutput turn \"deg/s\" range 5 -5 resolution 10 defuzzifier centroid default 0\n"));
+    FAIL("an empty range was accepted");
+  } catch (const RuleError& e) {
+    CHECK(e.line() == 2);
+    CHECK_THAT(e.message(), Catch::Contains("expected MIN < MAX"));
+  }
+  try {
+    (void)ControlSpace::from_file(write("one.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier middle default 0\n"));
+    FAIL("an unknown defuzzifier was accepted");
+  } catch (const RuleError& e) {
+    CHECK_THAT(e.message(), Catch::Contains("expected centroid or mode-safe"));
+  }
+  try {
+    (void)ControlSpace::from_file(write("speedless.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier centroid default 0\n"));
+    FAIL("a space without speed was accepted");
+  } catch (const RuleError& e) {
+    CHECK_THAT(e.message(), Catch::Contains("expected two: turn, then speed"));
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -10,8 +10,6 @@
 
 namespace edi::behaviors {
 
-enum class Defuzzifier { centroid, mode_safe };
-
 /// The chosen control, or nothing when no rule fired (the desirability is 0 everywhere).
 /// Callers then use the variable's `fallback` (0: stop and do not turn).
 [[nodiscard]] std::optional<double> defuzzify(const ControlVariable& var, const std::vector<double>& des, Defuzzifier how);

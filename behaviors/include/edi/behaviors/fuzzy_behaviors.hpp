@@ -38,8 +38,6 @@ struct BehaviorInputs {
   bool plan_round_sensed = true;        ///< REACH's way goes round what the grid holds as well as the map
 };
 
-/// Where the rule files are: $EDI_RULES_DIR, else behaviors/rules in the source tree.
-[[nodiscard]] std::string default_rules_dir();
 
 class FuzzyBehavior : public BlendNode {
 public:

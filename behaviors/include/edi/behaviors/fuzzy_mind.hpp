@@ -18,9 +18,7 @@
 namespace edi::behaviors {
 
 struct FuzzyMindDef {
-  ControlSpaceDef resolution;
-  Defuzzifier turn_defuzzifier = Defuzzifier::mode_safe;  ///< never average "swerve left" and "swerve right"
-  Defuzzifier speed_defuzzifier = Defuzzifier::centroid;  ///< speeds average harmlessly, and smoothly
+  ControlSpaceDef resolution;  ///< other resolutions than the rule files' (terms.rules)
   /// KEEP-OFF's sensing memory. Flakey kept its last 50 readings, which at its firing rate
   /// spanned a second or two; a ring of 16 firing at 10 Hz needs ~150 for the same span.
   std::size_t recent_points = 150;

@@ -112,7 +112,15 @@ struct RuleParseOptions {
   std::function<std::string(const std::string& path)> read_file;
 };
 
-/// Parses rule text. Throws RuleError.
+/// Where the rule files are: $EDI_RULES_DIR, else behaviors/rules in the source tree.
+[[nodiscard]] std::string default_rules_dir();
+
+/// The control variables a rule file declares with `output` (the control space), in
+/// order: turn, then speed. Statements other than `output` are skipped. Throws RuleError.
+[[nodiscard]] std::vector<ControlVariable> load_outputs(const std::string& path);
+
+/// Parses rule text. An `output` statement must agree with `space` (the same variable and
+/// range). Throws RuleError.
 [[nodiscard]] RuleSet parse_rules(const std::string& text, const std::string& file, const ControlSpace& space,
                                   const RuleParseOptions& options = {});
 /// Reads and parses a rule file. Throws RuleError (also when it cannot be read).
