@@ -13,8 +13,8 @@ namespace edi::behaviors {
 namespace {
 
 constexpr int kThetaBins = WallVote::kThetaBins;
-constexpr double kRhoBin = WallVote::kRhoBin;
-constexpr double kPerRhoBin = 1.0 / kRhoBin;
+constexpr double kRhoBin_m = WallVote::kRhoBin_m;
+constexpr double kRhoBinsPer_m = 1.0 / kRhoBin_m;
 
 // The normal of a line with direction `angle`.
 Vec2 normal_of(double angle) { return {-std::sin(angle), std::cos(angle)}; }
@@ -163,11 +163,11 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
     if (!used[k]) unused.push_back(static_cast<std::uint32_t>(k));
   in.reserve(unused.size()), which.reserve(unused.size());
   // From the third pass on, the line moves little from pass to pass. A pass that looks at
-  // every echo keeps a list of those within kSlack of being looked at further (|off| under
-  // the bound below); while the line has moved less than kSlack from that pass's line (an
+  // every echo keeps a list of those within kSlack_m of being looked at further (|off| under
+  // the bound below); while the line has moved less than kSlack_m from that pass's line (an
   // echo's |off| changes by at most |p| |dn| + |d rho|), the others cannot come nearer than
   // the bound, and the passes look at the list alone, in the same order.
-  constexpr double kSlack = 0.3;
+  constexpr double kSlack_m = 0.3;
   double far_m = 0;
   for (const std::uint32_t k : unused) far_m = std::max(far_m, pts[k].norm());
   std::vector<std::uint32_t> near;
@@ -178,9 +178,9 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
     Vec2 near_n{0, 0};
     double near_rho = 0;
     for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
-      const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin) : def.inlier_m;
+      const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin_m) : def.inlier_m;
       const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
-      const bool use_near = pass >= 2 && have_near && far_m * (nn - near_n).norm() + std::abs(rho - near_rho) + 1e-6 < kSlack;
+      const bool use_near = pass >= 2 && have_near && far_m * (nn - near_n).norm() + std::abs(rho - near_rho) + 1e-6 < kSlack_m;
       const bool build = pass >= 2 && !use_near;
       if (build) near.clear(), near_n = nn, near_rho = rho, have_near = true;
       in.clear(), which.clear();
@@ -197,7 +197,7 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
         // echoes fitted have |ray . n| >= r cos(askew): an echo farther off than that can
         // take it cannot be on the line (the two tests below would say so).
         const double r = origins->r[k], bound = tol + (r - cos_askew * r) + 1e-9;
-        if (build && std::abs(off) < bound + kSlack) near.push_back(k);
+        if (build && std::abs(off) < bound + kSlack_m) near.push_back(k);
         if (std::abs(off) >= bound) continue;
         if (window)
           if (const double t = p.dot(dd); t < lo || t > hi) continue;
@@ -404,11 +404,11 @@ Percepts extract_features(const SensingMemory& trail, WallVote& vote, std::optio
 }
 
 WallVote::WallVote(const FeatureDef& def)
-    : def_(def), extent_m_(def.max_range_m + kReanchorM + kRhoBin), rho_bins_(static_cast<int>(2 * extent_m_ / kRhoBin) + 2),
+    : def_(def), extent_m_(def.max_range_m + kReanchor_m + kRhoBin_m), rho_bins_(static_cast<int>(2 * extent_m_ / kRhoBin_m) + 2),
       count_(static_cast<std::size_t>(kThetaBins) * static_cast<std::size_t>(rho_bins_) + 1, 0) {}
 
 std::pair<double, double> WallVote::line(int theta, int rho) const {
-  const double normal = theta * std::numbers::pi / kThetaBins, at_rho = (rho + 0.5) * kRhoBin - extent_m_;
+  const double normal = theta * std::numbers::pi / kThetaBins, at_rho = (rho + 0.5) * kRhoBin_m - extent_m_;
   // In the anchor's frame n . p = rho; a robot-frame point q is at R q + t there, so
   // (R^T n) . q = rho - n . t.
   double robot_normal = wrap_angle(normal - robot_.theta_rad), robot_rho = at_rho - (std::cos(normal) * robot_.x_m + std::sin(normal) * robot_.y_m);
@@ -420,7 +420,7 @@ void WallVote::place(Echo& e) const {
   const ThetaTable& table = theta_table();
   const Vec2 p = rotate(e.at - anchor_.position(), -anchor_.theta_rad);
   for (int t = 0; t < kThetaBins; ++t) {
-    const double x = (p.x() * table.cs[t] + p.y() * table.sn[t] + extent_m_) * kPerRhoBin;
+    const double x = (p.x() * table.cs[t] + p.y() * table.sn[t] + extent_m_) * kRhoBinsPer_m;
     e.cell[static_cast<std::size_t>(t)] = x >= 0 && x < rho_bins_ ? t * rho_bins_ + static_cast<int>(x) : kThetaBins * rho_bins_;
   }
 }
@@ -464,8 +464,8 @@ void WallVote::update(const SensingMemory& trail, std::optional<double> axis_rad
   const Pose2& pose = trail.pose();
   // (The vote's angles are 2 degrees apart: an axis off by a whole number of them is as good.)
   const double bin_rad = std::numbers::pi / kThetaBins;
-  const bool moved = !anchored_ || (pose.position() - anchor_.position()).norm() > kReanchorM ||
-                     (axis_rad && std::abs(std::remainder(anchor_.theta_rad - *axis_rad, bin_rad)) > kAxisSlackRad);
+  const bool moved = !anchored_ || (pose.position() - anchor_.position()).norm() > kReanchor_m ||
+                     (axis_rad && std::abs(std::remainder(anchor_.theta_rad - *axis_rad, bin_rad)) > kAxisSlack_rad);
   for (std::size_t k = kept; k < pts.size(); ++k) {
     echoes_.push_back({pose.position() + rotate(pts[k], pose.theta_rad), false, {}});
     if (!moved) place(echoes_.back());

@@ -36,7 +36,7 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m, double f
     for (const auto& w : map.walls) {
       const double d = distance_to_segment(c, w.a, w.b) - w.thickness_m / 2;
       if (d < radius_m + margin) b = true;
-      if (d < kNearWallM) near_wall_[static_cast<std::size_t>(k)] = 1;
+      if (d < kNearWall_m) near_wall_[static_cast<std::size_t>(k)] = 1;
     }
     for (const auto& f : map.furniture) {
       if (f.circle) {
@@ -60,7 +60,7 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m, double f
 // capped at the comfort distance: beyond it the way is as good as open floor.
 void PathGrid::clearance_field() {
   const double diag = std::sqrt(2.0) * cell_m_;
-  clearance_.assign(blocked_.size(), kComfortM);
+  clearance_.assign(blocked_.size(), kComfort_m);
   for (std::size_t k = 0; k < blocked_.size(); ++k)
     if (blocked_[k]) clearance_[k] = 0;
   auto relax = [&](int i, int j, int di, int dj, double step) {
@@ -157,7 +157,7 @@ std::vector<Vec2> PathGrid::search(const Vec2& from, const Vec2& to, const std::
         if (di && dj && (blocked[static_cast<std::size_t>(j * nx_ + u)] || blocked[static_cast<std::size_t>(v * nx_ + i)])) continue;  // no corner cutting
         // A step near what the map knows costs more, up to three times at the inflated edge:
         // the way keeps to the middle of a gap when there is room, and squeezes when not.
-        const double near = 1.0 - clearance_[static_cast<std::size_t>(q)] / kComfortM;
+        const double near = 1.0 - clearance_[static_cast<std::size_t>(q)] / kComfort_m;
         const double c = cost[static_cast<std::size_t>(k)] + ((di && dj) ? std::sqrt(2.0) : 1.0) * (1.0 + 2.0 * near);
         if (c < cost[static_cast<std::size_t>(q)]) cost[static_cast<std::size_t>(q)] = c, prev[static_cast<std::size_t>(q)] = k, open.push({c + h(q), q});
       }
@@ -174,7 +174,7 @@ std::vector<Vec2> PathGrid::search(const Vec2& from, const Vec2& to, const std::
   std::size_t i = 0;
   while (i < cells.size()) {
     std::size_t far = i;
-    double tightest = kComfortM;
+    double tightest = kComfort_m;
     for (std::size_t k = i; k < cells.size(); ++k) {
       tightest = std::min(tightest, clearance(cells[k]));
       if (clear(at, cells[k], std::min(tightest, clearance(at)) - cell_m_, blocked)) far = k;

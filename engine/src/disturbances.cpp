@@ -11,7 +11,7 @@ namespace edi::engine {
 namespace {
 
 constexpr int kDraws = 20;
-constexpr double kMargin = 0.05;  // free floor: this much clear of anything
+constexpr double kMargin_m = 0.05;  // free floor: this much clear of anything
 
 struct Floor {
   const Level& L;
@@ -43,7 +43,7 @@ struct Floor {
     for (int k = 0; k < 16; ++k) {
       const double u = (k % 4) / 3.0 - 0.5, v = (k / 4) / 3.0 - 0.5;
       const Vec2 q = c.center + rotate({u * c.size.x(), v * c.size.y()}, c.angle_rad);
-      if (!on_floor(q, 0) || clearance(q, 0.0, &c, true) < kMargin) return false;
+      if (!on_floor(q, 0) || clearance(q, 0.0, &c, true) < kMargin_m) return false;
     }
     return true;
   }
@@ -64,7 +64,7 @@ Level disturbed(const Level& level, std::uint64_t seed) {
     bool moved = false;
     for (int k = 0; k < kDraws && !moved && d.people_m > 0; ++k) {
       p.at = was + jitter(rng, d.people_m);
-      moved = floor.on_floor(p.at, p.radius_m) && floor.clearance(p.at, p.radius_m, &p, true) >= kMargin;
+      moved = floor.on_floor(p.at, p.radius_m) && floor.clearance(p.at, p.radius_m, &p, true) >= kMargin_m;
     }
     if (!moved) p.at = was;
     // A walker's path is where it walks, not where it starts: each waypoint on free floor,
@@ -77,7 +77,7 @@ Level disturbed(const Level& level, std::uint64_t seed) {
       const Vec2 w = p.path[i];
       for (int k = 0; k < kDraws && d.people_m > 0; ++k) {
         const Vec2 q = w + jitter(rng, d.people_m);
-        if (floor.on_floor(q, p.radius_m) && floor.clearance(q, p.radius_m, &p, false) >= kMargin) {
+        if (floor.on_floor(q, p.radius_m) && floor.clearance(q, p.radius_m, &p, false) >= kMargin_m) {
           p.path[i] = q;
           break;
         }

@@ -31,13 +31,13 @@ void drive_system(World& w) {
 
     const double v_cmd = std::clamp(d.command.speed_mps, -d.max_speed_mps, d.max_speed_mps);
     const double w_cmd = std::clamp(d.command.turn_rps, -d.max_turn_rps, d.max_turn_rps);
-    d.speed_mps = approach(d.speed_mps, std::isfinite(v_cmd) ? v_cmd : 0.0, d.max_accel_mps2 * kPhysicsDt);
-    d.turn_rps = approach(d.turn_rps, std::isfinite(w_cmd) ? w_cmd : 0.0, d.max_turn_accel_rps2 * kPhysicsDt);
+    d.speed_mps = approach(d.speed_mps, std::isfinite(v_cmd) ? v_cmd : 0.0, d.max_accel_mps2 * kPhysicsDt_s);
+    d.turn_rps = approach(d.turn_rps, std::isfinite(w_cmd) ? w_cmd : 0.0, d.max_turn_accel_rps2 * kPhysicsDt_s);
     d.wheel_left_mps = d.speed_mps - d.turn_rps * d.half_track_m;
     d.wheel_right_mps = d.speed_mps + d.turn_rps * d.half_track_m;
 
     const double mass = body->GetMass(), inertia = body->GetInertia();
-    const double normal_N = mass * kGravity / 2.0;  // two drive wheels carry the robot
+    const double normal_N = mass * kGravity_mps2 / 2.0;  // two drive wheels carry the robot
     const double heading = body->GetAngle();
     const Vec2 forward{std::cos(heading), std::sin(heading)};
     const Vec2 left{-forward.y(), forward.x()};
@@ -49,9 +49,9 @@ void drive_system(World& w) {
     const double v_fwd = v.dot(forward);
     Vec2 rolling_N{0, 0};
     if (std::abs(v_fwd) > 1e-6)
-      rolling_N = -std::copysign(std::min(kRollingResistance * mass * kGravity, mass * std::abs(v_fwd) / kPhysicsDt), v_fwd) * forward;
+      rolling_N = -std::copysign(std::min(kRollingResistance * mass * kGravity_mps2, mass * std::abs(v_fwd) / kPhysicsDt_s), v_fwd) * forward;
     body->ApplyForceToCenter({static_cast<float>(rolling_N.x()), static_cast<float>(rolling_N.y())}, true);
-    const Vec2 rolling_dv = rolling_N * (kPhysicsDt / mass);
+    const Vec2 rolling_dv = rolling_N * (kPhysicsDt_s / mass);
 
     // The two contacts, left then right, and what each wheel wants of the floor.
     const Vec2 arm[2] = {d.half_track_m * left, -d.half_track_m * left};
@@ -74,7 +74,7 @@ void drive_system(World& w) {
         block(0, 1) += (-r.y()) * (a.x()) / inertia;
         block(1, 0) += (r.x()) * (-a.y()) / inertia;
         block(1, 1) += (r.x()) * (a.x()) / inertia;
-        A.block<2, 2>(2 * row, 2 * col) = block * kPhysicsDt;
+        A.block<2, 2>(2 * row, 2 * col) = block * kPhysicsDt_s;
       }
     const Eigen::Vector4d b(slip[0].x() - rolling_dv.x(), slip[0].y() - rolling_dv.y(), slip[1].x() - rolling_dv.x(),
                             slip[1].y() - rolling_dv.y());

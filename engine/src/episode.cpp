@@ -47,7 +47,7 @@ struct TaskMonitor {
         return;
       case TaskKind::fetch: break;
     }
-    if (phase != Phase::done) phase_s[static_cast<int>(phase)] += kPhysicsDt;
+    if (phase != Phase::done) phase_s[static_cast<int>(phase)] += kPhysicsDt_s;
     const bool at_pickup = L.place(task.pickup)->rect.contains(p) && stopped(w);
     CupComp* cup = w.cups.find(w.robot());
     switch (phase) {
@@ -159,7 +159,7 @@ struct Metrics {
       }
     }
     // Jerk from the forward speed and turn rate at the control rate.
-    const double dt = kPhysicsDt * kStepsPerControl;
+    const double dt = kPhysicsDt_s * kStepsPerControl;
     const Vec2 fwd{std::cos(truth.theta_rad), std::sin(truth.theta_rad)};
     const double speed = w.robot_velocity().dot(fwd), turn = w.robot_turn_rate();
     const double accel = (speed - prev_speed) / dt, turn_accel = (turn - prev_turn) / dt;
@@ -198,7 +198,7 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   TaskMonitor task;
   Metrics metrics;
   const auto& spec = level.task.spec;
-  const auto max_steps = static_cast<std::int64_t>(std::ceil(episode_end_s(level) / kPhysicsDt - 1e-9));
+  const auto max_steps = static_cast<std::int64_t>(std::ceil(episode_end_s(level) / kPhysicsDt_s - 1e-9));
 
   bool interrupted = false;
   while (world.steps() < max_steps && !task.done_at_s) {
@@ -286,7 +286,7 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
     m["rms_turn_jerk_rps3"] = std::sqrt(metrics.turn_jerk_sq_sum / metrics.jerk_n);
     // Log dimensionless jerk (Balasubramanian et al. 2015) of the forward speed over the
     // episode: -ln(T^3 / v_peak^2 * integral of jerk^2). Nearer 0 is smoother.
-    const double T = metrics.samples * kPhysicsDt * kStepsPerControl, integral = metrics.jerk_sq_sum * kPhysicsDt * kStepsPerControl;
+    const double T = metrics.samples * kPhysicsDt_s * kStepsPerControl, integral = metrics.jerk_sq_sum * kPhysicsDt_s * kStepsPerControl;
     if (metrics.peak_speed > 1e-6 && integral > 0) m["ldlj"] = -std::log(T * T * T / (metrics.peak_speed * metrics.peak_speed) * integral);
   }
   if (s.path_length_m > 0.01) m["path_irregularity_rad_per_m"] = metrics.turned_rad / s.path_length_m;

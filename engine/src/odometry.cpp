@@ -11,8 +11,8 @@ void odometry_system(World& w) {
     OdometryComp& o = w.odometries.at(i);
     const DriveComp& d = w.drives.get(w.odometries.owner(i));
     // The motors ramp the wheels continuously over a step: integrate the trapezoid.
-    o.travel_left_m += 0.5 * (o.last_wheel_left_mps + d.wheel_left_mps) * kPhysicsDt;
-    o.travel_right_m += 0.5 * (o.last_wheel_right_mps + d.wheel_right_mps) * kPhysicsDt;
+    o.travel_left_m += 0.5 * (o.last_wheel_left_mps + d.wheel_left_mps) * kPhysicsDt_s;
+    o.travel_right_m += 0.5 * (o.last_wheel_right_mps + d.wheel_right_mps) * kPhysicsDt_s;
     o.last_wheel_left_mps = d.wheel_left_mps;
     o.last_wheel_right_mps = d.wheel_right_mps;
     if (w.steps() % kStepsPerControl != 0) continue;

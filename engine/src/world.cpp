@@ -26,8 +26,8 @@ const char* to_string(BodyKind k) {
 
 namespace {
 
-constexpr double kRobotMassKg = 12.0;    // a Pioneer-class base with its load
-constexpr double kPersonMassKg = 70.0;
+constexpr double kRobotMass_kg = 12.0;    // a Pioneer-class base with its load
+constexpr double kPersonMass_kg = 70.0;
 constexpr double kCartFloorFriction = 0.2;  // a loaded cart on stiff casters: the robot can just nudge it
 
 b2Vec2 b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
@@ -131,8 +131,8 @@ void World::build() {
     // Top-down floor friction: a friction joint to the ground, as in Box2D's top-down samples.
     b2FrictionJointDef jd;
     jd.Initialize(ground_, body, body->GetWorldCenter());
-    jd.maxForce = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity);
-    jd.maxTorque = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity * c.size.norm() / 4);
+    jd.maxForce = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity_mps2);
+    jd.maxTorque = static_cast<float>(kCartFloorFriction * c.mass_kg * kGravity_mps2 * c.size.norm() / 4);
     carts.add(e, {c, physics_->CreateJoint(&jd)});
   }
 
@@ -143,7 +143,7 @@ void World::build() {
     body->SetFixedRotation(true);
     b2CircleShape shape;
     shape.m_radius = static_cast<float>(p.radius_m);
-    add_fixture(body, shape, kPersonMassKg, std::numbers::pi * p.radius_m * p.radius_m, 0.2f);
+    add_fixture(body, shape, kPersonMass_kg, std::numbers::pi * p.radius_m * p.radius_m, 0.2f);
     WalkerComp w;
     w.def = p;
     w.sway_phase_rad = sway_rng.uniform(0.0, 2.0 * std::numbers::pi);
@@ -180,7 +180,7 @@ Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<be
   body->SetBullet(true);
   b2CircleShape shape;
   shape.m_radius = static_cast<float>(R.radius_m);
-  add_fixture(body, shape, kRobotMassKg, std::numbers::pi * R.radius_m * R.radius_m, 0.3f);
+  add_fixture(body, shape, kRobotMass_kg, std::numbers::pi * R.radius_m * R.radius_m, 0.3f);
 
   SonarComp sonar{R.sonar, Rng(seed_, "sonar" + streams), 0.0, {}, {}, 6};
   sonar.rays_per_cone = std::max(3, static_cast<int>(std::ceil(rad_to_deg(R.sonar.cone_rad) / 5.0)) + 1);
@@ -210,7 +210,7 @@ Entity World::add_robot(const Vec2& at, double heading_rad, std::unique_ptr<beha
 void World::step() {
   door_system(*this);
   people_system(*this);
-  physics_->Step(static_cast<float>(kPhysicsDt), 8, 3);
+  physics_->Step(static_cast<float>(kPhysicsDt_s), 8, 3);
   ++steps_;
   sonar_system(*this);
   odometry_system(*this);

@@ -232,8 +232,8 @@ TEST_CASE("features: the vote kept across cycles counts what a vote of the kept 
         }
         REQUIRE(rows);
         REQUIRE(recount == vote.counts());
-        REQUIRE(worst <= WallVote::kRhoBin / 2 + 1e-9);
-        REQUIRE(vote.robot().position().norm() <= WallVote::kReanchorM);
+        REQUIRE(worst <= WallVote::kRhoBin_m / 2 + 1e-9);
+        REQUIRE(vote.robot().position().norm() <= WallVote::kReanchor_m);
       }
       CHECK(went_out > 0);
     }

@@ -86,7 +86,7 @@ TEST_CASE("path grid: keeps off what the map knows where there is room", "[path]
     at = p;
   }
   CHECK(tightest >= 0.15);
-  CHECK(grid.clearance({4.1, 3.0}) == Approx(PathGrid::kComfortM));  // open floor
+  CHECK(grid.clearance({4.1, 3.0}) == Approx(PathGrid::kComfort_m));  // open floor
   CHECK(grid.clearance({4.1, 5.0}) == 0.0);                          // on the desk
 }
 

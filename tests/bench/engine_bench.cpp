@@ -29,7 +29,7 @@ static void BM_WorldStep_CoffeeRun(benchmark::State& state) {
   const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
   World w(L, {1, true});
   for (auto _ : state) w.step();
-  state.counters["real_time_factor"] = benchmark::Counter(kPhysicsDt * static_cast<double>(state.iterations()),
+  state.counters["real_time_factor"] = benchmark::Counter(kPhysicsDt_s * static_cast<double>(state.iterations()),
                                                           benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_WorldStep_CoffeeRun);

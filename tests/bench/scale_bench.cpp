@@ -16,7 +16,7 @@ namespace {
 void run(benchmark::State& state, const Level& L) {
   World w(L, {1, true});
   for (auto _ : state) w.step();
-  state.counters["real_time_factor"] = benchmark::Counter(kPhysicsDt * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(kPhysicsDt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["people"] = static_cast<double>(L.people.size());
 }
 }  // namespace

@@ -34,13 +34,13 @@ int main() {
   wander.pass.time_limit_s = 7200;
   double rss_10 = 0, rss_end = 0;
   bool nan = false;
-  const auto last_step = static_cast<std::int64_t>(std::ceil(7200 / engine::kPhysicsDt - 1e-9));
+  const auto last_step = static_cast<std::int64_t>(std::ceil(7200 / engine::kPhysicsDt_s - 1e-9));
   engine::EpisodeOptions opt;
   opt.seed = 1;
   opt.observer = [&](const engine::World& w) {
     const Pose2 p = w.robot_pose();
     if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(p.theta_rad)) nan = true;
-    if (w.steps() == static_cast<std::int64_t>(720 / engine::kPhysicsDt)) rss_10 = rss_mb();
+    if (w.steps() == static_cast<std::int64_t>(720 / engine::kPhysicsDt_s)) rss_10 = rss_mb();
     if (w.steps() == last_step) rss_end = rss_mb();  // the simulation's, before the result is built
   };
   const auto t0 = std::chrono::steady_clock::now();

@@ -24,7 +24,7 @@ std::string room_json(double w, double h, double x, double y, double heading_deg
 
 void drive_for(engine::World& world, double seconds, double speed_mps, double turn_rps) {
   world.command_robot({speed_mps, turn_rps});
-  const auto steps = static_cast<int>(std::lround(seconds / engine::kPhysicsDt));
+  const auto steps = static_cast<int>(std::lround(seconds / engine::kPhysicsDt_s));
   for (int i = 0; i < steps; ++i) world.step();
 }
 

@@ -79,9 +79,9 @@ struct FeatureDef {
 class WallVote {
  public:
   static constexpr int kThetaBins = 90;  ///< 2 degrees
-  static constexpr double kRhoBin = 0.05;
-  static constexpr double kReanchorM = 1.0;
-  static constexpr double kAxisSlackRad = 0.25 * std::numbers::pi / 180;  ///< taken again past this off the axis
+  static constexpr double kRhoBin_m = 0.05;
+  static constexpr double kReanchor_m = 1.0;
+  static constexpr double kAxisSlack_rad = 0.25 * std::numbers::pi / 180;  ///< taken again past this off the axis
 
   struct Echo {
     Vec2 at{0, 0};  ///< in the memory's fixed frame (SensingMemory::pose)

@@ -32,14 +32,14 @@ public:
   /// Nothing in the way on the straight segment, and at least `min_clearance_m` from the
   /// grown obstacles all along it.
   [[nodiscard]] bool clear(const Vec2& a, const Vec2& b, double min_clearance_m = 0) const;
-  /// How far the robot's centre at `p` is from the grown obstacles, capped at kComfortM.
+  /// How far the robot's centre at `p` is from the grown obstacles, capped at kComfort_m.
   [[nodiscard]] double clearance(const Vec2& p) const;
 
   /// Beyond this distance from the grown obstacles a way is as good as open floor.
-  static constexpr double kComfortM = 0.5;
+  static constexpr double kComfort_m = 0.5;
   /// Sensed points this near a map wall's face are taken for that wall: the map's error and
   /// the estimate's together.
-  static constexpr double kNearWallM = 0.5;
+  static constexpr double kNearWall_m = 0.5;
 
 private:
   [[nodiscard]] int cell(const Vec2& p) const;
@@ -52,7 +52,7 @@ private:
   int nx_ = 0, ny_ = 0;
   double grow_m_ = 0;  ///< the robot's radius and the margin: what an obstacle is grown by
   std::vector<char> blocked_;
-  std::vector<char> near_wall_;  ///< within kNearWallM of a wall of the map (sensed points there are the map's)
+  std::vector<char> near_wall_;  ///< within kNearWall_m of a wall of the map (sensed points there are the map's)
   std::vector<double> clearance_;
 };
 

@@ -19,9 +19,9 @@ class b2Body;
 
 namespace edi::engine {
 
-inline constexpr double kPhysicsDt = 1.0 / 60.0;  ///< fixed physics step, s
+inline constexpr double kPhysicsDt_s = 1.0 / 60.0;  ///< fixed physics step, s
 inline constexpr int kStepsPerControl = 6;        ///< control cycle every 6 steps: 10 Hz
-inline constexpr double kGravity = 9.81;          ///< for wheel normal forces, m/s^2
+inline constexpr double kGravity_mps2 = 9.81;          ///< for wheel normal forces, m/s^2
 inline constexpr double kFloorFriction = ZoneDef::kFloorFriction;  ///< friction off any zone
 
 struct Event {
@@ -58,7 +58,7 @@ public:
   /// the mind (every kStepsPerControl steps), actuators.
   void step();
 
-  [[nodiscard]] double time_s() const { return static_cast<double>(steps_) * kPhysicsDt; }
+  [[nodiscard]] double time_s() const { return static_cast<double>(steps_) * kPhysicsDt_s; }
   [[nodiscard]] std::int64_t steps() const { return steps_; }
   [[nodiscard]] const Level& level() const { return level_; }
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
