@@ -81,7 +81,7 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
         carry_spots(c, pose);
       }
     }
-    // Only one wall in view (smokers, a cart, a person hide the other): the corridor is as
+    // Only one wall in view (people or a cart hide the other): the corridor is as
     // wide as it was last seen, so that wall alone places the centerline across. This is not a
     // match (the corridor itself is not seen, and SENSE still looks for it); it keeps the
     // lanes FOLLOW picks between a wall and what stands beside it off that wall by what
@@ -157,7 +157,9 @@ void Descriptors::hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, 
     if (std::abs(l - robot_l) < 0.3) continue;
     const double expected = l > robot_l ? half : -half, shift = l - expected;
     // Near where the descriptor has that wall, and, the pose known, where the map has it:
-    // a row of smokers and a cart 0.6 m before the far wall is not the wall.
+    // a row of people and a cart some way before the far wall is not the wall. Pinned by
+    // "anchoring: one wall alone holds the centerline across, without anchoring the
+    // corridor".
     if (std::abs(shift) > def_.one_wall_offset_m) continue;
     if (known && std::abs(n.dot(mid - c.map_point) - expected) > std::min(def_.corridor_offset_m, known->half_position_m + 0.3)) continue;
     if (!best || std::abs(shift) < std::abs(*best)) best = shift;

@@ -278,9 +278,10 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
   for (const auto& p : in) w.along.push_back(p.dot(dir));
   std::sort(w.along.begin(), w.along.end());
   // An echo or two beyond a door's width of nothing, at an end, are not wall: too few to
-  // be wall past a door (which needs three each side), and as the extent they made a
-  // shelf's face a metre longer than it is, which the localizer then fitted inside the
-  // map's shelf by moving the robot half a metre along it (coffee_run, the library).
+  // be wall past a door (which needs three each side), and as the extent they would make
+  // a face longer than it is, which the localizer then fits inside the map's wall by
+  // moving the robot along it. Pinned by "features: an echo or two past a door's width of
+  // nothing do not lengthen a wall".
   auto strays = [&](auto first, auto last) {
     long k = 0;
     for (auto it = first; it + 1 != last && k < 2; ++it, ++k)

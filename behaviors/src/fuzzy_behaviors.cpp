@@ -19,8 +19,9 @@ Sectors sectors(const SensingMemory& memory, double radius_m) {
     if (a >= 0 && a < 40) s.front_left_m = std::min(s.front_left_m, d);
     else if (a < 0 && a > -40) s.front_right_m = std::min(s.front_right_m, d);
     // The side arcs reach past abeam, to 100 deg: a long wall is always in view at 40-80
-    // deg, a person being passed only until it is abreast. With the arcs ending at 80 deg,
-    // KEEP-OFF then eased the robot off the wall into the person (coffee_run, smoker-3).
+    // deg, a person being passed only until it is abreast, and with the arcs ending there
+    // KEEP-OFF would ease the robot off the wall into the person. Pinned by "KEEP-OFF:
+    // passing a person abreast, between it and a wall, does not ease off the wall into it".
     else if (a >= 40 && a < 100) s.left_m = std::min(s.left_m, d);
     else if (a <= -40 && a > -100) s.right_m = std::min(s.right_m, d);
   }

@@ -21,15 +21,17 @@ double ramp_down(double x, double a, double b) { return FuzzySet::ramp_down(a, b
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving, or trying elsewhere
 constexpr double kNoProgress_s = 60.0;    // this long without progress, short of the goal: replan
 constexpr double kNoPlanRetry_s = 20.0;   // this long without a way to the goal: look again
-// The way round the map's furniture keeps half the map's uncertainty more off it: with the
-// desk 0.3 m out in the map, the way round its corner, home, shaved the real one (a bump,
-// and spilled coffee). Coffee run, seeds 1-300 with disturbances: collisions in 43 of them
-// -> 24; more would close the gaps the way needs (a whole uncertainty: 125/200, against 137).
+// REACH's way keeps half the map's declared uncertainty more off the map's furniture than
+// off its walls: furniture may be out in the map by that much, and a way round a corner
+// as mapped shaves the real one. Half, not all: a whole uncertainty closes gaps the way
+// needs. Pinned by "path grid: the way home round the desk keeps the furniture margin off
+// its corner".
 constexpr double kFurnitureMargin = 0.5;
 
-// A closed door's leaf is sought on the map's wall line as far off as the map may be,
-// besides what the estimate may be off: with the map's walls 0.3 m out, the main door's
-// leaf was never seen, and each time the robot paced 60 s in front of it.
+// A closed door's leaf is sought as far off the map's wall line as the map may be out,
+// besides what the estimate may be off: a leaf sought only where the map has the wall is
+// not found when the wall is elsewhere. Pinned by "anchoring: a closed door's leaf is
+// sought as far off the map's wall as the map may be".
 AnchoringDef anchoring_for(AnchoringDef def, const MindSetup& setup) {
   def.leaf_offset_m += setup.localization.map_uncertainty_m;
   return def;
@@ -46,8 +48,9 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
       trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), grid_(OccupancyGrid::Def{.cone_rad = setup.body.sonar_cone_rad}), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)),
       wall_vote_(FeatureDef{.cone_rad = setup.body.sonar_cone_rad}), topo_(setup.map), des_(space_) {
   // A robot that starts parked on a spot, knowing its pose, knows where that spot is
-  // better than its map does: where it stands (the map's spot may be 0.3 m out). The spot
-  // is the nearest one the start is on, as far as the map may be off.
+  // better than its map does: where it stands. The spot is the nearest one the start is
+  // on, as far as the map may be off. Pinned by "mind: a spot the robot starts on, its pose
+  // known, is where it stands, not so from a belief".
   if (setup.belief.kind == Belief::Kind::exact) {
     const Vec2 start = setup.belief.pose.position();
     const MapPlace* on = nullptr;
@@ -136,9 +139,10 @@ Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
 void FuzzyMind::replan(double t) {
   Vec2 here = odometry_.pose().position();
   // From inside the area the robot was last surely in, when the estimate is near its edge
-  // or just past it: pressed against a closed door, the estimate drifted half a metre on,
-  // into the overlap of the map's corridor and the room beyond, and the plan from there
-  // had no door in it.
+  // or just past it: an estimate that drifts on into the overlap of two areas (pressed
+  // against a closed door) plans from the wrong one, and that plan has no door in it.
+  // Pinned by "mind: a replan starts from the area the robot was last surely in, not one
+  // the estimate has drifted into".
   for (const auto& n : topo_.nodes())
     if (n.id == last_area_ && n.rect.distance(here) < 1.0) {
       const Rect in{n.rect.x0 + 0.3, n.rect.y0 + 0.3, n.rect.x1 - 0.3, n.rect.y1 - 0.3};
@@ -178,7 +182,8 @@ void FuzzyMind::monitor(double t) {
   const Plan* leg = current_leg();
   // No way, as the doors are believed: wait, then try again. Doors open, and a door seen
   // shut may have been a person standing in it; what was seen closed is forgotten unless
-  // it is still seen so (replan). Without this the robot waited for ever.
+  // it is still seen so (replan). Pinned by "mind: with no way to the goal, the robot waits
+  // and then plans again".
   if (planner_ && !leg && no_plan_since_s_ && t - *no_plan_since_s_ >= kNoPlanRetry_s) {
     no_plan_since_s_.reset();
     replan(t);
@@ -354,8 +359,8 @@ const std::vector<FuzzyMind::PredicateType>& FuzzyMind::predicate_types() {
       {"at", true, [](M m, S, S id) { return m.inside(id); }},
       // Until its first step hands over, a leg's robot is where the leg was planned from:
       // in a doorway, where a replan may find it, in() holds on neither side, and no step
-      // of the plan would be in context (fuzzy_mind_test: "a leg starts where it was
-      // planned from").
+      // of the plan would be in context. Pinned by "mind: a leg planned from a doorway
+      // starts: its first step is in context before the robot is through".
       {"in", true,
        [](M m, S name, S id) {
          if (m.planner_ && m.step_reached_ == 0)
@@ -391,8 +396,8 @@ double FuzzyMind::predicate(const std::string& name) const {
 void FuzzyMind::update_task_phase(const Perception& p) {
   if (setup_.task.kind != TaskSpec::Kind::fetch) return;
   const double moved = std::hypot(p.odometry.dx_m, p.odometry.dy_m);
-  // On the spot and below 0.1 m/s is stopped enough to wait: braking on the bar spot facing
-  // the counter, KEEP-OFF (off while waiting) saw the counter and took the robot off the spot.
+  // On the spot and below 0.1 m/s is stopped enough to wait: a robot braking to a dead stop
+  // facing a counter is turned off the spot by KEEP-OFF first (which is off while waiting).
   still_cycles_ = (moved < 0.01 && std::abs(p.odometry.dtheta_rad) < 0.02) ? still_cycles_ + 1 : 0;
   const std::string& pickup = setup_.task.pickup;
   if (phase_ == Phase::fetching && predicate("reached(" + pickup + ")") > 0.5 && still_cycles_ >= 3) {
@@ -411,8 +416,10 @@ void FuzzyMind::update_task_phase(const Perception& p) {
   // With a load cell, the coffee is there when the cup says so; without, after the pour's time.
   const bool served = p.cup_full ? *p.cup_full : waited >= setup_.task.handoff_s + kHandoffMargin_s;
   if (!served && waited >= setup_.task.handoff_s + kHandoffMargin_s) {
-    // The pour should have come by now: not served here. The map's spot may be 0.3 m out,
-    // and the estimate too; stand elsewhere about it and wait again.
+    // The pour should have come by now: not served here. The map's spot may be out by the
+    // map's uncertainty, and the estimate too; stand elsewhere about it and wait again.
+    // Pinned by "mind: at the pickup, the load cell says whether the pour came, and not
+    // served the robot stands elsewhere".
     const auto next = next_serve_point();
     if (!next) return;  // every spot about it tried: wait on here, the pour may yet come
     descriptors_.recenter_spot(pickup, *next);

@@ -15,9 +15,10 @@ using detail::band;
 using detail::heading_fit;
 using detail::kPi;
 // A localizer whose best agreement with H is below this is taken for a mismatch (a wall the
-// map lacks, a wall fitted across a junction) and not used. At 0.5, a row of people and a
-// cart along a corridor, 0.8 m before its wall, fitted the edge of an H grown to 0.4 m
-// across, and drew it 0.3 m toward the wall each time, a metre in all (coffee_run).
+// map lacks, a wall fitted across a junction) and not used. Lower, a row of people and a
+// cart along a corridor, some way before its wall, fits the edge of a grown H and draws it
+// toward the wall fit by fit. Pinned by "localization: a row of things before a wall does
+// not pull H onto the wall".
 constexpr float kMinMatch = 0.75f;
 // How far a wall fitted to sonar echoes may be from the face that returned them.
 constexpr double kWallFit_m = 0.1;
@@ -27,10 +28,11 @@ constexpr double kAlongSlack_m = 0.6;
 // How far apart, in map uncertainties, two walls of the map may put the robot. Each wall
 // is off on its own, by up to the uncertainty, but both at the bound and opposite ways is
 // rare: for errors spread over a disc of that radius, their difference across has a
-// standard deviation of about half the uncertainty, and 1.0 is two of them. (At three, a
-// cart and smokers 0.6-0.7 m before the far wall passed as the wall, with the near wall
-// seen across: H drawn 0.4 m across, and the closed main door not seen closed. Leaving
-// out a true wall of a rare pair costs a cycle's fusion.)
+// standard deviation of about half the uncertainty, and 1.0 is two of them. Wider, a row
+// of things before the far wall passes for the wall, with the near wall seen across, and
+// draws H across; leaving out a true wall of a rare pair costs only a cycle's fusion.
+// Pinned by "localization: a row of things seen with the far wall across is not both
+// walls".
 constexpr double kPairSpread = 1.0;
 // How much more two walls seen at once may turn off the directions of the map's walls they
 // are matched to than each other: what a line fitted to sonar echoes over a metre or two
@@ -313,9 +315,11 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
   const double phi = w.angle_rad;
   const double core = map_.uncertainty_m + def_.cell_m, slope = 2 * def_.cell_m;
   // While tracking, a wall seen lies within the map's wall as far as its surface may end
-  // (a false clip of H along the wall drew a good estimate half a metre off, at the side
-  // door); from ignorance, as far as its echoes go: a tight test is what tells one place
-  // from another there (localize_ignorance lost seeds with the looser one).
+  // (a tighter test clips H along the wall and draws a good estimate off); from
+  // ignorance, as far as its echoes go: a tight test is what tells one place from another
+  // there. Pinned by "localization: while tracking, a wall seen may run past the map's wall
+  // end by the cone's smear" and "levels: localize_ignorance: from the vacuous location to
+  // the true pose".
   const auto ends = estimate_.vacuous ? std::make_pair(w.a, w.b) : detail::surface_ends(w, def_.sonar_cone_rad);
   for (const auto& mw : map_.walls) {
     const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
@@ -451,10 +455,11 @@ void GridLocation::observe(const Percepts& percepts) {
         if (std::abs(std::remainder(u.angle_rad - v.angle_rad, kPi)) > tol) continue;
         // Two walls of the map seen at once turn off the map's directions alike (by H's
         // heading error): their angle to each other is the map's, within a fit's error. A
-        // line further off than that is not a wall of the map: a row of smokers and the
-        // corner of a cart make a line 20 deg off the corridor's walls, and matched to the
-        // far wall (H's heading known within 5 deg lets a match 35 deg off, heading fit and
-        // all) it drew H 0.3 m across and 15 deg round. The one further off is left out.
+        // line further off than that is not a wall of the map: a row of people and the
+        // corner of a cart can make a line 20 deg off the corridor's walls, which, matched to
+        // the far wall (H's heading known within 5 deg lets a match 35 deg off, heading fit
+        // and all), draws H across and round. The one further off is left out. Pinned by
+        // "localization: a line 20 deg off the wall seen with it is not a wall of the map".
         const auto du = off_map_direction(u, estimate_.pose, map_, tol), dv = off_map_direction(v, estimate_.pose, map_, tol);
         if (du && dv && std::abs(*du - *dv) > kPairAngle_rad) {
           left_out[std::abs(*du) > std::abs(*dv) ? i : j] = 1;

@@ -40,15 +40,15 @@ void Cross::update(const BehaviorInputs& in) {
   const double before = -n.dot(in.pose.position() - d->center);
   // Away from the door, or through it: what the grid showed of the opening is forgotten.
   // Not in the doorway, where the jambs are beside the robot and no longer sought: there,
-  // going back to the descriptor's centre (the map's door, up to 0.3 m off) turned the
-  // robot into the jamb.
+  // going back to the descriptor's centre (the map's door, which may be off) turns the
+  // robot into the jamb. Pinned by "CROSS: in the doorway, keeps to the opening it saw
+  // rather than the map's door".
   if (before < -0.5 || before > 2.5) opening_.reset();
   if (in.grid && before > 0.2 && before < 2.0 && n.dot(Vec2(std::cos(in.pose.theta_rad), std::sin(in.pose.theta_rad))) > std::cos(deg_to_rad(50))) {
     // The wall's line is looked for as far either side of the descriptor's as the map's
-    // error and the estimate's together may put it (the side door, 0.23 m off in the map,
-    // with the estimate 0.25 m off the other way, was 0.4 m from where the descriptor had
-    // it, and no jamb was found where it was sought): the jambs are the cells on the line
-    // most of them lie on, near their median depth.
+    // error and the estimate's together may put it (kWallBand_m): the jambs are the cells
+    // on the line most of them lie on, near their median depth. Pinned by "CROSS: finds
+    // the opening on a wall 0.4 m beyond where the descriptor has it".
     std::vector<Vec2> cells;  // (along the wall, across it)
     occupied_cells(*in.grid, in.pose.position(), 2.5,
                    {d->center - kWallBand_m * n - 1.2 * u, d->center - kWallBand_m * n + 1.2 * u, d->center + kWallBand_m * n - 1.2 * u,
@@ -76,16 +76,17 @@ void Cross::update(const BehaviorInputs& in) {
         opening_ = (span->lo + span->hi) / 2;
   }
   // Turned toward the opening past 50 deg, the jambs are not looked for: the opening stays
-  // where it was seen. (Going back to the descriptor's centre there, the robot turned back
-  // and forth across 50 deg in front of a door the map had 0.4 m off, and never went
-  // through: door_offset.)
+  // where it was seen. Going back to the descriptor's centre there would turn the robot
+  // back across 50 deg, and it would chatter there in front of a door the map has off its
+  // place. Pinned by "CROSS: aims through the opening the grid shows, not where the map
+  // put the door".
   if (opening_) center += u * *opening_;
   const double along = n.dot(in.pose.position() - center);          // < 0 before the door
   const double lateral = u.dot(in.pose.position() - center);
   // Off the axis and still before the door: aim at a point on the axis ahead, half the way
-  // to the door and at least 0.35 m on (so that close in, it is not beside or behind the
-  // robot: it turned round there, and paced the doorway's front for a minute); on the axis,
-  // aim through the opening.
+  // to the door and at least 0.35 m on (so that close in it is never beside or behind the
+  // robot, which would turn it round); on the axis, aim through the opening. Pinned by
+  // "CROSS: close before the door and a little off its axis, aims on ahead, not back".
   Vec2 aim = center + 1.0 * n;
   if (along < -0.3 && std::abs(lateral) > 0.12) aim = center + (along + std::max(0.35, 0.5 * -along)) * n;
   set("aim_bearing_deg", bearing_deg(in.pose, aim));

@@ -24,8 +24,9 @@ private:
 public:
   /// How much the plan blends it in now. Out of context for a while (3 s), the next
   /// crossing picks its side afresh (a door crossed out and back); not at a blink: in the
-  /// doorway, where in() wavers, the side picked afresh was the one the robot had just
-  /// come from, and it turned round and went back out.
+  /// doorway, where in() wavers, a side picked afresh would be the one the robot has just
+  /// come from, and it would turn round. Pinned by "CROSS: out of context for a blink in
+  /// the doorway, it goes on the way it was going".
   void set_context(double c) override {
     idle_cycles_ = c < 0.02 ? idle_cycles_ + 1 : 0;
     if (idle_cycles_ >= kForgetCycles) side_ = 0, opening_.reset();

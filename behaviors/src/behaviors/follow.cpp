@@ -26,9 +26,9 @@ constexpr double kBodyDepth_m = 0.5;  // how far a body goes on behind the face 
 double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n) {
   // Lateral positions across the corridor (positive left of `dir`, 0 on the centerline)
   // where the robot's centre fits: inside the walls, and off everything ahead that is not
-  // a wall (a smoker, a cart), grown by the robot's radius and a little. The lane is the
+  // a wall (a person, a cart), grown by the robot's radius and a little. The lane is the
   // middle of the free interval: as far from either side as it allows (the centerline of
-  // an empty corridor; between the wall and a smoker, half-way).
+  // an empty corridor; between the wall and a person, half-way).
   // What is ahead comes from the occupancy grid, not from single echoes: a cone 25 deg
   // wide puts an echo on its axis up to a metre off the thing that returned it, and only
   // hits seen again, and not crossed by later beams, stand. Cells near the map's walls are
@@ -36,18 +36,19 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   // only while the robot runs along the corridor, not while it turns into it.
   if (!in.grid) return lane_ = 0.0;
   // Things ahead are grown by the robot's radius and 0.1 m: a person is to be passed with
-  // that clearance at least (the coffee run says). No more: the grid already shows a body
-  // wider than it is on the robot's side, by the cones' smear (the walker, 0.5 m across, is
-  // 0.8-1.1 m in the grid), and with 0.15 m the lane past the walker closed on the side the
-  // robot was on, and it crossed in front of him to the other.
+  // that clearance at least (a level's min_clearance_people_m is 0.1 by default). No more:
+  // the grid already shows a body wider than it is on the robot's side, by the cones'
+  // smear (a person 0.5 m across is 0.8-1.1 m in the grid), and a wider growth closes the
+  // lane on the robot's own side. Pinned by "FOLLOW: beside a person, takes the wide side
+  // rather than a slot without clearance".
   const double half = c.width_m / 2 - 0.075, bound = half - in.radius_m, grow = in.radius_m + 0.10;
   // Running along it means heading within 50 deg of its way, or within 80 while passing
-  // something close ahead: sidestepping round the walker standing in the corridor, the
-  // robot was often 50 deg off, and with the lane sought only within 50 deg it went back
-  // to the centerline, into the walker's path. Turning into the corridor (out of a
-  // doorway, round a corner) with nothing close, 50: from 80, the robot swung wide into
-  // room5's corridor (Fig. 10's SENSE(Corr-1) no longer came back beside the boxes), and
-  // from 90 the coffee run's stalled in doorways.
+  // something close ahead: sidestepping round a person in the corridor turns the robot
+  // past 50 deg, and the lane must hold there or the robot goes back to the centerline,
+  // into the person. Turning into the corridor (out of a doorway, round a corner) with
+  // nothing close, 50: a wider angle swings the robot wide as it turns in. Pinned by
+  // "FOLLOW: turned 60 deg off its way beside a person close ahead, it keeps to the lane
+  // past them".
   const double off = std::abs(wrap_angle(std::atan2(dir.y(), dir.x()) - in.pose.theta_rad));
   const bool was_close = std::exchange(passing_close_, false);  // this cycle's scan sets it again
   if (off > deg_to_rad(kLaneKept_deg) || (!was_close && off > deg_to_rad(kLaneSought_deg))) return lane_ = 0.0;
@@ -80,7 +81,7 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   if (const auto span = free_span(std::move(blocked), -bound, bound, lane_, robot_l)) return lane_ = (span->lo + span->hi) / 2;
   // No lane with the clearance wanted: the one with the most there is, half-way between
   // the bodies (or a body and a wall) furthest apart, when the robot fits there at all (a
-  // gap of 0.9 m between a smoker and the wall is 0.2 m each side). The echoes are smeared
+  // gap of 0.9 m between a person and the wall is 0.2 m each side). The echoes are smeared
   // over the cone, and what is seen reaches further than the body: the middle is the
   // safest guess.
   if (const auto gap = widest_gap(std::move(body), -half, half); gap && (gap->hi - gap->lo) / 2 > in.radius_m)

@@ -28,8 +28,10 @@ void Reach::update(const BehaviorInputs& in) {
   if (in.paths && context_ > 0.05) {
     if (++since_plan_ >= 20 || (p - planned_for_).norm() > 0.3) {
       way_.clear();
-      // Round what the sonars have found near by, too: the map's desk may be 0.3 m off the
-      // real one, and a way round the map's corner passed 0.2 m from the real one.
+      // Round what the sonars have found near by, too: the map's furniture may be off the
+      // real one by the map's uncertainty, and a way round the map's corner then passes too
+      // close to the real one. Pinned by "path grid: round what the sonars found where the
+      // map does not have it, not round echoes off its walls".
       std::vector<Vec2> sensed;
       if (in.grid && in.plan_round_sensed) {
         const Vec2 r{kSensedReach_m, kSensedReach_m};
@@ -55,8 +57,9 @@ void Reach::update(const BehaviorInputs& in) {
       if (way_.size() <= 1) way_ = plan(here, way_.empty() ? p : way_.back());
       planned_for_ = p, since_plan_ = 0;
       // A place is reached where the way ends: beside the spot when the spot itself is
-      // not free. With the estimate 0.47 m off, the Desk spot as believed lay against the
-      // real desk, and the robot circled it for ten minutes with KEEP-OFF turning it away.
+      // not free (believed against real furniture, with the estimate off), rather than
+      // circled for ever with KEEP-OFF turning the robot away. Pinned by "REACH: a spot the
+      // sonars find against something is reached from beside it".
       goal_ = in.descriptors->place(place_) && !way_.empty() ? std::optional<Vec2>(way_.back()) : std::nullopt;
     }
     while (way_.size() > 1 && (way_.front() - here).norm() < 0.35) way_.erase(way_.begin());

@@ -94,9 +94,10 @@ struct PlaceDescriptor {
 [[nodiscard]] double depth_in(const Rect& r, const Vec2& p);
 /// How far inside a corridor a point is: along it, from the map's ends; across it, from
 /// its walls as anchored or from the map's rectangle, whichever has the point further in.
-/// The map's corridor may be 0.3 m off its walls: passing smoker-3 close by the wall, the
-/// robot was 0.1 m inside the map's rectangle, `in(Corr-1)` fell, FOLLOW dropped out of
-/// context, and nothing kept the robot off the smoker.
+/// The map's corridor may be off its walls by the map's uncertainty: a robot passing close
+/// by a wall may be inside the walls but barely inside the map's rectangle, and in() must
+/// not fall there (FOLLOW would drop out of context). Pinned by "anchoring: inside a
+/// corridor across from its walls as anchored, along from the map's ends".
 [[nodiscard]] double corridor_depth(const CorridorDescriptor& c, const Vec2& p);
 
 class Descriptors {
@@ -105,7 +106,7 @@ public:
 
   /// How well the mind knows its pose in the map frame (self-localization's H, once it is
   /// settled): then a corridor percept must agree with the map's corridor within this,
-  /// not only with the descriptor's last anchoring (which a wall fitted over smokers and a
+  /// not only with the descriptor's last anchoring (which a wall fitted over people and a
   /// cart would drag askew, a little more each cycle).
   struct PoseKnown {
     double half_theta_rad = 0, half_position_m = 0;

@@ -43,10 +43,9 @@ struct LocalizationDef {
   /// up to half the cone's footprint there (the axis is that far on when the cone's edge
   /// first meets the end). A wall percept counts as long as its echoes less half the
   /// footprint in all. A cart's face 0.5 m wide, 2 m off, seen while driving by, is a
-  /// streak of echoes 1.5 m long: taken for the library's wall, it drew the estimate 0.8 m
-  /// off (coffee_run). Taking off the whole footprint (all the geometry allows) lost real
-  /// walls: the coffee run's disturbed passes fell (seeds 1-200: 61 -> 54, where half of
-  /// it gives 74).
+  /// streak of echoes 1.5 m long, which would be taken for a wall. Half, not the whole
+  /// footprint (all the geometry allows), which loses real walls. Pinned by "localization:
+  /// a wall percept counts as long as its echoes less the cone's footprint".
   double sonar_cone_rad = 0.0;
   bool use_doors = true;                ///< door percepts as localizers (Fig. 13)
 };
