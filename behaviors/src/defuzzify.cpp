@@ -30,8 +30,15 @@ ModeRange highest_mode(const std::vector<double>& des, int from, int to) {
   double best_peak = 0, best_area = 0;
   auto consider = [&](int first, int last) {
     double peak = 0, area = 0;
-    for (int k = first; k <= last; ++k) peak = std::max(peak, y(k)), area += y(k);
-    if (peak > best_peak || (peak == best_peak && area > best_area)) best = {first, last}, best_peak = peak, best_area = area;
+    for (int k = first; k <= last; ++k) {
+      peak = std::max(peak, y(k));
+      area += y(k);
+    }
+    if (peak > best_peak || (peak == best_peak && area > best_area)) {
+      best = {first, last};
+      best_peak = peak;
+      best_area = area;
+    }
   };
   int i = from;
   while (i < n) {
@@ -45,7 +52,10 @@ ModeRange highest_mode(const std::vector<double>& des, int from, int to) {
     bool descending = false;
     for (int k = start + 1; k <= end; ++k) {
       if (y(k) < y(k - 1)) descending = true;
-      else if (y(k) > y(k - 1) && descending) minima.push_back(k - 1), descending = false;
+      else if (y(k) > y(k - 1) && descending) {
+        minima.push_back(k - 1);
+        descending = false;
+      }
     }
     int first = start;
     for (std::size_t m = 0; m < minima.size(); ++m) {

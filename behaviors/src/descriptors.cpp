@@ -29,7 +29,10 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
     for (const auto& c : corridors_) {
       // Inside the corridor as the map draws it (which may be rotated): within its width.
       const double across = Vec2(-std::sin(c.axis_rad), std::cos(c.axis_rad)).dot(p.rect.center() - c.point);
-      if (c.area.contains(p.rect.center()) && std::abs(across) <= c.width_m / 2) p.corridor = c.id, p.across_m = across;
+      if (c.area.contains(p.rect.center()) && std::abs(across) <= c.width_m / 2) {
+        p.corridor = c.id;
+        p.across_m = across;
+      }
     }
   }
   for (const auto& d : map.doors) {

@@ -52,7 +52,8 @@ struct ThetaTable {
   ThetaTable() {
     for (int t = 0; t < kThetaBins; ++t) {
       const double normal = t * std::numbers::pi / kThetaBins;
-      cs[t] = std::cos(normal), sn[t] = std::sin(normal);
+      cs[t] = std::cos(normal);
+      sn[t] = std::sin(normal);
     }
   }
 };
@@ -82,7 +83,10 @@ class Round {
     // the votes of kClearAsEchoes echoes). Until an echo is used, the vote's own counts.
     constexpr std::size_t kClearAsEchoes = 16;
     std::size_t leaving = 0, staying = 0;
-    for (std::size_t k = 0; k < n; ++k) leaving += used[k] && !out_[k], staying += !used[k];
+    for (std::size_t k = 0; k < n; ++k) {
+      leaving += used[k] && !out_[k];
+      staying += !used[k];
+    }
     if (leaving > staying + kClearAsEchoes) {
       count_.assign(vote_.counts().size(), 0);
       for (std::size_t k = 0; k < n; ++k)
@@ -101,7 +105,8 @@ class Round {
       const std::int16_t* row = counts + static_cast<std::size_t>(t) * bins;
       std::int16_t m = 0;
       for (std::size_t r = 0; r < bins; ++r) m = std::max(m, row[r]);
-      row_most[t] = m, most = std::max(most, m);
+      row_most[t] = m;
+      most = std::max(most, m);
     }
     Vote win;
     if (most == 0) return win;
@@ -115,7 +120,10 @@ class Round {
         const auto at = static_cast<std::int32_t>(static_cast<std::size_t>(t) * bins + r);
         while (out_[last] || echoes_[last]->cell[static_cast<std::size_t>(t)] != at) --last;
         // One angle's cells never share their last echo; a later angle loses a tie.
-        if (last < win_last) win = {static_cast<int>(most), t, static_cast<int>(r)}, win_last = last;
+        if (last < win_last) {
+          win = {static_cast<int>(most), t, static_cast<int>(r)};
+          win_last = last;
+        }
       }
     }
     return win;
@@ -182,7 +190,12 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
       const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
       const bool use_near = pass >= 2 && have_near && far_m * (nn - near_n).norm() + std::abs(rho - near_rho) + 1e-6 < kSlack_m;
       const bool build = pass >= 2 && !use_near;
-      if (build) near.clear(), near_n = nn, near_rho = rho, have_near = true;
+      if (build) {
+        near.clear();
+        near_n = nn;
+        near_rho = rho;
+        have_near = true;
+      }
       in.clear(), which.clear();
       for (const std::uint32_t k : use_near ? near : unused) {
         const Vec2& p = pts[k];
@@ -242,11 +255,15 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
     std::size_t best_from = 0, best_n = 0, from = 0;
     for (std::size_t k = 1; k <= t.size(); ++k)
       if (k == t.size() || t[k] - t[k - 1] > def.max_door_m) {
-        if (k - from > best_n) best_n = k - from, best_from = from;
+        if (k - from > best_n) {
+          best_n = k - from;
+          best_from = from;
+        }
         from = k;
       }
     if (best_n < t.size()) {
-      lo = t[best_from] - def.inlier_m, hi = t[best_from + best_n - 1] + def.inlier_m;
+      lo = t[best_from] - def.inlier_m;
+      hi = t[best_from + best_n - 1] + def.inlier_m;
       const std::vector<std::size_t> all = which;
       if (!refine(lo, hi)) {
         // Too few for a wall: the echoes are spent, and no wall is seen.
@@ -413,7 +430,10 @@ std::pair<double, double> WallVote::line(int theta, int rho) const {
   // In the anchor's frame n . p = rho; a robot-frame point q is at R q + t there, so
   // (R^T n) . q = rho - n . t.
   double robot_normal = wrap_angle(normal - robot_.theta_rad), robot_rho = at_rho - (std::cos(normal) * robot_.x_m + std::sin(normal) * robot_.y_m);
-  if (robot_normal < 0) robot_normal += std::numbers::pi, robot_rho = -robot_rho;
+  if (robot_normal < 0) {
+    robot_normal += std::numbers::pi;
+    robot_rho = -robot_rho;
+  }
   return {robot_normal, robot_rho};
 }
 
@@ -431,7 +451,8 @@ void WallVote::cast(const Echo& e, int by) {
 }
 
 void WallVote::reanchor(const Pose2& at) {
-  anchor_ = at, anchored_ = true;
+  anchor_ = at;
+  anchored_ = true;
   std::fill(count_.begin(), count_.end(), 0);
   for (auto& e : echoes_) {
     place(e);
@@ -445,7 +466,8 @@ void WallVote::assign(const std::vector<Vec2>& points) {
     throw std::length_error("WallVote: more than 32767 echoes to vote");
   echoes_.clear();
   for (const auto& p : points) echoes_.push_back({p, true, {}});
-  robot_ = {}, seen_ = 0;
+  robot_ = {};
+  seen_ = 0;
   reanchor({});
 }
 
@@ -453,7 +475,10 @@ void WallVote::update(const SensingMemory& trail, std::optional<double> axis_rad
   if (trail.capacity() > static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()))
     throw std::length_error("WallVote: a memory of more than 32767 echoes");
   const auto& pts = trail.points();
-  if (trail.added() < seen_) echoes_.clear(), anchored_ = false;  // another memory
+  if (trail.added() < seen_) {  // another memory
+    echoes_.clear();
+    anchored_ = false;
+  }
   const std::uint64_t fresh = trail.added() - std::min(seen_, trail.added());
   seen_ = trail.added();
   // The memory holds its newest pts.size() echoes: of ours, the last `kept`.

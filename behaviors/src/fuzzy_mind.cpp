@@ -151,7 +151,8 @@ void FuzzyMind::replan(double t) {
   const bool delivering = setup_.task.kind == TaskSpec::Kind::fetch && phase_ == Phase::delivering;
   search_.reset();
   step_reached_ = 0;
-  progress_best_m_ = 1e9, progress_since_s_ = t;
+  progress_best_m_ = 1e9;
+  progress_since_s_ = t;
   std::string text;
   try {
     task_plan_ = planner_->plan_task(setup_.map, topo_, here, setup_.task, delivering);
@@ -248,7 +249,10 @@ void FuzzyMind::monitor(double t) {
   // heads for. Pacing up and down in front of a closed door is none.
   const PlanStep& cur = leg->steps[std::min(step_reached_, leg->steps.size() - 1)];
   const double to_target = (step_target(cur, here) - here).norm();
-  if (to_target < progress_best_m_ - 0.5 || predicate(leg->goal) > 0.5) progress_best_m_ = to_target, progress_since_s_ = t;
+  if (to_target < progress_best_m_ - 0.5 || predicate(leg->goal) > 0.5) {
+    progress_best_m_ = to_target;
+    progress_since_s_ = t;
+  }
   if (t - progress_since_s_ > kNoProgress_s) {
     // Blame the door the step in charge heads for or crosses, if any.
     std::string door;
@@ -426,13 +430,15 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     note("not served at " + pickup + ": trying " + std::to_string(static_cast<int>(std::lround(100 * (*next - serve_base_).norm()))) +
          " cm from where it was believed");
     phase_ = Phase::fetching;
-    progress_best_m_ = 1e9, progress_since_s_ = p.time_s;
+    progress_best_m_ = 1e9;
+    progress_since_s_ = p.time_s;
     return;
   }
   if (served) {
     phase_ = Phase::delivering;
     step_reached_ = 0;
-    progress_best_m_ = 1e9, progress_since_s_ = p.time_s;
+    progress_best_m_ = 1e9;
+    progress_since_s_ = p.time_s;
   }
 }
 
@@ -458,7 +464,10 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   location_->observe(percepts_);
   const LocationEstimate e = location_->estimate();
   view_.location = {true, e.pose, e.half_x_m, e.half_y_m, e.half_theta_rad, e.reliability, e.vacuous};
-  if (e.vacuous) settled_ = false, settled_cycles_ = 0;  // H started again from ignorance
+  if (e.vacuous) {  // H started again from ignorance
+    settled_ = false;
+    settled_cycles_ = 0;
+  }
   // H is used once it is reliable and narrow; until then the mind goes on by dead reckoning
   // and anchoring (the paper's tolerance), rather than on a wrong pose.
   const bool usable = !e.vacuous && e.reliability > 0.2 && e.half_x_m < 1.5 && e.half_y_m < 1.5 && e.half_theta_rad < deg_to_rad(30);
@@ -487,7 +496,8 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   const Vec2 edge = location_->nearest_core(pose.position());
   const double sx = std::clamp(1.0 - 2 * e.half_x_m, 0.0, 1.0), sy = std::clamp(1.0 - 2 * e.half_y_m, 0.0, 1.0);
   const Vec2 target{edge.x() + sx * (e.pose.x_m - edge.x()), edge.y() + sy * (e.pose.y_m - edge.y())};
-  pose.x_m += k * (target.x() - pose.x_m), pose.y_m += k * (target.y() - pose.y_m);
+  pose.x_m += k * (target.x() - pose.x_m);
+  pose.y_m += k * (target.y() - pose.y_m);
   // The heading likewise: into H's core, and toward its centre as far as the core is
   // narrow. H's cells take their headings from the walls they fit (to a degree or two), but
   // its half-width stays near 5 deg as dead reckoning widens it between fusions: kept only
@@ -557,7 +567,10 @@ double FuzzyMind::SmoothRamp::step(double target, double max_rate, double max_je
   const double want = std::clamp((target - value) / 0.4, -max_rate, max_rate);
   rate += std::clamp(want - rate, -max_jerk * dt, max_jerk * dt);
   value += rate * dt;
-  if ((rate > 0 && value > target) || (rate < 0 && value < target)) value = target, rate = 0;
+  if ((rate > 0 && value > target) || (rate < 0 && value < target)) {
+    value = target;
+    rate = 0;
+  }
   return value;
 }
 
@@ -580,7 +593,10 @@ Command FuzzyMind::velocity_layer(double speed, double turn) {
   const bool carrying = phase_ == Phase::delivering;
   cmd.speed_mps = speed_ramp_.step(target, carrying ? def_.carry_accel_mps2 : def_.max_accel_mps2,
                                    carrying ? def_.carry_jerk_mps3 : def_.max_jerk_mps3, dt);
-  if (cmd.speed_mps > cap) cmd.speed_mps = speed_ramp_.value = cap, speed_ramp_.rate = 0;
+  if (cmd.speed_mps > cap) {
+    cmd.speed_mps = speed_ramp_.value = cap;
+    speed_ramp_.rate = 0;
+  }
   cmd.turn_rps = turn_ramp_.step(std::clamp(turn, -setup_.body.max_turn_rps, setup_.body.max_turn_rps), def_.max_turn_accel_rps2,
                                  def_.max_turn_jerk_rps3, dt);
   return cmd;

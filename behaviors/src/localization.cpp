@@ -179,7 +179,12 @@ void GridLocation::recompute_box() {
       const Vec2 c = cell_center(i, j) + carry_;
       if (c.x() < 0 || c.y() < 0 || c.x() > map_.size.x() || c.y() > map_.size.y()) v = bias;  // the robot is on the floor
       if (v < 0.05f) v = std::min(v, bias);
-      if (v > bias * 1.001f) b.i0 = std::min(b.i0, i), b.i1 = std::max(b.i1, i), b.j0 = std::min(b.j0, j), b.j1 = std::max(b.j1, j);
+      if (v > bias * 1.001f) {
+        b.i0 = std::min(b.i0, i);
+        b.i1 = std::max(b.i1, i);
+        b.j0 = std::min(b.j0, j);
+        b.j1 = std::max(b.j1, j);
+      }
     }
   if (b.i1 < 0 && !h_.empty()) {
     // Nothing on the floor is possible any more: H had the robot where it cannot be (dead
@@ -210,8 +215,13 @@ void GridLocation::shift(int di, int dj) {
       const int u = i + di, v = j + dj;
       if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
       const std::size_t q = idx(u, v);
-      h_[q] = h[k], th_[q] = th[k], tw_[q] = tw[k];
-      to.i0 = std::min(to.i0, u), to.i1 = std::max(to.i1, u), to.j0 = std::min(to.j0, v), to.j1 = std::max(to.j1, v);
+      h_[q] = h[k];
+      th_[q] = th[k];
+      tw_[q] = tw[k];
+      to.i0 = std::min(to.i0, u);
+      to.i1 = std::max(to.i1, u);
+      to.j0 = std::min(to.j0, v);
+      to.j1 = std::max(to.j1, v);
     }
   if (to.i1 < 0) {
     // All of H was carried off the grid: nowhere it allows is on the floor.
@@ -239,7 +249,11 @@ void GridLocation::dilate(float w) {
           const int u = i + di, v = j + dj;
           if ((di == 0 && dj == 0) || !b.contains(u, v)) continue;
           const float val = at(u, v) * w;
-          if (val > best) best = val, fi = u, fj = v;
+          if (val > best) {
+            best = val;
+            fi = u;
+            fj = v;
+          }
         }
       if (fi != i || fj != j) h_[idx(i, j)] = best, th_[idx(i, j)] = th_[idx(fi, fj)], tw_[idx(i, j)] = tw_[idx(fi, fj)];
     }
@@ -266,8 +280,13 @@ void GridLocation::apply_motion() {
     if (ti[k] < 0 || tj[k] < 0 || ti[k] >= nx_ || tj[k] >= ny_) continue;
     const std::size_t q = idx(ti[k], tj[k]);
     if (h[k] <= h_[q]) continue;
-    h_[q] = h[k], th_[q] = th[k], tw_[q] = tw[k];
-    to.i0 = std::min(to.i0, ti[k]), to.i1 = std::max(to.i1, ti[k]), to.j0 = std::min(to.j0, tj[k]), to.j1 = std::max(to.j1, tj[k]);
+    h_[q] = h[k];
+    th_[q] = th[k];
+    tw_[q] = tw[k];
+    to.i0 = std::min(to.i0, ti[k]);
+    to.i1 = std::max(to.i1, ti[k]);
+    to.j0 = std::min(to.j0, tj[k]);
+    to.j1 = std::max(to.j1, tj[k]);
   }
   act_ = to.i1 < 0 ? Box{0, 0, 0, 0} : to;
   pending_ = {};
@@ -343,7 +362,10 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
       double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
       for (const Vec2& c0 : corners) {
         const Vec2 c = c0 - carry_;  // cells stand carry_ behind where they are
-        x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
+        x0 = std::min(x0, c.x());
+        y0 = std::min(y0, c.y());
+        x1 = std::max(x1, c.x());
+        y1 = std::max(y1, c.y());
       }
       const int i0 = std::max(l.box.i0, static_cast<int>((x0 - origin_.x()) / def_.cell_m)), i1 = std::min(l.box.i1, static_cast<int>((x1 - origin_.x()) / def_.cell_m));
       const int j0 = std::max(l.box.j0, static_cast<int>((y0 - origin_.y()) / def_.cell_m)), j1 = std::min(l.box.j1, static_cast<int>((y1 - origin_.y()) / def_.cell_m));
@@ -357,7 +379,10 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
           // Several walls may explain the percept: their union, each with its heading,
           // weighed by how well that heading fits the cell's.
           const auto fit = static_cast<float>(mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
-          if (fit > l.h[r]) l.h[r] = fit, l.theta[r] = static_cast<float>(theta);
+          if (fit > l.h[r]) {
+            l.h[r] = fit;
+            l.theta[r] = static_cast<float>(theta);
+          }
         }
     }
   }
@@ -396,7 +421,10 @@ void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
           const std::size_t q = idx(i, j), k2 = l.at(i, j);
           const double mu = band((cell_center(i, j) - r).norm(), core, slope);
           const auto fit = static_cast<float>(mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
-          if (fit > l.h[k2]) l.h[k2] = fit, l.theta[k2] = static_cast<float>(theta);
+          if (fit > l.h[k2]) {
+            l.h[k2] = fit;
+            l.theta[k2] = static_cast<float>(theta);
+          }
         }
     }
 }
@@ -509,7 +537,10 @@ void GridLocation::observe(const Percepts& percepts) {
   // robot was moved, or a bad match took it astray). Start again from ignorance, as the
   // paper's robot does. But two walls at least: one alone, seen all that time, is more
   // likely something the map lacks (a cart's side, in view from a doorway) than H wrong.
-  if (fused_now_) rejected_ = 0, rejected_lines_.clear();
+  if (fused_now_) {
+    rejected_ = 0;
+    rejected_lines_.clear();
+  }
   else if (rejected_now_ && ++rejected_ >= 30 && rejected_lines_.size() >= 2) {
     set_vacuous();
     rejected_ = 0;
@@ -536,13 +567,22 @@ void GridLocation::update_estimate() {
       if (h_[q] < cut) continue;
       const Vec2 c = cell_center(i, j);
       const double w = h_[q];
-      sw += w, sx += w * c.x(), sy += w * c.y(), ss += w * std::sin(th_[q]), sc += w * std::cos(th_[q]), stw += w * tw_[q];
-      x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
+      sw += w;
+      sx += w * c.x();
+      sy += w * c.y();
+      ss += w * std::sin(th_[q]);
+      sc += w * std::cos(th_[q]);
+      stw += w * tw_[q];
+      x0 = std::min(x0, c.x());
+      y0 = std::min(y0, c.y());
+      x1 = std::max(x1, c.x());
+      y1 = std::max(y1, c.y());
     }
   if (sw <= 0) return;
   // Plus the part of the motion not yet shifted into whole cells.
   estimate_.pose = {sx / sw + carry_.x(), sy / sw + carry_.y(), std::atan2(ss, sc)};
-  estimate_.half_x_m = (x1 - x0 + def_.cell_m) / 2, estimate_.half_y_m = (y1 - y0 + def_.cell_m) / 2;
+  estimate_.half_x_m = (x1 - x0 + def_.cell_m) / 2;
+  estimate_.half_y_m = (y1 - y0 + def_.cell_m) / 2;
   estimate_.half_theta_rad = stw / sw;
   estimate_.vacuous = above_half > h_.size() / 2 && estimate_.half_theta_rad > kPi / 2;
   if (estimate_.vacuous) estimate_.reliability = 0;
@@ -569,7 +609,10 @@ Vec2 GridLocation::nearest_core(const Vec2& p) const {
       const Vec2 c = cell_center(i, j) + carry_, h{def_.cell_m / 2, def_.cell_m / 2};
       const Vec2 q{std::clamp(p.x(), c.x() - h.x(), c.x() + h.x()), std::clamp(p.y(), c.y() - h.y(), c.y() + h.y())};
       const double e = (q - p).squaredNorm();
-      if (e < d2) d2 = e, best = q;
+      if (e < d2) {
+        d2 = e;
+        best = q;
+      }
     }
   return best;
 }

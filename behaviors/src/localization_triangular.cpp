@@ -27,7 +27,9 @@ double TriangularLocation::intersect(Tri& h, const Tri& lz) {
   if (right.c > left.c) x = (left.c * right.l + right.c * left.r) / std::max(1e-12, left.r + right.l);
   x = std::clamp(x, lo, hi);
   const double height = std::min(h.mu(x), lz.mu(x));
-  h.c = x, h.l = std::max(1e-3, x - lo), h.r = std::max(1e-3, hi - x);
+  h.c = x;
+  h.l = std::max(1e-3, x - lo);
+  h.r = std::max(1e-3, hi - x);
   return height;
 }
 
@@ -35,25 +37,37 @@ TriangularLocation::TriangularLocation(const ApproximateMap& map, const Belief& 
   const double small = 0.05, small_th = deg_to_rad(2.0);
   double ex = small, ey = small, et = small_th;
   Pose2 p = belief.pose;
-  if (belief.kind == Belief::Kind::uncertain)
-    ex = std::max(small, belief.sigma_x_m), ey = std::max(small, belief.sigma_y_m), et = std::max(small_th, belief.sigma_theta_rad);
+  if (belief.kind == Belief::Kind::uncertain) {
+    ex = std::max(small, belief.sigma_x_m);
+    ey = std::max(small, belief.sigma_y_m);
+    et = std::max(small_th, belief.sigma_theta_rad);
+  }
   if (belief.kind == Belief::Kind::ignorance) {
     p = {map.size.x() / 2, map.size.y() / 2, 0.0};
-    ex = map.size.x(), ey = map.size.y(), et = kPi;
+    ex = map.size.x();
+    ey = map.size.y();
+    et = kPi;
   }
-  x_ = {p.x_m, ex, ex}, y_ = {p.y_m, ey, ey}, th_ = {p.theta_rad, et, et};
+  x_ = {p.x_m, ex, ex};
+  y_ = {p.y_m, ey, ey};
+  th_ = {p.theta_rad, et, et};
 }
 
 void TriangularLocation::predict(const OdometryIncrement& inc) {
   const double d = std::hypot(inc.dx_m, inc.dy_m);
   const Vec2 w = rotate({inc.dx_m, inc.dy_m}, th_.c + inc.dtheta_rad / 2);
-  x_.c += w.x(), y_.c += w.y();
+  x_.c += w.x();
+  y_.c += w.y();
   th_.c = wrap_angle(th_.c + inc.dtheta_rad);
   // Widening: a share of the distance, plus what the heading's uncertainty sweeps.
   const double grow = d * def_.growth + d * std::sin(std::min(kPi / 2, (th_.l + th_.r) / 4));
-  x_.l += grow, x_.r += grow, y_.l += grow, y_.r += grow;
+  x_.l += grow;
+  x_.r += grow;
+  y_.l += grow;
+  y_.r += grow;
   const double tgrow = def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d;
-  th_.l = std::min(kPi, th_.l + tgrow), th_.r = std::min(kPi, th_.r + tgrow);
+  th_.l = std::min(kPi, th_.l + tgrow);
+  th_.r = std::min(kPi, th_.r + tgrow);
 }
 
 void TriangularLocation::observe(const Percepts& percepts) {
@@ -85,7 +99,13 @@ void TriangularLocation::observe(const Percepts& percepts) {
         const double t0 = std::min(horizontal ? mw.a.x() : mw.a.y(), horizontal ? mw.b.x() : mw.b.y()) - 0.5;
         const double t1 = std::max(horizontal ? mw.a.x() : mw.a.y(), horizontal ? mw.b.x() : mw.b.y()) + 0.5;
         if (along < t0 - (horizontal ? x_.l : y_.l) || along > t1 + (horizontal ? x_.r : y_.r)) continue;
-        if (m > best) best = m, found = true, on_x = !horizontal, (on_x ? bx : by) = lv, bt = {theta, def_.theta_core_rad, def_.theta_core_rad};
+        if (m > best) {
+          best = m;
+          found = true;
+          on_x = !horizontal;
+          (on_x ? bx : by) = lv;
+          bt = {theta, def_.theta_core_rad, def_.theta_core_rad};
+        }
       }
     }
     if (!found) continue;  // the faithful variant keeps only the best match: no ambiguity
@@ -104,7 +124,10 @@ void TriangularLocation::observe(const Percepts& percepts) {
         if (std::abs(wrap_angle(theta - th_.c)) > (th_.l + th_.r) / 2 + def_.theta_core_rad) continue;
         const Vec2 r = d.at - rotate(p.center, theta);
         const double m = std::min(x_.mu(r.x()), y_.mu(r.y()));
-        if (m > best) best = m, br = r;
+        if (m > best) {
+          best = m;
+          br = r;
+        }
       }
     if (best <= 0.3) continue;
     const double c = map_.uncertainty_m + 0.25;
@@ -117,7 +140,9 @@ LocationEstimate TriangularLocation::estimate() const {
   LocationEstimate e;
   e.pose = {x_.c, y_.c, th_.c};
   // The 0.8-cut of a triangle is a fifth of its support.
-  e.half_x_m = 0.2 * (x_.l + x_.r) / 2, e.half_y_m = 0.2 * (y_.l + y_.r) / 2, e.half_theta_rad = 0.2 * (th_.l + th_.r) / 2;
+  e.half_x_m = 0.2 * (x_.l + x_.r) / 2;
+  e.half_y_m = 0.2 * (y_.l + y_.r) / 2;
+  e.half_theta_rad = 0.2 * (th_.l + th_.r) / 2;
   e.reliability = reliability_;
   e.vacuous = th_.l >= kPi && x_.l >= map_.size.x();
   return e;

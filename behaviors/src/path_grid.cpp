@@ -95,7 +95,10 @@ int PathGrid::nearest_free(int k, const std::vector<char>& blocked) const {
       const int i = i0 + di, j = j0 + dj;
       if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || blocked[static_cast<std::size_t>(j * nx_ + i)]) continue;
       const double d = di * di + dj * dj;
-      if (d < bd) bd = d, best = j * nx_ + i;
+      if (d < bd) {
+        bd = d;
+        best = j * nx_ + i;
+      }
     }
   return best;
 }

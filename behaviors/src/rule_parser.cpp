@@ -48,7 +48,10 @@ std::vector<Token> lex(const std::string& text, const std::string& file) {
   std::size_t i = 0;
   auto advance = [&](std::size_t n) {
     for (std::size_t k = 0; k < n; ++k, ++i) {
-      if (text[i] == '\n') ++line, col = 1;
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      }
       else ++col;
     }
   };

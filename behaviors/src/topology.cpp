@@ -36,7 +36,10 @@ std::optional<Vec2> direct_opening(const PriorMap& map, const Rect& a, const Rec
   for (int i = 0; i <= n; ++i) {
     const Vec2 p = from + (to - from) * (static_cast<double>(i) / n);
     run = walled(map, p) ? 0 : run + 1;
-    if (run > best) best = run, best_end = i;
+    if (run > best) {
+      best = run;
+      best_end = i;
+    }
   }
   if (best * len / n < 0.6) return std::nullopt;
   const double mid = (best_end - best / 2.0) / n;

@@ -96,9 +96,14 @@ Level disturbed(const Level& level, std::uint64_t seed) {
   for (auto& z : L.zones) {
     if (d.zones_m <= 0) break;
     Rect r = z.rect;
-    r.x0 += rng.uniform(-d.zones_m, d.zones_m), r.x1 += rng.uniform(-d.zones_m, d.zones_m);
-    r.y0 += rng.uniform(-d.zones_m, d.zones_m), r.y1 += rng.uniform(-d.zones_m, d.zones_m);
-    r.x0 = std::max(0.0, r.x0), r.y0 = std::max(0.0, r.y0), r.x1 = std::min(L.size.x(), r.x1), r.y1 = std::min(L.size.y(), r.y1);
+    r.x0 += rng.uniform(-d.zones_m, d.zones_m);
+    r.x1 += rng.uniform(-d.zones_m, d.zones_m);
+    r.y0 += rng.uniform(-d.zones_m, d.zones_m);
+    r.y1 += rng.uniform(-d.zones_m, d.zones_m);
+    r.x0 = std::max(0.0, r.x0);
+    r.y0 = std::max(0.0, r.y0);
+    r.x1 = std::min(L.size.x(), r.x1);
+    r.y1 = std::min(L.size.y(), r.y1);
     if (r.x1 - r.x0 >= 0.2 && r.y1 - r.y0 >= 0.2) z.rect = r;  // never turned inside out
   }
   return L;

@@ -133,10 +133,13 @@ struct Metrics {
         }
         position_error.push_back({static_cast<float>(start), static_cast<float>(t), static_cast<float>(e), 0.0f, 0});
       }
-      position_error.back().e_sum += static_cast<float>(e), ++position_error.back().n;
-      position_error_last = e, position_error_max = std::max(position_error_max, e);
+      position_error.back().e_sum += static_cast<float>(e);
+      ++position_error.back().n;
+      position_error_last = e;
+      position_error_max = std::max(position_error_max, e);
       heading_error_last = std::abs(rad_to_deg(wrap_angle(est.theta_rad - truth.theta_rad)));
-      heading_error_sum += heading_error_last, ++heading_error_n;
+      heading_error_sum += heading_error_last;
+      ++heading_error_n;
       close_run = e < 0.5 ? close_run + 1 : 0;
       if (!converged_s && close_run >= 10) converged_s = std::round((t - 0.9) * 10) / 10;
     }
@@ -169,7 +172,10 @@ struct Metrics {
       turn_jerk_sq_sum += tj * tj;
       ++jerk_n;
     }
-    prev_speed = speed, prev_turn = turn, prev_accel = accel, prev_turn_accel = turn_accel;
+    prev_speed = speed;
+    prev_turn = turn;
+    prev_accel = accel;
+    prev_turn_accel = turn_accel;
     peak_speed = std::max(peak_speed, std::abs(speed));
     if (samples > 0) turned_rad += std::abs(wrap_angle(truth.theta_rad - prev_theta));
     prev_theta = truth.theta_rad;
@@ -238,7 +244,10 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
     double sum = 0;
     std::uint64_t n = 0;
     for (const auto& b : metrics.position_error)
-      if (b.start >= r.sim_time_s / 2 - 1e-6) sum += b.e_sum, n += b.n;
+      if (b.start >= r.sim_time_s / 2 - 1e-6) {
+        sum += b.e_sum;
+        n += b.n;
+      }
     if (n > 0) mean_error = sum / n;
   }
   if (pass.max_position_error_m) r.checks.push_back(check_max("max_position_error_m", final_error, *pass.max_position_error_m));

@@ -181,7 +181,10 @@ Located explain(const json& doc, const valijson::ValidationResults::Error& e) {
     std::string best;
     std::size_t best_d = 1000;
     for (const auto& k : known)
-      if (auto dist = edit_distance(key, k); dist < best_d) best_d = dist, best = k;
+      if (auto dist = edit_distance(key, k); dist < best_d) {
+        best_d = dist;
+        best = k;
+      }
     out.message = "unknown key '" + key + "'";
     if (!best.empty() && best_d <= std::max<std::size_t>(2, key.size() / 3)) {
       out.message += "; did you mean '" + best + "'?";

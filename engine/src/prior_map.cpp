@@ -64,7 +64,8 @@ behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
     m.position_known = !d.map.position_unknown;
     if (d.wall_index >= 0) {
       const auto seg = wall_segments(level.walls[d.wall_index])[d.segment_index];
-      m.wall_a = e.apply(seg.first), m.wall_b = e.apply(seg.second);
+      m.wall_a = e.apply(seg.first);
+      m.wall_b = e.apply(seg.second);
       // All the map has is the wall: put the door at its segment's middle.
       if (!m.position_known) m.at = e.apply((seg.first + seg.second) / 2);
     } else {

@@ -88,7 +88,8 @@ void cast_cone(const b2World& physics, const Vec2& origin, const double* angles,
     dirs[k] = {std::cos(angles[k]), std::sin(angles[k])};
     const Vec2 end = origin + range_m * dirs[k];
     ends[k] = {static_cast<float>(end.x()), static_cast<float>(end.y())};
-    box.lowerBound = b2Min(box.lowerBound, ends[k]), box.upperBound = b2Max(box.upperBound, ends[k]);
+    box.lowerBound = b2Min(box.lowerBound, ends[k]);
+    box.upperBound = b2Max(box.upperBound, ends[k]);
   }
   near.found.clear();
   physics.QueryAABB(&near, box);
@@ -98,7 +99,11 @@ void cast_cone(const b2World& physics, const Vec2& origin, const double* angles,
     b2Vec2 normal{0, 0};
     for (b2Fixture* f : near.found)
       for (int child = 0; child < f->GetShape()->GetChildCount(); ++child)
-        if (b2RayCastOutput o; f->RayCast(&o, input, child)) hit = true, input.maxFraction = o.fraction, normal = o.normal;
+        if (b2RayCastOutput o; f->RayCast(&o, input, child)) {
+          hit = true;
+          input.maxFraction = o.fraction;
+          normal = o.normal;
+        }
     out[k] = hit ? echo_of(dirs[k], range_m, specular_rad, input.maxFraction, normal) : RayEcho{};
   }
 }

@@ -15,7 +15,10 @@ void Trace::observe(const World& w) {
   r.truth = w.robot_pose();
   r.estimate = view.estimate;
   r.location = view.location;
-  if (const auto* d = w.drives.find(w.robot())) r.speed_mps = d->command.speed_mps, r.turn_rps = d->command.turn_rps;
+  if (const auto* d = w.drives.find(w.robot())) {
+    r.speed_mps = d->command.speed_mps;
+    r.turn_rps = d->command.turn_rps;
+  }
   for (std::size_t i = behaviors_.size(); i < view.activations.size(); ++i) behaviors_.push_back(view.activations[i].name);
   for (const auto& a : view.activations) r.activation.push_back(a.degree);
   rows_.push_back(std::move(r));

@@ -20,11 +20,19 @@ void blend(unsigned char* p, Rgb8 c, double a) {
 }  // namespace
 
 void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb8 color, double alpha) {
-  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(img.width, x1), y1 = std::min(img.height, y1);
+  x0 = std::max(0, x0);
+  y0 = std::max(0, y0);
+  x1 = std::min(img.width, x1);
+  y1 = std::min(img.height, y1);
   for (int y = y0; y < y1; ++y) {
     unsigned char* p = img.pixel(x0, y);
     if (alpha >= 1.0) {
-      for (int x = x0; x < x1; ++x, p += 4) p[0] = color[0], p[1] = color[1], p[2] = color[2], p[3] = 255;
+      for (int x = x0; x < x1; ++x, p += 4) {
+        p[0] = color[0];
+        p[1] = color[1];
+        p[2] = color[2];
+        p[3] = 255;
+      }
     } else {
       for (int x = x0; x < x1; ++x, p += 4) blend(p, color, alpha);
     }
@@ -55,7 +63,8 @@ void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8
       if ((p.y() <= yc && q.y() >= yc) || (q.y() <= yc && p.y() >= yc)) {
         const double x = p.y() == q.y() ? std::min(p.x(), q.x()) : p.x() + (yc - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
         const double x_other = p.y() == q.y() ? std::max(p.x(), q.x()) : x;
-        lo = std::min(lo, x), hi = std::max(hi, x_other);
+        lo = std::min(lo, x);
+        hi = std::max(hi, x_other);
       }
     }
     const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5))), x1 = std::min(img.width - 1, static_cast<int>(std::floor(hi - 0.5)));
@@ -84,7 +93,10 @@ struct Font::Impl {
     FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(size));
     if (!FT_Load_Char(face, ch, FT_LOAD_RENDER)) {
       const FT_GlyphSlot s = face->glyph;
-      g.left = s->bitmap_left, g.top = s->bitmap_top, g.width = static_cast<int>(s->bitmap.width), g.rows = static_cast<int>(s->bitmap.rows);
+      g.left = s->bitmap_left;
+      g.top = s->bitmap_top;
+      g.width = static_cast<int>(s->bitmap.width);
+      g.rows = static_cast<int>(s->bitmap.rows);
       g.advance = static_cast<int>(s->advance.x >> 6);
       for (int r = 0; r < g.rows; ++r)
         for (int c = 0; c < g.width; ++c) g.coverage.push_back(s->bitmap.buffer[r * s->bitmap.pitch + c]);

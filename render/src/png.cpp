@@ -71,7 +71,9 @@ std::string encode_png(const Image& image, PngCompression compression) {
     const std::uint8_t* p = image.pixel(0, static_cast<int>(y));
     // RGBA to RGB four bytes at a time: each store's fourth byte is overwritten by the next.
     for (std::size_t x = 0; x + 1 < w; ++x, p += 4, o += 3) std::memcpy(o, p, 4);
-    o[0] = p[0], o[1] = p[1], o[2] = p[2];
+    o[0] = p[0];
+    o[1] = p[1];
+    o[2] = p[2];
   }
   std::size_t zn = 0;
   if (compression == PngCompression::fast) {
@@ -92,7 +94,11 @@ std::string encode_png(const Image& image, PngCompression compression) {
   std::string out("\x89PNG\r\n\x1a\n", 8);
   std::uint8_t ihdr[13];
   for (int i = 0; i < 4; ++i) ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
-  ihdr[8] = 8, ihdr[9] = 2, ihdr[10] = 0, ihdr[11] = 0, ihdr[12] = 0;  // 8-bit RGB, deflate, adaptive filtering, no interlace
+  ihdr[8] = 8;  // 8-bit RGB, deflate, adaptive filtering, no interlace
+  ihdr[9] = 2;
+  ihdr[10] = 0;
+  ihdr[11] = 0;
+  ihdr[12] = 0;
   out.reserve(8 + 25 + zn + 12 + 12);
   put_chunk(out, "IHDR", ihdr, sizeof ihdr);
   put_chunk(out, "IDAT", z.data(), zn);

@@ -112,7 +112,9 @@ Recorder::Hud Recorder::hud_of(const engine::World& world) const {
   }
   if (const auto* cup = world.cups.find(world.robot())) {
     h.cup = true;
-    h.coffee_c = cup->temperature_c, h.filled = cup->filled, h.spilled_ml = cup->spilled_ml;
+    h.coffee_c = cup->temperature_c;
+    h.filled = cup->filled;
+    h.spilled_ml = cup->spilled_ml;
     h.slosh = std::min(1.0, cup->wave_m / cup->def.freeboard_m);
   }
   return h;
@@ -172,7 +174,9 @@ void Recorder::observe(const engine::World& world) {
   const double t = world.time_s();
   if (!have_background_) {
     Overlay none;
-    none.sonar = false, none.mind = false, none.robot = false;  // the summary draws its own path
+    none.sonar = false;  // the summary draws its own path
+    none.mind = false;
+    none.robot = false;
     background_ = scene_.draw(world, none);
     have_background_ = true;
   }

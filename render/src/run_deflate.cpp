@@ -109,7 +109,8 @@ std::size_t zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, s
   // zlib header and trailer, and the writer's four-byte stores.
   const std::size_t bound = 2 + n + n / 8 + 16;
   if (out.size() < bound) out.resize(bound);
-  out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window, no dictionary, "fastest" (RFC 1950)
+  out[0] = 0x78;  // deflate, 32 KiB window, no dictionary, "fastest" (RFC 1950)
+  out[1] = 0x01;
   BitWriter w(out.data() + 2);
   w.put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
   const bool left_ok = pixel_bytes >= 1 && pixel_bytes <= 32768, up_ok = line >= 1 && line <= 32768;

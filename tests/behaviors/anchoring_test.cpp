@@ -77,7 +77,11 @@ TEST_CASE("anchoring: one wall alone holds the centerline across, without anchor
   // map's corridor (y 2.5 to 4.5) has it at 2.5. The far wall is hidden.
   const auto wall = [](double y, double from, double to) {
     WallPercept w;
-    w.a = {from, y}, w.b = {to, y}, w.angle_rad = 0.0, w.rho_m = y, w.support = 20;
+    w.a = {from, y};
+    w.b = {to, y};
+    w.angle_rad = 0.0;
+    w.rho_m = y;
+    w.support = 20;
     return w;
   };
   Descriptors d(corridor_map());
@@ -109,7 +113,10 @@ TEST_CASE("sensing memory: a fixed point stays fixed as the robot moves", "[memo
   SensingMemory m(50);
   Perception p;
   SonarReading r;
-  r.angle_rad = 0, r.mount_x_m = 0.25, r.range_m = 1.75, r.max_range_m = 5;  // a point 2 m ahead
+  r.angle_rad = 0;  // a point 2 m ahead
+  r.mount_x_m = 0.25;
+  r.range_m = 1.75;
+  r.max_range_m = 5;
   p.sonar.push_back(r);
   m.update(p);
   Perception move;
@@ -125,7 +132,8 @@ TEST_CASE("sensing memory: keeps only the last N echoes", "[memory]") {
   Perception p;
   for (int i = 0; i < 8; ++i) {
     SonarReading r;
-    r.range_m = 1.0 + i, r.max_range_m = 10;
+    r.range_m = 1.0 + i;
+    r.max_range_m = 10;
     p.sonar.push_back(r);
   }
   m.update(p);
@@ -136,7 +144,8 @@ TEST_CASE("sensing memory: keeps only the last N echoes", "[memory]") {
 TEST_CASE("occupancy grid: echoes mark cells occupied, the beam before them free", "[memory]") {
   OccupancyGrid g;
   std::vector<SonarReading> ring(1);
-  ring[0].range_m = 2.0, ring[0].max_range_m = 5;
+  ring[0].range_m = 2.0;
+  ring[0].max_range_m = 5;
   for (int i = 0; i < 5; ++i) g.update({0, 0, 0}, ring);
   CHECK(g.at({2.05, 0.0}) > 0.5);
   CHECK(g.at({1.0, 0.0}) == 0.0);
@@ -147,9 +156,12 @@ namespace {
 // A wall along x, `left` m to the robot's left, with an echo every 5 cm over 4 m.
 WallPercept wall_on_left(double left) {
   WallPercept w;
-  w.angle_rad = 0, w.rho_m = left, w.support = 40;
+  w.angle_rad = 0;
+  w.rho_m = left;
+  w.support = 40;
   for (double a = -2; a <= 2; a += 0.05) w.along.push_back(a);
-  w.a = {-2, left}, w.b = {2, left};
+  w.a = {-2, left};
+  w.b = {2, left};
   return w;
 }
 }  // namespace
@@ -218,7 +230,9 @@ TEST_CASE("anchoring: a spot inside a corridor moves across with it, not along, 
 namespace {
 SonarReading cone_beam(double angle_rad, double range_m) {
   SonarReading r;
-  r.angle_rad = angle_rad, r.range_m = range_m, r.max_range_m = 5;
+  r.angle_rad = angle_rad;
+  r.range_m = range_m;
+  r.max_range_m = 5;
   return r;
 }
 }  // namespace

@@ -181,7 +181,8 @@ struct CorridorDrive {
     pose = compose(pose, {0.03, 0.0, turn});
     for (const double deg : {65.0, 75.0, 90.0, 105.0, 115.0, -65.0, -75.0, -90.0, -105.0, -115.0}) {
       SonarReading r;
-      r.mount_x_m = 0.2 * std::cos(deg_to_rad(deg)), r.mount_y_m = 0.2 * std::sin(deg_to_rad(deg));
+      r.mount_x_m = 0.2 * std::cos(deg_to_rad(deg));
+      r.mount_y_m = 0.2 * std::sin(deg_to_rad(deg));
       r.angle_rad = deg_to_rad(deg);
       const Vec2 mount = pose.position() + rotate({r.mount_x_m, r.mount_y_m}, pose.theta_rad);
       double d = 5.0;  // the nearest surface in the 25 deg cone, as the engine's six rays find it

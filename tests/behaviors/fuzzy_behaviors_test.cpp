@@ -35,7 +35,9 @@ SensingMemory memory_with(const std::vector<Vec2>& pts) {
   Perception p;
   for (const Vec2& q : pts) {
     SonarReading r;
-    r.angle_rad = std::atan2(q.y(), q.x()), r.range_m = q.norm(), r.max_range_m = 5;
+    r.angle_rad = std::atan2(q.y(), q.x());
+    r.range_m = q.norm();
+    r.max_range_m = 5;
     p.sonar.push_back(r);
   }
   m.update(p);
@@ -98,7 +100,9 @@ TEST_CASE("REACH: a spot the sonars find against something is reached from besid
   std::vector<SonarReading> face;
   for (double x = -1.0; x <= 1.0; x += 0.05) {
     SonarReading r;
-    r.angle_rad = std::atan2(-x, 2.2), r.range_m = std::hypot(2.2, x), r.max_range_m = 5;
+    r.angle_rad = std::atan2(-x, 2.2);
+    r.range_m = std::hypot(2.2, x);
+    r.max_range_m = 5;
     face.push_back(r);
   }
   for (int k = 0; k < 4; ++k) grid.update(below, face);
@@ -139,7 +143,9 @@ std::vector<SonarReading> front_of(std::initializer_list<double> ys) {
   std::vector<SonarReading> out;
   for (double y : ys) {
     SonarReading r;
-    r.angle_rad = std::atan2(y, 1.5), r.range_m = std::hypot(1.5, y), r.max_range_m = 5;
+    r.angle_rad = std::atan2(y, 1.5);
+    r.range_m = std::hypot(1.5, y);
+    r.max_range_m = 5;
     out.push_back(r);
   }
   return out;
@@ -196,7 +202,8 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   CHECK(recommend(f, in).turn_dps > 10);
   // A lone stray echo on the centerline is not a smoker: the lane stays.
   const OccupancyGrid stray = grid_seeing(on_line, {smoker[1]});
-  in.grid = &stray, in.pose = on_line;
+  in.grid = &stray;
+  in.pose = on_line;
   CHECK(std::abs(recommend(f, in).turn_dps) < 2);
 }
 
@@ -332,7 +339,9 @@ OccupancyGrid seen_wall(const Pose2& at, double wall_x, double lo, double hi) {
   for (double y = -1.4; y < 1.4; y += 0.05) {
     if (y > lo && y < hi) continue;
     SonarReading r;
-    r.angle_rad = std::atan2(y - at.y_m, d), r.range_m = std::hypot(d, y - at.y_m), r.max_range_m = 5;
+    r.angle_rad = std::atan2(y - at.y_m, d);
+    r.range_m = std::hypot(d, y - at.y_m);
+    r.max_range_m = 5;
     wall.push_back(r);
   }
   for (int k = 0; k < 4; ++k) grid.update(at, wall);

@@ -21,12 +21,17 @@ engine::EpisodeResult run(const std::string& level, std::uint64_t seed, engine::
 }
 MapDoor door(const std::string& id, Vec2 at, double wall_angle_rad, DoorState state, std::vector<std::string> connects) {
   MapDoor d;
-  d.id = id, d.at = at, d.wall_angle_rad = wall_angle_rad, d.state = state, d.connects = std::move(connects);
+  d.id = id;
+  d.at = at;
+  d.wall_angle_rad = wall_angle_rad;
+  d.state = state;
+  d.connects = std::move(connects);
   return d;
 }
 // A start known to a centimetre, but not `exact` (which would re-centre a spot it is on).
 void start_at(MindSetup& s, const Pose2& pose) {
-  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
+  s.belief.kind = Belief::Kind::uncertain;
+  s.belief.sigma_x_m = s.belief.sigma_y_m = 0.01;
   s.belief.pose = pose;
 }
 const engine::Check& check(const engine::EpisodeResult& r, const std::string& name) {
@@ -57,7 +62,8 @@ TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands,
   s.map.places.push_back({"Desk", PlaceKind::spot, {1, 1, 2, 2}, 0});
   s.map.places.push_back({"Bar", PlaceKind::spot, {5, 5, 6, 6}, 0});
   s.task.kind = TaskSpec::Kind::fetch;
-  s.task.pickup = "Bar", s.task.deliver = "Desk";
+  s.task.pickup = "Bar";
+  s.task.deliver = "Desk";
   s.localization.map_uncertainty_m = 0.3;
   s.belief.pose = {2.2, 1.3, 0};  // off the map's Desk, by less than the map may be off
   const Vec2 desk = FuzzyMind(s).descriptors()->place("Desk")->rect.center();
@@ -67,7 +73,8 @@ TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands,
   s.belief.pose = {2.5, 1.3, 0};  // further off than that: not on it
   CHECK(FuzzyMind(s).descriptors()->place("Desk")->rect.center().x() == Approx(1.5));
   s.belief.pose = {1.2, 1.3, 0};
-  s.belief.kind = Belief::Kind::uncertain, s.belief.sigma_x_m = s.belief.sigma_y_m = 0.5;
+  s.belief.kind = Belief::Kind::uncertain;
+  s.belief.sigma_x_m = s.belief.sigma_y_m = 0.5;
   CHECK(FuzzyMind(s).descriptors()->place("Desk")->rect.center().x() == Approx(1.5));
 }
 
@@ -78,7 +85,9 @@ TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and no
   s.map.places.push_back({"Bar", PlaceKind::spot, {4, 4, 5, 5}, 0});
   s.map.places.push_back({"Desk", PlaceKind::spot, {1, 1, 2, 2}, 0});
   s.task.kind = TaskSpec::Kind::fetch;
-  s.task.pickup = "Bar", s.task.deliver = "Desk", s.task.handoff_s = 5;
+  s.task.pickup = "Bar";
+  s.task.deliver = "Desk";
+  s.task.handoff_s = 5;
   start_at(s, {4.4, 4.5, 0});  // on the Bar, short of its centre coming from the west
   auto wait = [&](FuzzyMind& m, std::optional<bool> full, double seconds) {
     for (int k = 0; k < static_cast<int>(seconds * 10); ++k) {

@@ -18,9 +18,12 @@ ApproximateMap corridor(double d1_x = 6, double d2_x = 14) {
   m.walls.push_back({{0, 0}, {20, 0}, 0.15});
   m.walls.push_back({{0, 2.4}, {20, 2.4}, 0.15});
   MapDoor a;
-  a.id = "D1", a.at = {d1_x, 2.4}, a.wall_angle_rad = 0;
+  a.id = "D1";
+  a.at = {d1_x, 2.4};
+  a.wall_angle_rad = 0;
   MapDoor b = a;
-  b.id = "D2", b.at = {d2_x, 2.4};
+  b.id = "D2";
+  b.at = {d2_x, 2.4};
   m.doors = {a, b};
   return ApproximateMap::from(m, 0.05);
 }
@@ -36,7 +39,10 @@ ApproximateMap walls_only(double top_end, double uncertainty_m) {
 Belief at(double x, double y, double th, double ex = 0, double ey = 0, double eth = 0) {
   Belief b;
   b.kind = ex > 0 || ey > 0 ? Belief::Kind::uncertain : Belief::Kind::exact;
-  b.pose = {x, y, th}, b.sigma_x_m = ex, b.sigma_y_m = ey, b.sigma_theta_rad = eth;
+  b.pose = {x, y, th};
+  b.sigma_x_m = ex;
+  b.sigma_y_m = ey;
+  b.sigma_theta_rad = eth;
   return b;
 }
 Belief ignorance() {
@@ -47,7 +53,11 @@ Belief ignorance() {
 // The right-hand wall as the robot (heading +x) sees it at distance d: a line along x.
 WallPercept wall_right(double d, double len = 3) {
   WallPercept w;
-  w.angle_rad = 0, w.rho_m = -d, w.a = {-len / 2, -d}, w.b = {len / 2, -d}, w.support = 30;
+  w.angle_rad = 0;
+  w.rho_m = -d;
+  w.a = {-len / 2, -d};
+  w.b = {len / 2, -d};
+  w.support = 30;
   return w;
 }
 // A door on the left, at `ahead` metres along.
@@ -154,7 +164,8 @@ TEST_CASE("localization: a door matching two doors is ambiguous, a second percep
   // the corridor's end at x = 20.
   Percepts r;
   WallPercept w = wall_right(1.2);
-  w.a = {-2, -1.2}, w.b = {8, -1.2};
+  w.a = {-2, -1.2};
+  w.b = {8, -1.2};
   r.walls.push_back(w);
   g.observe(r);
   CHECK(g.modes() == 1);
@@ -192,7 +203,11 @@ TEST_CASE("localization: one wall the map lacks, seen for seconds, is not H wron
   // cart's side seen from a doorway).
   auto across = [](double ahead) {
     WallPercept w;
-    w.angle_rad = std::numbers::pi / 2, w.rho_m = -ahead, w.a = {ahead, -0.8}, w.b = {ahead, 0.8}, w.support = 30;  // 1.6 m: used
+    w.angle_rad = std::numbers::pi / 2;  // 1.6 m: used
+    w.rho_m = -ahead;
+    w.a = {ahead, -0.8};
+    w.b = {ahead, 0.8};
+    w.support = 30;
     return w;
   };
   // (Once back at ignorance, the next cycle fits the walls anew: watch every cycle.)
@@ -220,7 +235,11 @@ TEST_CASE("localization: a row of things before a wall does not pull H onto the 
   // than the wall's face (at 1.125 m). As the wall, it would put the robot at y = 1.925,
   // where H and the wall's band overlap only up to about 0.56: too little to be the wall.
   WallPercept row;
-  row.angle_rad = 0, row.rho_m = 0.4, row.a = {-1.2, 0.4}, row.b = {1.2, 0.4}, row.support = 30;
+  row.angle_rad = 0;
+  row.rho_m = 0.4;
+  row.a = {-1.2, 0.4};
+  row.b = {1.2, 0.4};
+  row.support = 30;
   Percepts p;
   p.walls.push_back(row);
   for (int k = 0; k < 10; ++k) g.observe(p);
@@ -244,7 +263,11 @@ TEST_CASE("localization: a row of things seen with the far wall across is not bo
   // along the corridor; as the top wall (face at 2.325) they put the robot at 1.825.
   const ApproximateMap map = walls_only(20, 0.3);
   WallPercept row;
-  row.angle_rad = 0, row.rho_m = 0.5, row.a = {-1.2, 0.5}, row.b = {1.2, 0.5}, row.support = 30;
+  row.angle_rad = 0;
+  row.rho_m = 0.5;
+  row.a = {-1.2, 0.5};
+  row.b = {1.2, 0.5};
+  row.support = 30;
   // Seen alone, the row is fused (H's edge and the band's overlap): H is drawn across.
   {
     GridLocation g(map, at(6, 1.0, 0, 1.0, 0.5, deg_to_rad(5)), def);
@@ -277,7 +300,11 @@ TEST_CASE("localization: a line 20 deg off the wall seen with it is not a wall o
   const ApproximateMap map = walls_only(20, 0.3);
   WallPercept slant;
   const double a = std::atan2(0.63, 1.75);
-  slant.angle_rad = a, slant.rho_m = 1.1 * std::cos(a), slant.a = {0.0, 1.1}, slant.b = {1.75, 1.73}, slant.support = 40;
+  slant.angle_rad = a;
+  slant.rho_m = 1.1 * std::cos(a);
+  slant.a = {0.0, 1.1};
+  slant.b = {1.75, 1.73};
+  slant.support = 40;
   const auto pulled = [](const GridLocation& g) {
     return std::abs(g.estimate().pose.y_m - 1.0) > 0.15 || std::abs(rad_to_deg(g.estimate().pose.theta_rad)) > 3.0;
   };
@@ -352,7 +379,11 @@ TEST_CASE("localization: while tracking, a wall seen may run past the map's wall
   // believes (coffee_run: the library's shelf, at the side door, half a metre).
   const ApproximateMap map = walls_only(4, 0.05);
   WallPercept shelf;
-  shelf.angle_rad = 0, shelf.rho_m = 1.125, shelf.a = {-2.0, 1.125}, shelf.b = {1.9, 1.125}, shelf.support = 60;
+  shelf.angle_rad = 0;
+  shelf.rho_m = 1.125;
+  shelf.a = {-2.0, 1.125};
+  shelf.b = {1.9, 1.125};
+  shelf.support = 60;
   Percepts p;
   p.walls.push_back(shelf);
   auto after = [&](double cone_deg) {

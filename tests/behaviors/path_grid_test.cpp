@@ -41,7 +41,10 @@ const behaviors::MapObstacle* desk_of(const behaviors::PriorMap& map) {
 double length(const Vec2& from, const std::vector<Vec2>& way) {
   double l = 0;
   Vec2 at = from;
-  for (const auto& p : way) l += (p - at).norm(), at = p;
+  for (const auto& p : way) {
+    l += (p - at).norm();
+    at = p;
+  }
   return l;
 }
 }  // namespace

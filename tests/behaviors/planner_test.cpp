@@ -11,7 +11,11 @@ using namespace edi::behaviors;
 namespace {
 MapDoor door(const std::string& id, Vec2 at, std::vector<std::string> connects, bool placed = true) {
   MapDoor d;
-  d.id = id, d.at = at, d.wall_a = d.wall_b = at, d.position_known = placed, d.connects = std::move(connects);
+  d.id = id;
+  d.at = at;
+  d.wall_a = d.wall_b = at;
+  d.position_known = placed;
+  d.connects = std::move(connects);
   return d;
 }
 // Fig. 9: from Corr-2, along it to the junction with Corr-1, along Corr-1 to Door-5, into

@@ -142,7 +142,8 @@ Result run_edi(int n, int steps) {
     if (s % kControlEvery) continue;
     for (std::size_t k = 0; k < robots.size(); ++k) {
       const b2Vec2 p = w.bodies.get(robots[k]).body->GetPosition();
-      driven[k] += std::hypot(p.x - last[k].x, p.y - last[k].y), last[k] = p;
+      driven[k] += std::hypot(p.x - last[k].x, p.y - last[k].y);
+      last[k] = p;
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -189,7 +190,8 @@ Result run_enki(int n, int steps) {
       const Twist t = braitenberg(prox);
       e.leftSpeed = (t.v_mps - t.w_rps * kWheelBase_m / 2) * 100;
       e.rightSpeed = (t.v_mps + t.w_rps * kWheelBase_m / 2) * 100;
-      driven[k] += std::hypot(e.pos.x - last[k].x, e.pos.y - last[k].y) / 100, last[k] = e.pos;
+      driven[k] += std::hypot(e.pos.x - last[k].x, e.pos.y - last[k].y) / 100;
+      last[k] = e.pos;
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -110,7 +110,9 @@ edi::behaviors::PriorMap office_40x25() {
   for (int k = 1; k < 8; ++k) m.walls.push_back({{5.0 * k, 0}, {5.0 * k, 25}, 0.15});
   for (int k = 0; k < 8; ++k) {
     MapDoor d;
-    d.id = "D" + std::to_string(k), d.at = {5.0 * k + 2.5, 7.4}, d.wall_angle_rad = 0;
+    d.id = "D" + std::to_string(k);
+    d.at = {5.0 * k + 2.5, 7.4};
+    d.wall_angle_rad = 0;
     m.doors.push_back(d);
   }
   return m;
@@ -121,9 +123,14 @@ edi::behaviors::Percepts corridor_percepts(double x) {
   using namespace edi::behaviors;
   Percepts p;
   WallPercept right;
-  right.angle_rad = 0, right.rho_m = -1.2, right.a = {-2, -1.2}, right.b = {2, -1.2};
+  right.angle_rad = 0;
+  right.rho_m = -1.2;
+  right.a = {-2, -1.2};
+  right.b = {2, -1.2};
   WallPercept left = right;
-  left.rho_m = 1.2, left.a = {-2, 1.2}, left.b = {2, 1.2};
+  left.rho_m = 1.2;
+  left.a = {-2, 1.2};
+  left.b = {2, 1.2};
   p.walls = {right, left};
   if (std::abs(12.5 - x) < 2) p.doors.push_back({{12.5 - x, 1.2}, 0.0, 0.9});
   return p;
@@ -138,7 +145,10 @@ static void BM_GridLocalizationUpdate(benchmark::State& state) {
   def.cell_m = 0.1;
   Belief b;
   b.kind = Belief::Kind::uncertain;
-  b.pose = {11, 6.2, 0}, b.sigma_x_m = 1.0, b.sigma_y_m = 0.3, b.sigma_theta_rad = 0.1;
+  b.pose = {11, 6.2, 0};
+  b.sigma_x_m = 1.0;
+  b.sigma_y_m = 0.3;
+  b.sigma_theta_rad = 0.1;
   GridLocation g(ApproximateMap::from(office_40x25(), 0.1), b, def);
   double x = 11, v = 0.03;
   for (auto _ : state) {

@@ -25,7 +25,8 @@ struct Scene {
   render::Image draw(bool sonar = true, bool mind = true) {
     render::Overlay o;
     o.trail = &trail;
-    o.sonar = sonar, o.mind = mind;
+    o.sonar = sonar;
+    o.mind = mind;
     return scene.draw(world, o);
   }
 };

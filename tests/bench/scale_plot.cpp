@@ -36,8 +36,12 @@ void panel(render::Image& img, render::Font& font, int x0, int y0, int w, int h,
   render::fill_rect(img, x0, y0, x0 + w, y0 + h, {255, 255, 255});
   const double lx0 = std::log10(pts.front().x) - 0.1, lx1 = std::log10(pts.back().x) + 0.1;
   double ly0 = 1e9, ly1 = -1e9;
-  for (const auto& p : pts) ly0 = std::min(ly0, std::log10(p.us_per_step)), ly1 = std::max(ly1, std::log10(p.us_per_step));
-  ly0 = std::floor(ly0), ly1 = std::ceil(ly1 + 1e-9);
+  for (const auto& p : pts) {
+    ly0 = std::min(ly0, std::log10(p.us_per_step));
+    ly1 = std::max(ly1, std::log10(p.us_per_step));
+  }
+  ly0 = std::floor(ly0);
+  ly1 = std::ceil(ly1 + 1e-9);
   const int px0 = x0 + 60, px1 = x0 + w - 20, py0 = y0 + h - 50, py1 = y0 + 40;
   auto X = [&](double v) { return px0 + (px1 - px0) * (std::log10(v) - lx0) / (lx1 - lx0); };
   auto Y = [&](double v) { return py0 - (py0 - py1) * (std::log10(v) - ly0) / (ly1 - ly0); };

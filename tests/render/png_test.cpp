@@ -13,7 +13,10 @@ TEST_CASE("png: an image survives encoding and decoding", "[png]") {
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       auto* p = img.pixel(x, y);
-      p[0] = static_cast<std::uint8_t>(x * 7), p[1] = static_cast<std::uint8_t>(y * 11), p[2] = 128, p[3] = 255;
+      p[0] = static_cast<std::uint8_t>(x * 7);
+      p[1] = static_cast<std::uint8_t>(y * 11);
+      p[2] = 128;
+      p[3] = 255;
     }
   const std::string bytes = encode_png(img);
   CHECK(bytes.substr(1, 3) == "PNG");
@@ -65,7 +68,10 @@ TEST_CASE("png: both compressions decode (by libpng) to the image, whatever it h
   for (int y = 0; y < stripes.height; ++y)
     for (int x = 0; x < stripes.width; ++x) {
       auto* p = stripes.pixel(x, y);
-      p[0] = static_cast<std::uint8_t>(x * 37), p[1] = static_cast<std::uint8_t>(x * 11), p[2] = static_cast<std::uint8_t>(x), p[3] = 255;
+      p[0] = static_cast<std::uint8_t>(x * 37);
+      p[1] = static_cast<std::uint8_t>(x * 11);
+      p[2] = static_cast<std::uint8_t>(x);
+      p[3] = 255;
     }
   images.push_back(stripes);
   Image flat(520, 400);  // a floor with a few shapes, as a frame is
@@ -73,7 +79,10 @@ TEST_CASE("png: both compressions decode (by libpng) to the image, whatever it h
     for (int x = 0; x < flat.width; ++x) {
       auto* p = flat.pixel(x, y);
       const bool wall = x < 12 || (y > 100 && y < 110), box = x > 200 && x < 260 && y > 250 && y < 300;
-      p[0] = wall ? 40 : box ? 140 : 238, p[1] = wall ? 44 : box ? 100 : 236, p[2] = wall ? 52 : box ? 70 : 228, p[3] = 255;
+      p[0] = wall ? 40 : box ? 140 : 238;
+      p[1] = wall ? 44 : box ? 100 : 236;
+      p[2] = wall ? 52 : box ? 70 : 228;
+      p[3] = 255;
     }
   images.push_back(flat);
   for (const auto& img : images)

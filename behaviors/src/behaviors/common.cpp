@@ -27,7 +27,10 @@ std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, do
   for (const Span& g : free_gaps(std::move(blocked), lo, hi)) {
     if (g.hi - g.lo < 0.05) continue;
     const double cost = (keep >= g.lo && keep <= g.hi ? -1.0 : 0.0) + std::max({0.0, g.lo - near, near - g.hi}) - 0.5 * std::min(g.hi - g.lo, 1.0);
-    if (cost < best_cost) best_cost = cost, best = g;
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = g;
+    }
   }
   return best;
 }

@@ -34,9 +34,14 @@ void occupied_cells(const OccupancyGrid& grid, const Vec2& around, double reach_
   const int ci = cell_of(around.x(), o.x()), cj = cell_of(around.y(), o.y());
   int i0 = std::max(0, ci - reach), i1 = std::min(g.cells - 1, ci + reach), j0 = std::max(0, cj - reach), j1 = std::min(g.cells - 1, cj + reach);
   Vec2 lo = *region.begin(), hi = lo;
-  for (const Vec2& c : region) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
-  i0 = std::max(i0, cell_of(lo.x(), o.x()) - 1), i1 = std::min(i1, cell_of(hi.x(), o.x()) + 1);
-  j0 = std::max(j0, cell_of(lo.y(), o.y()) - 1), j1 = std::min(j1, cell_of(hi.y(), o.y()) + 1);
+  for (const Vec2& c : region) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  i0 = std::max(i0, cell_of(lo.x(), o.x()) - 1);
+  i1 = std::min(i1, cell_of(hi.x(), o.x()) + 1);
+  j0 = std::max(j0, cell_of(lo.y(), o.y()) - 1);
+  j1 = std::min(j1, cell_of(hi.y(), o.y()) + 1);
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       if (at(i, j) < 0.5f) continue;

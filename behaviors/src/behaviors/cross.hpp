@@ -29,7 +29,10 @@ public:
   /// the doorway, it goes on the way it was going".
   void set_context(double c) override {
     idle_cycles_ = c < 0.02 ? idle_cycles_ + 1 : 0;
-    if (idle_cycles_ >= kForgetCycles) side_ = 0, opening_.reset();
+    if (idle_cycles_ >= kForgetCycles) {
+      side_ = 0;
+      opening_.reset();
+    }
   }
   static constexpr int kForgetCycles = 30;
 };

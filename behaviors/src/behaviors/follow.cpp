@@ -95,7 +95,10 @@ void Follow::update(const BehaviorInputs& in) {
   const CorridorDescriptor* c = in.descriptors->corridor(corridor_);
   double axis = c ? c->axis_rad : in.pose.theta_rad;
   Vec2 dir{std::cos(axis), std::sin(axis)};
-  if (dir.dot(toward_ - in.pose.position()) < 0) axis += std::numbers::pi, dir = -dir;
+  if (dir.dot(toward_ - in.pose.position()) < 0) {
+    axis += std::numbers::pi;
+    dir = -dir;
+  }
   const Vec2 n{-dir.y(), dir.x()};
   // The lane: the centerline, or beside it where something stands on it.
   set("lane_offset_m", c ? free_lane(in, *c, dir, n) + n.dot(c->point - in.pose.position()) : 0.0);

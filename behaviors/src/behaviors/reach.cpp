@@ -55,7 +55,8 @@ void Reach::update(const BehaviorInputs& in) {
           way_.push_back(d->center - 0.8 * n);
         }
       if (way_.size() <= 1) way_ = plan(here, way_.empty() ? p : way_.back());
-      planned_for_ = p, since_plan_ = 0;
+      planned_for_ = p;
+      since_plan_ = 0;
       // A place is reached where the way ends: beside the spot when the spot itself is
       // not free (believed against real furniture, with the estimate off), rather than
       // circled for ever with KEEP-OFF turning the robot away. Pinned by "REACH: a spot the
@@ -65,7 +66,9 @@ void Reach::update(const BehaviorInputs& in) {
     while (way_.size() > 1 && (way_.front() - here).norm() < 0.35) way_.erase(way_.begin());
     if (!way_.empty()) aim = way_.front();
   } else {
-    way_.clear(), planned_for_ = {1e9, 1e9}, goal_.reset();
+    way_.clear();
+    planned_for_ = {1e9, 1e9};
+    goal_.reset();
   }
   // A target behind: turn round the free way, not through the desk beside the robot.
   // Which way is chosen once, when the target first falls behind, and kept until it is

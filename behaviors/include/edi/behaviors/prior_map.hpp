@@ -76,11 +76,15 @@ struct PriorMap {
     for (const auto& id : d.connects)
       if (const auto* p = map.place(id)) {
         double a = 1e9, b = -1e9;
-        for (const Vec2& c : {Vec2(p->rect.x0, p->rect.y0), Vec2(p->rect.x1, p->rect.y0), Vec2(p->rect.x0, p->rect.y1), Vec2(p->rect.x1, p->rect.y1)})
-          a = std::min(a, dir.dot(c - d.at)), b = std::max(b, dir.dot(c - d.at));
-        lo = std::max(lo, a), hi = std::min(hi, b);
+        for (const Vec2& c : {Vec2(p->rect.x0, p->rect.y0), Vec2(p->rect.x1, p->rect.y0), Vec2(p->rect.x0, p->rect.y1), Vec2(p->rect.x1, p->rect.y1)}) {
+          a = std::min(a, dir.dot(c - d.at));
+          b = std::max(b, dir.dot(c - d.at));
+        }
+        lo = std::max(lo, a);
+        hi = std::min(hi, b);
       }
-    lo += d.width_m / 2, hi -= d.width_m / 2;
+    lo += d.width_m / 2;
+    hi -= d.width_m / 2;
     if (hi < lo) lo = hi = (lo + hi) / 2;
   }
   return {d.at + lo * dir, d.at + hi * dir};
