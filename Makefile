@@ -55,7 +55,7 @@ golden: build
 FORMAT_PACKAGES := clang-format
 format:
 	$(call install_missing,$(FORMAT_PACKAGES))
-	git ls-files '*.cpp' '*.hpp' '*.cpp.in' | xargs clang-format -i
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
 
 # The main job: record the coffee-fetch episode. A failed level (exit 1) still leaves its
 # recording in out/; only bad input (exit 2) or a crash fails the demo.

@@ -14,10 +14,10 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
-#include <cstdlib>
-#include <cstdio>
-#include <filesystem>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -36,8 +36,8 @@ std::string fmt(double x, int decimals = 3) {
 }
 
 void print_summary(std::ostream& out, const engine::EpisodeResult& r) {
-  out << r.level << " seed " << r.seed << ": " << (r.passed ? "PASSED" : "FAILED") << " after "
-      << fmt(r.sim_time_s, 1) << " s simulated (" << fmt(r.wall_time_s, 2) << " s wall)\n";
+  out << r.level << " seed " << r.seed << ": " << (r.passed ? "PASSED" : "FAILED") << " after " << fmt(r.sim_time_s, 1)
+      << " s simulated (" << fmt(r.wall_time_s, 2) << " s wall)\n";
   for (const auto& c : r.checks) {
     char line[160];
     std::snprintf(line, sizeof line, "  [%s] %-26s %12s   limit %s\n", c.passed ? " ok " : "FAIL", c.name.c_str(),
@@ -68,7 +68,8 @@ public:
     if (pct == last_) return;
     last_ = pct;
     if (tty_) {
-      std::fprintf(stderr, "\r[%-40s] %3d%%  t = %.0f s", std::string(static_cast<std::size_t>(pct * 40 / 100), '#').c_str(), pct, t);
+      std::fprintf(stderr, "\r[%-40s] %3d%%  t = %.0f s",
+                   std::string(static_cast<std::size_t>(pct * 40 / 100), '#').c_str(), pct, t);
     } else if (pct % 10 == 0) {
       std::fprintf(stderr, "recording: %d%% (t = %.0f s)\n", pct, t);
     }
@@ -168,7 +169,9 @@ int run_command(const RunArgs& args) {
   if (r.interrupted) {
     // Everything written is whole (each file went through a temporary name): say what.
     std::cerr << "edi: interrupted at t = " << std::fixed << std::setprecision(1) << r.sim_time_s << " s"
-              << (recorder ? "; " + args.record_dir + " holds the frames so far, summary.png and episode.json (\"interrupted\": true)" : std::string())
+              << (recorder ? "; " + args.record_dir +
+                                 " holds the frames so far, summary.png and episode.json (\"interrupted\": true)"
+                           : std::string())
               << "\n";
     return 128 + static_cast<int>(g_interrupted);
   }
@@ -195,7 +198,8 @@ int render_command(const RenderArgs& args) {
   render::SceneRenderer scene(render::fit_view(level.size, 800, 0));
   const auto parent = std::filesystem::path(args.output).parent_path();
   if (!parent.empty()) engine::ensure_directory(parent.string());
-  render::write_png(args.output, scene.draw_level(world, engine::build_prior_map(level, level.seed)), render::PngCompression::small);
+  render::write_png(args.output, scene.draw_level(world, engine::build_prior_map(level, level.seed)),
+                    render::PngCompression::small);
   return 0;
 }
 
@@ -228,11 +232,13 @@ int batch_command(const BatchArgs& args) {
   } else {
     first = last = parse_u64(args.seeds, "--seeds");
   }
-  if (last - first >= 1000000) throw InputError("edi", "--seeds", "found '" + args.seeds + "', expected at most a million seeds");
+  if (last - first >= 1000000)
+    throw InputError("edi", "--seeds", "found '" + args.seeds + "', expected at most a million seeds");
   std::uint64_t shard_i = 1, shard_n = 1;
   if (!args.shard.empty()) {
     const auto slash = args.shard.find('/');
-    if (slash == std::string::npos) throw InputError("edi", "--shard", "found '" + args.shard + "', expected I/N such as 1/4");
+    if (slash == std::string::npos)
+      throw InputError("edi", "--shard", "found '" + args.shard + "', expected I/N such as 1/4");
     shard_i = parse_u64(args.shard.substr(0, slash), "--shard");
     shard_n = parse_u64(args.shard.substr(slash + 1), "--shard");
     if (shard_n == 0 || shard_i == 0 || shard_i > shard_n)
@@ -287,8 +293,10 @@ int batch_command(const BatchArgs& args) {
 
   std::string lines;
   for (const auto& r : results) lines += engine::to_json(r).dump() + "\n";
-  if (args.out.empty()) std::cout << lines;
-  else engine::write_file_atomic(args.out, lines);
+  if (args.out.empty())
+    std::cout << lines;
+  else
+    engine::write_file_atomic(args.out, lines);
 
   // The table: pass rate per level and the failing seeds.
   std::ostream& table = args.out.empty() ? std::cerr : std::cout;
@@ -297,8 +305,10 @@ int batch_command(const BatchArgs& args) {
   for (const auto& r : results) {
     if (!by_level.count(r.level)) order.push_back(r.level);
     auto& e = by_level[r.level];
-    if (r.passed) ++e.first;
-    else e.second.push_back(r.seed);
+    if (r.passed)
+      ++e.first;
+    else
+      e.second.push_back(r.seed);
   }
   char head[160];
   std::snprintf(head, sizeof head, "%-24s %7s %9s  %s\n", "level", "passed", "rate", "failing seeds");

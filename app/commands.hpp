@@ -42,10 +42,10 @@ int check_command(const CheckArgs& args);
 
 struct BatchArgs {
   std::vector<std::string> levels;
-  std::string seeds;   ///< "A..B" or "N"
+  std::string seeds;  ///< "A..B" or "N"
   int jobs = 1;
-  std::string shard;   ///< "I/N", 1-based
-  std::string out;     ///< JSON lines file; empty: stdout
+  std::string shard;  ///< "I/N", 1-based
+  std::string out;    ///< JSON lines file; empty: stdout
   bool as_drawn = false;
 };
 int batch_command(const BatchArgs& args);

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("level", run.level, "Level file (edi-level/1 JSON)")->required();
   auto* seed_opt = run_cmd->add_option("--seed", seed, "Seed for every random stream (default: the level's)");
   run_cmd->add_option("--record", run.record_dir, "Write episode.json (and frames) into this directory");
-  run_cmd->add_option("--trace", run.trace_file, "Write a CSV row per control cycle: pose, estimate, command, behavior activations");
+  run_cmd->add_option("--trace", run.trace_file,
+                      "Write a CSV row per control cycle: pose, estimate, command, behavior activations");
   run_cmd->add_option("--fps", run.fps, "Frames per simulated second when recording")->check(CLI::Range(0.1, 60.0));
   run_cmd->add_flag("--quiet", run.quiet, "Print nothing but errors");
   run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("level", plan.level, "Level file")->required();
 
   RenderArgs still;
-  auto* render_cmd = app.add_subcommand("render", "A still of the level: the true world, the prior map dashed where it differs");
+  auto* render_cmd =
+      app.add_subcommand("render", "A still of the level: the true world, the prior map dashed where it differs");
   render_cmd->add_option("level", still.level, "Level file")->required();
   render_cmd->add_option("-o,--output", still.output, "PNG file to write")->required();
 
@@ -59,7 +61,8 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     const std::string cmd = argv[1];
     if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render" && cmd != "plan") {
-      std::cerr << "edi: unknown command '" << cmd << "'; expected run, check, batch, render or plan (see edi --help)\n";
+      std::cerr << "edi: unknown command '" << cmd
+                << "'; expected run, check, batch, render or plan (see edi --help)\n";
       return 2;
     }
   }

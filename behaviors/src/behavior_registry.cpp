@@ -15,21 +15,38 @@ namespace edi::behaviors {
 const std::vector<BehaviorType>& behavior_types() {
   using A = const BehaviorArgs&;
   static const std::vector<BehaviorType> types = {
-      {"KEEP-OFF", BehaviorArg::none, [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<KeepOff>(a.rules_dir, a.space); }},
-      {"STILL", BehaviorArg::none, [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Still>(a.rules_dir, a.space); }},
+      {"KEEP-OFF", BehaviorArg::none,
+       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<KeepOff>(a.rules_dir, a.space); }},
+      {"STILL", BehaviorArg::none,
+       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Still>(a.rules_dir, a.space); }},
       {"FOLLOW", BehaviorArg::corridor,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Follow>(a.rules_dir, a.space, a.id, a.task_goal()); }},
-      {"CROSS", BehaviorArg::door, [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Cross>(a.rules_dir, a.space, a.id); }},
-      {"SENSE", BehaviorArg::corridor, [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Sense>(a.rules_dir, a.space, a.id); }},
-      {"FIND", BehaviorArg::door, [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Find>(a.rules_dir, a.space, a.id); }},
+       [](A a) -> std::unique_ptr<FuzzyBehavior> {
+         return std::make_unique<Follow>(a.rules_dir, a.space, a.id, a.task_goal());
+       }},
+      {"CROSS", BehaviorArg::door,
+       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Cross>(a.rules_dir, a.space, a.id); }},
+      {"SENSE", BehaviorArg::corridor,
+       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Sense>(a.rules_dir, a.space, a.id); }},
+      {"FIND", BehaviorArg::door,
+       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Find>(a.rules_dir, a.space, a.id); }},
       {"FACE", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Face>(a.rules_dir, a.space, a.id, a.target); }},
+       [](A a) -> std::unique_ptr<FuzzyBehavior> {
+         return std::make_unique<Face>(a.rules_dir, a.space, a.id, a.target);
+       }},
       {"REACH", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target); }},
+       [](A a) -> std::unique_ptr<FuzzyBehavior> {
+         return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target);
+       }},
       {"GOTO", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target); }, true},
+       [](A a) -> std::unique_ptr<FuzzyBehavior> {
+         return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target);
+       },
+       true},
       {"GO-TO", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target); }, true},
+       [](A a) -> std::unique_ptr<FuzzyBehavior> {
+         return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target);
+       },
+       true},
   };
   return types;
 }
@@ -54,7 +71,8 @@ std::string behavior_names_expected() {
     names.push_back(std::move(n));
   }
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? ", or " : ", ") + names[i];
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? ", or " : ", ") + names[i];
   return out;
 }
 

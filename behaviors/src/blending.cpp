@@ -10,13 +10,15 @@ Blend::Blend(std::string name, RuleSet context, std::vector<BlendNode*> children
   for (std::size_t r = 0; r < context_.rules().size(); ++r) {
     const auto& rule = context_.rules()[r];
     if (rule.behavior.empty())
-      throw RuleError(context_.file(), rule.line, 1, "found a control rule in a context rule set; expected IF ... THEN BEHAVIOR");
+      throw RuleError(context_.file(), rule.line, 1,
+                      "found a control rule in a context rule set; expected IF ... THEN BEHAVIOR");
     std::size_t k = 0;
     while (k < children_.size() && children_[k]->name() != rule.behavior) ++k;
     if (k == children_.size()) {
       std::string known;
       for (auto* c : children_) known += (known.empty() ? "" : ", ") + c->name();
-      throw RuleError(context_.file(), rule.line, 1, "found unknown behavior '" + rule.behavior + "'; expected one of " + known);
+      throw RuleError(context_.file(), rule.line, 1,
+                      "found unknown behavior '" + rule.behavior + "'; expected one of " + known);
     }
     rules_of_child_[k].push_back(r);
   }

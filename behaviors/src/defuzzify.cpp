@@ -51,7 +51,8 @@ ModeRange highest_mode(const std::vector<double>& des, int from, int to) {
     std::vector<int> minima;
     bool descending = false;
     for (int k = start + 1; k <= end; ++k) {
-      if (y(k) < y(k - 1)) descending = true;
+      if (y(k) < y(k - 1))
+        descending = true;
       else if (y(k) > y(k - 1) && descending) {
         minima.push_back(k - 1);
         descending = false;

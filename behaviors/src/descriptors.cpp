@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <tuple>
 #include <utility>
-#include <numbers>
 
 namespace edi::behaviors {
 namespace {
@@ -36,7 +36,19 @@ Descriptors::Descriptors(const PriorMap& map, AnchoringDef def) : def_(def) {
     }
   }
   for (const auto& d : map.doors) {
-    DoorDescriptor dd{d.id, d.at, d.wall_angle_rad, d.width_m, d.position_known, d.state, d.wall_angle_rad, d.at, d.at, Vec2{0, 0}, false, {}, {}};
+    DoorDescriptor dd{d.id,
+                      d.at,
+                      d.wall_angle_rad,
+                      d.width_m,
+                      d.position_known,
+                      d.state,
+                      d.wall_angle_rad,
+                      d.at,
+                      d.at,
+                      Vec2{0, 0},
+                      false,
+                      {},
+                      {}};
     std::tie(dd.span_a, dd.span_b) = door_stretch(map, d);
     dd.onto_wall = door_on_wall(map, d) - d.at;
     doors_.push_back(dd);
@@ -65,16 +77,20 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       const Vec2 n_robot{-std::sin(pc.axis_rad), std::cos(pc.axis_rad)};
       const Vec2 point = pose.position() + rotate(pc.offset_m * n_robot, pose.theta_rad);
       const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};
-      bool agrees = line_angle_diff(axis, c.axis_rad) < def_.corridor_angle_rad && std::abs((point - c.point).dot(n)) < def_.corridor_offset_m;
+      bool agrees = line_angle_diff(axis, c.axis_rad) < def_.corridor_angle_rad &&
+                    std::abs((point - c.point).dot(n)) < def_.corridor_offset_m;
       if (known) {
         const Vec2 mn{-std::sin(c.map_axis_rad), std::cos(c.map_axis_rad)};
-        agrees = line_angle_diff(axis, c.map_axis_rad) < std::min(def_.corridor_angle_rad, known->half_theta_rad + deg_to_rad(2)) &&
-                 std::abs((point - c.map_point).dot(mn)) < std::min(def_.corridor_offset_m, known->half_position_m + 0.3);
+        agrees =
+            line_angle_diff(axis, c.map_axis_rad) <
+                std::min(def_.corridor_angle_rad, known->half_theta_rad + deg_to_rad(2)) &&
+            std::abs((point - c.map_point).dot(mn)) < std::min(def_.corridor_offset_m, known->half_position_m + 0.3);
       }
       // As wide as the map has it, give or take its errors: not as wide as the last match
       // (a person standing in the corridor makes a narrower one with the far wall, and
       // match by match the descriptor had narrowed to 1.4 m of a 2.4 m corridor).
-      if (agrees && std::abs(pc.width_m - c.map_width_m) < def_.corridor_width_m && c.area.distance(pose.position()) < 1.0) {
+      if (agrees && std::abs(pc.width_m - c.map_width_m) < def_.corridor_width_m &&
+          c.area.distance(pose.position()) < 1.0) {
         // Keep the descriptor's point near the robot so the area test stays meaningful.
         c.point = point;
         c.axis_rad = axis;
@@ -98,7 +114,8 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       if (!def_.enabled) break;
       const Vec2 center = pose.position() + rotate(pd.center, pose.theta_rad);
       const double angle = pose.theta_rad + pd.wall_angle_rad;
-      if (line_angle_diff(angle, d.map_wall_angle_rad) > def_.door_angle_rad) continue;  // the map's wall, not a drifted one
+      if (line_angle_diff(angle, d.map_wall_angle_rad) > def_.door_angle_rad)
+        continue;  // the map's wall, not a drifted one
       const double dist = (center - d.center).norm();
       if (dist > def_.door_distance_m && (d.position_known || d.found)) continue;  // once found, a door stays put
       if (!d.position_known) {
@@ -108,7 +125,8 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
         const double len = s.norm();
         const Vec2 u = len > 1e-9 ? Vec2(s / len) : Vec2(std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad));
         const double t = u.dot(center - d.span_a);
-        if (t < -0.3 || t > len + 0.3 || std::abs(Vec2(-u.y(), u.x()).dot(center - d.span_a)) > def_.door_distance_m) continue;
+        if (t < -0.3 || t > len + 0.3 || std::abs(Vec2(-u.y(), u.x()).dot(center - d.span_a)) > def_.door_distance_m)
+          continue;
       }
       d.center = center;
       d.found = true;
@@ -121,8 +139,10 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       break;
     }
     if (!hit) d.anchor.unmatched(def_.door_grace_cycles, def_.door_decay);
-    if (def_.enabled && d.position_known && seen_closed(d, percepts, pose)) d.closed.matched();
-    else d.closed.unmatched(def_);
+    if (def_.enabled && d.position_known && seen_closed(d, percepts, pose))
+      d.closed.matched();
+    else
+      d.closed.unmatched(def_);
   }
 }
 
@@ -143,7 +163,8 @@ void Descriptors::carry_spots(const CorridorDescriptor& c, const Pose2& pose) {
   }
 }
 
-void Descriptors::hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known) {
+void Descriptors::hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, const Pose2& pose,
+                               const std::optional<PoseKnown>& known) {
   if (c.area.distance(pose.position()) > 0.3) return;  // in the corridor (give or take the map's error), not beside it
   const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};
   // Half the width last seen, not the map's: walls are fitted a little inside their surfaces
@@ -164,7 +185,9 @@ void Descriptors::hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, 
     // "anchoring: one wall alone holds the centerline across, without anchoring the
     // corridor".
     if (std::abs(shift) > def_.one_wall_offset_m) continue;
-    if (known && std::abs(n.dot(mid - c.map_point) - expected) > std::min(def_.corridor_offset_m, known->half_position_m + 0.3)) continue;
+    if (known &&
+        std::abs(n.dot(mid - c.map_point) - expected) > std::min(def_.corridor_offset_m, known->half_position_m + 0.3))
+      continue;
     if (!best || std::abs(shift) < std::abs(*best)) best = shift;
   }
   if (!best) return;

@@ -72,9 +72,10 @@ struct Vote {
   int count = 0, theta = 0, rho = 0;
 };
 class Round {
- public:
+public:
   // `echoes`: the voting echoes, in the order of the points fitted.
-  Round(const WallVote& vote, std::vector<const WallVote::Echo*> echoes) : vote_(vote), echoes_(std::move(echoes)), out_(echoes_.size(), 0) {}
+  Round(const WallVote& vote, std::vector<const WallVote::Echo*> echoes)
+      : vote_(vote), echoes_(std::move(echoes)), out_(echoes_.size(), 0) {}
 
   Vote best(const std::vector<char>& used) {
     const std::size_t n = echoes_.size();
@@ -90,7 +91,8 @@ class Round {
     if (leaving > staying + kClearAsEchoes) {
       count_.assign(vote_.counts().size(), 0);
       for (std::size_t k = 0; k < n; ++k)
-        if (used[k]) out_[k] = 1;
+        if (used[k])
+          out_[k] = 1;
         else
           for (const std::int32_t c : echoes_[k]->cell) ++count_[static_cast<std::size_t>(c)];
     }
@@ -131,7 +133,7 @@ class Round {
 
   std::pair<double, double> line(const Vote& v) const { return vote_.line(v.theta, v.rho); }
 
- private:
+private:
   void take_out(std::size_t k) {
     out_[k] = 1;
     for (const std::int32_t c : echoes_[k]->cell) --count_[static_cast<std::size_t>(c)];
@@ -148,8 +150,8 @@ class Round {
 // spares on_wall for the echoes of other walls. The margin covers rounding.
 bool may_be_on(double off, double shift, double tol) { return std::abs(off) < tol + shift + 1e-9; }
 
-std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* origins, std::vector<char>& used, Round& round,
-                                     const FeatureDef& def) {
+std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* origins, std::vector<char>& used,
+                                     Round& round, const FeatureDef& def) {
   const Vote vote = round.best(used);
   if (vote.count < def.min_support / 2) return std::nullopt;
   // Refine: total least squares on the points near the voted line, twice; with the
@@ -188,7 +190,8 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
     for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
       const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin_m) : def.inlier_m;
       const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
-      const bool use_near = pass >= 2 && have_near && far_m * (nn - near_n).norm() + std::abs(rho - near_rho) + 1e-6 < kSlack_m;
+      const bool use_near =
+          pass >= 2 && have_near && far_m * (nn - near_n).norm() + std::abs(rho - near_rho) + 1e-6 < kSlack_m;
       const bool build = pass >= 2 && !use_near;
       if (build) {
         near.clear();
@@ -318,7 +321,8 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
 
 // Whether a beam crossed the line {p : p . n = rho} between `from` and `to` along `dir`, and
 // went on at least `through` beyond it, away from the robot (at the origin).
-bool seen_through(const std::deque<Segment>& beams, const Vec2& dir, const Vec2& n, double rho, double from, double to, double through) {
+bool seen_through(const std::deque<Segment>& beams, const Vec2& dir, const Vec2& n, double rho, double from, double to,
+                  double through) {
   const double side = rho >= 0 ? 1.0 : -1.0;  // the far side of the line from the robot
   for (const auto& b : beams) {
     const double sa = b.a.dot(n) - rho, sb = b.b.dot(n) - rho;
@@ -332,7 +336,8 @@ bool seen_through(const std::deque<Segment>& beams, const Vec2& dir, const Vec2&
 
 // The fit over `pts` (the echoes within range, oldest first: the vote's echoes that are in,
 // in order), given their transducers' places `from` (or none) and the beams (or none).
-Percepts fit(const std::vector<Vec2>& pts, const std::vector<Vec2>* from, const std::deque<Segment>* beams, const WallVote& vote) {
+Percepts fit(const std::vector<Vec2>& pts, const std::vector<Vec2>* from, const std::deque<Segment>* beams,
+             const WallVote& vote) {
   const FeatureDef& def = vote.def();
   Percepts out;
   std::vector<const WallVote::Echo*> voting;
@@ -422,14 +427,17 @@ Percepts extract_features(const SensingMemory& trail, WallVote& vote, std::optio
 }
 
 WallVote::WallVote(const FeatureDef& def)
-    : def_(def), extent_m_(def.max_range_m + kReanchor_m + kRhoBin_m), rho_bins_(static_cast<int>(2 * extent_m_ / kRhoBin_m) + 2),
+    : def_(def),
+      extent_m_(def.max_range_m + kReanchor_m + kRhoBin_m),
+      rho_bins_(static_cast<int>(2 * extent_m_ / kRhoBin_m) + 2),
       count_(static_cast<std::size_t>(kThetaBins) * static_cast<std::size_t>(rho_bins_) + 1, 0) {}
 
 std::pair<double, double> WallVote::line(int theta, int rho) const {
   const double normal = theta * std::numbers::pi / kThetaBins, at_rho = (rho + 0.5) * kRhoBin_m - extent_m_;
   // In the anchor's frame n . p = rho; a robot-frame point q is at R q + t there, so
   // (R^T n) . q = rho - n . t.
-  double robot_normal = wrap_angle(normal - robot_.theta_rad), robot_rho = at_rho - (std::cos(normal) * robot_.x_m + std::sin(normal) * robot_.y_m);
+  double robot_normal = wrap_angle(normal - robot_.theta_rad),
+         robot_rho = at_rho - (std::cos(normal) * robot_.x_m + std::sin(normal) * robot_.y_m);
   if (robot_normal < 0) {
     robot_normal += std::numbers::pi;
     robot_rho = -robot_rho;
@@ -442,7 +450,8 @@ void WallVote::place(Echo& e) const {
   const Vec2 p = rotate(e.at - anchor_.position(), -anchor_.theta_rad);
   for (int t = 0; t < kThetaBins; ++t) {
     const double x = (p.x() * table.cs[t] + p.y() * table.sn[t] + extent_m_) * kRhoBinsPer_m;
-    e.cell[static_cast<std::size_t>(t)] = x >= 0 && x < rho_bins_ ? t * rho_bins_ + static_cast<int>(x) : kThetaBins * rho_bins_;
+    e.cell[static_cast<std::size_t>(t)] =
+        x >= 0 && x < rho_bins_ ? t * rho_bins_ + static_cast<int>(x) : kThetaBins * rho_bins_;
   }
 }
 

@@ -54,8 +54,14 @@ double Formula::eval(const double* predicates, Logic logic) const {
       case Op::Kind::predicate: stack[top++] = predicates[op.predicate]; break;
       case Op::Kind::constant: stack[top++] = op.value; break;
       case Op::Kind::not_: stack[top - 1] = fuzzy_not(stack[top - 1]); break;
-      case Op::Kind::and_: --top; stack[top - 1] = fuzzy_and(logic, stack[top - 1], stack[top]); break;
-      case Op::Kind::or_: --top; stack[top - 1] = fuzzy_or(logic, stack[top - 1], stack[top]); break;
+      case Op::Kind::and_:
+        --top;
+        stack[top - 1] = fuzzy_and(logic, stack[top - 1], stack[top]);
+        break;
+      case Op::Kind::or_:
+        --top;
+        stack[top - 1] = fuzzy_or(logic, stack[top - 1], stack[top]);
+        break;
     }
   }
   return stack[0];
@@ -88,7 +94,8 @@ std::string Formula::to_string(const std::vector<std::string>& names) const {
         st.pop_back();
         Item a = st.back();
         const char* word = op.kind == Op::Kind::and_ ? " AND " : " OR ";
-        st.back() = {(a.compound ? "(" + a.text + ")" : a.text) + word + (b.compound ? "(" + b.text + ")" : b.text), true};
+        st.back() = {(a.compound ? "(" + a.text + ")" : a.text) + word + (b.compound ? "(" + b.text + ")" : b.text),
+                     true};
         break;
       }
     }

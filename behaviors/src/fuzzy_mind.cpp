@@ -40,13 +40,21 @@ AnchoringDef anchoring_for(AnchoringDef def, const MindSetup& setup) {
 }  // namespace
 
 FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
-    : setup_(setup), def_(std::move(def)), space_(ControlSpace::from_file(def_.rules_dir + "/terms.rules", def_.resolution)), odometry_(setup.belief.pose), paths_(setup.map, setup.body.radius_m, 0.1, kFurnitureMargin * setup.localization.map_uncertainty_m),
+    : setup_(setup),
+      def_(std::move(def)),
+      space_(ControlSpace::from_file(def_.rules_dir + "/terms.rules", def_.resolution)),
+      odometry_(setup.belief.pose),
+      paths_(setup.map, setup.body.radius_m, 0.1, kFurnitureMargin * setup.localization.map_uncertainty_m),
       recent_(def_.recent_points),
       // Walls are fitted to the side beams only: an oblique beam's nearest echo comes from
       // the edge of its cone, not its axis (extract_features puts such echoes back, but
       // the more askew the beam, the less an echo says).
-      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)), grid_(OccupancyGrid::Def{.cone_rad = setup.body.sonar_cone_rad}), descriptors_(setup.map, anchoring_for(def_.anchoring, setup)),
-      wall_vote_(FeatureDef{.cone_rad = setup.body.sonar_cone_rad}), topo_(setup.map), des_(space_) {
+      trail_(def_.trail_points, deg_to_rad(65), deg_to_rad(115)),
+      grid_(OccupancyGrid::Def{.cone_rad = setup.body.sonar_cone_rad}),
+      descriptors_(setup.map, anchoring_for(def_.anchoring, setup)),
+      wall_vote_(FeatureDef{.cone_rad = setup.body.sonar_cone_rad}),
+      topo_(setup.map),
+      des_(space_) {
   // A robot that starts parked on a spot, knowing its pose, knows where that spot is
   // better than its map does: where it stands. The spot is the nearest one the start is
   // on, as far as the map may be off. Pinned by "mind: a spot the robot starts on, its pose
@@ -91,7 +99,9 @@ void FuzzyMind::install_plan(const std::string& text) {
     const PredicateType* t = predicate_type(head);
     return t && t->takes_id;
   };
-  auto known_id = [this](const std::string& id) { return descriptors_.place(id) || descriptors_.door(id) || descriptors_.corridor(id); };
+  auto known_id = [this](const std::string& id) {
+    return descriptors_.place(id) || descriptors_.door(id) || descriptors_.corridor(id);
+  };
   opt.external_predicate = [&](const std::string& n) {
     const auto [head, arg] = split_call(n);
     if (arg.empty()) {
@@ -106,16 +116,19 @@ void FuzzyMind::install_plan(const std::string& text) {
     return "found unknown place or door '" + arg + "' in '" + n + "'; expected an id from the level's map";
   };
   RuleSet context = parse_rules(text, plan_file, space_, opt);
-  if (context.rules().empty()) throw RuleError(plan_file, 1, 1, "found no rules; expected context rules, IF ... THEN BEHAVIOR");
+  if (context.rules().empty())
+    throw RuleError(plan_file, 1, 1, "found no rules; expected context rules, IF ... THEN BEHAVIOR");
   for (const auto& r : context.rules()) {
-    const bool have = std::any_of(behaviors_.begin(), behaviors_.end(), [&](const auto& b) { return b->name() == r.behavior; });
+    const bool have =
+        std::any_of(behaviors_.begin(), behaviors_.end(), [&](const auto& b) { return b->name() == r.behavior; });
     if (!have) behaviors_.push_back(make_behavior(r.behavior, r.line));
   }
   std::vector<BlendNode*> nodes;
   for (auto& b : behaviors_) nodes.push_back(b.get());
   plan_ = std::make_unique<Blend>("plan", std::move(context), nodes, space_);
   plan_text_ = text;
-  for (std::size_t i = view_.activations.size(); i < behaviors_.size(); ++i) view_.activations.push_back({behaviors_[i]->name(), 0.0});
+  for (std::size_t i = view_.activations.size(); i < behaviors_.size(); ++i)
+    view_.activations.push_back({behaviors_[i]->name(), 0.0});
 }
 
 const Plan* FuzzyMind::current_leg() const {
@@ -146,7 +159,8 @@ void FuzzyMind::replan(double t) {
   for (const auto& n : topo_.nodes())
     if (n.id == last_area_ && n.rect.distance(here) < 1.0) {
       const Rect in{n.rect.x0 + 0.3, n.rect.y0 + 0.3, n.rect.x1 - 0.3, n.rect.y1 - 0.3};
-      if (in.x0 < in.x1 && in.y0 < in.y1) here = {std::clamp(here.x(), in.x0, in.x1), std::clamp(here.y(), in.y0, in.y1)};
+      if (in.x0 < in.x1 && in.y0 < in.y1)
+        here = {std::clamp(here.x(), in.x0, in.x1), std::clamp(here.y(), in.y0, in.y1)};
     }
   const bool delivering = setup_.task.kind == TaskSpec::Kind::fetch && phase_ == Phase::delivering;
   search_.reset();
@@ -160,7 +174,8 @@ void FuzzyMind::replan(double t) {
   } catch (const NoPlan&) {
     // Every way is believed shut. Doors open and close: forget what was learned, except
     // the doors seen closed right now, and try once more.
-    for (const auto& d : setup_.map.doors) topo_.set_door_state(d.id, descriptors_.closed(d.id) > 0.5 ? DoorState::closed : d.state);
+    for (const auto& d : setup_.map.doors)
+      topo_.set_door_state(d.id, descriptors_.closed(d.id) > 0.5 ? DoorState::closed : d.state);
     try {
       task_plan_ = planner_->plan_task(setup_.map, topo_, here, setup_.task, delivering);
       text = task_plan_.text;
@@ -267,7 +282,8 @@ void FuzzyMind::monitor(double t) {
     // ... but only when stuck at it: a robot stuck elsewhere has learned nothing of doors.
     const auto at = door.empty() ? std::nullopt : descriptors_.door_center(door);
     if (!at || (*at - here).norm() > 2.0) door.clear();
-    note("no progress for " + std::to_string(static_cast<int>(kNoProgress_s)) + " s" + (door.empty() ? "" : " at " + door));
+    note("no progress for " + std::to_string(static_cast<int>(kNoProgress_s)) + " s" +
+         (door.empty() ? "" : " at " + door));
     if (!door.empty()) topo_.set_door_state(door, DoorState::closed);
     replan(t);
   }
@@ -294,10 +310,12 @@ std::unique_ptr<FuzzyBehavior> FuzzyMind::make_behavior(const std::string& name,
   if (!fits)
     throw RuleError(setup_.task.plan_file.empty() ? "(default plan)" : setup_.task.plan_file, line, 1,
                     "found behavior '" + name + "'; expected " + behavior_names_expected() + " with ids from the map");
-  BehaviorArgs args{def_.rules_dir, space_, arg, {0, 0}, [&] {
-                      const std::string& goal = setup_.task.kind == TaskSpec::Kind::fetch ? setup_.task.pickup : setup_.task.place;
-                      return goal.empty() ? Vec2(odometry_.pose().position() + rotate({100, 0}, odometry_.pose().theta_rad)) : place_point(goal, line);
-                    }};
+  BehaviorArgs args{
+      def_.rules_dir, space_, arg, {0, 0}, [&] {
+        const std::string& goal = setup_.task.kind == TaskSpec::Kind::fetch ? setup_.task.pickup : setup_.task.place;
+        return goal.empty() ? Vec2(odometry_.pose().position() + rotate({100, 0}, odometry_.pose().theta_rad))
+                            : place_point(goal, line);
+      }};
   if (type->arg == BehaviorArg::target) args.target = place_point(arg, line);
   return type->make(args);
 }
@@ -411,7 +429,8 @@ void FuzzyMind::update_task_phase(const Perception& p) {
       serve_base_ = descriptors_.place(pickup)->rect.center();
       // REACH stops short of the centre, on the side it came from: that way, further on.
       const Vec2 d = serve_base_ - odometry_.pose().position();
-      serve_dir_ = d.norm() > 0.03 ? Vec2(d.normalized()) : Vec2(std::cos(odometry_.pose().theta_rad), std::sin(odometry_.pose().theta_rad));
+      serve_dir_ = d.norm() > 0.03 ? Vec2(d.normalized())
+                                   : Vec2(std::cos(odometry_.pose().theta_rad), std::sin(odometry_.pose().theta_rad));
     }
     return;
   }
@@ -427,7 +446,8 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     const auto next = next_serve_point();
     if (!next) return;  // every spot about it tried: wait on here, the pour may yet come
     descriptors_.recenter_spot(pickup, *next);
-    note("not served at " + pickup + ": trying " + std::to_string(static_cast<int>(std::lround(100 * (*next - serve_base_).norm()))) +
+    note("not served at " + pickup + ": trying " +
+         std::to_string(static_cast<int>(std::lround(100 * (*next - serve_base_).norm()))) +
          " cm from where it was believed");
     phase_ = Phase::fetching;
     progress_best_m_ = 1e9;
@@ -470,7 +490,8 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   }
   // H is used once it is reliable and narrow; until then the mind goes on by dead reckoning
   // and anchoring (the paper's tolerance), rather than on a wrong pose.
-  const bool usable = !e.vacuous && e.reliability > 0.2 && e.half_x_m < 1.5 && e.half_y_m < 1.5 && e.half_theta_rad < deg_to_rad(30);
+  const bool usable =
+      !e.vacuous && e.reliability > 0.2 && e.half_x_m < 1.5 && e.half_y_m < 1.5 && e.half_theta_rad < deg_to_rad(30);
   known_.reset();
   if (!usable) return;
   if (settled_) known_ = Descriptors::PoseKnown{e.half_theta_rad, std::max(e.half_x_m, e.half_y_m)};
@@ -540,7 +561,8 @@ Command FuzzyMind::step(const Perception& p) {
     for (auto& b : behaviors_)
       if (const auto toward = b->toward()) b->set_toward(target_point(descriptors_, goal, *toward));
   }
-  const BehaviorInputs in{pose, &recent_, &descriptors_, setup_.body.radius_m, &paths_, &grid_, &sectors_, def_.plan_round_sensed};
+  const BehaviorInputs in{pose,    &recent_, &descriptors_, setup_.body.radius_m,
+                          &paths_, &grid_,   &sectors_,     def_.plan_round_sensed};
   for (auto& b : behaviors_) b->update(in);
   RuleSet& cxt = plan_->context();
   for (std::size_t i = 0; i < cxt.predicates().size(); ++i)
@@ -548,8 +570,10 @@ Command FuzzyMind::step(const Perception& p) {
 
   des_.clear();
   plan_->desirability(des_);
-  const auto turn = defuzzify(space_.var(ControlSpace::kTurn), des_, ControlSpace::kTurn, space_.var(ControlSpace::kTurn).defuzzifier);
-  const auto speed = defuzzify(space_.var(ControlSpace::kSpeed), des_, ControlSpace::kSpeed, space_.var(ControlSpace::kSpeed).defuzzifier);
+  const auto turn = defuzzify(space_.var(ControlSpace::kTurn), des_, ControlSpace::kTurn,
+                              space_.var(ControlSpace::kTurn).defuzzifier);
+  const auto speed = defuzzify(space_.var(ControlSpace::kSpeed), des_, ControlSpace::kSpeed,
+                               space_.var(ControlSpace::kSpeed).defuzzifier);
 
   const Command cmd = velocity_layer(speed.value_or(space_.var(ControlSpace::kSpeed).fallback),
                                      deg_to_rad(turn.value_or(space_.var(ControlSpace::kTurn).fallback)));
@@ -579,7 +603,8 @@ Command FuzzyMind::velocity_layer(double speed, double turn) {
   // the speed cap), nor than the body allows. Braking for the cap is immediate.
   double ahead = 0.8;
   for (const Vec2& q : recent_.points())
-    if (q.x() > 0 && std::abs(q.y()) < setup_.body.radius_m + 0.05) ahead = std::min(ahead, q.x() - setup_.body.radius_m);
+    if (q.x() > 0 && std::abs(q.y()) < setup_.body.radius_m + 0.05)
+      ahead = std::min(ahead, q.x() - setup_.body.radius_m);
   // Half the clearance beyond a 5 cm stand-off: it stops short of what is ahead.
   const double cap = std::max(0.0, ahead - 0.05) / 2;
   double target = std::clamp(speed, -0.2, setup_.body.max_speed_mps);
@@ -597,8 +622,8 @@ Command FuzzyMind::velocity_layer(double speed, double turn) {
     cmd.speed_mps = speed_ramp_.value = cap;
     speed_ramp_.rate = 0;
   }
-  cmd.turn_rps = turn_ramp_.step(std::clamp(turn, -setup_.body.max_turn_rps, setup_.body.max_turn_rps), def_.max_turn_accel_rps2,
-                                 def_.max_turn_jerk_rps3, dt);
+  cmd.turn_rps = turn_ramp_.step(std::clamp(turn, -setup_.body.max_turn_rps, setup_.body.max_turn_rps),
+                                 def_.max_turn_accel_rps2, def_.max_turn_jerk_rps3, dt);
   return cmd;
 }
 

@@ -24,8 +24,7 @@ double FuzzySet::operator()(double x) const {
       if (x <= a_) return 1.0;
       if (x >= b_) return 0.0;
       return (b_ - x) / (b_ - a_);
-    case Shape::singleton:
-      return x == a_ ? 1.0 : 0.0;
+    case Shape::singleton: return x == a_ ? 1.0 : 0.0;
   }
   return 0.0;
 }

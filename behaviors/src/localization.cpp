@@ -40,13 +40,16 @@ constexpr double kPairSpread = 1.0;
 constexpr double kPairAngle_rad = 0.14;  // 8 deg
 
 // How far off H's heading a wall seen may be matched to a wall of the map.
-double match_heading_tol(const LocationEstimate& e, const LocalizationDef& d) { return e.half_theta_rad + d.theta_core_rad + d.theta_support_rad; }
+double match_heading_tol(const LocationEstimate& e, const LocalizationDef& d) {
+  return e.half_theta_rad + d.theta_core_rad + d.theta_support_rad;
+}
 
 // How far, along `n` (world frame), the robot would have to be from `est` for the wall
 // percept `w` to be the face of a wall of the map: the nearest such wall on its side, in
 // a direction the localizer would match it to (within `tol_rad`) and overlapping it
 // along; nothing when none is.
-std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, const Vec2& n, const ApproximateMap& map, double tol_rad, double cone_rad) {
+std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, const Vec2& n, const ApproximateMap& map,
+                                    double tol_rad, double cone_rad) {
   const double angle = est.theta_rad + w.angle_rad;
   const Vec2 np{-std::sin(angle), std::cos(angle)};  // the percept's normal: rho is along it
   const auto [wa, wb] = detail::surface_ends(w, cone_rad);
@@ -70,7 +73,8 @@ std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, cons
 
 // How far (signed, radians) the percept `w` seen from `est` turns off the direction of the
 // map's wall nearest it in direction (within `tol_rad`); nothing when none is that near.
-std::optional<double> off_map_direction(const WallPercept& w, const Pose2& est, const ApproximateMap& map, double tol_rad) {
+std::optional<double> off_map_direction(const WallPercept& w, const Pose2& est, const ApproximateMap& map,
+                                        double tol_rad) {
   std::optional<double> best;
   for (const auto& mw : map.walls) {
     const double d = std::remainder(est.theta_rad + w.angle_rad - mw.angle_rad, kPi);
@@ -102,13 +106,16 @@ ApproximateMap ApproximateMap::from(const PriorMap& map, double uncertainty_m) {
     }
   }
   for (const auto& d : map.doors) {
-    if (d.position_known) m.doors.push_back({d.id, d.at, d.wall_angle_rad, d.width_m});
-    else m.unplaced.push_back(door_stretch(map, d));
+    if (d.position_known)
+      m.doors.push_back({d.id, d.at, d.wall_angle_rad, d.width_m});
+    else
+      m.unplaced.push_back(door_stretch(map, d));
   }
   return m;
 }
 
-std::unique_ptr<FuzzyLocation> make_location(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def) {
+std::unique_ptr<FuzzyLocation> make_location(const ApproximateMap& map, const Belief& belief,
+                                             const LocalizationDef& def) {
   switch (def.kind) {
     case LocalizationDef::Kind::grid: return std::make_unique<GridLocation>(map, belief, def);
     case LocalizationDef::Kind::triangular: return std::make_unique<TriangularLocation>(map, belief, def);
@@ -119,7 +126,8 @@ std::unique_ptr<FuzzyLocation> make_location(const ApproximateMap& map, const Be
 
 // ---------------------------------------------------------------- the grid
 
-GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def) : map_(map), def_(def) {
+GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def)
+    : map_(map), def_(def) {
   origin_ = {-1.0, -1.0};  // a metre of margin round the floor
   nx_ = std::max(1, static_cast<int>(std::ceil((map.size.x() + 2.0) / def_.cell_m)));
   ny_ = std::max(1, static_cast<int>(std::ceil((map.size.y() + 2.0) / def_.cell_m)));
@@ -132,12 +140,14 @@ GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, cons
     // a cell and a half; an exact belief is the cells about the pose.
     const double ex = belief.kind == Belief::Kind::exact ? 0.0 : belief.sigma_x_m;
     const double ey = belief.kind == Belief::Kind::exact ? 0.0 : belief.sigma_y_m;
-    const double et = belief.kind == Belief::Kind::exact ? deg_to_rad(2.0) : std::max(deg_to_rad(2.0), belief.sigma_theta_rad);
+    const double et =
+        belief.kind == Belief::Kind::exact ? deg_to_rad(2.0) : std::max(deg_to_rad(2.0), belief.sigma_theta_rad);
     const double fall = 1.5 * def_.cell_m;
     for (int j = 0; j < ny_; ++j)
       for (int i = 0; i < nx_; ++i) {
         const Vec2 c = cell_center(i, j);
-        const double u = std::max(0.0, std::abs(c.x() - belief.pose.x_m) - ex), v = std::max(0.0, std::abs(c.y() - belief.pose.y_m) - ey);
+        const double u = std::max(0.0, std::abs(c.x() - belief.pose.x_m) - ex),
+                     v = std::max(0.0, std::abs(c.y() - belief.pose.y_m) - ey);
         const double mu = std::max(0.0, 1.0 - std::max(u, v) / fall);
         h_[idx(i, j)] = static_cast<float>(std::max(def_.bias, mu));
         tw_[idx(i, j)] = static_cast<float>(et);
@@ -162,7 +172,8 @@ GridLocation::Localizer GridLocation::blank_localizer(float floor) const { retur
 GridLocation::Localizer GridLocation::blank_localizer(float floor, const Box& box) const {
   Localizer l;
   l.box = box;
-  const auto n = static_cast<std::size_t>(std::max(0, box.width())) * static_cast<std::size_t>(std::max(0, box.height()));
+  const auto n =
+      static_cast<std::size_t>(std::max(0, box.width())) * static_cast<std::size_t>(std::max(0, box.height()));
   l.h.assign(n, floor);
   l.theta.assign(n, 0.0f);
   l.floor = floor;
@@ -177,7 +188,8 @@ void GridLocation::recompute_box() {
     for (int i = act_.i0; i <= act_.i1; ++i) {
       float& v = h_[idx(i, j)];
       const Vec2 c = cell_center(i, j) + carry_;
-      if (c.x() < 0 || c.y() < 0 || c.x() > map_.size.x() || c.y() > map_.size.y()) v = bias;  // the robot is on the floor
+      if (c.x() < 0 || c.y() < 0 || c.x() > map_.size.x() || c.y() > map_.size.y())
+        v = bias;  // the robot is on the floor
       if (v < 0.05f) v = std::min(v, bias);
       if (v > bias * 1.001f) {
         b.i0 = std::min(b.i0, i);
@@ -239,7 +251,10 @@ void GridLocation::dilate(float w) {
   src.reserve(static_cast<std::size_t>(b.width()) * static_cast<std::size_t>(b.height()));
   for (int j = b.j0; j <= b.j1; ++j)
     for (int i = b.i0; i <= b.i1; ++i) src.push_back(h_[idx(i, j)]);
-  auto at = [&](int i, int j) { return src[static_cast<std::size_t>(j - b.j0) * static_cast<std::size_t>(b.width()) + static_cast<std::size_t>(i - b.i0)]; };
+  auto at = [&](int i, int j) {
+    return src[static_cast<std::size_t>(j - b.j0) * static_cast<std::size_t>(b.width()) +
+               static_cast<std::size_t>(i - b.i0)];
+  };
   for (int j = b.j0; j <= b.j1; ++j)
     for (int i = b.i0; i <= b.i1; ++i) {
       float best = at(i, j);
@@ -255,7 +270,8 @@ void GridLocation::dilate(float w) {
             fj = v;
           }
         }
-      if (fi != i || fj != j) h_[idx(i, j)] = best, th_[idx(i, j)] = th_[idx(fi, fj)], tw_[idx(i, j)] = tw_[idx(fi, fj)];
+      if (fi != i || fj != j)
+        h_[idx(i, j)] = best, th_[idx(i, j)] = th_[idx(fi, fj)], tw_[idx(i, j)] = tw_[idx(fi, fj)];
     }
   act_ = b;
 }
@@ -271,8 +287,10 @@ void GridLocation::apply_motion() {
       const std::size_t q = idx(i, j);
       Vec2 c = cell_center(i, j);
       if (tw_[q] <= kPi / 2) c += rotate({pending_.x_m, pending_.y_m}, th_[q]);
-      const int u = static_cast<int>(std::floor((c.x() - origin_.x()) / def_.cell_m)), v = static_cast<int>(std::floor((c.y() - origin_.y()) / def_.cell_m));
-      h.push_back(h_[q]), th.push_back(static_cast<float>(wrap_angle(th_[q] + pending_.theta_rad))), tw.push_back(tw_[q]), ti.push_back(u), tj.push_back(v);
+      const int u = static_cast<int>(std::floor((c.x() - origin_.x()) / def_.cell_m)),
+                v = static_cast<int>(std::floor((c.y() - origin_.y()) / def_.cell_m));
+      h.push_back(h_[q]), th.push_back(static_cast<float>(wrap_angle(th_[q] + pending_.theta_rad))),
+          tw.push_back(tw_[q]), ti.push_back(u), tj.push_back(v);
       h_[q] = static_cast<float>(def_.bias);
     }
   Box to{nx_, -1, ny_, -1};
@@ -300,20 +318,24 @@ void GridLocation::predict(const OdometryIncrement& inc) {
     // One heading for all: shift the whole of H, keeping the part of a cell not yet moved.
     if (pending_.x_m != 0 || pending_.y_m != 0 || pending_.theta_rad != 0) apply_motion();
     carry_ += rotate({inc.dx_m, inc.dy_m}, estimate_.pose.theta_rad + inc.dtheta_rad / 2);
-    const int di = static_cast<int>(std::trunc(carry_.x() / def_.cell_m)), dj = static_cast<int>(std::trunc(carry_.y() / def_.cell_m));
+    const int di = static_cast<int>(std::trunc(carry_.x() / def_.cell_m)),
+              dj = static_cast<int>(std::trunc(carry_.y() / def_.cell_m));
     carry_ -= Vec2(di, dj) * def_.cell_m;
     shift(di, dj);
     if (di != 0 || dj != 0) recompute_box();  // off the floor, nothing is possible
     for (int j = act_.j0; j <= act_.j1; ++j)
-      for (int i = act_.i0; i <= act_.i1; ++i) th_[idx(i, j)] = static_cast<float>(wrap_angle(th_[idx(i, j)] + inc.dtheta_rad));
+      for (int i = act_.i0; i <= act_.i1; ++i)
+        th_[idx(i, j)] = static_cast<float>(wrap_angle(th_[idx(i, j)] + inc.dtheta_rad));
   } else {
     // Headings differ from cell to cell (from ignorance): each cell moves its own way, in
     // steps of half a cell.
     pending_ = compose(pending_, {inc.dx_m, inc.dy_m, inc.dtheta_rad});
-    if (std::hypot(pending_.x_m, pending_.y_m) >= def_.cell_m / 2 || std::abs(pending_.theta_rad) >= deg_to_rad(5)) apply_motion();
+    if (std::hypot(pending_.x_m, pending_.y_m) >= def_.cell_m / 2 || std::abs(pending_.theta_rad) >= deg_to_rad(5))
+      apply_motion();
   }
   travel_m_ += d;
-  const float widen = static_cast<float>(def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d);
+  const float widen =
+      static_cast<float>(def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d);
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) tw_[idx(i, j)] = std::min(static_cast<float>(kPi), tw_[idx(i, j)] + widen);
   // A cell of widening per cell / growth travelled (from ignorance: whatever it was, it
@@ -342,10 +364,13 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
   const auto ends = estimate_.vacuous ? std::make_pair(w.a, w.b) : detail::surface_ends(w, def_.sonar_cone_rad);
   for (const auto& mw : map_.walls) {
     const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
-    const double dw = n.dot(mw.a), t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)), t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
+    const double dw = n.dot(mw.a), t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)),
+                 t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
     for (int k = 0; k < 2; ++k) {
       const double theta = wrap_angle(mw.angle_rad - phi + k * kPi);
-      if (!estimate_.vacuous && std::abs(wrap_angle(theta - estimate_.pose.theta_rad)) > match_heading_tol(estimate_, def_)) continue;
+      if (!estimate_.vacuous &&
+          std::abs(wrap_angle(theta - estimate_.pose.theta_rad)) > match_heading_tol(estimate_, def_))
+        continue;
       // The robot is on the line n . r = dw -+ rho, placed along the wall so that the
       // percept overlaps the wall.
       // (The percept is the wall's face: the robot is half a thickness further from the line.)
@@ -358,7 +383,8 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
       if (hi < lo) continue;
       // The band's corners, for the cells to visit.
       const double e = core + slope;
-      const Vec2 corners[4] = {lo * dir + (target - e) * n, hi * dir + (target - e) * n, lo * dir + (target + e) * n, hi * dir + (target + e) * n};
+      const Vec2 corners[4] = {lo * dir + (target - e) * n, hi * dir + (target - e) * n, lo * dir + (target + e) * n,
+                               hi * dir + (target + e) * n};
       double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
       for (const Vec2& c0 : corners) {
         const Vec2 c = c0 - carry_;  // cells stand carry_ behind where they are
@@ -367,8 +393,10 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
         x1 = std::max(x1, c.x());
         y1 = std::max(y1, c.y());
       }
-      const int i0 = std::max(l.box.i0, static_cast<int>((x0 - origin_.x()) / def_.cell_m)), i1 = std::min(l.box.i1, static_cast<int>((x1 - origin_.x()) / def_.cell_m));
-      const int j0 = std::max(l.box.j0, static_cast<int>((y0 - origin_.y()) / def_.cell_m)), j1 = std::min(l.box.j1, static_cast<int>((y1 - origin_.y()) / def_.cell_m));
+      const int i0 = std::max(l.box.i0, static_cast<int>((x0 - origin_.x()) / def_.cell_m)),
+                i1 = std::min(l.box.i1, static_cast<int>((x1 - origin_.x()) / def_.cell_m));
+      const int j0 = std::max(l.box.j0, static_cast<int>((y0 - origin_.y()) / def_.cell_m)),
+                j1 = std::min(l.box.j1, static_cast<int>((y1 - origin_.y()) / def_.cell_m));
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
           const Vec2 c = cell_center(i, j) + carry_;
@@ -378,7 +406,8 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
           const std::size_t q = idx(i, j), r = l.at(i, j);
           // Several walls may explain the percept: their union, each with its heading,
           // weighed by how well that heading fits the cell's.
-          const auto fit = static_cast<float>(mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
+          const auto fit = static_cast<float>(
+              mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
           if (fit > l.h[r]) {
             l.h[r] = fit;
             l.theta[r] = static_cast<float>(theta);
@@ -420,7 +449,8 @@ void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
         for (int i = i0; i <= i1; ++i) {
           const std::size_t q = idx(i, j), k2 = l.at(i, j);
           const double mu = band((cell_center(i, j) - r).norm(), core, slope);
-          const auto fit = static_cast<float>(mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
+          const auto fit = static_cast<float>(
+              mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
           if (fit > l.h[k2]) {
             l.h[k2] = fit;
             l.theta[k2] = static_cast<float>(theta);
@@ -452,13 +482,15 @@ void GridLocation::fuse(const Localizer& l) {
         // (As far as the cell's own heading is uncertain: from ignorance, all the way.)
         const double pull = tw_[q] / (tw_[q] + def_.theta_core_rad + deg_to_rad(20));
         th_[q] = static_cast<float>(wrap_angle(th_[q] + pull * wrap_angle(l.theta[l.at(i, j)] - th_[q])));
-        tw_[q] = std::max(static_cast<float>(deg_to_rad(2.0)), std::min(tw_[q], 0.5f * tw_[q] + static_cast<float>(deg_to_rad(2.5))));
+        tw_[q] = std::max(static_cast<float>(deg_to_rad(2.0)),
+                          std::min(tw_[q], 0.5f * tw_[q] + static_cast<float>(deg_to_rad(2.5))));
       }
       h_[q] = std::min(h_[q], v);
       top = std::max(top, h_[q]);
     }
   for (int j = act_.j0; j <= act_.j1; ++j)
-    for (int i = act_.i0; i <= act_.i1; ++i) h_[idx(i, j)] = std::max(static_cast<float>(def_.bias), h_[idx(i, j)] / top);
+    for (int i = act_.i0; i <= act_.i1; ++i)
+      h_[idx(i, j)] = std::max(static_cast<float>(def_.bias), h_[idx(i, j)] / top);
   estimate_.reliability = 0.8 * estimate_.reliability + 0.2 * (match - def_.bias);
   recompute_box();
   update_estimate();
@@ -488,7 +520,8 @@ void GridLocation::observe(const Percepts& percepts) {
         // the far wall (H's heading known within 5 deg lets a match 35 deg off, heading fit
         // and all), draws H across and round. The one further off is left out. Pinned by
         // "localization: a line 20 deg off the wall seen with it is not a wall of the map".
-        const auto du = off_map_direction(u, estimate_.pose, map_, tol), dv = off_map_direction(v, estimate_.pose, map_, tol);
+        const auto du = off_map_direction(u, estimate_.pose, map_, tol),
+                   dv = off_map_direction(v, estimate_.pose, map_, tol);
         if (du && dv && std::abs(*du - *dv) > kPairAngle_rad) {
           left_out[std::abs(*du) > std::abs(*dv) ? i : j] = 1;
           continue;
@@ -540,8 +573,7 @@ void GridLocation::observe(const Percepts& percepts) {
   if (fused_now_) {
     rejected_ = 0;
     rejected_lines_.clear();
-  }
-  else if (rejected_now_ && ++rejected_ >= 30 && rejected_lines_.size() >= 2) {
+  } else if (rejected_now_ && ++rejected_ >= 30 && rejected_lines_.size() >= 2) {
     set_vacuous();
     rejected_ = 0;
     rejected_lines_.clear();

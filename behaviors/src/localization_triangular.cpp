@@ -33,7 +33,8 @@ double TriangularLocation::intersect(Tri& h, const Tri& lz) {
   return height;
 }
 
-TriangularLocation::TriangularLocation(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def) : map_(map), def_(def) {
+TriangularLocation::TriangularLocation(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def)
+    : map_(map), def_(def) {
   const double small = 0.05, small_th = deg_to_rad(2.0);
   double ex = small, ey = small, et = small_th;
   Pose2 p = belief.pose;
@@ -86,7 +87,8 @@ void TriangularLocation::observe(const Percepts& percepts) {
       const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
       for (int k = 0; k < 2; ++k) {
         const double theta = wrap_angle(mw.angle_rad - w.angle_rad + k * kPi);
-        const double mt = heading_fit(wrap_angle(theta - th_.c), (th_.l + th_.r) / 2 + def_.theta_core_rad, def_.theta_support_rad);
+        const double mt =
+            heading_fit(wrap_angle(theta - th_.c), (th_.l + th_.r) / 2 + def_.theta_core_rad, def_.theta_support_rad);
         if (mt <= 0) continue;
         const double target = (n.dot(mw.a) - (k == 0 ? 1.0 : -1.0) * w.rho_m);
         // n is (0, +-1) for a horizontal wall: the line fixes y; (+-1, 0): x.

@@ -43,7 +43,8 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m, double f
         b = b || (c - f.center).norm() < f.radius_m + radius_m + margin + furniture_margin_m;
       } else {
         const Vec2 q = rotate(c - f.center, -f.angle_rad);
-        const double dx = std::max(0.0, std::abs(q.x()) - f.size.x() / 2), dy = std::max(0.0, std::abs(q.y()) - f.size.y() / 2);
+        const double dx = std::max(0.0, std::abs(q.x()) - f.size.x() / 2),
+                     dy = std::max(0.0, std::abs(q.y()) - f.size.y() / 2);
         b = b || std::hypot(dx, dy) < radius_m + margin + furniture_margin_m;
       }
     }
@@ -70,15 +71,18 @@ void PathGrid::clearance_field() {
     c = std::min(c, clearance_[static_cast<std::size_t>(v * nx_ + u)] + step);
   };
   for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i) relax(i, j, -1, 0, cell_m_), relax(i, j, 0, -1, cell_m_), relax(i, j, -1, -1, diag), relax(i, j, 1, -1, diag);
+    for (int i = 0; i < nx_; ++i)
+      relax(i, j, -1, 0, cell_m_), relax(i, j, 0, -1, cell_m_), relax(i, j, -1, -1, diag), relax(i, j, 1, -1, diag);
   for (int j = ny_ - 1; j >= 0; --j)
-    for (int i = nx_ - 1; i >= 0; --i) relax(i, j, 1, 0, cell_m_), relax(i, j, 0, 1, cell_m_), relax(i, j, 1, 1, diag), relax(i, j, -1, 1, diag);
+    for (int i = nx_ - 1; i >= 0; --i)
+      relax(i, j, 1, 0, cell_m_), relax(i, j, 0, 1, cell_m_), relax(i, j, 1, 1, diag), relax(i, j, -1, 1, diag);
 }
 
 double PathGrid::clearance(const Vec2& p) const { return clearance_[static_cast<std::size_t>(cell(p))]; }
 
 int PathGrid::cell(const Vec2& p) const {
-  const int i = std::clamp(static_cast<int>(p.x() / cell_m_), 0, nx_ - 1), j = std::clamp(static_cast<int>(p.y() / cell_m_), 0, ny_ - 1);
+  const int i = std::clamp(static_cast<int>(p.x() / cell_m_), 0, nx_ - 1),
+            j = std::clamp(static_cast<int>(p.y() / cell_m_), 0, ny_ - 1);
   return j * nx_ + i;
 }
 Vec2 PathGrid::center(int k) const { return {(k % nx_ + 0.5) * cell_m_, (k / nx_ + 0.5) * cell_m_}; }
@@ -103,7 +107,9 @@ int PathGrid::nearest_free(int k, const std::vector<char>& blocked) const {
   return best;
 }
 
-bool PathGrid::clear(const Vec2& a, const Vec2& b, double min_clearance_m) const { return clear(a, b, min_clearance_m, blocked_); }
+bool PathGrid::clear(const Vec2& a, const Vec2& b, double min_clearance_m) const {
+  return clear(a, b, min_clearance_m, blocked_);
+}
 
 bool PathGrid::clear(const Vec2& a, const Vec2& b, double min_clearance_m, const std::vector<char>& blocked) const {
   const double len = (b - a).norm();
@@ -157,12 +163,15 @@ std::vector<Vec2> PathGrid::search(const Vec2& from, const Vec2& to, const std::
         if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
         const int q = v * nx_ + u;
         if (blocked[static_cast<std::size_t>(q)]) continue;
-        if (di && dj && (blocked[static_cast<std::size_t>(j * nx_ + u)] || blocked[static_cast<std::size_t>(v * nx_ + i)])) continue;  // no corner cutting
+        if (di && dj &&
+            (blocked[static_cast<std::size_t>(j * nx_ + u)] || blocked[static_cast<std::size_t>(v * nx_ + i)]))
+          continue;  // no corner cutting
         // A step near what the map knows costs more, up to three times at the inflated edge:
         // the way keeps to the middle of a gap when there is room, and squeezes when not.
         const double near = 1.0 - clearance_[static_cast<std::size_t>(q)] / kComfort_m;
         const double c = cost[static_cast<std::size_t>(k)] + ((di && dj) ? std::sqrt(2.0) : 1.0) * (1.0 + 2.0 * near);
-        if (c < cost[static_cast<std::size_t>(q)]) cost[static_cast<std::size_t>(q)] = c, prev[static_cast<std::size_t>(q)] = k, open.push({c + h(q), q});
+        if (c < cost[static_cast<std::size_t>(q)])
+          cost[static_cast<std::size_t>(q)] = c, prev[static_cast<std::size_t>(q)] = k, open.push({c + h(q), q});
       }
   }
   if (!std::isfinite(cost[static_cast<std::size_t>(g)])) return {};

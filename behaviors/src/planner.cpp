@@ -52,8 +52,10 @@ std::vector<Instance> achievers(const std::vector<Schema>& schemas, const Facts&
       bool ok = true;
       for (std::size_t i = 0; i < goal.args.size() && ok; ++i) {
         const std::string& x = cl.atom.args[i];
-        if (x.front() != '?') ok = x == goal.args[i];
-        else if (auto [it, fresh] = b.emplace(x, goal.args[i]); !fresh) ok = it->second == goal.args[i];
+        if (x.front() != '?')
+          ok = x == goal.args[i];
+        else if (auto [it, fresh] = b.emplace(x, goal.args[i]); !fresh)
+          ok = it->second == goal.args[i];
       }
       if (!ok) continue;
       std::set<std::string> vars(s.params.begin(), s.params.end());
@@ -113,7 +115,8 @@ Planner::Planner(std::vector<Schema> schemas) : schemas_(std::move(schemas)) {
       for (const auto& x : v)
         if (!bound.count(x))
           throw RuleError(s.file, s.line, 1,
-                          std::string("found ") + x + " only in a conditional '" + what + "' line; expected it among the parameters, the statics or an unconditional requires");
+                          std::string("found ") + x + " only in a conditional '" + what +
+                              "' line; expected it among the parameters, the statics or an unconditional requires");
     };
     for (const auto& r : s.requires_)
       if (!r.when.empty()) check(r, "requires");
@@ -121,7 +124,9 @@ Planner::Planner(std::vector<Schema> schemas) : schemas_(std::move(schemas)) {
     for (const auto& a : s.achieves)
       if (a.atom.pred == "stopped" && s.params.empty() && s.requires_.empty()) holder_ = &s;
   }
-  if (!holder_) throw RuleError("(schemas)", 1, 1, "found no behavior that achieves 'stopped' from anywhere; expected one (STILL) to hold the goal");
+  if (!holder_)
+    throw RuleError("(schemas)", 1, 1,
+                    "found no behavior that achieves 'stopped' from anywhere; expected one (STILL) to hold the goal");
 }
 
 Planner Planner::from_dir(const std::string& dir) { return Planner(load_schemas(dir)); }
@@ -183,19 +188,23 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
     }
   }
   plan.start = reached_start;
-  if (reached_start.empty()) throw NoPlan("no plan: '" + target + "' cannot be reached over the doors the map believes open (goal " + plan.goal + ")");
+  if (reached_start.empty())
+    throw NoPlan("no plan: '" + target + "' cannot be reached over the doors the map believes open (goal " + plan.goal +
+                 ")");
 
   // Forwards from the start: a step per instance, context = needs AND NOT effect.
   std::vector<std::string> perceived;
   auto perceive = [&](const Atom& a) {
-    if (std::find(perceived.begin(), perceived.end(), a.args.front()) == perceived.end()) perceived.push_back(a.args.front());
+    if (std::find(perceived.begin(), perceived.end(), a.args.front()) == perceived.end())
+      perceived.push_back(a.args.front());
   };
   for (std::string key = reached_start; key != plan.goal;) {
     const Via& v = best.at(key);
     std::string cxt;
     for (const auto& n : v.step.needs) cxt += (cxt.empty() ? "" : " AND ") + n.str();
     cxt += " AND NOT " + v.step.effect.str();
-    PlanStep step{cxt, call(*v.step.schema, v.step.binding), v.step.effect.args.empty() ? "" : v.step.effect.args.front(), ""};
+    PlanStep step{cxt, call(*v.step.schema, v.step.binding),
+                  v.step.effect.args.empty() ? "" : v.step.effect.args.front(), ""};
     for (const auto& n : v.step.needs)
       if (n.pred == "anchored") perceive(n);
     for (const auto& p : v.step.perceives) perceive(p);
@@ -210,7 +219,8 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
     const Atom want{"anchored", {x}};
     for (const auto& inst : achievers(schemas_, facts, want))
       if (inst.needs.empty()) {
-        plan.perceptual.push_back({"NOT " + want.str() + " AND NOT " + plan.goal, call(*inst.schema, inst.binding), x, ""});
+        plan.perceptual.push_back(
+            {"NOT " + want.str() + " AND NOT " + plan.goal, call(*inst.schema, inst.binding), x, ""});
         break;
       }
   }
@@ -219,12 +229,14 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
 
 std::string plan_text(const Plan& plan, const std::string& guard) {
   std::string out;
-  for (const auto& s : plan.steps) out += "IF NOT obstacle AND " + guarded(guard, "(" + s.context + ")") + " THEN " + s.behavior + "\n";
+  for (const auto& s : plan.steps)
+    out += "IF NOT obstacle AND " + guarded(guard, "(" + s.context + ")") + " THEN " + s.behavior + "\n";
   for (const auto& s : plan.perceptual) out += "IF " + guarded(guard, s.context) + " THEN " + s.behavior + "\n";
   return out;
 }
 
-TaskPlan Planner::plan_task(const PriorMap& map, const TopologicalMap& topo, const Vec2& start, const TaskSpec& task, bool delivering) const {
+TaskPlan Planner::plan_task(const PriorMap& map, const TopologicalMap& topo, const Vec2& start, const TaskSpec& task,
+                            bool delivering) const {
   TaskPlan tp;
   switch (task.kind) {
     case TaskSpec::Kind::go_to:

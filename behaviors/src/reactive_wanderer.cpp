@@ -31,8 +31,7 @@ Command ReactiveWanderer::step(const Perception& perception) {
   }
 
   // danger: 0 when the front is clear beyond slow_range, 1 at stop_range.
-  const double danger =
-      std::clamp((def_.slow_range_m - front) / (def_.slow_range_m - def_.stop_range_m), 0.0, 1.0);
+  const double danger = std::clamp((def_.slow_range_m - front) / (def_.slow_range_m - def_.stop_range_m), 0.0, 1.0);
   if (danger <= 0.0) {
     turn_sign_ = 0;
   } else if (turn_sign_ == 0) {

@@ -51,8 +51,8 @@ std::vector<Token> lex(const std::string& text, const std::string& file) {
       if (text[i] == '\n') {
         ++line;
         col = 1;
-      }
-      else ++col;
+      } else
+        ++col;
     }
   };
   while (i < text.size()) {
@@ -71,21 +71,25 @@ std::vector<Token> lex(const std::string& text, const std::string& file) {
 
       out.push_back({Token::Kind::name, text.substr(i, j - i), 0, line, col});
       advance(j - i);
-    } else if (std::isdigit(static_cast<unsigned char>(c)) || ((c == '-' || c == '+' || c == '.') && i + 1 < text.size() &&
-                                                                (std::isdigit(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '.'))) {
+    } else if (std::isdigit(static_cast<unsigned char>(c)) ||
+               ((c == '-' || c == '+' || c == '.') && i + 1 < text.size() &&
+                (std::isdigit(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '.'))) {
       const char* begin = text.c_str() + i;
       char* end = nullptr;
       const double v = std::strtod(begin, &end);
       std::size_t n = static_cast<std::size_t>(end - begin);
-      if (n == 0 || !std::isfinite(v)) throw RuleError(file, line, col, "found a malformed number; expected a finite number");
+      if (n == 0 || !std::isfinite(v))
+        throw RuleError(file, line, col, "found a malformed number; expected a finite number");
       // "1..2" is a number, a range and a number, not "1." then ".2".
       if (n >= 2 && begin[n - 1] == '.' && i + n < text.size() && text[i + n] == '.') --n;
-      out.push_back({Token::Kind::number, text.substr(i, n), std::strtod(text.substr(i, n).c_str(), nullptr), line, col});
+      out.push_back(
+          {Token::Kind::number, text.substr(i, n), std::strtod(text.substr(i, n).c_str(), nullptr), line, col});
       advance(n);
     } else if (c == '"') {
       std::size_t j = i + 1;
       while (j < text.size() && text[j] != '"' && text[j] != '\n') ++j;
-      if (j >= text.size() || text[j] != '"') throw RuleError(file, line, col, "found an unterminated string; expected a closing '\"'");
+      if (j >= text.size() || text[j] != '"')
+        throw RuleError(file, line, col, "found an unterminated string; expected a closing '\"'");
       out.push_back({Token::Kind::string, text.substr(i + 1, j - i - 1), 0, line, col});
       advance(j - i + 1);
     } else if (c == '.' && i + 1 < text.size() && text[i + 1] == '.') {
@@ -95,7 +99,9 @@ std::vector<Token> lex(const std::string& text, const std::string& file) {
       out.push_back({Token::Kind::symbol, std::string(1, c), 0, line, col});
       advance(1);
     } else {
-      const std::string shown = std::isprint(static_cast<unsigned char>(c)) ? std::string(1, c) : "byte " + std::to_string(static_cast<unsigned char>(c));
+      const std::string shown = std::isprint(static_cast<unsigned char>(c))
+                                    ? std::string(1, c)
+                                    : "byte " + std::to_string(static_cast<unsigned char>(c));
       throw RuleError(file, line, col, "found '" + shown + "'; expected a name, a number or one of ( ) , = ..");
     }
   }
@@ -108,7 +114,9 @@ bool keyword(const Token& t, const char* word) {
   const std::string& s = t.text;
   std::size_t n = 0;
   for (; word[n]; ++n)
-    if (n >= s.size() || std::toupper(static_cast<unsigned char>(s[n])) != std::toupper(static_cast<unsigned char>(word[n]))) return false;
+    if (n >= s.size() ||
+        std::toupper(static_cast<unsigned char>(s[n])) != std::toupper(static_cast<unsigned char>(word[n])))
+      return false;
   return n == s.size();
 }
 
@@ -116,9 +124,14 @@ bool keyword(const Token& t, const char* word) {
 
 class RuleParser {
 public:
-  RuleParser(const std::string& text, std::string file, const ControlSpace& space, const RuleParseOptions& options, RuleSet& out,
-             int include_depth)
-      : toks_(lex(text, file)), file_(std::move(file)), space_(space), options_(options), rs_(out), include_depth_(include_depth) {}
+  RuleParser(const std::string& text, std::string file, const ControlSpace& space, const RuleParseOptions& options,
+             RuleSet& out, int include_depth)
+      : toks_(lex(text, file)),
+        file_(std::move(file)),
+        space_(space),
+        options_(options),
+        rs_(out),
+        include_depth_(include_depth) {}
 
   /// Only the `output` statements, into `outputs` (the control space itself is read so).
   void parse_outputs(std::vector<ControlVariable>& outputs) {
@@ -143,14 +156,22 @@ public:
       skip_newlines();
       const Token& t = peek();
       if (t.kind == Token::Kind::end) break;
-      if (keyword(t, "input")) input();
-      else if (keyword(t, "output")) output();
-      else if (keyword(t, "predicate")) predicate();
-      else if (keyword(t, "term")) term();
-      else if (keyword(t, "logic")) logic();
-      else if (keyword(t, "include")) include();
-      else if (keyword(t, "IF")) rule();
-      else fail(t, "a statement: input, output, predicate, term, logic, include or IF");
+      if (keyword(t, "input"))
+        input();
+      else if (keyword(t, "output"))
+        output();
+      else if (keyword(t, "predicate"))
+        predicate();
+      else if (keyword(t, "term"))
+        term();
+      else if (keyword(t, "logic"))
+        logic();
+      else if (keyword(t, "include"))
+        include();
+      else if (keyword(t, "IF"))
+        rule();
+      else
+        fail(t, "a statement: input, output, predicate, term, logic, include or IF");
       end_of_statement();
     }
   }
@@ -170,7 +191,8 @@ private:
     std::size_t k = pos_;
     while (toks_[k].kind == Token::Kind::newline) ++k;
     const Token& t = toks_[k];
-    if (k != pos_ && (keyword(t, "AND") || keyword(t, "OR") || keyword(t, "THEN") || (t.kind == Token::Kind::symbol && t.text == ",")))
+    if (k != pos_ && (keyword(t, "AND") || keyword(t, "OR") || keyword(t, "THEN") ||
+                      (t.kind == Token::Kind::symbol && t.text == ",")))
       pos_ = k;
   }
   void end_of_statement() {
@@ -215,11 +237,16 @@ private:
     const Token& t = next();
     if (t.kind != Token::Kind::name) fail(t, "a fuzzy set: triangle, trapezoid, ramp_up, ramp_down or singleton");
     std::size_t arity = 0;
-    if (keyword(t, "triangle")) arity = 3;
-    else if (keyword(t, "trapezoid")) arity = 4;
-    else if (keyword(t, "ramp_up") || keyword(t, "ramp_down")) arity = 2;
-    else if (keyword(t, "singleton")) arity = 1;
-    else fail(t, "a fuzzy set: triangle, trapezoid, ramp_up, ramp_down or singleton");
+    if (keyword(t, "triangle"))
+      arity = 3;
+    else if (keyword(t, "trapezoid"))
+      arity = 4;
+    else if (keyword(t, "ramp_up") || keyword(t, "ramp_down"))
+      arity = 2;
+    else if (keyword(t, "singleton"))
+      arity = 1;
+    else
+      fail(t, "a fuzzy set: triangle, trapezoid, ramp_up, ramp_down or singleton");
     expect_symbol("(");
     std::vector<double> p;
     p.push_back(expect_number());
@@ -229,12 +256,16 @@ private:
     }
     const Token& close = peek();
     if (p.size() != arity)
-      throw RuleError(file_, close.line, close.col,
-                      "found " + std::to_string(p.size()) + " parameters; expected " + std::to_string(arity) + " for " + t.text);
+      throw RuleError(
+          file_, close.line, close.col,
+          "found " + std::to_string(p.size()) + " parameters; expected " + std::to_string(arity) + " for " + t.text);
     expect_symbol(")");
     const bool ordered = std::is_sorted(p.begin(), p.end());
-    if (!ordered) throw RuleError(file_, t.line, t.col, "found " + t.text + " parameters out of order; expected them non-decreasing");
-    if ((arity == 2 && p[0] == p[1])) throw RuleError(file_, t.line, t.col, "found a ramp of zero width; expected a < b");
+    if (!ordered)
+      throw RuleError(file_, t.line, t.col,
+                      "found " + t.text + " parameters out of order; expected them non-decreasing");
+    if ((arity == 2 && p[0] == p[1]))
+      throw RuleError(file_, t.line, t.col, "found a ramp of zero width; expected a < b");
     if (keyword(t, "triangle")) return FuzzySet::triangle(p[0], p[1], p[2]);
     if (keyword(t, "trapezoid")) return FuzzySet::trapezoid(p[0], p[1], p[2], p[3]);
     if (keyword(t, "ramp_up")) return FuzzySet::ramp_up(p[0], p[1]);
@@ -254,7 +285,9 @@ private:
     const Token& in_tok = peek();
     const std::string in = expect_name("the name of an input");
     const int index = rs_.input(in);
-    if (index < 0) throw RuleError(file_, in_tok.line, in_tok.col, "found unknown input '" + in + "'; expected one declared with 'input'");
+    if (index < 0)
+      throw RuleError(file_, in_tok.line, in_tok.col,
+                      "found unknown input '" + in + "'; expected one declared with 'input'");
     if (!keyword(peek(), "is")) fail(peek(), "'is'");
     next();
     define_predicate(name, index, set_expression(), at);
@@ -277,7 +310,8 @@ private:
     const Token& at = peek();
     const std::string name = expect_name("the name of a term");
     for (const auto& t : rs_.terms_)
-      if (t.variable == var && t.name == name) throw RuleError(file_, at.line, at.col, "term '" + name + "' is declared twice");
+      if (t.variable == var && t.name == name)
+        throw RuleError(file_, at.line, at.col, "term '" + name + "' is declared twice");
     expect_symbol("=");
     const FuzzySet set = set_expression();
     RuleSet::Term t{var, name, set, space_.var(var).sampled(set)};
@@ -316,13 +350,17 @@ private:
     word("resolution");
     const Token& res = number();
     if (res.number < 2 || res.number > 100000 || res.number != std::floor(res.number))
-      throw RuleError(file_, res.line, res.col, "found resolution " + res.text + "; expected a whole number from 2 to 100000");
+      throw RuleError(file_, res.line, res.col,
+                      "found resolution " + res.text + "; expected a whole number from 2 to 100000");
     v.resolution = static_cast<int>(res.number);
     word("defuzzifier");
     const Token& d = next();
-    if (keyword(d, "centroid")) v.defuzzifier = Defuzzifier::centroid;
-    else if (keyword(d, "mode-safe")) v.defuzzifier = Defuzzifier::mode_safe;
-    else fail(d, "centroid or mode-safe");
+    if (keyword(d, "centroid"))
+      v.defuzzifier = Defuzzifier::centroid;
+    else if (keyword(d, "mode-safe"))
+      v.defuzzifier = Defuzzifier::mode_safe;
+    else
+      fail(d, "centroid or mode-safe");
     word("default");
     v.fallback = number().number;
     if (outputs_) {
@@ -331,10 +369,14 @@ private:
     }
     // A behavior's file (through its include) declares the space it was parsed over.
     const int i = space_.find(v.name);
-    if (i < 0) throw RuleError(file_, name.line, name.col, "found output '" + v.name + "'; expected one of the control space's variables");
+    if (i < 0)
+      throw RuleError(file_, name.line, name.col,
+                      "found output '" + v.name + "'; expected one of the control space's variables");
     const ControlVariable& have = space_.var(i);
     if (have.min != v.min || have.max != v.max)
-      throw RuleError(file_, name.line, name.col, "found output '" + v.name + "' over another range than the control space's; expected the same range");
+      throw RuleError(
+          file_, name.line, name.col,
+          "found output '" + v.name + "' over another range than the control space's; expected the same range");
   }
 
   void logic() {
@@ -349,7 +391,8 @@ private:
     next();
     const Token& t = next();
     if (t.kind != Token::Kind::string) fail(t, "a file name in double quotes");
-    if (include_depth_ >= 8) throw RuleError(file_, t.line, t.col, "includes nested deeper than 8; expected no include cycle");
+    if (include_depth_ >= 8)
+      throw RuleError(file_, t.line, t.col, "includes nested deeper than 8; expected no include cycle");
     const std::string path = (std::filesystem::path(file_).parent_path() / t.text).string();
     std::string text;
     try {
@@ -416,7 +459,9 @@ private:
     if (index < 0) {
       if (!options_.external_predicate || !options_.external_predicate(name)) {
         const std::string why = options_.refusal ? options_.refusal(name) : "";
-        throw RuleError(file_, t.line, t.col, why.empty() ? "found unknown predicate '" + name + "'; expected one declared with 'predicate'" : why);
+        throw RuleError(
+            file_, t.line, t.col,
+            why.empty() ? "found unknown predicate '" + name + "'; expected one declared with 'predicate'" : why);
       }
       define_predicate(name, -1, FuzzySet::singleton(0), t);
       index = rs_.predicate(name);
@@ -437,14 +482,17 @@ private:
       RuleSet::Rule r;
       r.antecedent = antecedent;
       r.line = if_tok.line;
-      if (space_.find(head.text) < 0 && peek().kind == Token::Kind::name) variable(head);  // "speeed zero": a misspelt variable
+      if (space_.find(head.text) < 0 && peek().kind == Token::Kind::name)
+        variable(head);  // "speeed zero": a misspelt variable
       if (space_.find(head.text) >= 0 && peek().kind == Token::Kind::name) {
         r.variable = variable(head);
         const Token& term_tok = next();
         for (std::size_t k = 0; k < rs_.terms_.size(); ++k)
           if (rs_.terms_[k].variable == r.variable && rs_.terms_[k].name == term_tok.text) r.term = static_cast<int>(k);
-        if (r.term < 0) throw RuleError(file_, term_tok.line, term_tok.col, "found unknown term '" + term_tok.text + "' of " + head.text +
-                                                                               "; expected one declared with 'term " + head.text + " ...'");
+        if (r.term < 0)
+          throw RuleError(file_, term_tok.line, term_tok.col,
+                          "found unknown term '" + term_tok.text + "' of " + head.text +
+                              "; expected one declared with 'term " + head.text + " ...'");
       } else {
         r.behavior = head.text;
         if (peek().kind == Token::Kind::symbol && peek().text == "(") {  // FOLLOW(Corr-1)
@@ -478,11 +526,13 @@ std::vector<ControlVariable> load_outputs(const std::string& path) {
   std::vector<ControlVariable> vars;
   RuleParser(ss.str(), path, none, RuleParseOptions{}, unused, 0).parse_outputs(vars);
   if (vars.size() != 2 || vars[0].name != "turn" || vars[1].name != "speed")
-    throw RuleError(path, 1, 1, "found " + std::to_string(vars.size()) + " output statements; expected two: turn, then speed");
+    throw RuleError(path, 1, 1,
+                    "found " + std::to_string(vars.size()) + " output statements; expected two: turn, then speed");
   return vars;
 }
 
-RuleSet parse_rules(const std::string& text, const std::string& file, const ControlSpace& space, const RuleParseOptions& options) {
+RuleSet parse_rules(const std::string& text, const std::string& file, const ControlSpace& space,
+                    const RuleParseOptions& options) {
   RuleSet rs;
   RuleParser parser(text, file, space, options, rs, 0);
   parser.set_file_of_result(file);

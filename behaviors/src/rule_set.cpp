@@ -24,7 +24,9 @@ void RuleSet::update_predicates() {
   }
 }
 
-double RuleSet::degree(std::size_t rule) const { return rules_[rule].antecedent.eval(predicate_values_.data(), logic_); }
+double RuleSet::degree(std::size_t rule) const {
+  return rules_[rule].antecedent.eval(predicate_values_.data(), logic_);
+}
 
 void RuleSet::desirability(Desirability& out) const {
   for (const Rule& r : rules_) {
@@ -57,8 +59,10 @@ std::string RuleSet::to_text(const ControlSpace& space) const {
   std::ostringstream out;
   for (const Rule& r : rules_) {
     out << "IF " << r.antecedent.to_string(predicate_names_) << " THEN ";
-    if (r.variable >= 0) out << space.var(r.variable).name << " " << terms_[static_cast<std::size_t>(r.term)].name;
-    else out << r.behavior;
+    if (r.variable >= 0)
+      out << space.var(r.variable).name << " " << terms_[static_cast<std::size_t>(r.term)].name;
+    else
+      out << r.behavior;
     out << "\n";
   }
   return out.str();

@@ -13,8 +13,8 @@ namespace {
 
 // name/arity of what a schema may mention
 const std::map<std::string, int>& static_preds() {
-  static const std::map<std::string, int> m{{"room", 1},  {"corridor", 1}, {"area", 1},   {"spot", 1}, {"door", 1},
-                                            {"open", 1},  {"unplaced", 1}, {"side", 2},   {"beside", 2}, {"within", 2}};
+  static const std::map<std::string, int> m{{"room", 1}, {"corridor", 1}, {"area", 1}, {"spot", 1},   {"door", 1},
+                                            {"open", 1}, {"unplaced", 1}, {"side", 2}, {"beside", 2}, {"within", 2}};
   return m;
 }
 const std::map<std::string, int>& fuzzy_preds() {
@@ -51,7 +51,9 @@ public:
         continue;
       }
       std::size_t j = i;
-      while (j < line.size() && (std::isalnum(static_cast<unsigned char>(line[j])) || line[j] == '_' || line[j] == '-' || line[j] == '?')) ++j;
+      while (j < line.size() &&
+             (std::isalnum(static_cast<unsigned char>(line[j])) || line[j] == '_' || line[j] == '-' || line[j] == '?'))
+        ++j;
       if (j == i) fail(col, std::string("found '") + c + "'; expected a name, '(', ')' or ','");
       toks_.push_back({line.substr(i, j - i), col});
       i = j;
@@ -89,14 +91,16 @@ public:
     const int c = col();
     Atom a{name(std::string("a ") + kind + " proposition (" + known(preds) + ")"), {}};
     const auto it = preds.find(a.pred);
-    if (it == preds.end()) fail(c, "found '" + a.pred + "'; expected a " + kind + " proposition (" + known(preds) + ")");
+    if (it == preds.end())
+      fail(c, "found '" + a.pred + "'; expected a " + kind + " proposition (" + known(preds) + ")");
     if (accept("(")) {
       do a.args.push_back(name("an argument (?var or an id)"));
       while (accept(","));
       expect(")");
     }
     if (static_cast<int>(a.args.size()) != it->second)
-      fail(c, "found " + a.pred + " with " + std::to_string(a.args.size()) + " argument(s); expected " + std::to_string(it->second));
+      fail(c, "found " + a.pred + " with " + std::to_string(a.args.size()) + " argument(s); expected " +
+                  std::to_string(it->second));
     return a;
   }
   std::vector<Atom> conditions() {
@@ -142,7 +146,8 @@ Schema parse_schema(const std::string& text, const std::string& file) {
     if (p.empty()) continue;
     const int c = p.col();
     const std::string key = p.name("a keyword");
-    if (s.behavior.empty() && key != "behavior") p.fail(c, "found '" + key + "'; expected 'behavior NAME(?var, ...)' first");
+    if (s.behavior.empty() && key != "behavior")
+      p.fail(c, "found '" + key + "'; expected 'behavior NAME(?var, ...)' first");
     if (key == "behavior") {
       if (!s.behavior.empty()) p.fail(c, "found a second 'behavior'; expected one schema per file");
       s.behavior = p.name("the behavior's name");
@@ -181,7 +186,9 @@ std::vector<Schema> load_schemas(const std::string& dir) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec))
     if (e.path().extension() == ".schema") files.push_back(e.path());
-  if (ec) throw RuleError(dir, 1, 1, "cannot list the directory (" + ec.message() + "); expected the behaviors' rule directory");
+  if (ec)
+    throw RuleError(dir, 1, 1,
+                    "cannot list the directory (" + ec.message() + "); expected the behaviors' rule directory");
   std::sort(files.begin(), files.end());
   std::vector<Schema> out;
   for (const auto& f : files) {

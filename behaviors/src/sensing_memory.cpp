@@ -20,7 +20,8 @@ void SensingMemory::update(const Perception& p) {
   for (const auto& r : p.sonar) {
     const double beam = std::abs(wrap_angle(r.angle_rad));
     if (beam < min_beam_ || beam > max_beam_) continue;
-    const Vec2 mount(r.mount_x_m, r.mount_y_m), end = mount + r.range_m * Vec2(std::cos(r.angle_rad), std::sin(r.angle_rad));
+    const Vec2 mount(r.mount_x_m, r.mount_y_m),
+        end = mount + r.range_m * Vec2(std::cos(r.angle_rad), std::sin(r.angle_rad));
     beams_.push_back({mount, end});
     if (beams_.size() > capacity_) beams_.pop_front();
     if (!r.has_echo()) continue;

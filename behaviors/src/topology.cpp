@@ -22,13 +22,15 @@ std::optional<Vec2> direct_opening(const PriorMap& map, const Rect& a, const Rec
   // A map's places are only roughly drawn: a sliver of overlap, or of gap, between two
   // rectangles is a shared boundary, not a way through.
   constexpr double sliver = 0.3;
-  if (x1 < x0 - sliver || y1 < y0 - sliver) return std::nullopt;  // apart
+  if (x1 < x0 - sliver || y1 < y0 - sliver) return std::nullopt;                        // apart
   if (x1 - x0 > sliver && y1 - y0 > sliver) return Vec2((x0 + x1) / 2, (y0 + y1) / 2);  // overlapping
   // Along a shared boundary (the middle of the sliver): walk it and find the longest
   // stretch without a wall.
   Vec2 from{x0, y0}, to{x1, y1};
-  if (x1 - x0 <= sliver) from.x() = to.x() = (x0 + x1) / 2;
-  else from.y() = to.y() = (y0 + y1) / 2;
+  if (x1 - x0 <= sliver)
+    from.x() = to.x() = (x0 + x1) / 2;
+  else
+    from.y() = to.y() = (y0 + y1) / 2;
   const double len = (to - from).norm();
   if (len < 0.6) return std::nullopt;
   const int n = static_cast<int>(std::ceil(len / 0.05));
@@ -64,7 +66,9 @@ TopologicalMap::TopologicalMap(const PriorMap& map) {
     if (a < 0 || b < 0) continue;
     // A door joins the areas on its two sides; between two areas it replaces any
     // "direct" connection the wall gap would otherwise suggest.
-    std::erase_if(edges_, [&](const TopoEdge& e) { return e.door.empty() && ((e.a == a && e.b == b) || (e.a == b && e.b == a)); });
+    std::erase_if(edges_, [&](const TopoEdge& e) {
+      return e.door.empty() && ((e.a == a && e.b == b) || (e.a == b && e.b == a));
+    });
     edges_.push_back({a, b, d.id, d.at, d.state});
   }
 }
@@ -80,7 +84,8 @@ int TopologicalMap::area_at(const Vec2& p) const {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const auto& n = nodes_[i];
     if (n.kind == PlaceKind::spot || !n.rect.contains(p)) continue;
-    if (best < 0 || n.rect.width() * n.rect.height() < nodes_[static_cast<std::size_t>(best)].rect.width() * nodes_[static_cast<std::size_t>(best)].rect.height())
+    if (best < 0 || n.rect.width() * n.rect.height() < nodes_[static_cast<std::size_t>(best)].rect.width() *
+                                                           nodes_[static_cast<std::size_t>(best)].rect.height())
       best = static_cast<int>(i);
   }
   return best;

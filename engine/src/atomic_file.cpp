@@ -2,11 +2,11 @@
 
 #include "edi/engine/errors.hpp"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <unistd.h>
 
 namespace edi::engine {
 
@@ -27,7 +27,8 @@ void ensure_directory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(dir, "", "cannot create output directory: " + (ec ? ec.message() : std::string("not a directory")));
+    throw InputError(dir, "",
+                     "cannot create output directory: " + (ec ? ec.message() : std::string("not a directory")));
   const std::string probe = (std::filesystem::path(dir) / ".edi-write-test").string();
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (!f) throw InputError(dir, "", std::string("output directory is not writable: ") + std::strerror(errno));

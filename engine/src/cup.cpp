@@ -27,7 +27,8 @@ void cup_system(World& w) {
     c.last_velocity = v;
     if (!c.filled) continue;
 
-    c.temperature_c = c.def.ambient_c + (c.def.poured_c - c.def.ambient_c) * std::exp(-(w.time_s() - c.filled_at_s) / c.def.cooling_tau_s);
+    c.temperature_c = c.def.ambient_c + (c.def.poured_c - c.def.ambient_c) *
+                                            std::exp(-(w.time_s() - c.filled_at_s) / c.def.cooling_tau_s);
     const double om = slosh_omega(c.def);
     const double h = kPhysicsDt_s / kSubsteps;
     for (int k = 0; k < kSubsteps; ++k) {  // semi-implicit Euler
@@ -42,7 +43,8 @@ void cup_system(World& w) {
       c.spill_peak_m = std::max(c.spill_peak_m, c.wave_m);
     } else if (c.spilling) {
       // The wedge above the rim leaves the cup: half a disc's area times the excess height.
-      const double ml = 0.5 * std::numbers::pi * c.def.cup_radius_m * c.def.cup_radius_m * (c.spill_peak_m - c.def.freeboard_m) * 1e6;
+      const double ml =
+          0.5 * std::numbers::pi * c.def.cup_radius_m * c.def.cup_radius_m * (c.spill_peak_m - c.def.freeboard_m) * 1e6;
       c.spilled_ml += ml;
       c.spilling = false;
       c.spill_peak_m = 0.0;

@@ -30,7 +30,9 @@ struct Floor {
     double best = INFINITY;
     for (const auto& w : solid) best = std::min(best, distance_to_piece(p, w) - r);
     for (const auto& f : L.furniture)
-      best = std::min(best, (f.circle ? (p - f.center).norm() - f.radius_m : distance_to_box(p, f.center, f.size, f.angle_rad)) - r);
+      best = std::min(
+          best,
+          (f.circle ? (p - f.center).norm() - f.radius_m : distance_to_box(p, f.center, f.size, f.angle_rad)) - r);
     best = std::min(best, (p - L.robot.at).norm() - L.robot.radius_m - r);
     if (!bodies) return best;
     for (const auto& q : L.people)

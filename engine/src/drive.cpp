@@ -15,7 +15,7 @@
 namespace edi::engine {
 namespace {
 
-constexpr double kSlipScale_mps = 0.05;    // contact slip at which grip reaches 76 % (tanh 1)
+constexpr double kSlipScale_mps = 0.05;  // contact slip at which grip reaches 76 % (tanh 1)
 constexpr double kRollingResistance = 0.015;
 
 double approach(double value, double target, double max_step) {
@@ -49,7 +49,10 @@ void drive_system(World& w) {
     const double v_fwd = v.dot(forward);
     Vec2 rolling_N{0, 0};
     if (std::abs(v_fwd) > 1e-6)
-      rolling_N = -std::copysign(std::min(kRollingResistance * mass * kGravity_mps2, mass * std::abs(v_fwd) / kPhysicsDt_s), v_fwd) * forward;
+      rolling_N =
+          -std::copysign(std::min(kRollingResistance * mass * kGravity_mps2, mass * std::abs(v_fwd) / kPhysicsDt_s),
+                         v_fwd) *
+          forward;
     body->ApplyForceToCenter({static_cast<float>(rolling_N.x()), static_cast<float>(rolling_N.y())}, true);
     const Vec2 rolling_dv = rolling_N * (kPhysicsDt_s / mass);
 

@@ -1,6 +1,5 @@
 #include "edi/engine/episode.hpp"
 
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,7 +17,8 @@ using TaskKind = behaviors::TaskSpec::Kind;
 // `slack` > 1 widens the thresholds: once the pour has begun, a robot settling on its
 // wheels has not left.
 bool stopped(const World& w, double slack = 1.0) {
-  return w.robot_velocity().norm() < slack * kStoppedSpeed_mps && std::abs(w.robot_turn_rate()) < slack * kStoppedTurn_rps;
+  return w.robot_velocity().norm() < slack * kStoppedSpeed_mps &&
+         std::abs(w.robot_turn_rate()) < slack * kStoppedTurn_rps;
 }
 
 // Follows the task on ground truth: goto, and the fetch sequence pickup, handoff, deliver.
@@ -156,7 +156,8 @@ struct Metrics {
       for (const auto& pl : L.places) {
         if (pl.kind != PlaceKind::corridor || !pl.rect.contains(truth.position())) continue;
         const Vec2 c = pl.rect.center();
-        centerline_sum += pl.rect.width() >= pl.rect.height() ? std::abs(truth.y_m - c.y()) : std::abs(truth.x_m - c.x());
+        centerline_sum +=
+            pl.rect.width() >= pl.rect.height() ? std::abs(truth.y_m - c.y()) : std::abs(truth.x_m - c.x());
         ++centerline_n;
         break;
       }
@@ -250,7 +251,8 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
       }
     if (n > 0) mean_error = sum / n;
   }
-  if (pass.max_position_error_m) r.checks.push_back(check_max("max_position_error_m", final_error, *pass.max_position_error_m));
+  if (pass.max_position_error_m)
+    r.checks.push_back(check_max("max_position_error_m", final_error, *pass.max_position_error_m));
   if (pass.max_mean_position_error_m)
     r.checks.push_back(check_max("max_mean_position_error_m", mean_error, *pass.max_mean_position_error_m));
   std::optional<double> centerline;
@@ -285,9 +287,11 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
     // The error over time, a sample a second: (t, m).
     auto& series = m["position_error_m"] = nlohmann::ordered_json::array();
     for (const auto& b : metrics.position_error)
-      series.push_back({std::round(static_cast<double>(b.t_first) * 10) / 10, std::round(static_cast<double>(b.e_first) * 1000) / 1000});
+      series.push_back({std::round(static_cast<double>(b.t_first) * 10) / 10,
+                        std::round(static_cast<double>(b.e_first) * 1000) / 1000});
   }
-  if (metrics.located_samples > 0) m["truth_in_location_core_fraction"] = static_cast<double>(metrics.in_core) / metrics.located_samples;
+  if (metrics.located_samples > 0)
+    m["truth_in_location_core_fraction"] = static_cast<double>(metrics.in_core) / metrics.located_samples;
   if (metrics.converged_s) m["converged_s"] = *metrics.converged_s;
   if (centerline) m["centerline_error_mean_m"] = *centerline;
   if (metrics.jerk_n > 0) {
@@ -295,19 +299,24 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
     m["rms_turn_jerk_rps3"] = std::sqrt(metrics.turn_jerk_sq_sum / metrics.jerk_n);
     // Log dimensionless jerk (Balasubramanian et al. 2015) of the forward speed over the
     // episode: -ln(T^3 / v_peak^2 * integral of jerk^2). Nearer 0 is smoother.
-    const double T = metrics.samples * kPhysicsDt_s * kStepsPerControl, integral = metrics.jerk_sq_sum * kPhysicsDt_s * kStepsPerControl;
-    if (metrics.peak_speed > 1e-6 && integral > 0) m["ldlj"] = -std::log(T * T * T / (metrics.peak_speed * metrics.peak_speed) * integral);
+    const double T = metrics.samples * kPhysicsDt_s * kStepsPerControl,
+                 integral = metrics.jerk_sq_sum * kPhysicsDt_s * kStepsPerControl;
+    if (metrics.peak_speed > 1e-6 && integral > 0)
+      m["ldlj"] = -std::log(T * T * T / (metrics.peak_speed * metrics.peak_speed) * integral);
   }
   if (s.path_length_m > 0.01) m["path_irregularity_rad_per_m"] = metrics.turned_rad / s.path_length_m;
   if (cup) {
     m["coffee_loaded"] = cup->filled;
     m["coffee_temperature_c"] = cup->temperature_c;
     m["max_wave_m"] = cup->max_wave_m;
-    m["max_slosh_fraction"] = cup->def.freeboard_m > 0 ? cup->max_wave_m / cup->def.freeboard_m : 0.0;  // of the freeboard
+    m["max_slosh_fraction"] =
+        cup->def.freeboard_m > 0 ? cup->max_wave_m / cup->def.freeboard_m : 0.0;  // of the freeboard
     m["spilled_ml"] = cup->spilled_ml;
     if (task.coffee_at_delivery_c) m["coffee_at_delivery_c"] = *task.coffee_at_delivery_c;
     auto tenth = [](double x) { return std::round(x * 10) / 10; };
-    m["phase_s"] = {{"to_pickup", tenth(task.phase_s[0])}, {"handoff", tenth(task.phase_s[1])}, {"to_deliver", tenth(task.phase_s[2])}};
+    m["phase_s"] = {{"to_pickup", tenth(task.phase_s[0])},
+                    {"handoff", tenth(task.phase_s[1])},
+                    {"to_deliver", tenth(task.phase_s[2])}};
   }
   m["final_pose"] = {world.robot_pose().x_m, world.robot_pose().y_m, rad_to_deg(world.robot_pose().theta_rad)};
   char hash[20];

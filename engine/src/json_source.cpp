@@ -32,9 +32,12 @@ std::size_t too_deep_at(const std::string& text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
@@ -80,8 +83,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
   std::string duplicate;
   auto callback = [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using E = nlohmann::json::parse_event_t;
-    if (event == E::object_start) open_objects.emplace_back();
-    else if (event == E::object_end && !open_objects.empty()) open_objects.pop_back();
+    if (event == E::object_start)
+      open_objects.emplace_back();
+    else if (event == E::object_end && !open_objects.empty())
+      open_objects.pop_back();
     else if (event == E::key && !open_objects.empty() && duplicate.empty()) {
       const auto key = parsed.get<std::string>();
       if (!open_objects.back().insert(key).second) duplicate = key;
@@ -99,8 +104,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
     std::string msg = strip_nlohmann_prefix(e.what());
     std::string where;
     if (auto a = msg.find('\''), b = msg.rfind('\''); a != std::string::npos && b > a) {
-      if (auto pos = text.find(msg.substr(a + 1, b - a - 1)); pos != std::string::npos)
-        where = line_col(text, pos);
+      if (auto pos = text.find(msg.substr(a + 1, b - a - 1)); pos != std::string::npos) where = line_col(text, pos);
     }
     throw InputError(file, where, msg + "; expected a finite number");
   }
@@ -115,9 +119,12 @@ std::string json_pointer(const std::vector<std::string>& tokens) {
   for (const auto& t : tokens) {
     out += '/';
     for (char c : t) {
-      if (c == '~') out += "~0";
-      else if (c == '/') out += "~1";
-      else out += c;
+      if (c == '~')
+        out += "~0";
+      else if (c == '/')
+        out += "~1";
+      else
+        out += c;
     }
   }
   return out;

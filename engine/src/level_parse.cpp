@@ -87,7 +87,8 @@ RobotDef robot(const json& j) {
   }
   if (j.contains("localization")) {
     const json& l = j["localization"];
-    const std::string kind = l.is_string() ? l.get<std::string>() : l.value("kind", "grid");  // the object form defaults to the grid
+    const std::string kind =
+        l.is_string() ? l.get<std::string>() : l.value("kind", "grid");  // the object form defaults to the grid
     using LK = behaviors::LocalizationSpec::Kind;
     r.localization.kind = kind == "triangular" ? LK::triangular : kind == "none" ? LK::none : LK::grid;
     if (l.is_object()) read(l, "cell_m", r.localization.cell_m);
@@ -128,7 +129,8 @@ PassDef pass(const json& j) {
   read(j, "min_coffee_c", p.min_coffee_c);
   read(j, "min_distance_m", p.min_distance_m);
   if (j.contains("max_position_error_m")) p.max_position_error_m = j["max_position_error_m"].get<double>();
-  if (j.contains("max_mean_position_error_m")) p.max_mean_position_error_m = j["max_mean_position_error_m"].get<double>();
+  if (j.contains("max_mean_position_error_m"))
+    p.max_mean_position_error_m = j["max_mean_position_error_m"].get<double>();
   if (j.contains("max_centerline_error_m")) p.max_centerline_error_m = j["max_centerline_error_m"].get<double>();
   if (j.contains("max_rms_jerk_mps3")) p.max_rms_jerk_mps3 = j["max_rms_jerk_mps3"].get<double>();
   return p;
@@ -158,7 +160,9 @@ Level parse_level(const json& doc, const std::string& file) {
   for (const auto& p : doc.value("places", json::array())) {
     const std::string kind = p["kind"].get<std::string>();
     L.places.push_back({p["id"].get<std::string>(),
-                        kind == "corridor" ? PlaceKind::corridor : kind == "spot" ? PlaceKind::spot : PlaceKind::room,
+                        kind == "corridor" ? PlaceKind::corridor
+                        : kind == "spot"   ? PlaceKind::spot
+                                           : PlaceKind::room,
                         rect(p["rect"]), map_note(p)});
   }
   for (const auto& d : doc.value("doors", json::array())) {
@@ -186,7 +190,8 @@ Level parse_level(const json& doc, const std::string& file) {
     read(f, "radius", o.radius_m);
     read_deg(f, "angle_deg", o.angle_rad);
     o.map = map_note(f);
-    if (!f.contains("map") || !f["map"].contains("known")) o.map.known = false;  // furniture is absent from the map unless it says
+    if (!f.contains("map") || !f["map"].contains("known"))
+      o.map.known = false;  // furniture is absent from the map unless it says
     L.furniture.push_back(std::move(o));
   }
   for (const auto& c : doc.value("carts", json::array())) {

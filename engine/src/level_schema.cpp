@@ -86,13 +86,16 @@ const json& schema_at(const json& doc, const std::vector<std::string>& tokens) {
   for (const auto& tok : tokens) {
     s = &pick_branch(*s, v);
     const json* child_value = nullptr;
-    if (v && v->is_object() && v->contains(tok)) child_value = &(*v)[tok];
+    if (v && v->is_object() && v->contains(tok))
+      child_value = &(*v)[tok];
     else if (v && v->is_array()) {
       const auto idx = std::stoul(tok);
       if (idx < v->size()) child_value = &(*v)[idx];
     }
-    if (s->contains("properties") && (*s)["properties"].contains(tok)) s = &(*s)["properties"][tok];
-    else if (s->contains("items")) s = &(*s)["items"];
+    if (s->contains("properties") && (*s)["properties"].contains(tok))
+      s = &(*s)["properties"][tok];
+    else if (s->contains("items"))
+      s = &(*s)["items"];
     v = child_value;
     s = &resolve_ref(*s);
   }
@@ -122,10 +125,12 @@ std::string describe_expected(const json& raw) {
   const std::string type = s.value("type", "");
   if (type == "number" || type == "integer") {
     std::string out = type == "integer" ? "an integer" : "a number";
-    if (s.contains("exclusiveMinimum")) out += " > " + number_text(s["exclusiveMinimum"]);
-    else if (s.contains("minimum")) out += " >= " + number_text(s["minimum"]);
-    if (s.contains("maximum")) out += (out.find('>') != std::string::npos ? " and <= " : " <= ") +
-                                      number_text(s["maximum"]);
+    if (s.contains("exclusiveMinimum"))
+      out += " > " + number_text(s["exclusiveMinimum"]);
+    else if (s.contains("minimum"))
+      out += " >= " + number_text(s["minimum"]);
+    if (s.contains("maximum"))
+      out += (out.find('>') != std::string::npos ? " and <= " : " <= ") + number_text(s["maximum"]);
     return out;
   }
   if (type == "string") {
@@ -137,9 +142,12 @@ std::string describe_expected(const json& raw) {
   if (type == "array") {
     const auto lo = s.value("minItems", 0), hi = s.value("maxItems", -1);
     std::string out = "an array";
-    if (lo == hi) out += " of " + std::to_string(lo) + " items";
-    else if (hi >= 0) out += " of " + std::to_string(lo) + " to " + std::to_string(hi) + " items";
-    else if (lo > 0) out += " of at least " + std::to_string(lo) + " items";
+    if (lo == hi)
+      out += " of " + std::to_string(lo) + " items";
+    else if (hi >= 0)
+      out += " of " + std::to_string(lo) + " to " + std::to_string(hi) + " items";
+    else if (lo > 0)
+      out += " of at least " + std::to_string(lo) + " items";
     if (s.contains("items")) out += " (each " + describe_expected(s["items"]) + ")";
     return out;
   }
@@ -196,8 +204,10 @@ Located explain(const json& doc, const valijson::ValidationResults::Error& e) {
   }
   const json* value = &doc;
   for (const auto& t : out.tokens) {
-    if (value->is_object()) value = &(*value)[t];
-    else if (value->is_array()) value = &(*value)[std::stoul(t)];
+    if (value->is_object())
+      value = &(*value)[t];
+    else if (value->is_array())
+      value = &(*value)[std::stoul(t)];
   }
   out.message = "found " + found_text(value) + ", expected " + describe_expected(schema_at(doc, out.tokens));
   return out;

@@ -41,7 +41,8 @@ struct Checker {
                     "], expected [x0, y0, x1, y1] with x0 < x1 and y0 < y1");
     constexpr double eps = 1e-9;
     if (on_floor && (r.x0 < -eps || r.y0 < -eps || r.x1 > L.size.x() + eps || r.y1 > L.size.y() + eps))
-      fail(ptr, "rect lies outside the floor; expected it within [0, 0, " + num(L.size.x()) + ", " + num(L.size.y()) + "]");
+      fail(ptr,
+           "rect lies outside the floor; expected it within [0, 0, " + num(L.size.x()) + ", " + num(L.size.y()) + "]");
   }
 
   void check_on_floor(const Vec2& p, double margin, const std::string& ptr, const char* what) const {
@@ -89,8 +90,9 @@ struct Checker {
       const Vec2 dir = (seg.second - seg.first).normalized();
       const double t = (d.at - seg.first).dot(dir), len = (seg.second - seg.first).norm();
       if (t - d.width_m / 2 < -1e-6 || t + d.width_m / 2 > len + 1e-6)
-        fail(idx("doors", i) + "/width", "a door " + num(d.width_m) + " m wide at " + point_text(d.at) +
-                                             " runs past the end of its wall segment; expected it to fit within the segment");
+        fail(idx("doors", i) + "/width",
+             "a door " + num(d.width_m) + " m wide at " + point_text(d.at) +
+                 " runs past the end of its wall segment; expected it to fit within the segment");
       d.at = seg.first + t * dir;  // onto the wall's centre line
       d.wall_angle_rad = std::atan2(dir.y(), dir.x());
       d.wall_thickness_m = wall.thickness_m;
@@ -115,7 +117,8 @@ struct Checker {
       DoorDef& d = L.doors[i];
       for (std::size_t k = 0; k < d.connects.size(); ++k)
         if (!L.place(d.connects[k]))
-          fail(idx("doors", i) + "/connects/" + std::to_string(k), "unknown place '" + d.connects[k] + "'; expected the id of a place");
+          fail(idx("doors", i) + "/connects/" + std::to_string(k),
+               "unknown place '" + d.connects[k] + "'; expected the id of a place");
       const Vec2 n{-std::sin(d.wall_angle_rad), std::cos(d.wall_angle_rad)};
       const double probe = d.wall_thickness_m / 2 + 0.3;
       const PlaceDef* a = area_at(d.at + probe * n);
@@ -124,9 +127,11 @@ struct Checker {
         std::vector<std::string> derived{a->id, b->id};
         if (d.connects.empty()) {
           d.connects = derived;
-        } else if (!((d.connects[0] == a->id && d.connects[1] == b->id) || (d.connects[0] == b->id && d.connects[1] == a->id))) {
+        } else if (!((d.connects[0] == a->id && d.connects[1] == b->id) ||
+                     (d.connects[0] == b->id && d.connects[1] == a->id))) {
           fail(idx("doors", i) + "/connects", "found [\"" + d.connects[0] + "\", \"" + d.connects[1] +
-                                                  "\"], but the places on each side of the door are '" + a->id + "' and '" + b->id + "'");
+                                                  "\"], but the places on each side of the door are '" + a->id +
+                                                  "' and '" + b->id + "'");
         }
       }
     }
@@ -142,7 +147,9 @@ struct Checker {
                            self < static_cast<const void*>(L.people.data() + L.people.size());
     for (const auto& w : solid) best = std::min(best, distance_to_piece(p, w) - r);
     for (const auto& f : L.furniture)
-      best = std::min(best, (f.circle ? (p - f.center).norm() - f.radius_m : distance_to_box(p, f.center, f.size, f.angle_rad)) - r);
+      best = std::min(
+          best,
+          (f.circle ? (p - f.center).norm() - f.radius_m : distance_to_box(p, f.center, f.size, f.angle_rad)) - r);
     if (is_robot) return best;
     best = std::min(best, (p - L.robot.at).norm() - L.robot.radius_m - r);
     for (const auto& q : L.people) {
@@ -172,25 +179,32 @@ struct Checker {
       for (int k = 0; k < 25; ++k) {
         const double u = (k % 5) / 4.0 - 0.5, v = (k / 5) / 4.0 - 0.5;
         if (f.circle && std::hypot(u, v) > 0.5) continue;
-        const Vec2 q = f.circle ? Vec2(f.center + 2 * std::max(0.0, f.radius_m - 0.1) * Vec2(u, v))
-                                : Vec2(f.center + rotate({u * std::max(0.0, f.size.x() - 0.2), v * std::max(0.0, f.size.y() - 0.2)}, f.angle_rad));
+        const Vec2 q =
+            f.circle
+                ? Vec2(f.center + 2 * std::max(0.0, f.radius_m - 0.1) * Vec2(u, v))
+                : Vec2(f.center +
+                       rotate({u * std::max(0.0, f.size.x() - 0.2), v * std::max(0.0, f.size.y() - 0.2)}, f.angle_rad));
         if (q.x() < 0 || q.y() < 0 || q.x() > L.size.x() || q.y() > L.size.y())
-          fail(ptr, "furniture '" + f.id + "' at " + point_text(f.center) + " reaches off the floor; expected it within [0, 0, " + num(L.size.x()) + ", " +
+          fail(ptr, "furniture '" + f.id + "' at " + point_text(f.center) +
+                        " reaches off the floor; expected it within [0, 0, " + num(L.size.x()) + ", " +
                         num(L.size.y()) + "]");
         for (const auto& w : solid)
           if (distance_to_piece(q, w) <= 0)  // 0 inside
-            fail(ptr, "furniture '" + f.id + "' at " + point_text(f.center) + " runs into a wall; expected it on free floor (against a wall is fine)");
+            fail(ptr, "furniture '" + f.id + "' at " + point_text(f.center) +
+                          " runs into a wall; expected it on free floor (against a wall is fine)");
       }
     }
     const auto& R = L.robot;
     check_on_floor(R.at, R.radius_m, "/robot/at", "the robot");
     if (clearance(R.at, R.radius_m, solid, &R) < 0)
-      fail("/robot/at", "the robot at " + point_text(R.at) + " starts inside a wall, furniture or another body; expected free floor");
+      fail("/robot/at", "the robot at " + point_text(R.at) +
+                            " starts inside a wall, furniture or another body; expected free floor");
     for (std::size_t i = 0; i < L.people.size(); ++i) {
       const auto& p = L.people[i];
       check_on_floor(p.at, p.radius_m, idx("people", i) + "/at", "the person");
       if (clearance(p.at, p.radius_m, solid, &p) < 0)
-        fail(idx("people", i) + "/at", "person '" + p.id + "' starts inside a wall, furniture or another body; expected free floor");
+        fail(idx("people", i) + "/at",
+             "person '" + p.id + "' starts inside a wall, furniture or another body; expected free floor");
       for (std::size_t k = 0; k < p.path.size(); ++k)
         check_on_floor(p.path[k], 0, idx("people", i) + "/path/" + std::to_string(k), "the waypoint");
     }
@@ -202,21 +216,25 @@ struct Checker {
       // are 0 inside a wall or a box.
       for (int k = 0; k < 25; ++k) {
         const double u = (k % 5) / 4.0 - 0.5, v = (k / 5) / 4.0 - 0.5;
-        const Vec2 q = c.center + rotate({u * std::max(0.0, c.size.x() - 0.1), v * std::max(0.0, c.size.y() - 0.1)}, c.angle_rad);
+        const Vec2 q =
+            c.center + rotate({u * std::max(0.0, c.size.x() - 0.1), v * std::max(0.0, c.size.y() - 0.1)}, c.angle_rad);
         if (clearance(q, 0.0, solid, &c) <= 0)
-          fail(idx("carts", i) + "/center", "cart '" + c.id + "' starts inside a wall, furniture or another body; expected free floor");
+          fail(idx("carts", i) + "/center",
+               "cart '" + c.id + "' starts inside a wall, furniture or another body; expected free floor");
       }
     }
   }
 
   const PlaceDef& task_place(const std::string& id, const char* key) const {
-    if (id.empty()) fail("/task", std::string("missing required key '") + key + "' for a " +
-                                      (L.task.spec.kind == behaviors::TaskSpec::Kind::go_to ? "goto" : "fetch") + " task");
+    if (id.empty())
+      fail("/task", std::string("missing required key '") + key + "' for a " +
+                        (L.task.spec.kind == behaviors::TaskSpec::Kind::go_to ? "goto" : "fetch") + " task");
     const PlaceDef* p = L.place(id);
     if (!p) {
       std::string known;
       for (const auto& q : L.places) known += (known.empty() ? "'" : ", '") + q.id + "'";
-      fail(std::string("/task/") + key, "unknown place '" + id + "'; expected one of " + (known.empty() ? "the level's places (it has none)" : known));
+      fail(std::string("/task/") + key, "unknown place '" + id + "'; expected one of " +
+                                            (known.empty() ? "the level's places (it has none)" : known));
     }
     return *p;
   }
@@ -230,7 +248,8 @@ struct Checker {
       return false;
     };
     if (reachable(L, L.robot.at, place.rect, L.robot.radius_m, open_now)) return;
-    const std::string msg = "'" + place.id + "' cannot be reached from the robot's start through the doors open at t = 0";
+    const std::string msg =
+        "'" + place.id + "' cannot be reached from the robot's start through the doors open at t = 0";
     if (reachable(L, L.robot.at, place.rect, L.robot.radius_m, open_ever)) {
       warnings.push_back(std::string("/task/") + key + ": warning: " + msg + " (a door event opens the way later)");
       return;
@@ -241,7 +260,8 @@ struct Checker {
   void task() {
     using K = behaviors::TaskSpec::Kind;
     const auto& t = L.task.spec;
-    for (std::size_t k = 0; k < t.route.size(); ++k) check_on_floor(t.route[k], 0, "/task/route/" + std::to_string(k), "the route point");
+    for (std::size_t k = 0; k < t.route.size(); ++k)
+      check_on_floor(t.route[k], 0, "/task/route/" + std::to_string(k), "the route point");
     if (t.kind == K::go_to) {
       target_reachable(task_place(t.place, "place"), "place");
     } else if (t.kind == K::fetch) {
@@ -250,7 +270,8 @@ struct Checker {
       target_reachable(pickup, "pickup");
       target_reachable(deliver, "deliver");
       if (L.task.coffee.freeboard_m >= L.task.coffee.fill_m)
-        fail("/task/coffee/freeboard_m", "found " + num(L.task.coffee.freeboard_m) + ", expected less than fill_m (" + num(L.task.coffee.fill_m) + ")");
+        fail("/task/coffee/freeboard_m", "found " + num(L.task.coffee.freeboard_m) + ", expected less than fill_m (" +
+                                             num(L.task.coffee.fill_m) + ")");
     }
   }
 
@@ -291,7 +312,8 @@ struct Checker {
     }
     const std::string path = (std::filesystem::path(L.file).parent_path() / spec.plan_file).string();
     std::ifstream in(path, std::ios::binary);
-    if (!in) fail("/task/plan", "cannot read the plan file '" + path + "'; expected a context-rule file beside the level");
+    if (!in)
+      fail("/task/plan", "cannot read the plan file '" + path + "'; expected a context-rule file beside the level");
     std::ostringstream ss;
     ss << in.rdbuf();
     spec.plan_file = path;
@@ -299,7 +321,8 @@ struct Checker {
     try {
       (void)behaviors::make_mind(build_mind_setup(L, L.seed));
     } catch (const behaviors::RuleError& e) {
-      throw InputError(e.file(), "line " + std::to_string(e.line()) + ", column " + std::to_string(e.col()), e.message());
+      throw InputError(e.file(), "line " + std::to_string(e.line()) + ", column " + std::to_string(e.col()),
+                       e.message());
     }
   }
 };

@@ -22,8 +22,8 @@ void odometry_system(World& w) {
     o.travel_left_m = o.travel_right_m = 0.0;
     const double dist = (l + r) / 2.0;
     // Heading noise grows as a random walk with distance: sigma = k * sqrt(|d| * 1 m).
-    const double dtheta = (r - l) / (2.0 * d.half_track_m) +
-                          o.rng.normal(0.0, o.def.heading_noise_rad_per_m * std::sqrt(std::abs(dist)));
+    const double dtheta =
+        (r - l) / (2.0 * d.half_track_m) + o.rng.normal(0.0, o.def.heading_noise_rad_per_m * std::sqrt(std::abs(dist)));
     o.increment = {dist * std::cos(dtheta / 2), dist * std::sin(dtheta / 2), dtheta};
     o.pose = compose(o.pose, {o.increment.dx_m, o.increment.dy_m, o.increment.dtheta_rad});
   }

@@ -14,9 +14,9 @@ namespace {
 
 constexpr double kVelocityTau_s = 0.25;  // how fast a person reaches the speed they want
 constexpr double kMaxForce_N = 300.0;
-constexpr double kYieldStop_m = 0.45;    // clearance to the robot at which a walker waits
-constexpr double kYieldSlow_m = 1.4;     // clearance at which it starts to slow down
-constexpr double kYieldCos = 0.35;       // the robot is "in the way" within ~70 deg of ahead
+constexpr double kYieldStop_m = 0.45;  // clearance to the robot at which a walker waits
+constexpr double kYieldSlow_m = 1.4;   // clearance at which it starts to slow down
+constexpr double kYieldCos = 0.35;     // the robot is "in the way" within ~70 deg of ahead
 constexpr double kArrive_m = 0.1;
 
 Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& robot, double robot_r) {
@@ -40,7 +40,8 @@ Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& robot, double ro
   const Vec2 rel = robot - pos;
   const double clearance = rel.norm() - robot_r - p.def.radius_m;
   const double ahead = rel.norm() > 1e-9 ? rel.normalized().dot(dir) : 1.0;
-  p.yield_factor = ahead > kYieldCos ? std::clamp((clearance - kYieldStop_m) / (kYieldSlow_m - kYieldStop_m), 0.0, 1.0) : 1.0;
+  p.yield_factor =
+      ahead > kYieldCos ? std::clamp((clearance - kYieldStop_m) / (kYieldSlow_m - kYieldStop_m), 0.0, 1.0) : 1.0;
   return dir * (p.def.speed_mps * p.yield_factor);
 }
 

@@ -19,7 +19,8 @@ struct MapError {
 
 MapError error_for(const MapNote& note, const Vec2& pivot, const MapNoiseDef& noise, Rng& rng) {
   MapError e{pivot, note.offset, note.rotate_rad};
-  if (noise.position_noise_m > 0) e.shift += Vec2{rng.normal(0, noise.position_noise_m), rng.normal(0, noise.position_noise_m)};
+  if (noise.position_noise_m > 0)
+    e.shift += Vec2{rng.normal(0, noise.position_noise_m), rng.normal(0, noise.position_noise_m)};
   if (noise.heading_noise_rad > 0) e.rotate_rad += rng.normal(0, noise.heading_noise_rad);
   if (noise.max_offset_m > 0) {
     // Uniform in the disc of that radius.
@@ -77,7 +78,8 @@ behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
   for (const auto& f : level.furniture) {
     if (!f.map.known) continue;
     const MapError e = error_for(f.map, f.center, level.map_noise, rng);
-    map.furniture.push_back({f.id, f.circle, e.apply(f.center), f.size, f.radius_m, wrap_angle(f.angle_rad + e.rotate_rad)});
+    map.furniture.push_back(
+        {f.id, f.circle, e.apply(f.center), f.size, f.radius_m, wrap_angle(f.angle_rad + e.rotate_rad)});
   }
   return map;
 }
@@ -87,14 +89,15 @@ behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
   s.map = build_prior_map(level, seed);
   s.belief = level.robot.belief;
   // Total ignorance: the mind is not told where the robot starts, not even by accident.
-  if (s.belief.kind == behaviors::Belief::Kind::ignorance) s.belief.pose = {level.size.x() / 2, level.size.y() / 2, 0.0};
+  if (s.belief.kind == behaviors::Belief::Kind::ignorance)
+    s.belief.pose = {level.size.x() / 2, level.size.y() / 2, 0.0};
   s.body = {level.robot.radius_m, level.robot.max_speed_mps, level.robot.max_turn_rps, level.robot.sonar.cone_rad};
   s.task = level.task.spec;
   s.localization = level.robot.localization;
   // The map's declared noise (a position error of that sigma on every feature, and a
   // heading error that moves a feature's far end): what the robot may assume of its map.
-  s.localization.map_uncertainty_m =
-      std::max(0.1, 2 * level.map_noise.position_noise_m + level.map_noise.max_offset_m + 2.0 * std::sin(level.map_noise.heading_noise_rad));
+  s.localization.map_uncertainty_m = std::max(0.1, 2 * level.map_noise.position_noise_m + level.map_noise.max_offset_m +
+                                                       2.0 * std::sin(level.map_noise.heading_noise_rad));
   return s;
 }
 

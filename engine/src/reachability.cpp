@@ -34,7 +34,8 @@ bool reachable(const Level& level, const Vec2& from, const Rect& target, double 
   for (const auto& f : level.furniture) {
     const double r = f.circle ? f.radius_m : f.size.norm() / 2;
     mark(f.center.x() - r, f.center.y() - r, f.center.x() + r, f.center.y() + r, [&](const Vec2& q) {
-      return f.circle ? std::max(0.0, (q - f.center).norm() - f.radius_m) : distance_to_box(q, f.center, f.size, f.angle_rad);
+      return f.circle ? std::max(0.0, (q - f.center).norm() - f.radius_m)
+                      : distance_to_box(q, f.center, f.size, f.angle_rad);
     });
   }
 

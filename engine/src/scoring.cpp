@@ -16,7 +16,8 @@ void scoring_system(World& w) {
   const double r = w.level().robot.radius_m;
   for (std::size_t i = 0; i < w.walkers.size(); ++i) {
     const b2Body* b = w.bodies.get(w.walkers.owner(i)).body;
-    const double d = (Vec2(b->GetPosition().x, b->GetPosition().y) - pose.position()).norm() - r - w.walkers.at(i).def.radius_m;
+    const double d =
+        (Vec2(b->GetPosition().x, b->GetPosition().y) - pose.position()).norm() - r - w.walkers.at(i).def.radius_m;
     if (d < s.min_clearance_people_m) {
       s.min_clearance_people_m = d;
       s.closest_person = w.walkers.at(i).def.id;

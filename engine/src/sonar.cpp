@@ -57,17 +57,19 @@ namespace {
 // The fixtures whose boxes overlap a query box, in the order the broad phase gives them
 // (deterministic), each once; the robot itself and sensors (zones) left out.
 class Candidates final : public b2QueryCallback {
- public:
+public:
   explicit Candidates(const b2Body* self) : self_(self) {}
   bool ReportFixture(b2Fixture* fixture) override {
-    if (fixture->GetBody() != self_ && !fixture->IsSensor() && std::find(found.begin(), found.end(), fixture) == found.end()) found.push_back(fixture);
+    if (fixture->GetBody() != self_ && !fixture->IsSensor() &&
+        std::find(found.begin(), found.end(), fixture) == found.end())
+      found.push_back(fixture);
     return true;
   }
   std::vector<b2Fixture*> found;
   std::vector<b2Vec2> ends;  // (the rays' ends and directions, kept for the next cone)
   std::vector<Vec2> dirs;
 
- private:
+private:
   const b2Body* self_;
 };
 
@@ -77,8 +79,8 @@ class Candidates final : public b2QueryCallback {
 // far. Every shape a ray can meet overlaps the box, so the nearest hit is the one
 // b2World::RayCast finds (two shapes hit at the very same fraction may give the other's
 // normal).
-void cast_cone(const b2World& physics, const Vec2& origin, const double* angles, int n, double range_m, double specular_rad, RayEcho* out,
-               Candidates& near) {
+void cast_cone(const b2World& physics, const Vec2& origin, const double* angles, int n, double range_m,
+               double specular_rad, RayEcho* out, Candidates& near) {
   const b2Vec2 p1{static_cast<float>(origin.x()), static_cast<float>(origin.y())};
   std::vector<b2Vec2>& ends = near.ends;
   std::vector<Vec2>& dirs = near.dirs;
@@ -123,7 +125,8 @@ std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar,
     const Vec2 mount_local = radius_m * Vec2(std::cos(t.mount_rad), std::sin(t.mount_rad));
     const Vec2 origin = pose.position() + rotate(mount_local, pose.theta_rad);
     double nearest = INFINITY;
-    for (int k = 0; k < n; ++k) angles[k] = pose.theta_rad + t.beam_rad + def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
+    for (int k = 0; k < n; ++k)
+      angles[k] = pose.theta_rad + t.beam_rad + def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
     cast_cone(w.physics(), origin, angles.data(), n, def.range_m, def.specular_rad, echoes.data(), near);
     for (int k = 0; k < n; ++k)
       if (echoes[k].echo) nearest = std::min(nearest, echoes[k].range_m);

@@ -19,7 +19,8 @@ void Trace::observe(const World& w) {
     r.speed_mps = d->command.speed_mps;
     r.turn_rps = d->command.turn_rps;
   }
-  for (std::size_t i = behaviors_.size(); i < view.activations.size(); ++i) behaviors_.push_back(view.activations[i].name);
+  for (std::size_t i = behaviors_.size(); i < view.activations.size(); ++i)
+    behaviors_.push_back(view.activations[i].name);
   for (const auto& a : view.activations) r.activation.push_back(a.degree);
   rows_.push_back(std::move(r));
 }
@@ -34,7 +35,9 @@ std::vector<double> Trace::series(const std::string& behavior) const {
 }
 
 std::string Trace::csv() const {
-  std::string out = "t_s,x_m,y_m,theta_deg,est_x_m,est_y_m,est_theta_deg,speed_mps,turn_dps,h_x_m,h_y_m,h_theta_deg,h_half_x_m,h_half_y_m,h_half_theta_deg,h_reliability";
+  std::string out =
+      "t_s,x_m,y_m,theta_deg,est_x_m,est_y_m,est_theta_deg,speed_mps,turn_dps,h_x_m,h_y_m,h_theta_deg,h_half_x_m,h_"
+      "half_y_m,h_half_theta_deg,h_reliability";
   for (const auto& b : behaviors_) out += "," + b;
   out += "\n";
   char buf[64];
@@ -42,9 +45,10 @@ std::string Trace::csv() const {
     std::snprintf(buf, sizeof buf, "%.1f", r.t_s);
     out += buf;
     const auto& h = r.location;
-    for (const double v : {r.truth.x_m, r.truth.y_m, rad_to_deg(r.truth.theta_rad), r.estimate.x_m, r.estimate.y_m, rad_to_deg(r.estimate.theta_rad),
-                           r.speed_mps, rad_to_deg(r.turn_rps), h.pose.x_m, h.pose.y_m, rad_to_deg(h.pose.theta_rad), h.half_x_m, h.half_y_m,
-                           rad_to_deg(h.half_theta_rad), h.reliability}) {
+    for (const double v :
+         {r.truth.x_m, r.truth.y_m, rad_to_deg(r.truth.theta_rad), r.estimate.x_m, r.estimate.y_m,
+          rad_to_deg(r.estimate.theta_rad), r.speed_mps, rad_to_deg(r.turn_rps), h.pose.x_m, h.pose.y_m,
+          rad_to_deg(h.pose.theta_rad), h.half_x_m, h.half_y_m, rad_to_deg(h.half_theta_rad), h.reliability}) {
       std::snprintf(buf, sizeof buf, ",%.4f", v);
       out += buf;
     }

@@ -26,7 +26,7 @@ const char* to_string(BodyKind k) {
 
 namespace {
 
-constexpr double kRobotMass_kg = 12.0;    // a Pioneer-class base with its load
+constexpr double kRobotMass_kg = 12.0;  // a Pioneer-class base with its load
 constexpr double kPersonMass_kg = 70.0;
 constexpr double kCartFloorFriction = 0.2;  // a loaded cart on stiff casters: the robot can just nudge it
 
@@ -66,7 +66,8 @@ World::World(const Level& level, WorldDef def) : level_(disturbed(level, def.see
 
 World::~World() = default;
 
-b2Body* World::create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind, const std::string& id) {
+b2Body* World::create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind,
+                           const std::string& id) {
   b2BodyDef bd;
   bd.type = dynamic ? b2_dynamicBody : b2_staticBody;
   bd.position = b2(at);
@@ -173,7 +174,8 @@ void World::build() {
 
 // A robot as the level defines it: body, sonar, drive, odometry and, when given, a mind.
 // `streams` tells its random streams apart from the first robot's (which has "").
-Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind, const std::string& streams) {
+Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind,
+                          const std::string& streams) {
   const RobotDef& R = level_.robot;
   const Entity e = entities.create();
   b2Body* body = create_body(e, true, at, heading_rad, BodyKind::robot, streams.empty() ? "edi" : "edi" + streams);

@@ -6,15 +6,16 @@
 #include FT_FREETYPE_H
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <vector>
-#include <cmath>
 
 namespace edi::render {
 namespace {
 void blend(unsigned char* p, Rgb8 c, double a) {
   const int w = static_cast<int>(a * 256 + 0.5), keep = 256 - w;  // fixed point: exact for 0 and 1
-  for (int k = 0; k < 3; ++k) p[k] = static_cast<unsigned char>((p[k] * keep + c[static_cast<std::size_t>(k)] * w) >> 8);
+  for (int k = 0; k < 3; ++k)
+    p[k] = static_cast<unsigned char>((p[k] * keep + c[static_cast<std::size_t>(k)] * w) >> 8);
   p[3] = 255;
 }
 }  // namespace
@@ -52,7 +53,8 @@ void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8
   // centres inside.
   const Vec2 v[3] = {a, b, c};
   const double top = std::min({a.y(), b.y(), c.y()}), bottom = std::max({a.y(), b.y(), c.y()});
-  const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))), y1 = std::min(img.height - 1, static_cast<int>(std::floor(bottom - 0.5)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))),
+            y1 = std::min(img.height - 1, static_cast<int>(std::floor(bottom - 0.5)));
   const int w = static_cast<int>(alpha * 256 + 0.5), keep = 256 - w;
   for (int y = y0; y <= y1; ++y) {
     const double yc = y + 0.5;
@@ -61,17 +63,20 @@ void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8
       const Vec2& p = v[e];
       const Vec2& q = v[(e + 1) % 3];
       if ((p.y() <= yc && q.y() >= yc) || (q.y() <= yc && p.y() >= yc)) {
-        const double x = p.y() == q.y() ? std::min(p.x(), q.x()) : p.x() + (yc - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
+        const double x =
+            p.y() == q.y() ? std::min(p.x(), q.x()) : p.x() + (yc - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
         const double x_other = p.y() == q.y() ? std::max(p.x(), q.x()) : x;
         lo = std::min(lo, x);
         hi = std::max(hi, x_other);
       }
     }
-    const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5))), x1 = std::min(img.width - 1, static_cast<int>(std::floor(hi - 0.5)));
+    const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5))),
+              x1 = std::min(img.width - 1, static_cast<int>(std::floor(hi - 0.5)));
     unsigned char* px = img.pixel(0, y);
     for (int x = x0; x <= x1; ++x) {
       unsigned char* q = px + 4 * x;
-      for (int k = 0; k < 3; ++k) q[k] = static_cast<unsigned char>((q[k] * keep + color[static_cast<std::size_t>(k)] * w) >> 8);
+      for (int k = 0; k < 3; ++k)
+        q[k] = static_cast<unsigned char>((q[k] * keep + color[static_cast<std::size_t>(k)] * w) >> 8);
       q[3] = 255;
     }
   }

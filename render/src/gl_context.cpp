@@ -19,7 +19,8 @@ void check_gallium_driver() {
   if (!d || !*d) return;
   const std::string driver = d;
   if (driver != "llvmpipe" && driver != "softpipe")
-    throw RenderError("GALLIUM_DRIVER=" + driver + " is not supported for offscreen rendering; expected llvmpipe or softpipe (or unset)");
+    throw RenderError("GALLIUM_DRIVER=" + driver +
+                      " is not supported for offscreen rendering; expected llvmpipe or softpipe (or unset)");
 }
 
 GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
@@ -28,8 +29,17 @@ GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()), w
   // encoder wants the other core: draw on the calling thread unless the user chose.
   ::setenv("LP_NUM_THREADS", "0", 0);
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192) throw RenderError("image size out of range");
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
-                         OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_COMPAT_PROFILE,
+                         0};
   impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!impl_->ctx) throw RenderError("cannot create an OSMesa context");
   bind(impl_->idle);  // fails here, at construction, if OSMesa cannot draw
@@ -45,7 +55,8 @@ void GlContext::bind(Image& target, int image_width) {
     target = Image(w, height_);
   if (!OSMesaMakeCurrent(impl_->ctx, target.rgba.data(), GL_UNSIGNED_BYTE, width_, height_))
     throw RenderError("cannot make the OSMesa context current");
-  if (!glGetString(GL_VERSION)) throw RenderError("OpenGL is not available through OSMesa (is libGL linked before OSMesa?)");
+  if (!glGetString(GL_VERSION))
+    throw RenderError("OpenGL is not available through OSMesa (is libGL linked before OSMesa?)");
   // The frame's rows are `w` pixels apart in the image, the top one first.
   OSMesaPixelStore(OSMESA_ROW_LENGTH, w);
   OSMesaPixelStore(OSMESA_Y_UP, 0);

@@ -93,7 +93,8 @@ std::string encode_png(const Image& image, PngCompression compression) {
   }
   std::string out("\x89PNG\r\n\x1a\n", 8);
   std::uint8_t ihdr[13];
-  for (int i = 0; i < 4; ++i) ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
+  for (int i = 0; i < 4; ++i)
+    ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
   ihdr[8] = 8;  // 8-bit RGB, deflate, adaptive filtering, no interlace
   ihdr[9] = 2;
   ihdr[10] = 0;

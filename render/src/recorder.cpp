@@ -3,10 +3,10 @@
 #include "edi/engine/atomic_file.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <sstream>
 
 namespace edi::render {
@@ -107,7 +107,8 @@ Recorder::Hud Recorder::hud_of(const engine::World& world) const {
     if (!view->activations.empty()) {
       h.rule = "... THEN " + view->activations[top].name;
       if (const auto* host = world.minds.find(world.robot()))
-        if (std::string rule = host->mind->rule_for(view->activations[top].name); !rule.empty()) h.rule = std::move(rule);
+        if (std::string rule = host->mind->rule_for(view->activations[top].name); !rule.empty())
+          h.rule = std::move(rule);
     }
   }
   if (const auto* cup = world.cups.find(world.robot())) {
@@ -160,7 +161,8 @@ void Recorder::draw_hud(Image& img, const Hud& h, Font& font) const {
     font.draw(img, x, y, buf, 14, {240, 240, 240});
     y += 10;
     fill_rect(img, x, y, x + 150, y + 12, {60, 60, 66});
-    fill_rect(img, x, y, x + static_cast<int>(150 * h.slosh), y + 12, h.slosh > 0.8 ? Rgb8{214, 39, 40} : Rgb8{44, 160, 44});
+    fill_rect(img, x, y, x + static_cast<int>(150 * h.slosh), y + 12,
+              h.slosh > 0.8 ? Rgb8{214, 39, 40} : Rgb8{44, 160, 44});
     y += 26;
     font.draw(img, x, y, "slosh / freeboard", 11, {170, 170, 180});
     if (h.spilled_ml > 0) {
@@ -183,14 +185,16 @@ void Recorder::observe(const engine::World& world) {
   const auto* view = mind_view(world);
   // A replan may build behaviors the first plan did not have: their strips start then.
   if (view)
-    for (std::size_t i = behaviors_.size(); i < view->activations.size(); ++i) behaviors_.push_back(view->activations[i].name);
+    for (std::size_t i = behaviors_.size(); i < view->activations.size(); ++i)
+      behaviors_.push_back(view->activations[i].name);
   if (view && world.steps() % engine::kStepsPerControl == 0) {
     Sample s{t, {}};
     for (const auto& a : view->activations) s.activation.push_back(a.degree);
     samples_.push_back(std::move(s));
   }
   const Vec2 here = world.robot_pose().position();
-  for (; events_seen_ < world.events().size(); ++events_seen_) marks_.push_back({here, world.events()[events_seen_].what});
+  for (; events_seen_ < world.events().size(); ++events_seen_)
+    marks_.push_back({here, world.events()[events_seen_].what});
   if (t + 1e-9 >= next_dot_s_) {
     next_dot_s_ += 1.0;
     // The dot's colour is the behavior steering: a perceptual one (SENSE, FIND) only slows
@@ -201,7 +205,8 @@ void Recorder::observe(const engine::World& world) {
       for (std::size_t i = 0; i < a.size() && i < behaviors_.size(); ++i) {
         const bool perceptual = behaviors_[i].rfind("SENSE(", 0) == 0 || behaviors_[i].rfind("FIND(", 0) == 0;
         if (dominant < 0 || a[i] > a[static_cast<std::size_t>(dominant)]) dominant = static_cast<int>(i);
-        if (!perceptual && (steering < 0 || a[i] > a[static_cast<std::size_t>(steering)])) steering = static_cast<int>(i);
+        if (!perceptual && (steering < 0 || a[i] > a[static_cast<std::size_t>(steering)]))
+          steering = static_cast<int>(i);
       }
       if (steering >= 0 && a[static_cast<std::size_t>(steering)] > 0.05) dominant = steering;
     }
@@ -220,7 +225,8 @@ void Recorder::observe(const engine::World& world) {
     CpuLayer layer = scene_.draw_gl(img, world, o);
     // The cones, the trail and the HUD are painted on the encoder's thread, from a
     // snapshot: the simulation goes on.
-    enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img), std::move(layer), hud_of(world)});
+    enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_name(frames_++)).string(), std::move(img),
+             std::move(layer), hud_of(world)});
   }
 }
 
@@ -255,9 +261,11 @@ void Recorder::finish() {
                                     [&](const auto& l) { return l.second == m.what && (l.first - q).norm() < 60; });
     if (repeat) continue;
     // Events at the same place (a door seen closed, the replan it caused) stack downwards.
-    const auto stacked = std::count_if(labelled.begin(), labelled.end(), [&](const auto& l) { return (l.first - q).norm() < 12; });
+    const auto stacked =
+        std::count_if(labelled.begin(), labelled.end(), [&](const auto& l) { return (l.first - q).norm() < 12; });
     labelled.emplace_back(q, m.what);
-    font_.draw(img, static_cast<int>(q.x()) + 9, static_cast<int>(q.y()) - 6 + 13 * static_cast<int>(stacked), m.what, 11, {10, 10, 10});
+    font_.draw(img, static_cast<int>(q.x()) + 9, static_cast<int>(q.y()) - 6 + 13 * static_cast<int>(stacked), m.what,
+               11, {10, 10, 10});
   }
   // Below the map: each behavior's activation over time (Fig. 10).
   const double t_end = samples_.empty() ? 1.0 : std::max(1.0, samples_.back().t);
@@ -270,8 +278,8 @@ void Recorder::finish() {
       if (b >= s.activation.size()) continue;
       const int x = x0 + static_cast<int>((x1 - x0) * s.t / t_end);
       const int h = static_cast<int>(std::lround((kStrip - 4) * s.activation[b]));
-      fill_rect(img, x, base - h, x + std::max(1, (x1 - x0) / std::max<int>(1, static_cast<int>(samples_.size()))), base,
-                behavior_color(b));
+      fill_rect(img, x, base - h, x + std::max(1, (x1 - x0) / std::max<int>(1, static_cast<int>(samples_.size()))),
+                base, behavior_color(b));
     }
   }
   char buf[64];

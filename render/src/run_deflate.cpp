@@ -38,21 +38,25 @@ struct Tables {
   Tables() {
     for (int s = 0; s < 256; ++s) literal[s] = fixed_symbol(s);
     end = fixed_symbol(256);
-    static constexpr int base[29] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-    static constexpr int extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+    static constexpr int base[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                     31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+    static constexpr int extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                      2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
     for (int len = 3; len <= 258; ++len) {
       int c = 28;
       while (base[c] > len) --c;
       const Code s = fixed_symbol(257 + c);
-      length[static_cast<std::size_t>(len)] = {s.bits | (static_cast<std::uint32_t>(len - base[c]) << s.n), s.n + extra[c]};
+      length[static_cast<std::size_t>(len)] = {s.bits | (static_cast<std::uint32_t>(len - base[c]) << s.n),
+                                               s.n + extra[c]};
     }
   }
 };
 
 // Distances are fixed five-bit codes with extra bits (RFC 1951 §3.2.5). 1 <= d <= 32768.
 Code distance_code(std::size_t d) {
-  static constexpr int base[30] = {1,    2,    3,    4,    5,    7,     9,     13,    17,  25,   33,   49,   65,   97,   129,
-                                   193,  257,  385,  513,  769,  1025,  1537,  2049,  3073, 4097, 6145, 8193, 12289, 16385, 24577};
+  static constexpr int base[30] = {1,    2,    3,    4,    5,    7,    9,    13,    17,    25,
+                                   33,   49,   65,   97,   129,  193,  257,  385,   513,   769,
+                                   1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
   int c = 29;
   while (static_cast<std::size_t>(base[c]) > d) --c;
   const int extra = c < 4 ? 0 : c / 2 - 1;
@@ -68,8 +72,10 @@ std::size_t match_length(const std::uint8_t* a, const std::uint8_t* b, std::size
     std::memcpy(&y, b + k, 8);
     if (const std::uint64_t d = x ^ y) {
       // The first differing byte: the lowest on a little-endian machine, the highest on a big one.
-      if constexpr (std::endian::native == std::endian::little) return k + static_cast<std::size_t>(__builtin_ctzll(d) >> 3);
-      else return k + static_cast<std::size_t>(__builtin_clzll(d) >> 3);
+      if constexpr (std::endian::native == std::endian::little)
+        return k + static_cast<std::size_t>(__builtin_ctzll(d) >> 3);
+      else
+        return k + static_cast<std::size_t>(__builtin_clzll(d) >> 3);
     }
   }
   while (k < max && a[k] == b[k]) ++k;
@@ -103,7 +109,8 @@ private:
 
 }  // namespace
 
-std::size_t zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::size_t pixel_bytes, std::vector<std::uint8_t>& out) {
+std::size_t zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::size_t pixel_bytes,
+                      std::vector<std::uint8_t>& out) {
   static const Tables t;
   // The worst case is all literals of nine bits; then the end code, a partial byte, the
   // zlib header and trailer, and the writer's four-byte stores.

@@ -15,6 +15,7 @@ namespace edi::render::detail {
 /// with pixels `pixel_bytes` wide, into the start of `out` (grown when too small, never
 /// shrunk: a frame's buffer is reused without being cleared again); returns the stream's
 /// length. Any input is valid; what decompresses is always `in` exactly.
-std::size_t zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::size_t pixel_bytes, std::vector<std::uint8_t>& out);
+std::size_t zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::size_t pixel_bytes,
+                      std::vector<std::uint8_t>& out);
 
 }  // namespace edi::render::detail

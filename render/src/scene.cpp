@@ -17,8 +17,10 @@ namespace {
 // Blending only what is translucent: llvmpipe blends every fragment it is asked to, and
 // opaque fills (floor, walls) are most of a frame.
 void color(const Rgba& c) {
-  if (c[3] < 1.0f) glEnable(GL_BLEND);
-  else glDisable(GL_BLEND);
+  if (c[3] < 1.0f)
+    glEnable(GL_BLEND);
+  else
+    glDisable(GL_BLEND);
   glColor4f(c[0], c[1], c[2], c[3]);
 }
 void color(float r, float g, float b, float a) { color(Rgba{r, g, b, a}); }
@@ -77,7 +79,8 @@ void draw_shapes(const std::vector<engine::BodyShape>& shapes) {
       continue;
     }
     glBegin(GL_POLYGON);
-    for (int i = 0; i < shape.corner_count; ++i) glVertex2d(shape.corners[static_cast<std::size_t>(i)].x(), shape.corners[static_cast<std::size_t>(i)].y());
+    for (int i = 0; i < shape.corner_count; ++i)
+      glVertex2d(shape.corners[static_cast<std::size_t>(i)].x(), shape.corners[static_cast<std::size_t>(i)].y());
     glEnd();
   }
 }
@@ -108,7 +111,8 @@ void SceneRenderer::begin_frame(Image& target) {
   glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(view_.x0_m, view_.x0_m + view_.map_width / view_.px_per_m, view_.y0_m, view_.y0_m + view_.height / view_.px_per_m, -1, 1);
+  glOrtho(view_.x0_m, view_.x0_m + view_.map_width / view_.px_per_m, view_.y0_m,
+          view_.y0_m + view_.height / view_.px_per_m, -1, 1);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -120,10 +124,11 @@ void SceneRenderer::draw_world(const engine::World& world) {
   glClearColor(kFloor[0], kFloor[1], kFloor[2], 1);
   glClear(GL_COLOR_BUFFER_BIT);
   color(kBackground);
-  const double w = view_.map_width / view_.px_per_m, h = view_.height / view_.px_per_m, x0 = view_.x0_m, y0 = view_.y0_m;
-  quad({(x0 + 0) / 2, y0 + h / 2}, {-x0, h}, 0);                                          // left of the floor
-  quad({(L.size.x() + x0 + w) / 2, y0 + h / 2}, {x0 + w - L.size.x(), h}, 0);              // right
-  quad({L.size.x() / 2, (y0 + 0) / 2}, {L.size.x(), -y0}, 0);                             // below
+  const double w = view_.map_width / view_.px_per_m, h = view_.height / view_.px_per_m, x0 = view_.x0_m,
+               y0 = view_.y0_m;
+  quad({(x0 + 0) / 2, y0 + h / 2}, {-x0, h}, 0);                                            // left of the floor
+  quad({(L.size.x() + x0 + w) / 2, y0 + h / 2}, {x0 + w - L.size.x(), h}, 0);               // right
+  quad({L.size.x() / 2, (y0 + 0) / 2}, {L.size.x(), -y0}, 0);                               // below
   quad({L.size.x() / 2, (L.size.y() + y0 + h) / 2}, {L.size.x(), y0 + h - L.size.y()}, 0);  // above
   color(kWet);
   for (const auto& z : world.zones) quad(z.def.rect.center(), {z.def.rect.width(), z.def.rect.height()}, 0);
@@ -319,7 +324,8 @@ Image SceneRenderer::draw_level(const engine::World& world, const behaviors::Pri
     for (const auto& s : engine::wall_segments(w)) truth.push_back(s);
   auto differs = [&](const Vec2& a, const Vec2& b) {
     for (const auto& [ta, tb] : truth)
-      if (((a - ta).norm() < 0.02 && (b - tb).norm() < 0.02) || ((a - tb).norm() < 0.02 && (b - ta).norm() < 0.02)) return false;
+      if (((a - ta).norm() < 0.02 && (b - tb).norm() < 0.02) || ((a - tb).norm() < 0.02 && (b - ta).norm() < 0.02))
+        return false;
     return true;
   };
   for (const auto& w : map.walls)
@@ -338,8 +344,10 @@ Image SceneRenderer::draw_level(const engine::World& world, const behaviors::Pri
   }
   for (const auto& f : map.furniture) {
     color(kMap[0], kMap[1], kMap[2], 0.3f);
-    if (f.circle) disc(f.center, f.radius_m);
-    else quad(f.center, f.size, f.angle_rad);
+    if (f.circle)
+      disc(f.center, f.radius_m);
+    else
+      quad(f.center, f.size, f.angle_rad);
   }
   gl_.finish();
   return img;

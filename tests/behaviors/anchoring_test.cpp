@@ -89,7 +89,7 @@ TEST_CASE("anchoring: one wall alone holds the centerline across, without anchor
   right.walls.push_back(wall(-1.0, -1.0, 1.5));
   d.anchor(right, {5, 3.3, 0});
   CHECK(d.corridor("Corr-1")->point.y() == Approx(3.3));  // half the corridor's width off the wall
-  CHECK(d.anchored("Corr-1") == 0.0);                       // SENSE still looks for the corridor
+  CHECK(d.anchored("Corr-1") == 0.0);                     // SENSE still looks for the corridor
   // A line 0.6 m before the far wall (a row of smokers and a cart) is not that wall, and a
   // stretch of wall 1 m long is too little to go by.
   Descriptors e(corridor_map());
@@ -206,7 +206,8 @@ TEST_CASE("anchoring: a closed door's leaf is sought as far off the map's wall a
   CHECK(far.closed("D") == 0.0);
 }
 
-TEST_CASE("anchoring: a spot inside a corridor moves across with it, not along, and only near the robot", "[anchoring]") {
+TEST_CASE("anchoring: a spot inside a corridor moves across with it, not along, and only near the robot",
+          "[anchoring]") {
   PriorMap m = corridor_map();
   m.places.push_back({"End", PlaceKind::spot, {17.5, 3.0, 18.5, 4.0}, 0.0});  // on the map's centerline
   Descriptors d(m);
@@ -257,8 +258,8 @@ TEST_CASE("occupancy grid: nothing in the cone was nearer than the echo, off its
   const auto [cone_before, cone_after] = run(cone);
   CHECK(axis_before > 0.5);
   CHECK(cone_before > 0.5);
-  CHECK(axis_after > 0.5);   // along the axis only: it stands
-  CHECK(cone_after < 0.5);   // through the cone: cleared
+  CHECK(axis_after > 0.5);  // along the axis only: it stands
+  CHECK(cone_after < 0.5);  // through the cone: cleared
   // The wall the later beam hit is a hit either way.
   OccupancyGrid g(OccupancyGrid::Def{.cone_rad = cone});
   for (int k = 0; k < 3; ++k) g.update(at, {cone_beam(0.35 * cone, 4.0)});

@@ -13,8 +13,8 @@ const ControlSpace kSpace;
 class Fixed final : public BlendNode {
 public:
   Fixed(std::string name, double turn_deg) : name_(std::move(name)) {
-    rules_ = parse_rules("term turn t = triangle(" + std::to_string(turn_deg - 20) + ", " + std::to_string(turn_deg) + ", " +
-                             std::to_string(turn_deg + 20) + ")\nIF 1 THEN turn t\n",
+    rules_ = parse_rules("term turn t = triangle(" + std::to_string(turn_deg - 20) + ", " + std::to_string(turn_deg) +
+                             ", " + std::to_string(turn_deg + 20) + ")\nIF 1 THEN turn t\n",
                          name_ + ".rules", kSpace);
   }
   void desirability(Desirability& out) override { rules_.desirability(out); }
@@ -40,12 +40,13 @@ TEST_CASE("blending: each behavior's desirability is discounted by its context (
   top.desirability(d);
   const auto& turn = d.values[ControlSpace::kTurn];
   CHECK(*std::max_element(turn.begin(), turn.begin() + 110) == Approx(0.2).margin(0.02));  // RIGHT at 0.2
-  CHECK(*std::max_element(turn.begin() + 110, turn.end()) == Approx(0.8).margin(0.02));   // LEFT at 0.8
+  CHECK(*std::max_element(turn.begin() + 110, turn.end()) == Approx(0.8).margin(0.02));    // LEFT at 0.8
   REQUIRE(top.activations().size() == 2);
   CHECK(top.activations()[0].context == Approx(0.8));
   CHECK(top.activations()[1].context == Approx(0.2));
   // The child's own desirability, before the context discounts it (samples fall beside the peak).
-  CHECK(*std::max_element(top.activations()[1].des.values[0].begin(), top.activations()[1].des.values[0].end()) == Approx(1.0).margin(0.03));
+  CHECK(*std::max_element(top.activations()[1].des.values[0].begin(), top.activations()[1].des.values[0].end()) ==
+        Approx(1.0).margin(0.03));
   CHECK(*defuzzify(kSpace.var(0), turn, Defuzzifier::mode_safe) == Approx(60).margin(1));
 }
 

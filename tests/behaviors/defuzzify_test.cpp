@@ -35,7 +35,8 @@ TEST_CASE("defuzzify: mode-safe equals centroid on a one-peaked desirability", "
   const ControlSpace space;
   const auto& var = space.var(ControlSpace::kTurn);
   const auto des = var.sampled(FuzzySet::triangle(10, 40, 70));
-  CHECK(*defuzzify(var, des, Defuzzifier::mode_safe) == Approx(*defuzzify(var, des, Defuzzifier::centroid)).margin(1e-12));
+  CHECK(*defuzzify(var, des, Defuzzifier::mode_safe) ==
+        Approx(*defuzzify(var, des, Defuzzifier::centroid)).margin(1e-12));
   CHECK(*defuzzify(var, des, Defuzzifier::centroid) == Approx(40).margin(0.5));
 }
 
@@ -45,7 +46,8 @@ TEST_CASE("defuzzify: the higher of two modes wins, even when the valley between
   const auto& var = space.var(ControlSpace::kTurn);
   auto left = var.sampled(FuzzySet::triangle(20, 70, 110)), right = var.sampled(FuzzySet::triangle(-110, -70, -20));
   std::vector<double> des(left.size());
-  for (std::size_t i = 0; i < des.size(); ++i) des[i] = std::max({0.2, std::min(0.9, left[i]), std::min(0.6, right[i])});
+  for (std::size_t i = 0; i < des.size(); ++i)
+    des[i] = std::max({0.2, std::min(0.9, left[i]), std::min(0.6, right[i])});
   const auto m = highest_mode(des);
   CHECK(var.sample(m.first) > -20);
   CHECK(*defuzzify(var, des, Defuzzifier::mode_safe) > 20);

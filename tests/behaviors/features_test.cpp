@@ -13,7 +13,8 @@ using namespace edi::behaviors;
 namespace {
 // Echo points along the line y = offset + x tan(angle), for x in [x0, x1], every 3 cm,
 // with a deterministic 1 cm zig-zag as noise; `gap` removes [g0, g1].
-void wall(std::deque<Vec2>& pts, double offset, double angle_deg, double x0, double x1, double g0 = 1e9, double g1 = 1e9) {
+void wall(std::deque<Vec2>& pts, double offset, double angle_deg, double x0, double x1, double g0 = 1e9,
+          double g1 = 1e9) {
   int k = 0;
   for (double x = x0; x <= x1; x += 0.03, ++k) {
     if (x > g0 && x < g1) continue;
@@ -104,14 +105,16 @@ TEST_CASE("features: a wall seen by a turning robot is put back where the cones 
   // Taken on their axes, the echoes bend away: no wall fits them within 5 cm as well, or
   // the one that does is askew or nearer.
   const Percepts raw = extract_features(pts, def);
-  const bool bent = raw.walls.empty() || std::abs(std::remainder(raw.walls[0].angle_rad, std::numbers::pi)) > deg_to_rad(3) ||
+  const bool bent = raw.walls.empty() ||
+                    std::abs(std::remainder(raw.walls[0].angle_rad, std::numbers::pi)) > deg_to_rad(3) ||
                     std::abs(raw.walls[0].rho_m) < 1.4 || raw.walls[0].support < w.support - 10;
   CHECK(bent);
 }
 
 TEST_CASE("features: scattered echoes give no walls", "[features]") {
   std::deque<Vec2> pts;
-  for (int i = 0; i < 60; ++i) pts.push_back({std::cos(i * 2.4) * (1 + (i % 7) * 0.4), std::sin(i * 2.4) * (1 + (i % 5) * 0.5)});
+  for (int i = 0; i < 60; ++i)
+    pts.push_back({std::cos(i * 2.4) * (1 + (i % 7) * 0.4), std::sin(i * 2.4) * (1 + (i % 5) * 0.5)});
   CHECK(extract_features(pts).walls.empty());
 }
 
@@ -186,7 +189,8 @@ struct CorridorDrive {
       r.angle_rad = deg_to_rad(deg);
       const Vec2 mount = pose.position() + rotate({r.mount_x_m, r.mount_y_m}, pose.theta_rad);
       double d = 5.0;  // the nearest surface in the 25 deg cone, as the engine's six rays find it
-      for (int ray = 0; ray < 6; ++ray) d = std::min(d, range(mount, pose.theta_rad + r.angle_rad + deg_to_rad(25) * (ray / 5.0 - 0.5)));
+      for (int ray = 0; ray < 6; ++ray)
+        d = std::min(d, range(mount, pose.theta_rad + r.angle_rad + deg_to_rad(25) * (ray / 5.0 - 0.5)));
       r.range_m = d < 5.0 ? d + ((cycle % 2) ? 0.01 : -0.01) : 5.0;
       p.sonar.push_back(r);
     }
@@ -196,7 +200,8 @@ struct CorridorDrive {
 };
 }  // namespace
 
-TEST_CASE("features: the vote kept across cycles counts what a vote of the kept echoes counts, through re-anchoring", "[features]") {
+TEST_CASE("features: the vote kept across cycles counts what a vote of the kept echoes counts, through re-anchoring",
+          "[features]") {
   // 240 cycles (7 m), weaving and askew, anchored on the robot and on the map's axis: the
   // memory lets echoes go, far ones leave the fit's range, and the vote is taken again
   // every metre. Each cycle the counts are those of the echoes in range, and every cell an
@@ -210,8 +215,10 @@ TEST_CASE("features: the vote kept across cycles counts what a vote of the kept 
       int went_out = 0;
       for (int k = 0; k < 240; ++k) {
         trail.update(drive.next());
-        if (on_axis) vote.update(trail, -start.theta_rad);
-        else vote.update(trail);
+        if (on_axis)
+          vote.update(trail, -start.theta_rad);
+        else
+          vote.update(trail);
         REQUIRE(vote.echoes().size() == trail.points().size());
         std::vector<std::int16_t> recount(vote.counts().size(), 0);
         double worst = 0;  // how far an echo is from the lines of the cells it votes for

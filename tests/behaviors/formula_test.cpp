@@ -23,7 +23,8 @@ TEST_CASE("formulas: nesting to any depth evaluates without recursion", "[fuzzy]
   const double p[] = {0.25, 0.75};
   // ((((a AND b) OR a) AND b) ...) 1000 deep, and a right-leaning chain that needs a deep stack.
   Formula left = Formula::predicate(0);
-  for (int i = 0; i < 1000; ++i) left = (i % 2) ? Formula::disjoin(left, Formula::predicate(1)) : Formula::conjoin(left, Formula::predicate(0));
+  for (int i = 0; i < 1000; ++i)
+    left = (i % 2) ? Formula::disjoin(left, Formula::predicate(1)) : Formula::conjoin(left, Formula::predicate(0));
   CHECK(left.eval(p, Logic::min_max) == Approx(0.75));
   Formula right = Formula::predicate(1);
   for (int i = 0; i < 100; ++i) right = Formula::conjoin(Formula::predicate(1), Formula::negate(right));

@@ -1,11 +1,11 @@
 // Each behavior alone: its inputs from the state, its recommendation by its rules.
-#include "edi/behaviors/defuzzify.hpp"
+#include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "behaviors/cross.hpp"
 #include "behaviors/face.hpp"
 #include "behaviors/follow.hpp"
 #include "behaviors/keep_off.hpp"
 #include "behaviors/reach.hpp"
-#include "edi/behaviors/fuzzy_behaviors.hpp"
+#include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/path_grid.hpp"
 #include "support/test_world.hpp"
 
@@ -28,7 +28,8 @@ Out recommend(FuzzyBehavior& b, const BehaviorInputs& in) {
   b.update(in);
   Desirability d(kSpace);
   b.desirability(d);
-  return {defuzzify(kSpace.var(0), d, 0, Defuzzifier::mode_safe).value_or(0.0), defuzzify(kSpace.var(1), d, 1, Defuzzifier::centroid).value_or(0.0)};
+  return {defuzzify(kSpace.var(0), d, 0, Defuzzifier::mode_safe).value_or(0.0),
+          defuzzify(kSpace.var(1), d, 1, Defuzzifier::centroid).value_or(0.0)};
 }
 SensingMemory memory_with(const std::vector<Vec2>& pts) {
   SensingMemory m(50);
@@ -156,7 +157,9 @@ struct CorridorC {
   Descriptors desc{map};
   SensingMemory none = memory_with({});
   Follow follow{kDir, kSpace, "C", {20, 1.2}};
-  [[nodiscard]] BehaviorInputs inputs(const Pose2& pose, const OccupancyGrid* grid) { return {pose, &none, &desc, 0.25, nullptr, grid}; }
+  [[nodiscard]] BehaviorInputs inputs(const Pose2& pose, const OccupancyGrid* grid) {
+    return {pose, &none, &desc, 0.25, nullptr, grid};
+  }
 };
 OccupancyGrid grid_seeing(const Pose2& from, const std::vector<SonarReading>& echoes) {
   OccupancyGrid grid;
@@ -251,14 +254,16 @@ TEST_CASE("FOLLOW: a person seen head-on takes the width of its face, not the st
   // wall to the smoker, is the lane (the robot is 0.5 m wide). Taking each echo's body
   // sideways, off the robot's line, closed that side too (coffee_run, smoker-3 passed at
   // 0.04 m): no lane, and the robot held straight on, into the smoker.
-  const OccupancyGrid smoker = grid_seeing({2, 1.0, 0}, front_of({-0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4}));
+  const OccupancyGrid smoker =
+      grid_seeing({2, 1.0, 0}, front_of({-0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4}));
   REQUIRE(smoker.at({3.55, 0.95}) > 0.5);
   REQUIRE(smoker.at({3.55, 1.45}) > 0.5);
   BehaviorInputs in = fx.inputs({2, 1.0, 0}, &smoker);
   CHECK(recommend(f, in).turn_dps < -5);
 }
 
-TEST_CASE("FOLLOW: turned 60 deg off its way beside a person close ahead, it keeps to the lane past them", "[behaviors]") {
+TEST_CASE("FOLLOW: turned 60 deg off its way beside a person close ahead, it keeps to the lane past them",
+          "[behaviors]") {
   // A person standing on the centerline, 1.5 m ahead of where the robot first sees it.
   // Sidestepping to the left of them, KEEP-OFF has turned the robot 60 deg to the right,
   // toward them. The lane is still the one beside them, on the left: FOLLOW turns back to
@@ -292,7 +297,8 @@ TEST_CASE("FOLLOW: with no lane of the clearance wanted, the middle of the wides
   // going on behind its face along the beam. Neither side has the robot's radius and 0.1 m
   // each side of it; only the left has room for the robot at all, and it is the lane, at
   // its middle, not the centerline into the people.
-  const OccupancyGrid people = grid_seeing({2, 1.15, 0}, front_of({-0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5}));
+  const OccupancyGrid people =
+      grid_seeing({2, 1.15, 0}, front_of({-0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5}));
   REQUIRE(people.at({3.55, 0.55}) > 0.5);
   REQUIRE(people.at({3.55, 1.65}) > 0.5);
   BehaviorInputs in = fx.inputs({2, 1.2, 0}, &people);
@@ -304,7 +310,8 @@ TEST_CASE("FOLLOW: with no lane of the clearance wanted, the middle of the wides
 
 TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[behaviors]") {
   PriorMap map;
-  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});  // a door in a wall along y
+  map.doors.push_back(
+      {"D", {5, 0}, 0.9, deg_to_rad(90), DoorState::open, true, {5, 0}, {5, 0}, {}});  // a door in a wall along y
   Descriptors desc(map);
   const SensingMemory none = memory_with({});
   Cross c(kDir, kSpace, "D");
@@ -357,7 +364,7 @@ TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put
   const Pose2 before{4, 0, 0};
   const OccupancyGrid grid = seen_wall(before, 5.0, -0.9, 0.05);  // wall either side of the true opening
   Cross blind(kDir, kSpace, "D"), seeing(kDir, kSpace, "D");
-  CHECK(std::abs(recommend(blind, {before, &none, &desc, 0.25}).turn_dps) < 2);  // on the map's axis
+  CHECK(std::abs(recommend(blind, {before, &none, &desc, 0.25}).turn_dps) < 2);          // on the map's axis
   CHECK(recommend(seeing, {before, &none, &desc, 0.25, nullptr, &grid}).turn_dps < -5);  // toward the real opening
   // Turned toward it past 50 deg off the door's axis, the jambs are no longer looked for:
   // the opening stays where the grid showed it. Above it and facing down to it, the robot
@@ -366,8 +373,8 @@ TEST_CASE("CROSS: aims through the opening the grid shows, not where the map put
   const Pose2 above{4.55, 0.1, deg_to_rad(-55)};
   const double to_map = recommend(blind, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
   const double to_seen = recommend(seeing, {above, &none, &desc, 0.25, nullptr, &grid}).turn_dps;
-  CHECK(to_map > 5);    // the map's door, at y = 0, is on its left
-  CHECK(to_seen < 1);   // the opening it saw, at y = -0.4: straight on or to its right, not left
+  CHECK(to_map > 5);   // the map's door, at y = 0, is on its left
+  CHECK(to_seen < 1);  // the opening it saw, at y = -0.4: straight on or to its right, not left
 }
 
 TEST_CASE("CROSS: finds the opening on a wall 0.4 m beyond where the descriptor has it", "[behaviors]") {
@@ -421,7 +428,8 @@ TEST_CASE("CROSS: out of context for a blink in the doorway, it goes on the way 
   CHECK(std::abs(recommend(c, {past, &none, &desc, 0.25}).turn_dps) > 20);  // forgotten: back through, behind it
 }
 
-TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it", "[behaviors]") {
+TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it",
+          "[behaviors]") {
   PriorMap map;
   Descriptors desc(map);
   KeepOff k(kDir, kSpace);
@@ -434,7 +442,9 @@ TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not e
   CHECK(recommend(k, {{0, 0, 0}, &wall, &desc, 0.25}).turn_dps > 5);
 }
 
-TEST_CASE("KEEP-OFF: squeezed between a wall and a person abreast, the wall seen ahead does not swerve it into the person", "[behaviors]") {
+TEST_CASE(
+    "KEEP-OFF: squeezed between a wall and a person abreast, the wall seen ahead does not swerve it into the person",
+    "[behaviors]") {
   PriorMap map;
   Descriptors desc(map);
   KeepOff k(kDir, kSpace);
@@ -451,13 +461,15 @@ TEST_CASE("KEEP-OFF: squeezed between a wall and a person abreast, the wall seen
   CHECK(turn > -45);  // eased off the person (smooth_right peaks at -30), not swerved
 }
 
-TEST_CASE("registry: every behavior a plan may name is built by name, and every rule file is one's", "[behaviors][registry]") {
+TEST_CASE("registry: every behavior a plan may name is built by name, and every rule file is one's",
+          "[behaviors][registry]") {
   std::vector<std::string> files;
   for (const auto& t : behavior_types()) {
     BehaviorArgs args{kDir, kSpace, t.arg == BehaviorArg::none ? "" : "X", {1, 2}, [] { return Vec2(10, 0); }};
     const auto b = t.make(args);
     REQUIRE(b != nullptr);
-    const std::string expected = t.arg == BehaviorArg::none ? t.name : (t.alias ? std::string("REACH") : std::string(t.name)) + "(X)";
+    const std::string expected =
+        t.arg == BehaviorArg::none ? t.name : (t.alias ? std::string("REACH") : std::string(t.name)) + "(X)";
     CHECK(b->name() == expected);
     files.push_back(b->rules().file());
   }
@@ -468,12 +480,15 @@ TEST_CASE("registry: every behavior a plan may name is built by name, and every 
   // No rule file of a behavior that cannot be named (terms.rules is the shared output terms).
   for (const auto& e : std::filesystem::directory_iterator(kDir)) {
     if (e.path().extension() != ".rules" || e.path().filename() == "terms.rules") continue;
-    const bool used = std::any_of(files.begin(), files.end(), [&](const std::string& f) { return std::filesystem::path(f).filename() == e.path().filename(); });
+    const bool used = std::any_of(files.begin(), files.end(), [&](const std::string& f) {
+      return std::filesystem::path(f).filename() == e.path().filename();
+    });
     CHECK(used);
   }
 }
 
-TEST_CASE("registry: a behavior's interface says where it heads, what it achieved, and shows its inputs", "[behaviors][registry]") {
+TEST_CASE("registry: a behavior's interface says where it heads, what it achieved, and shows its inputs",
+          "[behaviors][registry]") {
   Follow f(kDir, kSpace, "C", {20, 1});
   FuzzyBehavior& b = f;
   REQUIRE(b.toward().has_value());

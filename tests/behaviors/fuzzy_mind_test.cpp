@@ -19,7 +19,8 @@ engine::EpisodeResult run(const std::string& level, std::uint64_t seed, engine::
   opt.seed = seed;
   return engine::run_episode(engine::load_level(test::source_path("levels/" + level)).level, opt);
 }
-MapDoor door(const std::string& id, Vec2 at, double wall_angle_rad, DoorState state, std::vector<std::string> connects) {
+MapDoor door(const std::string& id, Vec2 at, double wall_angle_rad, DoorState state,
+             std::vector<std::string> connects) {
   MapDoor d;
   d.id = id;
   d.at = at;
@@ -78,7 +79,8 @@ TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands,
   CHECK(FuzzyMind(s).descriptors()->place("Desk")->rect.center().x() == Approx(1.5));
 }
 
-TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and not served the robot stands elsewhere", "[mind]") {
+TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and not served the robot stands elsewhere",
+          "[mind]") {
   MindSetup s;
   s.map.size = {8, 8};
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});
@@ -98,7 +100,8 @@ TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and no
     }
   };
   auto tried_elsewhere = [](const FuzzyMind& m) {
-    return std::any_of(m.view().events.begin(), m.view().events.end(), [](const std::string& e) { return e.rfind("not served at Bar", 0) == 0; });
+    return std::any_of(m.view().events.begin(), m.view().events.end(),
+                       [](const std::string& e) { return e.rfind("not served at Bar", 0) == 0; });
   };
   {
     FuzzyMind m(s);
@@ -126,7 +129,10 @@ TEST_CASE("mind: with no way to the goal, the robot waits and then plans again",
   s.task.place = "B";
   s.belief.pose = {2, 2, 0};
   FuzzyMind m(s);
-  auto no_plans = [&] { return std::count_if(m.view().events.begin(), m.view().events.end(), [](const std::string& e) { return e.rfind("no plan", 0) == 0; }); };
+  auto no_plans = [&] {
+    return std::count_if(m.view().events.begin(), m.view().events.end(),
+                         [](const std::string& e) { return e.rfind("no plan", 0) == 0; });
+  };
   CHECK(no_plans() == 1);
   for (int k = 1; k <= 250; ++k) {
     Perception p;
@@ -136,7 +142,8 @@ TEST_CASE("mind: with no way to the goal, the robot waits and then plans again",
   CHECK(no_plans() == 2);  // tried again after 20 s (the door is still believed shut)
 }
 
-TEST_CASE("mind: a leg planned from a doorway starts: its first step is in context before the robot is through", "[mind]") {
+TEST_CASE("mind: a leg planned from a doorway starts: its first step is in context before the robot is through",
+          "[mind]") {
   // A replan may find the robot in a doorway (wedged at a jamb): the plan starts in the
   // room beyond, but in() holds on neither side of a doorway. The first step must drive.
   MindSetup s;
@@ -159,7 +166,8 @@ TEST_CASE("mind: a leg planned from a doorway starts: its first step is in conte
   CHECK(reach > 0.9);
 }
 
-TEST_CASE("mind: a replan starts from the area the robot was last surely in, not one the estimate has drifted into", "[mind]") {
+TEST_CASE("mind: a replan starts from the area the robot was last surely in, not one the estimate has drifted into",
+          "[mind]") {
   // The map's corridor C and room R overlap by 0.2 m (each a little off). The door D
   // between them at x = 6 is believed shut; E, at x = 9.5, is open. The robot is in C and
   // its estimate drifts up into the overlap (pressed against D): a replan from there must
@@ -185,7 +193,7 @@ TEST_CASE("mind: a replan starts from the area the robot was last surely in, not
   };
   for (int k = 0; k < 10; ++k) step(0.0);
   for (int k = 0; k < 100; ++k) step(0.0115);  // to y = 2.35: in both as the map has them
-  for (int k = 0; k < 650; ++k) step(0.0);      // no progress for 60 s: replan
+  for (int k = 0; k < 650; ++k) step(0.0);     // no progress for 60 s: replan
   std::string last;
   for (const auto& e : m.view().events)
     if (e.rfind("replan", 0) == 0) last = e;

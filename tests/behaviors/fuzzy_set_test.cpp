@@ -1,5 +1,5 @@
-#include "edi/behaviors/control_space.hpp"
 #include "edi/behaviors/fuzzy_set.hpp"
+#include "edi/behaviors/control_space.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,13 +15,25 @@ TEST_CASE("fuzzy sets: shapes, edges and NaN", "[fuzzy]") {
     double x, want;
   };
   const Row rows[] = {
-      {FuzzySet::triangle(0, 1, 3), 0.5, 0.5},   {FuzzySet::triangle(0, 1, 3), 1, 1},     {FuzzySet::triangle(0, 1, 3), 2, 0.5},
-      {FuzzySet::triangle(0, 1, 3), -1, 0},      {FuzzySet::triangle(0, 1, 3), 3, 0},     {FuzzySet::triangle(0, 0, 2), 0, 1},
-      {FuzzySet::triangle(0, 1, 3), nan, 0},     {FuzzySet::triangle(0, 1, 3), inf, 0},   {FuzzySet::trapezoid(0, 1, 2, 4), 1.5, 1},
-      {FuzzySet::trapezoid(0, 1, 2, 4), 3, 0.5}, {FuzzySet::trapezoid(0, 1, 2, 4), 0.25, 0.25},
-      {FuzzySet::ramp_up(1, 3), 2, 0.5},         {FuzzySet::ramp_up(1, 3), -inf, 0},      {FuzzySet::ramp_up(1, 3), inf, 1},
-      {FuzzySet::ramp_down(1, 3), 1.5, 0.75},    {FuzzySet::ramp_down(1, 3), 0, 1},       {FuzzySet::ramp_down(1, 3), nan, 0},
-      {FuzzySet::singleton(2), 2, 1},            {FuzzySet::singleton(2), 2.0001, 0},
+      {FuzzySet::triangle(0, 1, 3), 0.5, 0.5},
+      {FuzzySet::triangle(0, 1, 3), 1, 1},
+      {FuzzySet::triangle(0, 1, 3), 2, 0.5},
+      {FuzzySet::triangle(0, 1, 3), -1, 0},
+      {FuzzySet::triangle(0, 1, 3), 3, 0},
+      {FuzzySet::triangle(0, 0, 2), 0, 1},
+      {FuzzySet::triangle(0, 1, 3), nan, 0},
+      {FuzzySet::triangle(0, 1, 3), inf, 0},
+      {FuzzySet::trapezoid(0, 1, 2, 4), 1.5, 1},
+      {FuzzySet::trapezoid(0, 1, 2, 4), 3, 0.5},
+      {FuzzySet::trapezoid(0, 1, 2, 4), 0.25, 0.25},
+      {FuzzySet::ramp_up(1, 3), 2, 0.5},
+      {FuzzySet::ramp_up(1, 3), -inf, 0},
+      {FuzzySet::ramp_up(1, 3), inf, 1},
+      {FuzzySet::ramp_down(1, 3), 1.5, 0.75},
+      {FuzzySet::ramp_down(1, 3), 0, 1},
+      {FuzzySet::ramp_down(1, 3), nan, 0},
+      {FuzzySet::singleton(2), 2, 1},
+      {FuzzySet::singleton(2), 2.0001, 0},
   };
   for (const auto& r : rows) {
     INFO(r.set.to_string() << " at " << r.x);

@@ -36,7 +36,8 @@ TEST_CASE("levels: localize_door (Fig. 13): a side door narrows X, seeds 1-10", 
   }
 }
 
-TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pose, seeds 1-10", "[levels][localization]") {
+TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pose, seeds 1-10",
+          "[levels][localization]") {
   const auto lvl = level("localize_ignorance.json");
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const auto r = engine::run_episode(lvl, {seed, {}, {}});
@@ -47,7 +48,8 @@ TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pos
   }
 }
 
-TEST_CASE("levels: wet_corridor: dead reckoning drifts, the fuzzy location does not, seeds 1-10", "[levels][localization]") {
+TEST_CASE("levels: wet_corridor: dead reckoning drifts, the fuzzy location does not, seeds 1-10",
+          "[levels][localization]") {
   const auto lvl = level("wet_corridor.json");
   engine::EpisodeOptions dead;
   dead.mind_factory = [](const behaviors::MindSetup& s) {

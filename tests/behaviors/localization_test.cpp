@@ -371,7 +371,8 @@ TEST_CASE("localization: a wall percept counts as long as its echoes less the co
   CHECK(bare.estimate().half_y_m < h0);
 }
 
-TEST_CASE("localization: while tracking, a wall seen may run past the map's wall end by the cone's smear", "[localization]") {
+TEST_CASE("localization: while tracking, a wall seen may run past the map's wall end by the cone's smear",
+          "[localization]") {
   // A shelf's face ends at x = 4 (the map's wall y = 2.4 stops there); the robot, at x = 3,
   // sees it on its left with echoes to 1.9 m ahead: the last beams' cones grazed the end.
   // As far as the echoes go, the wall would reach 0.9 m past the shelf's end, more than

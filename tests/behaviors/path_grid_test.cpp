@@ -90,7 +90,7 @@ TEST_CASE("path grid: keeps off what the map knows where there is room", "[path]
   }
   CHECK(tightest >= 0.15);
   CHECK(grid.clearance({4.1, 3.0}) == Approx(PathGrid::kComfort_m));  // open floor
-  CHECK(grid.clearance({4.1, 5.0}) == 0.0);                          // on the desk
+  CHECK(grid.clearance({4.1, 5.0}) == 0.0);                           // on the desk
 }
 
 TEST_CASE("path grid: through a door the map puts a little off its wall, for every seed's map", "[path]") {
@@ -120,7 +120,8 @@ TEST_CASE("path grid: the way home round the desk keeps the furniture margin off
     REQUIRE(way.size() >= 2);
     return nearest_along(from, way, [&](const Vec2& point) {
       const Vec2 q = rotate(point - desk->center, -desk->angle_rad);
-      return std::hypot(std::max(0.0, std::abs(q.x()) - desk->size.x() / 2), std::max(0.0, std::abs(q.y()) - desk->size.y() / 2));
+      return std::hypot(std::max(0.0, std::abs(q.x()) - desk->size.x() / 2),
+                        std::max(0.0, std::abs(q.y()) - desk->size.y() / 2));
     });
   };
   const double plain = nearest(PathGrid(map, 0.25)), wide = nearest(PathGrid(map, 0.25, 0.1, 0.2));
@@ -129,7 +130,8 @@ TEST_CASE("path grid: the way home round the desk keeps the furniture margin off
   CHECK(wide > plain + 0.1);
 }
 
-TEST_CASE("path grid: round what the sonars found where the map does not have it, not round echoes off its walls", "[path]") {
+TEST_CASE("path grid: round what the sonars found where the map does not have it, not round echoes off its walls",
+          "[path]") {
   // The desk's outline as the sonars found it, 0.35 m west of where the map has it: the
   // way home round the map's desk passes nearer its real corner than the robot's radius.
   const auto map = coffee_map();

@@ -40,7 +40,9 @@ long first(const engine::Trace& t, long from, P pred) {
 // the boxes stand from y = 5.45 to 9.1). The forward side beams point 25 deg ahead of
 // abeam, and their cones' leading edges 37.5 deg: from a robot 1.7 m off the left wall
 // (keeping right of the lane the boxes leave) they reach box-1 1.3 m before it, y = 4.15.
-bool beside_boxes(const engine::Trace::Row& r) { return r.truth.x_m > 11.6 && r.truth.x_m < 14 && r.truth.y_m > 4.0 && r.truth.y_m < 10.5; }
+bool beside_boxes(const engine::Trace::Row& r) {
+  return r.truth.x_m > 11.6 && r.truth.x_m < 14 && r.truth.y_m > 4.0 && r.truth.y_m < 10.5;
+}
 }  // namespace
 
 TEST_CASE("levels: room5 (Figs. 9-10) passes for seeds 1-10 with the planner's plan", "[levels][planner]") {
@@ -56,7 +58,8 @@ TEST_CASE("levels: room5's activation trace has the events of Fig. 10", "[levels
   const auto r = run(level("room5.json"), 1);
   REQUIRE(r.result.passed);
   const auto& t = r.trace;
-  const auto follow2 = t.series("FOLLOW(Corr-2)"), follow1 = t.series("FOLLOW(Corr-1)"), cross = t.series("CROSS(Door-5)");
+  const auto follow2 = t.series("FOLLOW(Corr-2)"), follow1 = t.series("FOLLOW(Corr-1)"),
+             cross = t.series("CROSS(Door-5)");
   const auto sense2 = t.series("SENSE(Corr-2)"), sense1 = t.series("SENSE(Corr-1)"), find = t.series("FIND(Door-5)");
   const auto reach = t.series("REACH(Room-5)");
   REQUIRE_FALSE(find.empty());
@@ -101,7 +104,8 @@ TEST_CASE("levels: room5's SENSE(Corr-1) comes back because of the boxes", "[lev
   CHECK(back < 0.2);
 }
 
-TEST_CASE("levels: closed_door: the door is found closed, the robot replans round and arrives, seeds 1-10", "[levels][planner]") {
+TEST_CASE("levels: closed_door: the door is found closed, the robot replans round and arrives, seeds 1-10",
+          "[levels][planner]") {
   const auto lvl = level("closed_door.json");
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const auto r = engine::run_episode(lvl, {seed, {}, {}});
@@ -113,7 +117,8 @@ TEST_CASE("levels: closed_door: the door is found closed, the robot replans roun
   }
 }
 
-TEST_CASE("levels: coffee_run undisturbed, seeds 1-3: round the closed main door to the coffee, no stall starting home", "[levels][planner]") {
+TEST_CASE("levels: coffee_run undisturbed, seeds 1-3: round the closed main door to the coffee, no stall starting home",
+          "[levels][planner]") {
   // The level as drawn, without its per-seed disturbances (those are measured by edi batch).
   const auto lvl = engine::as_drawn(level("coffee_run.json"));
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -134,7 +139,10 @@ TEST_CASE("levels: coffee_run undisturbed, seeds 1-3: round the closed main door
   }
 }
 
-TEST_CASE("levels: coffee_run with the map's Bar and Desk half a metre out and more: served after looking about, delivered where it started", "[levels][planner]") {
+TEST_CASE(
+    "levels: coffee_run with the map's Bar and Desk half a metre out and more: served after looking about, delivered "
+    "where it started",
+    "[levels][planner]") {
   // As drawn, but the map puts the Bar 0.7 m short of the real one (toward the side door
   // the robot comes from) and the Desk 0.48 m short, on the side it is come to from: standing on the map's spots, the
   // robot is off both. The cup's load cell says the pour did not come; the robot stands
@@ -147,7 +155,8 @@ TEST_CASE("levels: coffee_run with the map's Bar and Desk half a metre out and m
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     INFO("seed " << seed);
     const auto r = engine::run_episode(lvl, {seed, {}, {}});
-    CHECK(std::any_of(r.events.begin(), r.events.end(), [](const engine::Event& e) { return e.what.rfind("not served at Bar: trying", 0) == 0; }));
+    CHECK(std::any_of(r.events.begin(), r.events.end(),
+                      [](const engine::Event& e) { return e.what.rfind("not served at Bar: trying", 0) == 0; }));
     CHECK(has_event(r, "coffee loaded"));
     CHECK(has_event(r, "delivered to Desk"));
     CHECK(r.passed);

@@ -1,6 +1,6 @@
 // The goal-regression planner, on small topologies, with the shipped behavior schemas.
-#include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "edi/behaviors/planner.hpp"
+#include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "edi/behaviors/rule_set.hpp"
 
 #include <catch2/catch.hpp>
@@ -68,7 +68,9 @@ TEST_CASE("planner: the plan for Fig. 9's map has exactly the rule structure of 
                            "NOT anchored(Door-5) AND NOT in(Room-5) -> FIND(Door-5)",
                        });
   const std::string text = "IF obstacle THEN KEEP-OFF\n" + plan_text(p);
-  CHECK_THAT(text, Catch::Contains("IF NOT obstacle AND (near(Door-5) AND anchored(Door-5) AND NOT in(Room-5)) THEN CROSS(Door-5)\n"));
+  CHECK_THAT(text,
+             Catch::Contains(
+                 "IF NOT obstacle AND (near(Door-5) AND anchored(Door-5) AND NOT in(Room-5)) THEN CROSS(Door-5)\n"));
   CHECK_THAT(text, Catch::Contains("IF NOT anchored(Door-5) AND NOT in(Room-5) THEN FIND(Door-5)\n"));
   CHECK(p.doors() == std::vector<std::string>{"Door-5"});
   // The text parses back as context rules.
@@ -82,7 +84,8 @@ TEST_CASE("planner: a door the map places needs no FIND, and a goto ends reachin
   PriorMap m = fig9();
   m.doors[0].position_known = true;
   const Plan p = planner().plan(m, TopologicalMap(m), {2, 1}, goal_of("Room-5"));
-  CHECK(behaviors_of(p) == std::vector<std::string>{"FOLLOW(Corr-2)", "FOLLOW(Corr-1)", "CROSS(Door-5)", "REACH(Room-5)", "STILL"});
+  CHECK(behaviors_of(p) ==
+        std::vector<std::string>{"FOLLOW(Corr-2)", "FOLLOW(Corr-1)", "CROSS(Door-5)", "REACH(Room-5)", "STILL"});
   CHECK(p.steps[2].context == "near(Door-5) AND NOT in(Room-5)");
   CHECK(p.steps[3].context == "in(Room-5) AND NOT reached(Room-5)");
   CHECK(p.perceptual.size() == 2);
@@ -97,8 +100,8 @@ TEST_CASE("planner: a blocked route yields a different plan, and no route no pla
   CHECK(planner().plan(m, t, {2, 1}, goal_of("Room-5")).doors() == std::vector<std::string>{"Door-5"});
   t.set_door_state("Door-5", DoorState::closed);
   const Plan p = planner().plan(m, t, {2, 1}, goal_of("Room-5"));
-  CHECK(behaviors_of(p) ==
-        std::vector<std::string>{"FOLLOW(Corr-2)", "FOLLOW(Corr-1)", "CROSS(Door-4)", "REACH(Door-45)", "CROSS(Door-45)", "REACH(Room-5)", "STILL"});
+  CHECK(behaviors_of(p) == std::vector<std::string>{"FOLLOW(Corr-2)", "FOLLOW(Corr-1)", "CROSS(Door-4)",
+                                                    "REACH(Door-45)", "CROSS(Door-45)", "REACH(Room-5)", "STILL"});
   CHECK(p.doors() == std::vector<std::string>{"Door-4", "Door-45"});
   t.set_door_state("Door-45", DoorState::closed);
   CHECK_THROWS_AS(planner().plan(m, t, {2, 1}, goal_of("Room-5")), NoPlan);
@@ -125,9 +128,10 @@ TEST_CASE("planner: fetch is there, wait, and back", "[planner]") {
 }
 
 TEST_CASE("schemas: parsed from text, bad ones named by file, line and column", "[planner]") {
-  const Schema s = parse_schema("# c\nbehavior CROSS(?d)\nstatic door(?d), open(?d)\nrequires near(?d)\n"
-                                "requires anchored(?d) if unplaced(?d)\nachieves in(?a) if side(?d, ?a)\n",
-                                "cross.schema");
+  const Schema s = parse_schema(
+      "# c\nbehavior CROSS(?d)\nstatic door(?d), open(?d)\nrequires near(?d)\n"
+      "requires anchored(?d) if unplaced(?d)\nachieves in(?a) if side(?d, ?a)\n",
+      "cross.schema");
   CHECK(s.behavior == "CROSS");
   CHECK(s.params == std::vector<std::string>{"?d"});
   CHECK(s.statics.size() == 2);
@@ -136,11 +140,15 @@ TEST_CASE("schemas: parsed from text, bad ones named by file, line and column", 
   CHECK(s.achieves.front().atom.str() == "in(?a)");
   CHECK_THROWS_WITH(parse_schema("behavior X\nrequires close(?d)\n", "x.schema"),
                     Catch::StartsWith("x.schema:2:10: found 'close'; expected a fuzzy proposition"));
-  CHECK_THROWS_WITH(parse_schema("requires in(?a)\n", "y.schema"), Catch::StartsWith("y.schema:1:1: found 'requires'; expected 'behavior"));
-  CHECK_THROWS_WITH(parse_schema("behavior X\nachieves in(?a, ?b)\n", "z.schema"), Catch::Contains("z.schema:2:10: found in with 2 argument(s); expected 1"));
-  CHECK_THROWS_WITH(parse_schema("behavior X\nstatic side(?d ?a)\n", "w.schema"), Catch::Contains("w.schema:2:16: found '?a'; expected ')'"));
+  CHECK_THROWS_WITH(parse_schema("requires in(?a)\n", "y.schema"),
+                    Catch::StartsWith("y.schema:1:1: found 'requires'; expected 'behavior"));
+  CHECK_THROWS_WITH(parse_schema("behavior X\nachieves in(?a, ?b)\n", "z.schema"),
+                    Catch::Contains("z.schema:2:10: found in with 2 argument(s); expected 1"));
+  CHECK_THROWS_WITH(parse_schema("behavior X\nstatic side(?d ?a)\n", "w.schema"),
+                    Catch::Contains("w.schema:2:16: found '?a'; expected ')'"));
   // A variable bound nowhere but in a conditional line.
-  CHECK_THROWS_WITH(Planner({parse_schema("behavior STILL\nachieves stopped\n", "s"), parse_schema("behavior X(?a)\nrequires near(?b) if door(?b)\n", "x")}),
+  CHECK_THROWS_WITH(Planner({parse_schema("behavior STILL\nachieves stopped\n", "s"),
+                             parse_schema("behavior X(?a)\nrequires near(?b) if door(?b)\n", "x")}),
                     Catch::Contains("found ?b only in a conditional 'requires' line"));
   CHECK_THROWS_WITH(Planner({}), Catch::Contains("found no behavior that achieves 'stopped'"));
 }

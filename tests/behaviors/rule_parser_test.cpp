@@ -47,13 +47,15 @@ THEN turn zero
   CHECK(turn[40] == Approx(0.8));   // -69.5 deg/s: medium_right clipped at 0.8
   CHECK(turn[110] == Approx(0.2));  // 0.5 deg/s: zero clipped at 0.2
   CHECK(rs.to_text(kSpace) ==
-        "IF lane_too_right AND NOT lane_angled_left THEN turn medium_right\nIF NOT lane_too_right OR lane_angled_left THEN turn zero\n");
+        "IF lane_too_right AND NOT lane_angled_left THEN turn medium_right\nIF NOT lane_too_right OR lane_angled_left "
+        "THEN turn zero\n");
 }
 
 TEST_CASE("rules: context rules name behaviors, with arguments, and external predicates", "[rules]") {
   RuleParseOptions opt;
   opt.external_predicate = [](const std::string& n) { return n == "obstacle" || n.rfind("near(", 0) == 0; };
-  const RuleSet rs = parse_rules("IF obstacle THEN KEEP-OFF\nIF near(Door-5) AND NOT obstacle THEN CROSS(Door-5)\n", "plan.rules", kSpace, opt);
+  const RuleSet rs = parse_rules("IF obstacle THEN KEEP-OFF\nIF near(Door-5) AND NOT obstacle THEN CROSS(Door-5)\n",
+                                 "plan.rules", kSpace, opt);
   REQUIRE(rs.rules().size() == 2);
   CHECK(rs.rules()[0].behavior == "KEEP-OFF");
   CHECK(rs.rules()[1].behavior == "CROSS(Door-5)");
@@ -153,20 +155,23 @@ TEST_CASE("rules: the control space is what terms.rules declares with output, as
   CHECK_THAT(parse_error(other).message(), Catch::Contains("over another range"));
   // Bad declarations: one line each, with the line and column.
   try {
-    (void)ControlSpace::from_file(write("bad.rules", "# the space\noutput turn \"deg/s\" range 5 -5 resolution 10 defuzzifier centroid default 0\n"));
+    (void)ControlSpace::from_file(write(
+        "bad.rules", "# the space\noutput turn \"deg/s\" range 5 -5 resolution 10 defuzzifier centroid default 0\n"));
     FAIL("an empty range was accepted");
   } catch (const RuleError& e) {
     CHECK(e.line() == 2);
     CHECK_THAT(e.message(), Catch::Contains("expected MIN < MAX"));
   }
   try {
-    (void)ControlSpace::from_file(write("one.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier middle default 0\n"));
+    (void)ControlSpace::from_file(
+        write("one.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier middle default 0\n"));
     FAIL("an unknown defuzzifier was accepted");
   } catch (const RuleError& e) {
     CHECK_THAT(e.message(), Catch::Contains("expected centroid or mode-safe"));
   }
   try {
-    (void)ControlSpace::from_file(write("speedless.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier centroid default 0\n"));
+    (void)ControlSpace::from_file(
+        write("speedless.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier centroid default 0\n"));
     FAIL("a space without speed was accepted");
   } catch (const RuleError& e) {
     CHECK_THAT(e.message(), Catch::Contains("expected two: turn, then speed"));

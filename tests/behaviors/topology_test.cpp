@@ -1,8 +1,8 @@
 // The topological map: places as nodes, doors and open boundaries as edges; the ways the
 // planner finds over it avoid doors believed closed.
+#include "edi/behaviors/topology.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "edi/behaviors/planner.hpp"
-#include "edi/behaviors/topology.hpp"
 #include "edi/engine/level_loader.hpp"
 #include "edi/engine/prior_map.hpp"
 #include "support/test_world.hpp"
@@ -55,8 +55,8 @@ TEST_CASE("topology: areas that overlap or share an unwalled boundary connect di
   PriorMap m;
   m.places.push_back({"Corr-A", PlaceKind::corridor, {0, 0, 8, 2}, 0});
   m.places.push_back({"Corr-B", PlaceKind::corridor, {7, 0, 9, 12}, 0});  // an L: they overlap
-  m.places.push_back({"Hall", PlaceKind::room, {9, 4, 15, 10}, 0});     // touches Corr-B only, no wall
-  m.places.push_back({"Closet", PlaceKind::room, {0, 2, 4, 5}, 0});      // touches Corr-A behind a wall
+  m.places.push_back({"Hall", PlaceKind::room, {9, 4, 15, 10}, 0});       // touches Corr-B only, no wall
+  m.places.push_back({"Closet", PlaceKind::room, {0, 2, 4, 5}, 0});       // touches Corr-A behind a wall
   m.walls.push_back({{0, 2}, {4, 2}, 0.15});
   const TopologicalMap t(m);
   int direct = 0;

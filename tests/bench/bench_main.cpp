@@ -14,8 +14,10 @@ public:
     // With --benchmark_repetitions, the median stands for the benchmark; else its one run.
     for (const auto& r : runs) {
       if (r.error_occurred) continue;
-      if (r.run_type == Run::RT_Iteration && !cpu_ns_.count(r.run_name.str())) cpu_ns_[r.run_name.str()] = r.GetAdjustedCPUTime();
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") cpu_ns_[r.run_name.str()] = r.GetAdjustedCPUTime();
+      if (r.run_type == Run::RT_Iteration && !cpu_ns_.count(r.run_name.str()))
+        cpu_ns_[r.run_name.str()] = r.GetAdjustedCPUTime();
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        cpu_ns_[r.run_name.str()] = r.GetAdjustedCPUTime();
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -25,7 +27,8 @@ public:
       const std::string peer = "BM_Fuzzylite_" + name.substr(7);
       const auto it = cpu_ns_.find(peer);
       if (it == cpu_ns_.end() || ours <= 0) continue;
-      std::printf("speed-up %-28s fuzzylite %9.0f ns / edi %7.0f ns = %5.1fx\n", name.substr(7).c_str(), it->second, ours, it->second / ours);
+      std::printf("speed-up %-28s fuzzylite %9.0f ns / edi %7.0f ns = %5.1fx\n", name.substr(7).c_str(), it->second,
+                  ours, it->second / ours);
     }
   }
 

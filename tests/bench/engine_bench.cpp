@@ -29,8 +29,8 @@ static void BM_WorldStep_CoffeeRun(benchmark::State& state) {
   const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
   World w(L, {1, true});
   for (auto _ : state) w.step();
-  state.counters["real_time_factor"] = benchmark::Counter(kPhysicsDt_s * static_cast<double>(state.iterations()),
-                                                          benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(kPhysicsDt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_WorldStep_CoffeeRun);
 
@@ -42,8 +42,6 @@ static void BM_SonarRing16(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fire_sonar_ring(w, sonar, body, 0.25));
 }
 BENCHMARK(BM_SonarRing16);
-
-
 
 // One whole control cycle of Edi's fuzzy mind in a corridor: memory, grid, features,
 // anchoring, six predicates of context, blending and the velocity layer.
@@ -69,7 +67,8 @@ static void BM_ExtractFeatures_CoffeeRun(benchmark::State& state) {
   behaviors::FeatureDef def;
   def.cone_rad = L.robot.sonar.cone_rad;
   const auto& trail = mind.trail();
-  for (auto _ : state) benchmark::DoNotOptimize(behaviors::extract_features(trail.points(), def, &trail.beams(), &trail.origins()));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(behaviors::extract_features(trail.points(), def, &trail.beams(), &trail.origins()));
   state.counters["echoes"] = static_cast<double>(trail.points().size());
   state.counters["walls"] = static_cast<double>(mind.percepts()->walls.size());
 }

@@ -104,14 +104,17 @@ engine::Level arena_level(const std::array<double, 3>& first) {
   j["format"] = "edi-level/1";
   j["name"] = "arena";
   j["size"] = {kArena_m, kArena_m};
-  j["walls"] = nlohmann::json::array({{{"points", {{0, 0}, {kArena_m, 0}, {kArena_m, kArena_m}, {0, kArena_m}}}, {"closed", true}, {"thickness", 0.02}}});
+  j["walls"] = nlohmann::json::array({{{"points", {{0, 0}, {kArena_m, 0}, {kArena_m, kArena_m}, {0, kArena_m}}},
+                                       {"closed", true},
+                                       {"thickness", 0.02}}});
   nlohmann::json layout = nlohmann::json::array();
   for (double a : kSensorDeg) layout.push_back({{"angle_deg", a}});
-  j["robot"] = {{"at", {first[0], first[1]}},
-                {"radius", 0.05},
-                {"heading_deg", first[2] * 180 / std::numbers::pi},
-                {"sonar", {{"layout", layout}, {"range_m", kRange_m}, {"min_range_m", 0.0}, {"cone_deg", 10}, {"rate_hz", 60}}},
-                {"localization", "none"}};
+  j["robot"] = {
+      {"at", {first[0], first[1]}},
+      {"radius", 0.05},
+      {"heading_deg", first[2] * 180 / std::numbers::pi},
+      {"sonar", {{"layout", layout}, {"range_m", kRange_m}, {"min_range_m", 0.0}, {"cone_deg", 10}, {"rate_hz", 60}}},
+      {"localization", "none"}};
   j["task"] = {{"kind", "wander"}, {"duration_s", 100000}};
   engine::Level L = engine::load_level_text(j.dump(), "arena.json").level;
   // The e-puck is smaller than the level format's smallest robot (0.05 m).
@@ -132,7 +135,8 @@ Result run_edi(int n, int steps) {
   def.mind_factory = [](const behaviors::MindSetup&) { return std::make_unique<BraitenbergMind>(); };
   engine::World w(L, def);
   std::vector<engine::Entity> robots{w.robot()};
-  for (int k = 1; k < n; ++k) robots.push_back(w.add_robot({at[k][0], at[k][1]}, at[k][2], std::make_unique<BraitenbergMind>()));
+  for (int k = 1; k < n; ++k)
+    robots.push_back(w.add_robot({at[k][0], at[k][1]}, at[k][2], std::make_unique<BraitenbergMind>()));
   std::vector<double> driven(robots.size(), 0.0);
   std::vector<b2Vec2> last;
   for (auto e : robots) last.push_back(w.bodies.get(e).body->GetPosition());
@@ -163,8 +167,8 @@ Result run_enki(int n, int steps) {
     // flag, 0x1, also matches CAPABILITY_SCANNER_TURRET, 0x3, so the stock basic e-puck
     // runs a 32-pixel scanner turret besides: a third of Enki's time here.)
     auto* e = new Enki::EPuck(Enki::EPuck::CAPABILITY_NONE);  // the world owns it
-    for (Enki::IRSensor* ir : {&e->infraredSensor0, &e->infraredSensor1, &e->infraredSensor2, &e->infraredSensor3, &e->infraredSensor4,
-                               &e->infraredSensor5, &e->infraredSensor6, &e->infraredSensor7})
+    for (Enki::IRSensor* ir : {&e->infraredSensor0, &e->infraredSensor1, &e->infraredSensor2, &e->infraredSensor3,
+                               &e->infraredSensor4, &e->infraredSensor5, &e->infraredSensor6, &e->infraredSensor7})
       e->addLocalInteraction(ir);
     e->pos = Enki::Point(a[0] * 100, a[1] * 100);
     e->angle = a[2];
@@ -180,8 +184,9 @@ Result run_enki(int n, int steps) {
     if (s % kControlEvery) continue;
     for (std::size_t k = 0; k < pucks.size(); ++k) {
       Enki::EPuck& e = *pucks[k];
-      const std::array<const Enki::IRSensor*, 8> ir = {&e.infraredSensor0, &e.infraredSensor1, &e.infraredSensor2, &e.infraredSensor3,
-                                                      &e.infraredSensor4, &e.infraredSensor5, &e.infraredSensor6, &e.infraredSensor7};
+      const std::array<const Enki::IRSensor*, 8> ir = {&e.infraredSensor0, &e.infraredSensor1, &e.infraredSensor2,
+                                                       &e.infraredSensor3, &e.infraredSensor4, &e.infraredSensor5,
+                                                       &e.infraredSensor6, &e.infraredSensor7};
       std::array<double, 8> prox{};
       for (std::size_t i = 0; i < 8; ++i) {
         const double d = ir[i]->getDist();  // cm; huge when nothing is in range
@@ -201,7 +206,8 @@ Result run_enki(int n, int steps) {
 }
 
 [[noreturn]] void usage(const std::string& what) {
-  std::fprintf(stderr, "edi_vs_enki: %s; usage: edi_vs_enki [--robots N,N,...] [--seconds S] [--check]\n", what.c_str());
+  std::fprintf(stderr, "edi_vs_enki: %s; usage: edi_vs_enki [--robots N,N,...] [--seconds S] [--check]\n",
+               what.c_str());
   std::exit(2);
 }
 
@@ -222,7 +228,8 @@ int main(int argc, char** argv) {
           std::size_t used = 0;
           seconds = std::stod(v, &used);
           if (used != v.size()) throw std::invalid_argument(v);
-          if (!(seconds > 0 && seconds <= 86400)) usage("--seconds " + v + ": expected a number of seconds in (0, 86400]");
+          if (!(seconds > 0 && seconds <= 86400))
+            usage("--seconds " + v + ": expected a number of seconds in (0, 86400]");
         } else {
           counts.clear();
           std::stringstream in(v);
@@ -242,17 +249,22 @@ int main(int argc, char** argv) {
     }
   }
   const int steps = static_cast<int>(std::lround(seconds * 60));
-  std::printf("arena %.0f x %.0f m, e-puck-sized robots with 8 range sensors, %d steps at 60 Hz (%.0f s)\n", kArena_m, kArena_m, steps, seconds);
-  std::printf("| robots | Edi steps/s | Enki steps/s | Edi / Enki | Edi m per robot | Enki m per robot |\n|---|---|---|---|---|---|\n");
+  std::printf("arena %.0f x %.0f m, e-puck-sized robots with 8 range sensors, %d steps at 60 Hz (%.0f s)\n", kArena_m,
+              kArena_m, steps, seconds);
+  std::printf(
+      "| robots | Edi steps/s | Enki steps/s | Edi / Enki | Edi m per robot | Enki m per robot "
+      "|\n|---|---|---|---|---|---|\n");
   bool moved = true;
   for (int n : counts) {
     const Result e = run_edi(n, steps), k = run_enki(n, steps);
-    std::printf("| %d | %.0f | %.0f | %.2f | %.2f | %.2f |\n", n, e.steps_per_s, k.steps_per_s, e.steps_per_s / k.steps_per_s, e.mean_m, k.mean_m);
+    std::printf("| %d | %.0f | %.0f | %.2f | %.2f | %.2f |\n", n, e.steps_per_s, k.steps_per_s,
+                e.steps_per_s / k.steps_per_s, e.mean_m, k.mean_m);
     std::fflush(stdout);
     // Each robot of both drove at least a tenth of what it could have, wall-following aside.
     const double could = kMaxSpeed_mps * seconds;
     if (e.least_m < 0.1 * could || k.least_m < 0.1 * could) {
-      std::printf("robots stuck: least driven %.2f m (Edi), %.2f m (Enki) of %.2f m possible\n", e.least_m, k.least_m, could);
+      std::printf("robots stuck: least driven %.2f m (Edi), %.2f m (Enki) of %.2f m possible\n", e.least_m, k.least_m,
+                  could);
       moved = false;
     }
   }

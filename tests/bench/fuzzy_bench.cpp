@@ -22,7 +22,8 @@ std::vector<Inputs> situations() {
   std::vector<Inputs> out;
   for (int i = 0; i < 64; ++i) {
     const double t = i / 64.0;
-    out.push_back({0.2 + 2.5 * t, 2.7 - 2.4 * t, 0.3 + (i % 5) * 0.4, 2.0 - (i % 7) * 0.25, -60 + 120 * t, 0.1 + (i % 9) * 0.2});
+    out.push_back(
+        {0.2 + 2.5 * t, 2.7 - 2.4 * t, 0.3 + (i % 5) * 0.4, 2.0 - (i % 7) * 0.25, -60 + 120 * t, 0.1 + (i % 9) * 0.2});
   }
   return out;
 }
@@ -69,8 +70,9 @@ static void BM_Fuzzylite_KeepOffCross(benchmark::State& state) {
   RuleSet cross = load_rules(test::source_path("behaviors/rules/cross.rules"), space);
   RuleSet context = load_rules(test::source_path("tests/data/rules/keep_off_cross.blend"), space);
   auto fl = test::to_fuzzylite(space, &context, {{&keep_off, "KEEP-OFF"}, {&cross, "CROSS"}});
-  fl::InputVariable *fl_in = fl.inputs.at("front_left_m"), *fr_in = fl.inputs.at("front_right_m"), *l_in = fl.inputs.at("left_m"),
-                    *r_in = fl.inputs.at("right_m"), *bal_in = fl.inputs.at("balance_m"), *aim_in = fl.inputs.at("aim_bearing_deg"),
+  fl::InputVariable *fl_in = fl.inputs.at("front_left_m"), *fr_in = fl.inputs.at("front_right_m"),
+                    *l_in = fl.inputs.at("left_m"), *r_in = fl.inputs.at("right_m"),
+                    *bal_in = fl.inputs.at("balance_m"), *aim_in = fl.inputs.at("aim_bearing_deg"),
                     *min_in = fl.inputs.at("front_min_m");
   const auto in = situations();
   std::size_t k = 0;

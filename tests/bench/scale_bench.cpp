@@ -16,7 +16,8 @@ namespace {
 void run(benchmark::State& state, const Level& L) {
   World w(L, {1, true});
   for (auto _ : state) w.step();
-  state.counters["real_time_factor"] = benchmark::Counter(kPhysicsDt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(kPhysicsDt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["people"] = static_cast<double>(L.people.size());
 }
 }  // namespace
@@ -26,7 +27,9 @@ static void BM_LargeFloor(benchmark::State& state) { run(state, test::scale_floo
 BENCHMARK(BM_LargeFloor);
 
 // People on the 60 x 40 m floor: 10, 100, 1000.
-static void BM_ScalePeople(benchmark::State& state) { run(state, test::scale_floor(60, 40, static_cast<int>(state.range(0)), 20)); }
+static void BM_ScalePeople(benchmark::State& state) {
+  run(state, test::scale_floor(60, 40, static_cast<int>(state.range(0)), 20));
+}
 BENCHMARK(BM_ScalePeople)->Arg(10)->Arg(100)->Arg(1000);
 
 // Floor size with 100 people: 20 x 15, 60 x 40, 120 x 80 m.

@@ -31,8 +31,8 @@ double us_per_step(const engine::Level& L) {
 }
 
 // One panel: log-log axes, the points joined, labels.
-void panel(render::Image& img, render::Font& font, int x0, int y0, int w, int h, const std::vector<Point>& pts, const std::string& title,
-           const std::string& xlabel) {
+void panel(render::Image& img, render::Font& font, int x0, int y0, int w, int h, const std::vector<Point>& pts,
+           const std::string& title, const std::string& xlabel) {
   render::fill_rect(img, x0, y0, x0 + w, y0 + h, {255, 255, 255});
   const double lx0 = std::log10(pts.front().x) - 0.1, lx1 = std::log10(pts.back().x) + 0.1;
   double ly0 = 1e9, ly1 = -1e9;
@@ -59,7 +59,8 @@ void panel(render::Image& img, render::Font& font, int x0, int y0, int w, int h,
   }
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     const double ax = X(pts[i].x), ay = Y(pts[i].us_per_step), bx = X(pts[i + 1].x), by = Y(pts[i + 1].us_per_step);
-    for (int k = 0; k <= 60; ++k) render::fill_disc(img, ax + (bx - ax) * k / 60, ay + (by - ay) * k / 60, 1.2, {31, 119, 180});
+    for (int k = 0; k <= 60; ++k)
+      render::fill_disc(img, ax + (bx - ax) * k / 60, ay + (by - ay) * k / 60, 1.2, {31, 119, 180});
   }
   for (const auto& p : pts) render::fill_disc(img, X(p.x), Y(p.us_per_step), 4, {214, 39, 40});
   font.draw(img, x0 + 10, y0 + 22, title, 14, {20, 20, 20});

@@ -9,11 +9,11 @@
 #include "edi/engine/world.hpp"
 #include "support/test_world.hpp"
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <unistd.h>
 
 using namespace edi;
 
@@ -48,8 +48,10 @@ int main() {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double growth = (rss_end - rss_10) / rss_10;
   const double rtf = r.sim_time_s / wall;
-  std::printf("soak: %.0f s simulated (wander, %zu people) in %.1f s: %.0fx real time (target >= 50x)\n", r.sim_time_s, wander.people.size(), wall, rtf);
-  std::printf("soak: RSS %.1f MB at 10 %%, %.1f MB at the end: %+.2f %% (target < 2 %%); NaN in a pose: %s\n", rss_10, rss_end, 100 * growth, nan ? "yes" : "no");
+  std::printf("soak: %.0f s simulated (wander, %zu people) in %.1f s: %.0fx real time (target >= 50x)\n", r.sim_time_s,
+              wander.people.size(), wall, rtf);
+  std::printf("soak: RSS %.1f MB at 10 %%, %.1f MB at the end: %+.2f %% (target < 2 %%); NaN in a pose: %s\n", rss_10,
+              rss_end, 100 * growth, nan ? "yes" : "no");
   ok = ok && rtf >= 50 && growth < 0.02 && !nan && r.sim_time_s >= 7199;
   // Resets.
   engine::Level small = engine::load_level(test::source_path("levels/empty_room.json")).level;
@@ -64,8 +66,10 @@ int main() {
   }
   const double reset_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const double rss_1000 = rss_mb(), reset_growth = (rss_1000 - rss_100) / rss_100;
-  std::printf("reset: 1000 episodes (empty_room, 2 s each) in %.1f s; RSS %.1f MB after 100, %.1f MB after 1000: %+.2f %% (target < 2 %%)\n",
-              reset_wall, rss_100, rss_1000, 100 * reset_growth);
+  std::printf(
+      "reset: 1000 episodes (empty_room, 2 s each) in %.1f s; RSS %.1f MB after 100, %.1f MB after 1000: %+.2f %% "
+      "(target < 2 %%)\n",
+      reset_wall, rss_100, rss_1000, 100 * reset_growth);
   ok = ok && reset_growth < 0.02;
   std::printf("%s\n", ok ? "soak: all targets met" : "soak: a target was missed");
   return ok ? 0 : 1;

@@ -2,16 +2,16 @@
 #include "edi/render/png.hpp"
 #include "support/test_world.hpp"
 
+#include <sys/wait.h>
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -25,7 +25,8 @@ struct Result {
 
 Result run_edi(const std::string& args, const std::string& env = "") {
   const fs::path err = fs::temp_directory_path() / ("edi-cli-" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = std::string("cd '") + EDI_SOURCE_DIR + "' && " + env + "'" + EDI_BINARY + "' " + args + " 2>'" + err.string() + "'";
+  const std::string cmd = std::string("cd '") + EDI_SOURCE_DIR + "' && " + env + "'" + EDI_BINARY + "' " + args +
+                          " 2>'" + err.string() + "'";
   Result r;
   FILE* p = ::popen(cmd.c_str(), "r");
   REQUIRE(p);
@@ -86,7 +87,8 @@ TEST_CASE("cli: every bad level exits 2 with one line naming its pointer", "[cli
   CHECK(n >= 50);
 }
 
-TEST_CASE("cli: every bad plan (a hand-written rule file) exits 2 with one line naming its line and column", "[cli][bad_plans]") {
+TEST_CASE("cli: every bad plan (a hand-written rule file) exits 2 with one line naming its line and column",
+          "[cli][bad_plans]") {
   // Each plan of tests/data/bad_plans/ stands in for corridor_follow's own, in a copy of that
   // level written to a temporary directory.
   const fs::path dir = fresh_dir("bad-plans");
@@ -158,7 +160,8 @@ TEST_CASE("cli: Ctrl-C during a recording stops the run and leaves a whole recor
   fs::remove_all(dir);
 }
 
-TEST_CASE("cli: a write that fails mid-recording (a full disk) is one clear line, exit 2, no half file", "[cli][recording]") {
+TEST_CASE("cli: a write that fails mid-recording (a full disk) is one clear line, exit 2, no half file",
+          "[cli][recording]") {
   const fs::path dir = fresh_dir("cli-full");
   // A 16 kB file-size limit stands in for the full disk: frames are larger, so the first fails.
   const Result r = record("levels/room5.json", dir, "ulimit -f 16; ");
@@ -181,7 +184,8 @@ TEST_CASE("cli: edi run --json prints a valid episode.json, the same for the sam
   CHECK(without_wall_time(nlohmann::json::parse(c.out)) != without_wall_time(ja));
 }
 
-TEST_CASE("cli: --as-drawn runs coffee_run without its per-seed disturbances, in run and batch alike", "[cli][disturbances]") {
+TEST_CASE("cli: --as-drawn runs coffee_run without its per-seed disturbances, in run and batch alike",
+          "[cli][disturbances]") {
   // The same seed in another world: the episode's state hash differs once the smokers, the
   // cart and the map are elsewhere; batch and run agree on the world as drawn.
   const Result drawn = run_edi("run levels/coffee_run.json --seed 4 --as-drawn --json");
@@ -258,7 +262,8 @@ TEST_CASE("cli: --video without ffmpeg says so and does not fail", "[cli][render
   level["task"]["plan"] = edi::test::source_path("levels/door_offset.plan");
   const fs::path file = fs::temp_directory_path() / "edi-cli-video.json";
   std::ofstream(file) << level.dump();
-  const Result r = run_edi("run " + file.string() + " --record " + dir.string() + " --video --quiet", "PATH=/nonexistent ");
+  const Result r =
+      run_edi("run " + file.string() + " --record " + dir.string() + " --video --quiet", "PATH=/nonexistent ");
   CHECK(r.code == 1);  // two seconds are not enough to arrive: a failed level, not an error
   CHECK_THAT(r.err, Catch::Contains("ffmpeg not found; --video skipped"));
   CHECK(fs::exists(dir / "summary.png"));
@@ -295,9 +300,9 @@ TEST_CASE("cli: edi plan prints the planner's context rules, or no plan", "[cli]
 }
 
 TEST_CASE("cli: bad arguments exit 2 with one line", "[cli]") {
-  for (const char* args : {"", "frob", "run", "run levels/empty_room.json --seed abc", "run levels/empty_room.json --fps 0",
-                           "batch levels/empty_room.json --seeds 5..1", "batch levels/empty_room.json --seeds 1..2 --shard 3/2",
-                           "check /nonexistent.json"}) {
+  for (const char* args : {"", "frob", "run", "run levels/empty_room.json --seed abc",
+                           "run levels/empty_room.json --fps 0", "batch levels/empty_room.json --seeds 5..1",
+                           "batch levels/empty_room.json --seeds 1..2 --shard 3/2", "check /nonexistent.json"}) {
     const Result r = run_edi(args);
     INFO("edi " << args << " -> " << r.out << r.err);
     CHECK(r.code == 2);

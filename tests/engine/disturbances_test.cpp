@@ -44,7 +44,8 @@ TEST_CASE("disturbances: within their bounds, on free floor, over many seeds", "
       for (const auto& w : solid) CHECK(distance_to_piece(p.at, w) > p.radius_m);
       for (std::size_t j = 0; j < i; ++j) CHECK((p.at - D.people[j].at).norm() > p.radius_m + D.people[j].radius_m);
       CHECK((p.at - D.robot.at).norm() > p.radius_m + D.robot.radius_m);
-      for (std::size_t k = 0; k < p.path.size(); ++k) CHECK((p.path[k] - L.people[i].path[k]).norm() <= d.people_m * std::sqrt(2.0) + 1e-12);
+      for (std::size_t k = 0; k < p.path.size(); ++k)
+        CHECK((p.path[k] - L.people[i].path[k]).norm() <= d.people_m * std::sqrt(2.0) + 1e-12);
     }
     const Vec2 cart = D.carts[0].center - L.carts[0].center;
     CHECK(std::abs(cart.x()) <= d.carts_m + 1e-12);
@@ -55,7 +56,8 @@ TEST_CASE("disturbances: within their bounds, on free floor, over many seeds", "
     CHECK(z.x1 - z.x0 >= 0.2);
     // The map: every door within map_m of its place, plus what the global noise adds (5 cm, 4 sigma).
     const auto map = build_prior_map(L, seed);
-    for (std::size_t k = 0; k < map.doors.size(); ++k) CHECK((map.doors[k].at - L.doors[k].at).norm() <= 0.3 + 4 * 0.05 * std::sqrt(2.0) + 0.1);
+    for (std::size_t k = 0; k < map.doors.size(); ++k)
+      CHECK((map.doors[k].at - L.doors[k].at).norm() <= 0.3 + 4 * 0.05 * std::sqrt(2.0) + 0.1);
   }
   CHECK(moved > 100);  // most people moved in most seeds
 }

@@ -12,9 +12,10 @@ using namespace edi::engine;
 namespace {
 // A 10 x 6 room split at x = 5 by a wall with a door that closes at 1 s and opens at 2 s.
 Level split_room_with_events() {
-  std::string j = test::room_json(10, 6, 2, 3, 0,
-                                  R"("sonar": {"layout": [{"angle_deg": 0}], "noise_m": 0, "noise_rel": 0, "cone_deg": 10, "range_m": 9})",
-                                  R"("places": [{"id": "West", "kind": "room", "rect": [0, 0, 5, 6]},
+  std::string j = test::room_json(
+      10, 6, 2, 3, 0,
+      R"("sonar": {"layout": [{"angle_deg": 0}], "noise_m": 0, "noise_rel": 0, "cone_deg": 10, "range_m": 9})",
+      R"("places": [{"id": "West", "kind": "room", "rect": [0, 0, 5, 6]},
                                                 {"id": "East", "kind": "room", "rect": [5, 0, 10, 6]}],
                                      "doors": [{"id": "D", "at": [5, 3], "width": 1.2,
                                                 "events": [{"at_s": 1, "state": "closed"}, {"at_s": 2, "state": "open"}]}])");

@@ -24,8 +24,9 @@ std::string with_task(std::string j, const std::string& task, const std::string&
 }  // namespace
 
 TEST_CASE("episode: wander runs for its duration and scores collisions and distance", "[episode]") {
-  const Level L = test::level_from_json(with_task(test::room_json(8, 6, 2, 3, 0), R"("task": {"kind": "wander", "duration_s": 20})",
-                                                  R"("pass": {"min_distance_m": 100})"));
+  const Level L =
+      test::level_from_json(with_task(test::room_json(8, 6, 2, 3, 0), R"("task": {"kind": "wander", "duration_s": 20})",
+                                      R"("pass": {"min_distance_m": 100})"));
   const EpisodeResult r = run_episode(L, {1, {}});
   CHECK(r.sim_time_s == Approx(20.0).margin(1e-9));
   REQUIRE(find_check(r, "min_distance_m"));
@@ -38,7 +39,8 @@ TEST_CASE("episode: wander runs for its duration and scores collisions and dista
 TEST_CASE("episode: goto ends when the robot is inside the place and stopped", "[episode]") {
   // The robot starts stopped inside the target; the wanderer then drives off, so the
   // monitor must catch the very first stopped step.
-  std::string j = test::room_json(8, 6, 2, 3, 0, "", R"("places": [{"id": "Here", "kind": "spot", "rect": [1, 2, 3, 4]}])");
+  std::string j =
+      test::room_json(8, 6, 2, 3, 0, "", R"("places": [{"id": "Here", "kind": "spot", "rect": [1, 2, 3, 4]}])");
   const Level L = test::level_from_json(with_task(j, R"("task": {"kind": "goto", "place": "Here"})", ""));
   const EpisodeResult r = run_episode(L, {1, {}});
   CHECK(r.passed);
@@ -48,8 +50,10 @@ TEST_CASE("episode: goto ends when the robot is inside the place and stopped", "
 }
 
 TEST_CASE("episode: a goto that is never reached fails on the time limit", "[episode]") {
-  std::string j = test::room_json(8, 6, 2, 3, 0, "", R"("places": [{"id": "Far", "kind": "spot", "rect": [7, 5, 7.8, 5.8]}])");
-  const Level L = test::level_from_json(with_task(j, R"("task": {"kind": "goto", "place": "Far"})", R"("pass": {"time_limit_s": 5})"));
+  std::string j =
+      test::room_json(8, 6, 2, 3, 0, "", R"("places": [{"id": "Far", "kind": "spot", "rect": [7, 5, 7.8, 5.8]}])");
+  const Level L = test::level_from_json(
+      with_task(j, R"("task": {"kind": "goto", "place": "Far"})", R"("pass": {"time_limit_s": 5})"));
   const EpisodeResult r = run_episode(L, {1, {}});
   CHECK_FALSE(r.passed);
   CHECK(r.sim_time_s == Approx(5.0).margin(1e-9));
@@ -57,7 +61,8 @@ TEST_CASE("episode: a goto that is never reached fails on the time limit", "[epi
 }
 
 TEST_CASE("episode: episode.json has the documented keys", "[episode]") {
-  const Level L = test::level_from_json(with_task(test::room_json(8, 6, 2, 3, 0), R"("task": {"kind": "wander", "duration_s": 2})", ""));
+  const Level L = test::level_from_json(
+      with_task(test::room_json(8, 6, 2, 3, 0), R"("task": {"kind": "wander", "duration_s": 2})", ""));
   const auto j = to_json(run_episode(L, {5, {}}));
   for (const char* key : {"level", "seed", "passed", "checks", "sim_time_s", "wall_time_s", "events", "metrics"})
     CHECK(j.contains(key));
@@ -66,7 +71,8 @@ TEST_CASE("episode: episode.json has the documented keys", "[episode]") {
   CHECK(j["metrics"].contains("path_length_m"));
 }
 
-TEST_CASE("episode: a fetch reports smoothness, slosh, the coffee's temperature and the time in each phase", "[episode]") {
+TEST_CASE("episode: a fetch reports smoothness, slosh, the coffee's temperature and the time in each phase",
+          "[episode]") {
   // The coffee run as drawn (no per-seed disturbances), on the first of seeds 1-6 where the
   // coffee comes home (the metrics, not the pass rate, are what this tests).
   const Level L = as_drawn(load_level(test::source_path("levels/coffee_run.json")).level);
@@ -74,12 +80,14 @@ TEST_CASE("episode: a fetch reports smoothness, slosh, the coffee's temperature 
   bool delivered = false;
   for (std::uint64_t seed = 1; seed <= 6 && !delivered; ++seed) {
     r = run_episode(L, {seed, {}});
-    delivered = std::any_of(r.events.begin(), r.events.end(), [](const Event& e) { return e.what.rfind("delivered", 0) == 0; });
+    delivered =
+        std::any_of(r.events.begin(), r.events.end(), [](const Event& e) { return e.what.rfind("delivered", 0) == 0; });
   }
   REQUIRE(delivered);
   const auto& m = r.metrics;
   REQUIRE(m.contains("phase_s"));
-  const double to_pickup = m["phase_s"]["to_pickup"], handoff = m["phase_s"]["handoff"], to_deliver = m["phase_s"]["to_deliver"];
+  const double to_pickup = m["phase_s"]["to_pickup"], handoff = m["phase_s"]["handoff"],
+               to_deliver = m["phase_s"]["to_deliver"];
   CHECK(handoff == Approx(L.task.spec.handoff_s).margin(0.2));  // the pour, once
   CHECK(to_pickup > 60);
   CHECK(to_deliver > 60);

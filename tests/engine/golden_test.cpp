@@ -1,7 +1,8 @@
 // The golden episode table: every shipped level, seeds 1-3, run headless, and each
-// episode's state_hash (every body's pose and velocity, hashed at the episode's end) compared with tests/data/golden_hashes.tsv. As in Box2D's determinism test, any
-// change of behavior shows here, and a deliberate one is recorded by regenerating the
-// table (`make golden`, which sets EDI_GOLDEN_WRITE), so that its diff is seen in review.
+// episode's state_hash (every body's pose and velocity, hashed at the episode's end) compared with
+// tests/data/golden_hashes.tsv. As in Box2D's determinism test, any change of behavior shows here, and a deliberate one
+// is recorded by regenerating the table (`make golden`, which sets EDI_GOLDEN_WRITE), so that its diff is seen in
+// review.
 #include "edi/engine/atomic_file.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/level_loader.hpp"
@@ -29,13 +30,16 @@ const char* const kTable = "tests/data/golden_hashes.tsv";
 struct Row {
   bool passed = false;
   std::string sim_time_s, state_hash;
-  [[nodiscard]] std::string text() const { return std::string(passed ? "pass" : "fail") + "\t" + sim_time_s + "\t" + state_hash; }
+  [[nodiscard]] std::string text() const {
+    return std::string(passed ? "pass" : "fail") + "\t" + sim_time_s + "\t" + state_hash;
+  }
 };
 
 std::vector<std::string> shipped_levels() {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(test::source_path("levels")))
-    if (e.path().extension() == ".json" && e.path().filename() != "level.schema.json") names.push_back(e.path().filename().string());
+    if (e.path().extension() == ".json" && e.path().filename() != "level.schema.json")
+      names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -76,7 +80,8 @@ TEST_CASE("golden: every shipped level, seeds 1-3, ends in the state hash of the
       const std::string got = run(file, seed).text();
       out << key << "\t" << got << "\n";
       if (write) continue;
-      INFO(key << ": not as in " << kTable << "; if the change of behavior is meant, run `make golden` and commit the table");
+      INFO(key << ": not as in " << kTable
+               << "; if the change of behavior is meant, run `make golden` and commit the table");
       const auto it = table.find(key);
       CHECK((it == table.end() ? std::string("(missing)") : it->second) == got);
     }

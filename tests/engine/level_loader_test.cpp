@@ -1,7 +1,7 @@
 // The level loader: every level in levels/ loads, and every bad level in
 // tests/data/bad_levels/ fails with its expected JSON Pointer and message.
-#include "edi/engine/errors.hpp"
 #include "edi/engine/level_loader.hpp"
+#include "edi/engine/errors.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
@@ -69,7 +69,8 @@ TEST_CASE("loader: each bad level gives its pointer and message", "[loader][bad_
   for (const auto& entry : std::filesystem::directory_iterator(test::source_path("tests/data/bad_levels"))) {
     if (entry.path().extension() != ".json") continue;
     INFO(entry.path().filename());
-    CHECK(std::any_of(cases.begin(), cases.end(), [&](const BadCase& c) { return c.file == entry.path().filename().string(); }));
+    CHECK(std::any_of(cases.begin(), cases.end(),
+                      [&](const BadCase& c) { return c.file == entry.path().filename().string(); }));
   }
   for (const auto& c : cases) {
     const std::string path = test::source_path("tests/data/bad_levels/" + c.file);
@@ -189,36 +190,67 @@ TEST_CASE("level format: the schema's defaults are the values a level without th
   const auto& P = L.people.at(0);
   const auto& R = L.robot;
   const std::map<std::string, json> got = {
-      {"/title", L.title}, {"/description", L.description}, {"/seed", L.seed},
-      {"object_map/offset", pt(W.map.offset)}, {"object_map/rotate_deg", deg(W.map.rotate_rad)},
-      {"door_map/known", D.map.known}, {"door_map/offset", pt(D.map.offset)},
+      {"/title", L.title},
+      {"/description", L.description},
+      {"/seed", L.seed},
+      {"object_map/offset", pt(W.map.offset)},
+      {"object_map/rotate_deg", deg(W.map.rotate_rad)},
+      {"door_map/known", D.map.known},
+      {"door_map/offset", pt(D.map.offset)},
       {"door_map/position", D.map.position_unknown ? "unknown" : "known"},
-      {"wall/closed", W.closed}, {"wall/thickness", W.thickness_m},
-      {"door/width", D.width_m}, {"door/state", D.state == DoorState::open ? "open" : "closed"},
-      {"obstacle/shape", F.circle ? "circle" : "box"}, {"obstacle/size", pt(F.size)}, {"obstacle/radius", F.radius_m},
+      {"wall/closed", W.closed},
+      {"wall/thickness", W.thickness_m},
+      {"door/width", D.width_m},
+      {"door/state", D.state == DoorState::open ? "open" : "closed"},
+      {"obstacle/shape", F.circle ? "circle" : "box"},
+      {"obstacle/size", pt(F.size)},
+      {"obstacle/radius", F.radius_m},
       {"obstacle/angle_deg", deg(F.angle_rad)},
-      {"cart/size", pt(C.size)}, {"cart/angle_deg", deg(C.angle_rad)}, {"cart/mass_kg", C.mass_kg},
-      {"person/radius", P.radius_m}, {"person/speed_mps", P.speed_mps}, {"person/loop", P.loop}, {"person/pause_s", P.pause_s},
-      {"person/start_s", P.start_s}, {"person/sway_m", P.sway_m},
+      {"cart/size", pt(C.size)},
+      {"cart/angle_deg", deg(C.angle_rad)},
+      {"cart/mass_kg", C.mass_kg},
+      {"person/radius", P.radius_m},
+      {"person/speed_mps", P.speed_mps},
+      {"person/loop", P.loop},
+      {"person/pause_s", P.pause_s},
+      {"person/start_s", P.start_s},
+      {"person/sway_m", P.sway_m},
       {"zone/kind", L.zones.at(0).kind},
-      {"sonar/layout", R.sonar.transducers.size() == ring16().size() ? "ring16" : "custom"}, {"sonar/range_m", R.sonar.range_m},
-      {"sonar/min_range_m", R.sonar.min_range_m}, {"sonar/cone_deg", deg(R.sonar.cone_rad)}, {"sonar/noise_m", R.sonar.noise_m},
-      {"sonar/noise_rel", R.sonar.noise_rel}, {"sonar/specular_deg", deg(R.sonar.specular_rad)}, {"sonar/rate_hz", R.sonar.rate_hz},
-      {"odometry/noise_rel", R.odometry.noise_rel}, {"odometry/heading_noise_deg_per_m", deg(R.odometry.heading_noise_rad_per_m)},
-      {"robot/heading_deg", deg(R.heading_rad)}, {"robot/radius", R.radius_m}, {"robot/max_speed_mps", R.max_speed_mps},
+      {"sonar/layout", R.sonar.transducers.size() == ring16().size() ? "ring16" : "custom"},
+      {"sonar/range_m", R.sonar.range_m},
+      {"sonar/min_range_m", R.sonar.min_range_m},
+      {"sonar/cone_deg", deg(R.sonar.cone_rad)},
+      {"sonar/noise_m", R.sonar.noise_m},
+      {"sonar/noise_rel", R.sonar.noise_rel},
+      {"sonar/specular_deg", deg(R.sonar.specular_rad)},
+      {"sonar/rate_hz", R.sonar.rate_hz},
+      {"odometry/noise_rel", R.odometry.noise_rel},
+      {"odometry/heading_noise_deg_per_m", deg(R.odometry.heading_noise_rad_per_m)},
+      {"robot/heading_deg", deg(R.heading_rad)},
+      {"robot/radius", R.radius_m},
+      {"robot/max_speed_mps", R.max_speed_mps},
       {"robot/max_turn_dps", deg(R.max_turn_rps)},
       {"robot/belief", R.belief.kind == behaviors::Belief::Kind::exact ? "exact" : "other"},
       {"robot/localization", R.localization.kind == behaviors::LocalizationSpec::Kind::grid ? "grid" : "other"},
-      {"disturbances/people_m", L.disturbances.people_m}, {"disturbances/carts_m", L.disturbances.carts_m},
-      {"disturbances/map_m", L.map_noise.max_offset_m}, {"disturbances/zones_m", L.disturbances.zones_m},
-      {"global_map/position_noise_m", L.map_noise.position_noise_m}, {"global_map/heading_noise_deg", deg(L.map_noise.heading_noise_rad)},
-      {"coffee/poured_c", L.task.coffee.poured_c}, {"coffee/ambient_c", L.task.coffee.ambient_c},
-      {"coffee/cooling_tau_s", L.task.coffee.cooling_tau_s}, {"coffee/cup_radius_m", L.task.coffee.cup_radius_m},
-      {"coffee/fill_m", L.task.coffee.fill_m}, {"coffee/freeboard_m", L.task.coffee.freeboard_m},
+      {"disturbances/people_m", L.disturbances.people_m},
+      {"disturbances/carts_m", L.disturbances.carts_m},
+      {"disturbances/map_m", L.map_noise.max_offset_m},
+      {"disturbances/zones_m", L.disturbances.zones_m},
+      {"global_map/position_noise_m", L.map_noise.position_noise_m},
+      {"global_map/heading_noise_deg", deg(L.map_noise.heading_noise_rad)},
+      {"coffee/poured_c", L.task.coffee.poured_c},
+      {"coffee/ambient_c", L.task.coffee.ambient_c},
+      {"coffee/cooling_tau_s", L.task.coffee.cooling_tau_s},
+      {"coffee/cup_radius_m", L.task.coffee.cup_radius_m},
+      {"coffee/fill_m", L.task.coffee.fill_m},
+      {"coffee/freeboard_m", L.task.coffee.freeboard_m},
       {"task/handoff_s", L.task.spec.handoff_s},
-      {"pass/time_limit_s", L.pass.time_limit_s}, {"pass/max_collisions", L.pass.max_collisions},
-      {"pass/min_clearance_people_m", L.pass.min_clearance_people_m}, {"pass/no_spill", L.pass.no_spill},
-      {"pass/min_coffee_c", L.pass.min_coffee_c}, {"pass/min_distance_m", L.pass.min_distance_m},
+      {"pass/time_limit_s", L.pass.time_limit_s},
+      {"pass/max_collisions", L.pass.max_collisions},
+      {"pass/min_clearance_people_m", L.pass.min_clearance_people_m},
+      {"pass/no_spill", L.pass.no_spill},
+      {"pass/min_coffee_c", L.pass.min_coffee_c},
+      {"pass/min_distance_m", L.pass.min_distance_m},
   };
   const auto same = [](const json& a, const json& b) {
     if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>()) < 1e-9;

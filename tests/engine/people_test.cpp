@@ -19,9 +19,10 @@ Vec2 person_position(const World& w, std::size_t i) {
 
 TEST_CASE("people: a walker waits for a robot standing in its way instead of walking into it", "[people]") {
   // A 3 m wide corridor; Edi stands in the middle of the walker's path.
-  World w(test::level_from_json(test::room_json(
-              20, 3, 10, 1.5, 180, "", R"("people": [{"at": [2, 1.5], "path": [[2, 1.5], [18, 1.5]], "loop": false}])")),
-          {1, false});
+  World w(
+      test::level_from_json(test::room_json(
+          20, 3, 10, 1.5, 180, "", R"("people": [{"at": [2, 1.5], "path": [[2, 1.5], [18, 1.5]], "loop": false}])")),
+      {1, false});
   double min_clearance = INFINITY;
   for (int i = 0; i < 20 * 60; ++i) {
     w.step();
@@ -36,7 +37,8 @@ TEST_CASE("people: a walker waits for a robot standing in its way instead of wal
 
 TEST_CASE("people: a walker whose way is clear walks its path to the end", "[people]") {
   World w(test::level_from_json(test::room_json(
-              20, 4, 10, 0.6, 0, "", R"("people": [{"at": [2, 3], "path": [[2, 3], [18, 3]], "loop": false, "speed_mps": 1.0}])")),
+              20, 4, 10, 0.6, 0, "",
+              R"("people": [{"at": [2, 3], "path": [[2, 3], [18, 3]], "loop": false, "speed_mps": 1.0}])")),
           {1, false});
   test::drive_for(w, 20, 0, 0);
   CHECK(person_position(w, 0).x() == Approx(18).margin(0.15));
@@ -46,7 +48,8 @@ TEST_CASE("people: a walker whose way is clear walks its path to the end", "[peo
 
 TEST_CASE("people: a walker pauses at its waypoints and loops", "[people]") {
   World w(test::level_from_json(test::room_json(
-              20, 4, 10, 0.6, 0, "", R"("people": [{"at": [4, 3], "path": [[4, 3], [8, 3]], "speed_mps": 1.0, "pause_s": 3}])")),
+              20, 4, 10, 0.6, 0, "",
+              R"("people": [{"at": [4, 3], "path": [[4, 3], [8, 3]], "speed_mps": 1.0, "pause_s": 3}])")),
           {1, false});
   test::drive_for(w, 3.0, 0, 0);  // arrives at (4, 3) at once, pauses 3 s
   CHECK(person_position(w, 0).x() < 4.2);

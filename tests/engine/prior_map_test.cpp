@@ -1,6 +1,6 @@
 // The robot's prior map: per-object map keys and seeded global noise.
-#include "edi/engine/level_loader.hpp"
 #include "edi/engine/prior_map.hpp"
+#include "edi/engine/level_loader.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
@@ -39,7 +39,8 @@ TEST_CASE("prior map: global noise is seeded: same seed same map, other seed oth
 }
 
 TEST_CASE("prior map: a door at an unknown position is only known by its wall", "[map]") {
-  std::string j = test::room_json(10, 6, 2, 3, 0, "", R"("doors": [{"id": "D", "at": [7, 6], "map": {"position": "unknown"}}])");
+  std::string j =
+      test::room_json(10, 6, 2, 3, 0, "", R"("doors": [{"id": "D", "at": [7, 6], "map": {"position": "unknown"}}])");
   const auto map = build_prior_map(test::level_from_json(j), 1);
   REQUIRE(map.doors.size() == 1);
   CHECK_FALSE(map.doors[0].position_known);

@@ -38,8 +38,8 @@ TEST_CASE("sonar: a straight wall ahead is hit at its true range", "[sonar]") {
 TEST_CASE("sonar: a wall more oblique than specular_deg loses its echo", "[sonar]") {
   // A wall through (17, 15) at 20 deg to the beam: incidence 70 deg (65..75 across the cone).
   const double c = std::cos(deg_to_rad(20)), s = std::sin(deg_to_rad(20));
-  const std::string wall = R"({"points": [[)" + std::to_string(17 - 3 * c) + ", " + std::to_string(15 - 3 * s) + "], [" +
-                           std::to_string(17 + 3 * c) + ", " + std::to_string(15 + 3 * s) + "]]}";
+  const std::string wall = R"({"points": [[)" + std::to_string(17 - 3 * c) + ", " + std::to_string(15 - 3 * s) +
+                           "], [" + std::to_string(17 + 3 * c) + ", " + std::to_string(15 + 3 * s) + "]]}";
   auto level_json = [&](int specular) {
     std::string j = test::room_json(30, 30, 15, 15, 0, beam(", \"specular_deg\": " + std::to_string(specular)));
     return j.insert(j.find("\"closed\": true}") + 15, ", " + wall);
@@ -88,8 +88,9 @@ TEST_CASE("sonar: people are seen", "[sonar]") {
 namespace {
 // A 10 x 6 room split by a wall at x = 5 with a 1.2 m door at (5, 3).
 Level split_room(const std::string& door_state, double range_m) {
-  std::string j = test::room_json(10, 6, 2, 3, 0, beam(", \"range_m\": " + std::to_string(range_m)),
-                                  R"("doors": [{"id": "D", "at": [5, 3], "width": 1.2, "state": ")" + door_state + "\"}]");
+  std::string j =
+      test::room_json(10, 6, 2, 3, 0, beam(", \"range_m\": " + std::to_string(range_m)),
+                      R"("doors": [{"id": "D", "at": [5, 3], "width": 1.2, "state": ")" + door_state + "\"}]");
   const auto at = j.find("\"closed\": true}");
   j.insert(at + 15, R"(, {"points": [[5, 0], [5, 6]]})");
   return test::level_from_json(j);
@@ -111,7 +112,8 @@ TEST_CASE("sonar: an open door's gap lets the rays through to the wall behind", 
 }
 
 TEST_CASE("sonar: noise is a constant plus a part proportional to range", "[sonar]") {
-  const std::string robot = R"("sonar": {"layout": [{"angle_deg": 0}], "noise_m": 0.02, "noise_rel": 0.02, "cone_deg": 10})";
+  const std::string robot =
+      R"("sonar": {"layout": [{"angle_deg": 0}], "noise_m": 0.02, "noise_rel": 0.02, "cone_deg": 10})";
   World w(test::level_from_json(test::room_json(6, 6, 2, 3, 0, robot)), {7, false});
   double sum = 0, sum2 = 0;
   const int n = 400;
@@ -137,7 +139,8 @@ TEST_CASE("sonar: the ring fires at rate_hz after the bodies have moved", "[sona
   CHECK(s.pending.front().time_s == Approx(1.0 / 60).margin(1e-9));
 }
 
-TEST_CASE("sonar: each cone's rays, cast against what the box round the cone holds, read what b2World::RayCast reads", "[sonar]") {
+TEST_CASE("sonar: each cone's rays, cast against what the box round the cone holds, read what b2World::RayCast reads",
+          "[sonar]") {
   // The coffee run (walls, doors, furniture, people, carts), the robot put at 400 poses
   // over the floor: every transducer reads the nearest echo of its rays as casting each ray
   // through the broad phase alone gives it.
@@ -153,19 +156,22 @@ TEST_CASE("sonar: each cone's rays, cast against what the box round the cone hol
   const auto unit = [&] { return static_cast<double>(poses()) / static_cast<double>(std::mt19937::max()); };
   int echoes = 0;
   for (int k = 0; k < 400; ++k) {
-    body->SetTransform(b2Vec2(static_cast<float>(30 * unit()), static_cast<float>(16 * unit())), static_cast<float>(6.283 * unit()));
+    body->SetTransform(b2Vec2(static_cast<float>(30 * unit()), static_cast<float>(16 * unit())),
+                       static_cast<float>(6.283 * unit()));
     const auto got = fire_sonar_ring(w, sonar, body, L.robot.radius_m);
     const double x = body->GetPosition().x, y = body->GetPosition().y, th = body->GetAngle();
     for (std::size_t t = 0; t < def.transducers.size(); ++t) {
       const auto& tr = def.transducers[t];
-      const Vec2 origin = Vec2(x, y) + rotate(L.robot.radius_m * Vec2(std::cos(tr.mount_rad), std::sin(tr.mount_rad)), th);
+      const Vec2 origin =
+          Vec2(x, y) + rotate(L.robot.radius_m * Vec2(std::cos(tr.mount_rad), std::sin(tr.mount_rad)), th);
       double nearest = INFINITY;
       for (int r = 0; r < n; ++r) {
         const double angle = th + tr.beam_rad + def.cone_rad * (static_cast<double>(r) / (n - 1) - 0.5);
         const RayEcho e = cast_sonar_ray(w.physics(), origin, angle, def.range_m, def.specular_rad, body);
         if (e.echo) nearest = std::min(nearest, e.range_m);
       }
-      const double want = std::isfinite(nearest) ? std::clamp(nearest, def.min_range_m, std::nextafter(def.range_m, 0.0)) : def.range_m;
+      const double want =
+          std::isfinite(nearest) ? std::clamp(nearest, def.min_range_m, std::nextafter(def.range_m, 0.0)) : def.range_m;
       CAPTURE(k, t);
       REQUIRE(got[t].range_m == want);
       echoes += got[t].has_echo();

@@ -14,8 +14,8 @@ using namespace edi::engine;
 
 TEST_CASE("world: each door's gap is cut out of the wall under it", "[world]") {
   // One straight 10 m wall with two 1 m doors: three solid pieces, 8 m of wall in all.
-  std::string j = test::room_json(12, 6, 2, 3, 0, "",
-                                  R"("doors": [{"id": "A", "at": [3, 6], "width": 1}, {"id": "B", "at": [8, 6], "width": 1}])");
+  std::string j = test::room_json(
+      12, 6, 2, 3, 0, "", R"("doors": [{"id": "A", "at": [3, 6], "width": 1}, {"id": "B", "at": [8, 6], "width": 1}])");
   const Level L = test::level_from_json(j);
   const auto pieces = cut_walls(L, [](const DoorDef&) { return true; });
   int on_top = 0;
@@ -30,7 +30,8 @@ TEST_CASE("world: each door's gap is cut out of the wall under it", "[world]") {
 }
 
 TEST_CASE("world: a cart pushed by the robot moves a little and stops when let go", "[world][cart]") {
-  World w(test::level_from_json(test::room_json(12, 6, 2, 3, 0, "", R"("carts": [{"id": "c", "center": [3.0, 3], "size": [0.5, 0.9]}])")),
+  World w(test::level_from_json(
+              test::room_json(12, 6, 2, 3, 0, "", R"("carts": [{"id": "c", "center": [3.0, 3], "size": [0.5, 0.9]}])")),
           {1, false});
   const auto* cart = w.bodies.get(w.carts.owner(0)).body;
   test::drive_for(w, 3, 0.3, 0);
@@ -68,11 +69,14 @@ TEST_CASE("world: a second robot is an obstacle the first one's sonar sees, with
   w.drives.get(other).command = {0.3, 0};
   test::drive_for(w, 5, 0.3, 0);
   CHECK(w.scoring().collisions >= 1);
-  const double apart = (w.robot_pose().position() - Vec2{w.bodies.get(other).body->GetPosition().x, w.bodies.get(other).body->GetPosition().y}).norm();
+  const double apart = (w.robot_pose().position() -
+                        Vec2{w.bodies.get(other).body->GetPosition().x, w.bodies.get(other).body->GetPosition().y})
+                           .norm();
   CHECK(apart > 2 * L.robot.radius_m - 0.02);
 }
 
-TEST_CASE("world: Box2D's step timers are Edi's free stand-ins (engine/src/box2d_timer.cpp), so its profile reads zero", "[world]") {
+TEST_CASE("world: Box2D's step timers are Edi's free stand-ins (engine/src/box2d_timer.cpp), so its profile reads zero",
+          "[world]") {
   // With libbox2d's own timer each step's profile holds the milliseconds it took (more than
   // zero: a step with a robot and its walls takes microseconds).
   World w(test::level_from_json(test::room_json(6, 6, 2, 3, 0)), {1, false});

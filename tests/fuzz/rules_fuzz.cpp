@@ -15,7 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   edi::behaviors::RuleParseOptions opt;
   // As the mind's plans have them: calls of a few predicates on any argument.
-  opt.external_predicate = [](const std::string& n) { return n == "obstacle" || n.rfind("near(", 0) == 0 || n.rfind("in(", 0) == 0; };
+  opt.external_predicate = [](const std::string& n) {
+    return n == "obstacle" || n.rfind("near(", 0) == 0 || n.rfind("in(", 0) == 0;
+  };
   opt.read_file = [&](const std::string&) { return text; };
   try {
     (void)edi::behaviors::parse_rules(text, "fuzz.rules", space, opt);

@@ -1,5 +1,5 @@
-#include "edi/engine/errors.hpp"
 #include "edi/render/png.hpp"
+#include "edi/engine/errors.hpp"
 
 #include <catch2/catch.hpp>
 

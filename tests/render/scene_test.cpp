@@ -30,11 +30,14 @@ std::array<int, 3> color_at(const Image& img, const View& v, const Vec2& p) {
 }
 bool near_color(const std::array<int, 3>& got, const Rgba& want, int tol = 12) {
   for (int k = 0; k < 3; ++k)
-    if (std::abs(got[static_cast<std::size_t>(k)] - static_cast<int>(std::lround(want[static_cast<std::size_t>(k)] * 255))) > tol) return false;
+    if (std::abs(got[static_cast<std::size_t>(k)] -
+                 static_cast<int>(std::lround(want[static_cast<std::size_t>(k)] * 255))) > tol)
+      return false;
   return true;
 }
 engine::Level split_room(const std::string& state) {
-  std::string j = test::room_json(10, 6, 2, 3, 0, "", R"("doors": [{"id": "D", "at": [5, 3], "width": 1.2, "state": ")" + state + "\"}]");
+  std::string j = test::room_json(10, 6, 2, 3, 0, "",
+                                  R"("doors": [{"id": "D", "at": [5, 3], "width": 1.2, "state": ")" + state + "\"}]");
   j.insert(j.find("\"closed\": true}") + 15, R"(, {"points": [[5, 0], [5, 6]]})");
   return test::level_from_json(j);
 }
@@ -109,7 +112,8 @@ TEST_CASE("render: a closed door looks different from an open one", "[render]") 
   CHECK_FALSE(near_color(open_px, SceneRenderer::kDoorClosed, 40));
 }
 
-TEST_CASE("render: a recording's frames are PNGs of the frame size, and a recording is reproducible", "[render][recording]") {
+TEST_CASE("render: a recording's frames are PNGs of the frame size, and a recording is reproducible",
+          "[render][recording]") {
   const auto L = engine::load_level(test::source_path("levels/door_offset.json")).level;
   auto record = [&](const std::string& dir) {
     std::filesystem::remove_all(dir);

@@ -42,7 +42,8 @@ Node to_tree(const Formula& f) {
         while (!todo.empty()) {
           Node* n = todo.back();
           todo.pop_back();
-          if (n->kind == Node::atom) n->negated = !n->negated;
+          if (n->kind == Node::atom)
+            n->negated = !n->negated;
           else {
             n->kind = n->kind == Node::and_ ? Node::or_ : Node::and_;
             for (auto& k : n->kids) todo.push_back(&k);
@@ -74,7 +75,8 @@ std::string text(const Node& n, const RuleSet& rs) {
 
 }  // namespace
 
-FlEngine to_fuzzylite(const behaviors::ControlSpace& space, const RuleSet* context, const std::vector<FlBehavior>& behaviors) {
+FlEngine to_fuzzylite(const behaviors::ControlSpace& space, const RuleSet* context,
+                      const std::vector<FlBehavior>& behaviors) {
   fl::fuzzylite::setMachEps(1e-12);
   FlEngine out;
   out.engine = std::make_unique<fl::Engine>("edi");
@@ -117,7 +119,8 @@ FlEngine to_fuzzylite(const behaviors::ControlSpace& space, const RuleSet* conte
     const std::string t = "if " + antecedent + " then " + space.var(r.variable).name + " is " +
                           rs.terms()[static_cast<std::size_t>(r.term)].name;
     block->addRule(fl::Rule::parse(t, out.engine.get()));
-    if (!block->getRule(block->numberOfRules() - 1)->isLoaded()) throw std::runtime_error("fuzzylite did not load: " + t);
+    if (!block->getRule(block->numberOfRules() - 1)->isLoaded())
+      throw std::runtime_error("fuzzylite did not load: " + t);
   };
   if (!context) {
     const RuleSet& rs = *behaviors.at(0).rules;
@@ -127,7 +130,8 @@ FlEngine to_fuzzylite(const behaviors::ControlSpace& space, const RuleSet* conte
       for (const auto& b : behaviors) {
         if (b.name != cr.behavior) continue;
         const std::string cxt = text(to_tree(cr.antecedent), *context);
-        for (const auto& r : b.rules->rules()) add_rule(cxt + " and " + text(to_tree(r.antecedent), *b.rules), *b.rules, r);
+        for (const auto& r : b.rules->rules())
+          add_rule(cxt + " and " + text(to_tree(r.antecedent), *b.rules), *b.rules, r);
       }
   }
   out.engine->addRuleBlock(block);

@@ -27,7 +27,8 @@ engine::Level scale_floor(double w, double h, int people, int carts) {
   j["name"] = "scale";
   j["size"] = {w, h};
   j["walls"] = nlohmann::json::array({{{"points", {{0, 0}, {w, 0}, {w, h}, {0, h}}}, {"closed", true}}});
-  const int nx = std::max(1, static_cast<int>(std::round(w / 10))), ny = std::max(1, static_cast<int>(std::round(h / 10)));
+  const int nx = std::max(1, static_cast<int>(std::round(w / 10))),
+            ny = std::max(1, static_cast<int>(std::round(h / 10)));
   const double rw = w / nx, rh = h / ny;
   // Interior walls: each room's side split round a 2 m doorway in its middle.
   for (int i = 1; i < nx; ++i)
@@ -43,7 +44,9 @@ engine::Level scale_floor(double w, double h, int people, int carts) {
       j["walls"].push_back({{"points", {{mid + 1, y}, {x1, y}}}});
     }
   // Anywhere at least 0.6 m from the room's walls, in room (i, k).
-  auto spot = [&](int i, int k) { return nlohmann::json{uniform(i * rw + 0.6, (i + 1) * rw - 0.6), uniform(k * rh + 0.6, (k + 1) * rh - 0.6)}; };
+  auto spot = [&](int i, int k) {
+    return nlohmann::json{uniform(i * rw + 0.6, (i + 1) * rw - 0.6), uniform(k * rh + 0.6, (k + 1) * rh - 0.6)};
+  };
   const double robot_x = std::min(rw, 10.0) / 2, robot_y = std::min(rh, 10.0) / 2;
   j["carts"] = nlohmann::json::array();
   std::vector<std::pair<double, double>> taken;  // carts' and people's places, kept apart
@@ -61,9 +64,16 @@ engine::Level scale_floor(double w, double h, int people, int carts) {
     const auto a = spot(i, k), b = spot(i, k);
     const double ax = a[0].get<double>(), ay = a[1].get<double>();
     if (std::hypot(ax - robot_x, ay - robot_y) < 1.5) continue;
-    if (std::any_of(taken.begin(), taken.end(), [&](const auto& q) { return std::hypot(ax - q.first, ay - q.second) < 0.8; })) continue;
+    if (std::any_of(taken.begin(), taken.end(),
+                    [&](const auto& q) { return std::hypot(ax - q.first, ay - q.second) < 0.8; }))
+      continue;
     taken.emplace_back(ax, ay);
-    j["people"].push_back({{"id", "p" + std::to_string(p)}, {"at", a}, {"path", {a, b}}, {"speed_mps", 0.8}, {"loop", true}, {"radius", 0.2}});
+    j["people"].push_back({{"id", "p" + std::to_string(p)},
+                           {"at", a},
+                           {"path", {a, b}},
+                           {"speed_mps", 0.8},
+                           {"loop", true},
+                           {"radius", 0.2}});
     ++p;
   }
   j["robot"] = {{"at", {robot_x, robot_y}}, {"heading_deg", 0}};

@@ -2,7 +2,9 @@
 
 namespace edi::behaviors::detail {
 
-RuleSet load(const std::string& dir, const char* file, const ControlSpace& space) { return load_rules(dir + "/" + file, space); }
+RuleSet load(const std::string& dir, const char* file, const ControlSpace& space) {
+  return load_rules(dir + "/" + file, space);
+}
 
 double bearing_deg(const Pose2& pose, const Vec2& p) {
   const Vec2 d = p - pose.position();
@@ -21,12 +23,14 @@ std::vector<Span> free_gaps(std::vector<std::pair<double, double>> taken, double
   return out;
 }
 
-std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, double lo, double hi, double keep, double near) {
+std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, double lo, double hi, double keep,
+                              double near) {
   std::optional<Span> best;
   double best_cost = 1e9;
   for (const Span& g : free_gaps(std::move(blocked), lo, hi)) {
     if (g.hi - g.lo < 0.05) continue;
-    const double cost = (keep >= g.lo && keep <= g.hi ? -1.0 : 0.0) + std::max({0.0, g.lo - near, near - g.hi}) - 0.5 * std::min(g.hi - g.lo, 1.0);
+    const double cost = (keep >= g.lo && keep <= g.hi ? -1.0 : 0.0) + std::max({0.0, g.lo - near, near - g.hi}) -
+                        0.5 * std::min(g.hi - g.lo, 1.0);
     if (cost < best_cost) {
       best_cost = cost;
       best = g;

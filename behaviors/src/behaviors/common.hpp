@@ -25,14 +25,16 @@ namespace edi::behaviors::detail {
 // `f(point)` for each. Only cells about the corners `region` are looked at: the caller's
 // `f` takes nothing outside them (a cell's margin is kept for rounding).
 template <class F>
-void occupied_cells(const OccupancyGrid& grid, const Vec2& around, double reach_m, std::initializer_list<Vec2> region, F f) {
+void occupied_cells(const OccupancyGrid& grid, const Vec2& around, double reach_m, std::initializer_list<Vec2> region,
+                    F f) {
   const auto& g = grid.def();
   const Vec2 o = grid.origin();
   const auto at = [&](int i, int j) { return grid.cells()[static_cast<std::size_t>(j) * g.cells + i]; };
   const int reach = static_cast<int>(std::ceil(reach_m / g.cell_m));
   const auto cell_of = [&](double x, double from) { return static_cast<int>(std::floor((x - from) / g.cell_m)); };
   const int ci = cell_of(around.x(), o.x()), cj = cell_of(around.y(), o.y());
-  int i0 = std::max(0, ci - reach), i1 = std::min(g.cells - 1, ci + reach), j0 = std::max(0, cj - reach), j1 = std::min(g.cells - 1, cj + reach);
+  int i0 = std::max(0, ci - reach), i1 = std::min(g.cells - 1, ci + reach), j0 = std::max(0, cj - reach),
+      j1 = std::min(g.cells - 1, cj + reach);
   Vec2 lo = *region.begin(), hi = lo;
   for (const Vec2& c : region) {
     lo = lo.cwiseMin(c);
@@ -65,7 +67,8 @@ struct Span {
 // The free stretch of [lo, hi] between the blocked spans: the one holding `keep`, else the
 // nearest to `near`, a wider one rather than a narrower (up to a metre); nothing when none
 // is left.
-[[nodiscard]] std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, double lo, double hi, double keep, double near);
+[[nodiscard]] std::optional<Span> free_span(std::vector<std::pair<double, double>> blocked, double lo, double hi,
+                                            double keep, double near);
 
 // The widest stretch of [lo, hi] between the `taken` spans, the first of equals; nothing
 // when they cover it.

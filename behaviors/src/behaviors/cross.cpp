@@ -44,19 +44,21 @@ void Cross::update(const BehaviorInputs& in) {
   // robot into the jamb. Pinned by "CROSS: in the doorway, keeps to the opening it saw
   // rather than the map's door".
   if (before < -0.5 || before > 2.5) opening_.reset();
-  if (in.grid && before > 0.2 && before < 2.0 && n.dot(Vec2(std::cos(in.pose.theta_rad), std::sin(in.pose.theta_rad))) > std::cos(deg_to_rad(50))) {
+  if (in.grid && before > 0.2 && before < 2.0 &&
+      n.dot(Vec2(std::cos(in.pose.theta_rad), std::sin(in.pose.theta_rad))) > std::cos(deg_to_rad(50))) {
     // The wall's line is looked for as far either side of the descriptor's as the map's
     // error and the estimate's together may put it (kWallBand_m): the jambs are the cells
     // on the line most of them lie on, near their median depth. Pinned by "CROSS: finds
     // the opening on a wall 0.4 m beyond where the descriptor has it".
     std::vector<Vec2> cells;  // (along the wall, across it)
     occupied_cells(*in.grid, in.pose.position(), 2.5,
-                   {d->center - kWallBand_m * n - 1.2 * u, d->center - kWallBand_m * n + 1.2 * u, d->center + kWallBand_m * n - 1.2 * u,
-                    d->center + kWallBand_m * n + 1.2 * u},
+                   {d->center - kWallBand_m * n - 1.2 * u, d->center - kWallBand_m * n + 1.2 * u,
+                    d->center + kWallBand_m * n - 1.2 * u, d->center + kWallBand_m * n + 1.2 * u},
                    [&](const Vec2& p) {
-      const double depth = n.dot(p - d->center), t = u.dot(p - d->center);
-      if (std::abs(depth) <= kWallBand_m && std::abs(t) <= 1.2 && depth > -before) cells.emplace_back(t, depth);
-    });
+                     const double depth = n.dot(p - d->center), t = u.dot(p - d->center);
+                     if (std::abs(depth) <= kWallBand_m && std::abs(t) <= 1.2 && depth > -before)
+                       cells.emplace_back(t, depth);
+                   });
     std::vector<std::pair<double, double>> jambs;
     bool left = false, right = false;
     if (!cells.empty()) {
@@ -72,7 +74,8 @@ void Cross::update(const BehaviorInputs& in) {
       }
     }
     if (left && right)
-      if (const auto span = free_span(std::move(jambs), -1.2, 1.2, 0.0, 0.0); span && std::abs((span->lo + span->hi) / 2) < 0.5)
+      if (const auto span = free_span(std::move(jambs), -1.2, 1.2, 0.0, 0.0);
+          span && std::abs((span->lo + span->hi) / 2) < 0.5)
         opening_ = (span->lo + span->hi) / 2;
   }
   // Turned toward the opening past 50 deg, the jambs are not looked for: the opening stays
@@ -81,7 +84,7 @@ void Cross::update(const BehaviorInputs& in) {
   // place. Pinned by "CROSS: aims through the opening the grid shows, not where the map
   // put the door".
   if (opening_) center += u * *opening_;
-  const double along = n.dot(in.pose.position() - center);          // < 0 before the door
+  const double along = n.dot(in.pose.position() - center);  // < 0 before the door
   const double lateral = u.dot(in.pose.position() - center);
   // Off the axis and still before the door: aim at a point on the axis ahead, half the way
   // to the door and at least 0.35 m on (so that close in it is never beside or behind the

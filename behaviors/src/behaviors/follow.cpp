@@ -16,12 +16,14 @@ using detail::occupied_cells;
 using detail::widest_gap;
 
 Follow::Follow(const std::string& dir, const ControlSpace& space, std::string corridor, Vec2 toward)
-    : FuzzyBehavior("FOLLOW(" + corridor + ")", load(dir, "follow.rules", space)), corridor_(std::move(corridor)), toward_(toward) {}
+    : FuzzyBehavior("FOLLOW(" + corridor + ")", load(dir, "follow.rules", space)),
+      corridor_(std::move(corridor)),
+      toward_(toward) {}
 
 constexpr double kLaneSought_deg = 50.0;  // the lane is sought while the robot heads this near the corridor's way ...
 constexpr double kLaneKept_deg = 80.0;    // ... or this near while passing something ...
 constexpr double kCloseAhead_m = 1.5;     // ... this close ahead (or beside: from 0.8 m behind)
-constexpr double kBodyDepth_m = 0.5;  // how far a body goes on behind the face the sonars see: a person, a cart
+constexpr double kBodyDepth_m = 0.5;      // how far a body goes on behind the face the sonars see: a person, a cart
 
 double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n) {
   // Lateral positions across the corridor (positive left of `dir`, 0 on the centerline)
@@ -58,27 +60,33 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
   const double side = half - 0.45;
   const Vec2 foot = in.pose.position() - (robot_l * n);  // the robot's foot on the centerline
   if (side >= 0)
-    occupied_cells(*in.grid, in.pose.position(), 4.0,
-                 {foot - 0.8 * dir - side * n, foot - 0.8 * dir + side * n, foot + 3.5 * dir - side * n, foot + 3.5 * dir + side * n}, [&](const Vec2& p) {
-    const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
-    if (s < -0.8 || s > 3.5 || std::abs(l) > side) return;
-    // The map explains it: a wall, a jamb, within what a cone this far away may put an
-    // echo off its surface (a quarter of the range).
-    if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) return;
-    // An echo is the near face of a body: the body goes on behind it, away from the robot
-    // along the beam (the far side of a cart is never seen, and the strip behind its face
-    // is not free). Across the corridor that is the whole depth for what is abeam, and
-    // little for what is straight ahead: a person's face seen head-on does not make the
-    // strip beside the person a body.
-    const double depth = kBodyDepth_m * std::abs(l - robot_l) / std::max(0.1, (p - in.pose.position()).norm());
-    if (l >= robot_l) body.emplace_back(l, l + depth);
-    else body.emplace_back(l - depth, l);
-    if (s < kCloseAhead_m) passing_close_ = true;
-  });
+    occupied_cells(
+        *in.grid, in.pose.position(), 4.0,
+        {foot - 0.8 * dir - side * n, foot - 0.8 * dir + side * n, foot + 3.5 * dir - side * n,
+         foot + 3.5 * dir + side * n},
+        [&](const Vec2& p) {
+          const double s = dir.dot(p - in.pose.position()), l = n.dot(p - c.point);
+          if (s < -0.8 || s > 3.5 || std::abs(l) > side) return;
+          // The map explains it: a wall, a jamb, within what a cone this far away may put an
+          // echo off its surface (a quarter of the range).
+          if (in.paths && in.paths->clearance(p) + in.radius_m < 0.25 * (p - in.pose.position()).norm() + 0.1) return;
+          // An echo is the near face of a body: the body goes on behind it, away from the robot
+          // along the beam (the far side of a cart is never seen, and the strip behind its face
+          // is not free). Across the corridor that is the whole depth for what is abeam, and
+          // little for what is straight ahead: a person's face seen head-on does not make the
+          // strip beside the person a body.
+          const double depth = kBodyDepth_m * std::abs(l - robot_l) / std::max(0.1, (p - in.pose.position()).norm());
+          if (l >= robot_l)
+            body.emplace_back(l, l + depth);
+          else
+            body.emplace_back(l - depth, l);
+          if (s < kCloseAhead_m) passing_close_ = true;
+        });
   std::vector<std::pair<double, double>> blocked;
   blocked.reserve(body.size());
   for (const auto& [a, b] : body) blocked.emplace_back(a - grow, b + grow);
-  if (const auto span = free_span(std::move(blocked), -bound, bound, lane_, robot_l)) return lane_ = (span->lo + span->hi) / 2;
+  if (const auto span = free_span(std::move(blocked), -bound, bound, lane_, robot_l))
+    return lane_ = (span->lo + span->hi) / 2;
   // No lane with the clearance wanted: the one with the most there is, half-way between
   // the bodies (or a body and a wall) furthest apart, when the robot fits there at all (a
   // gap of 0.9 m between a person and the wall is 0.2 m each side). The echoes are smeared

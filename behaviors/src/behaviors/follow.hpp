@@ -19,7 +19,7 @@ private:
   double free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, const Vec2& dir, const Vec2& n);
   std::string corridor_;
   Vec2 toward_;
-  double lane_ = 0;  ///< the lane chosen last cycle, kept while it stays free
+  double lane_ = 0;             ///< the lane chosen last cycle, kept while it stays free
   bool passing_close_ = false;  ///< last cycle's lane had something within kCloseAhead_m ahead
 };
 

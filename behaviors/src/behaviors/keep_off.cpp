@@ -6,7 +6,8 @@ namespace edi::behaviors {
 
 using detail::load;
 
-KeepOff::KeepOff(const std::string& dir, const ControlSpace& space) : FuzzyBehavior("KEEP-OFF", load(dir, "keep_off.rules", space)) {}
+KeepOff::KeepOff(const std::string& dir, const ControlSpace& space)
+    : FuzzyBehavior("KEEP-OFF", load(dir, "keep_off.rules", space)) {}
 
 void KeepOff::update(const BehaviorInputs& in) {
   const Sectors s = in.sectors ? *in.sectors : sectors(*in.recent, in.radius_m);

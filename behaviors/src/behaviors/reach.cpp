@@ -15,7 +15,9 @@ using detail::load;
 using detail::occupied_cells;
 
 Reach::Reach(const std::string& dir, const ControlSpace& space, std::string place, Vec2 fallback)
-    : FuzzyBehavior("REACH(" + place + ")", load(dir, "reach.rules", space)), place_(std::move(place)), fallback_(fallback) {}
+    : FuzzyBehavior("REACH(" + place + ")", load(dir, "reach.rules", space)),
+      place_(std::move(place)),
+      fallback_(fallback) {}
 
 constexpr double kSensedReach_m = 3.0;  // REACH plans round what the grid holds this near
 
@@ -35,7 +37,8 @@ void Reach::update(const BehaviorInputs& in) {
       std::vector<Vec2> sensed;
       if (in.grid && in.plan_round_sensed) {
         const Vec2 r{kSensedReach_m, kSensedReach_m};
-        occupied_cells(*in.grid, here, kSensedReach_m, {here - r, here + r}, [&](const Vec2& q) { sensed.push_back(q); });
+        occupied_cells(*in.grid, here, kSensedReach_m, {here - r, here + r},
+                       [&](const Vec2& q) { sensed.push_back(q); });
       }
       const auto plan = [&](const Vec2& a, const Vec2& b) { return in.paths->path(a, b, sensed); };
       // A door is reached to be crossed: the way comes to it along its axis, from a point
@@ -74,7 +77,8 @@ void Reach::update(const BehaviorInputs& in) {
   // Which way is chosen once, when the target first falls behind, and kept until it is
   // in front again (otherwise KEEP-OFF and REACH take turns turning it back and forth).
   double bearing = bearing_deg(in.pose, aim);
-  if (std::abs(bearing) < 90) turn_sign_ = 0;
+  if (std::abs(bearing) < 90)
+    turn_sign_ = 0;
   else if (std::abs(bearing) > 110 && turn_sign_ == 0) {
     double left = 1e9, right = 1e9;
     for (const Vec2& q : in.recent->points()) {
@@ -90,6 +94,8 @@ void Reach::update(const BehaviorInputs& in) {
   rules_mut().update_predicates();
 }
 
-double Reach::here() const { return rules().predicate_values()[static_cast<std::size_t>(rules().predicate("target_here"))]; }
+double Reach::here() const {
+  return rules().predicate_values()[static_cast<std::size_t>(rules().predicate("target_here"))];
+}
 
 }  // namespace edi::behaviors

@@ -21,9 +21,9 @@ private:
   std::string place_;
   Vec2 fallback_;
   double context_ = 0;
-  std::vector<Vec2> way_;  ///< corners still to pass, the target last
+  std::vector<Vec2> way_;     ///< corners still to pass, the target last
   std::optional<Vec2> goal_;  ///< where the way to a place ends (the place, or beside it where it is not free)
-  int turn_sign_ = 0;      ///< turning round to a target behind: +1 left, -1 right
+  int turn_sign_ = 0;         ///< turning round to a target behind: +1 left, -1 right
   Vec2 planned_for_{1e9, 1e9};
   int since_plan_ = 0;
 };

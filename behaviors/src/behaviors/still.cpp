@@ -6,6 +6,7 @@ namespace edi::behaviors {
 
 using detail::load;
 
-Still::Still(const std::string& dir, const ControlSpace& space) : FuzzyBehavior("STILL", load(dir, "still.rules", space)) {}
+Still::Still(const std::string& dir, const ControlSpace& space)
+    : FuzzyBehavior("STILL", load(dir, "still.rules", space)) {}
 
 }  // namespace edi::behaviors

@@ -12,10 +12,12 @@ namespace edi::behaviors {
 
 /// The chosen control, or nothing when no rule fired (the desirability is 0 everywhere).
 /// Callers then use the variable's `fallback` (0: stop and do not turn).
-[[nodiscard]] std::optional<double> defuzzify(const ControlVariable& var, const std::vector<double>& des, Defuzzifier how);
+[[nodiscard]] std::optional<double> defuzzify(const ControlVariable& var, const std::vector<double>& des,
+                                              Defuzzifier how);
 
 /// The same for variable `v` of a blended desirability, looking only at its support.
-[[nodiscard]] std::optional<double> defuzzify(const ControlVariable& var, const Desirability& des, std::size_t v, Defuzzifier how);
+[[nodiscard]] std::optional<double> defuzzify(const ControlVariable& var, const Desirability& des, std::size_t v,
+                                              Defuzzifier how);
 
 /// The index range [first, last] of the mode that mode_safe would pick, for tests and plots.
 struct ModeRange {

@@ -15,9 +15,9 @@
 namespace edi::behaviors {
 
 struct AnchoringDef {
-  bool enabled = true;        ///< off: descriptors stay where the map put them (for comparison)
-  int grace_cycles = 3;       ///< cycles without a match before the degree decays
-  double decay = 0.025;       ///< per cycle after that
+  bool enabled = true;               ///< off: descriptors stay where the map put them (for comparison)
+  int grace_cycles = 3;              ///< cycles without a match before the degree decays
+  double decay = 0.025;              ///< per cycle after that
   double corridor_angle_rad = 0.44;  ///< 25 deg
   double corridor_offset_m = 1.2;
   double corridor_width_m = 0.8;
@@ -53,8 +53,8 @@ struct CorridorDescriptor {
   Vec2 point;           ///< a point on the centerline
   double axis_rad = 0;  ///< direction of the centerline (either way)
   double width_m = 2;
-  Rect area;            ///< the map's rectangle, for "in the corridor"
-  Vec2 map_point;       ///< the map's centerline
+  Rect area;       ///< the map's rectangle, for "in the corridor"
+  Vec2 map_point;  ///< the map's centerline
   double map_axis_rad = 0;
   Anchor anchor;
   double map_width_m = 2;  ///< the map's width: what a percept is checked against
@@ -135,7 +135,8 @@ public:
 
 private:
   void carry_spots(const CorridorDescriptor& c, const Pose2& pose);
-  void hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, const Pose2& pose, const std::optional<PoseKnown>& known);
+  void hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, const Pose2& pose,
+                    const std::optional<PoseKnown>& known);
   [[nodiscard]] bool seen_closed(const DoorDescriptor& d, const Percepts& percepts, const Pose2& pose) const;
   AnchoringDef def_;
   std::vector<CorridorDescriptor> corridors_;

@@ -16,22 +16,22 @@
 namespace edi::behaviors {
 
 struct WallPercept {
-  Vec2 a{0, 0}, b{0, 0};  ///< extent of the inliers along the line, robot frame
-  double angle_rad = 0;   ///< direction of the line, in [0, pi)
-  double rho_m = 0;       ///< the line is {p : p . (cos(angle + pi/2), sin(angle + pi/2)) = rho}
-  int support = 0;        ///< inlier echoes
+  Vec2 a{0, 0}, b{0, 0};      ///< extent of the inliers along the line, robot frame
+  double angle_rad = 0;       ///< direction of the line, in [0, pi)
+  double rho_m = 0;           ///< the line is {p : p . (cos(angle + pi/2), sin(angle + pi/2)) = rho}
+  int support = 0;            ///< inlier echoes
   std::vector<double> along;  ///< inlier positions along the line, sorted (for gaps)
 };
 
 struct CorridorPercept {
-  double axis_rad = 0;    ///< corridor direction in the robot frame, in (-pi/2, pi/2]
-  double offset_m = 0;    ///< signed distance of the centerline: positive on the robot's left
+  double axis_rad = 0;  ///< corridor direction in the robot frame, in (-pi/2, pi/2]
+  double offset_m = 0;  ///< signed distance of the centerline: positive on the robot's left
   double width_m = 0;
   int support = 0;
 };
 
 struct DoorPercept {
-  Vec2 center;            ///< robot frame
+  Vec2 center;  ///< robot frame
   double wall_angle_rad = 0;
   double width_m = 0;
 };
@@ -43,17 +43,17 @@ struct Percepts {
 };
 
 struct FeatureDef {
-  double max_range_m = 4.5;       ///< echoes farther than this are not fitted
-  double inlier_m = 0.08;         ///< distance from a line that counts as on it
-  int min_support = 10;           ///< echoes a wall needs
+  double max_range_m = 4.5;  ///< echoes farther than this are not fitted
+  double inlier_m = 0.08;    ///< distance from a line that counts as on it
+  int min_support = 10;      ///< echoes a wall needs
   double min_length_m = 1.0;
   int max_walls = 4;
-  double parallel_rad = 0.17;     ///< 10 deg
+  double parallel_rad = 0.17;  ///< 10 deg
   double min_corridor_m = 1.0, max_corridor_m = 4.0;
   double min_door_m = 0.45, max_door_m = 1.6;  // a cone shaves ~0.2 m off each side of a gap seen from 1 m
-  double through_m = 0.3;         ///< how far past the wall a beam must reach to show an opening
-  double cone_rad = 0.436;        ///< the sonar's full cone width (25 deg)
-  double max_incidence_rad = 0.79;  ///< 45 deg: echoes of beams more askew to a wall are not fitted to it
+  double through_m = 0.3;                      ///< how far past the wall a beam must reach to show an opening
+  double cone_rad = 0.436;                     ///< the sonar's full cone width (25 deg)
+  double max_incidence_rad = 0.79;             ///< 45 deg: echoes of beams more askew to a wall are not fitted to it
 };
 
 /// `beams`, when given, are the sonar beams behind the echoes (SensingMemory::beams): then
@@ -65,7 +65,8 @@ struct FeatureDef {
 /// askew. With the origins known, each echo is put back on the wall a line fit implies
 /// before the line is refitted, so a robot turning before a wall does not see it bent
 /// toward itself, nor one it drives along diagonally nearer than it is.
-[[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {}, const std::deque<Segment>* beams = nullptr,
+[[nodiscard]] Percepts extract_features(const std::deque<Vec2>& points, const FeatureDef& def = {},
+                                        const std::deque<Segment>* beams = nullptr,
                                         const std::deque<Vec2>* origins = nullptr);
 
 /// The Hough vote behind the wall fit, kept from one control cycle to the next over a
@@ -77,14 +78,14 @@ struct FeatureDef {
 /// walls, as a vote in the robot frame's angles falls on the walls the robot runs along),
 /// else the robot's heading where it was taken.
 class WallVote {
- public:
+public:
   static constexpr int kThetaBins = 90;  ///< 2 degrees
   static constexpr double kRhoBin_m = 0.05;
   static constexpr double kReanchor_m = 1.0;
   static constexpr double kAxisSlack_rad = 0.25 * std::numbers::pi / 180;  ///< taken again past this off the axis
 
   struct Echo {
-    Vec2 at{0, 0};  ///< in the memory's fixed frame (SensingMemory::pose)
+    Vec2 at{0, 0};    ///< in the memory's fixed frame (SensingMemory::pose)
     bool in = false;  ///< within max_range_m of the robot: it votes
     /// Its cell at each angle, as an index into counts(): theta * rho_bins() + rho, or
     /// past the grid's last cell when off the grid.
@@ -114,7 +115,7 @@ class WallVote {
   /// its distance along that normal, {p : p . (cos a, sin a) = rho}.
   [[nodiscard]] std::pair<double, double> line(int theta, int rho) const;
 
- private:
+private:
   void place(Echo& e) const;
   void cast(const Echo& e, int by);
   void reanchor(const Pose2& at);
@@ -131,6 +132,7 @@ class WallVote {
 
 /// The same fit over a sensing memory, with a vote kept across cycles (updated here): the
 /// memory's points, beams and origins, as above.
-[[nodiscard]] Percepts extract_features(const SensingMemory& trail, WallVote& vote, std::optional<double> axis_rad = std::nullopt);
+[[nodiscard]] Percepts extract_features(const SensingMemory& trail, WallVote& vote,
+                                        std::optional<double> axis_rad = std::nullopt);
 
 }  // namespace edi::behaviors

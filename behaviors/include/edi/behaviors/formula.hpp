@@ -13,8 +13,8 @@ class Formula {
 public:
   struct Op {
     enum class Kind : unsigned char { predicate, constant, not_, and_, or_ } kind;
-    int predicate = -1;   ///< index into the predicate values, for Kind::predicate
-    double value = 0.0;   ///< for Kind::constant
+    int predicate = -1;  ///< index into the predicate values, for Kind::predicate
+    double value = 0.0;  ///< for Kind::constant
   };
 
   Formula() = default;

@@ -28,16 +28,15 @@ struct Sectors {
 
 /// What a behavior may look at this cycle.
 struct BehaviorInputs {
-  Pose2 pose;                     ///< the mind's pose estimate (its own frame)
-  const SensingMemory* recent;    ///< the last ~50 echoes, robot frame
+  Pose2 pose;                   ///< the mind's pose estimate (its own frame)
+  const SensingMemory* recent;  ///< the last ~50 echoes, robot frame
   Descriptors* descriptors;
   double radius_m = 0.25;
-  const PathGrid* paths = nullptr;  ///< the prior map's free space, for REACH's way round what it knows
+  const PathGrid* paths = nullptr;      ///< the prior map's free space, for REACH's way round what it knows
   const OccupancyGrid* grid = nullptr;  ///< what the sonars have found, hits against misses, over time
   const Sectors* sectors = nullptr;     ///< sectors(*recent, radius_m), when the caller has them already
   bool plan_round_sensed = true;        ///< REACH's way goes round what the grid holds as well as the map
 };
-
 
 class FuzzyBehavior : public BlendNode {
 public:
@@ -88,8 +87,8 @@ enum class BehaviorArg {
 struct BehaviorArgs {
   const std::string& rules_dir;
   const ControlSpace& space;
-  std::string id;           ///< the id in NAME(id); empty for BehaviorArg::none
-  Vec2 target{0, 0};        ///< for BehaviorArg::target: where the map has the place or door
+  std::string id;     ///< the id in NAME(id); empty for BehaviorArg::none
+  Vec2 target{0, 0};  ///< for BehaviorArg::target: where the map has the place or door
   /// Where the task's goal is (the goto place, the fetch's pickup), or a point far ahead
   /// when the task has none: what a behavior that heads somewhere starts out toward.
   std::function<Vec2()> task_goal;

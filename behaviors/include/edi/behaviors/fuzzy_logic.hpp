@@ -35,10 +35,14 @@ inline constexpr double kFireEpsilon = 1e-12;
 
 /// "min-max", "product" or "lukasiewicz"; false if the name is none of them.
 [[nodiscard]] inline bool parse_logic(std::string_view name, Logic& out) {
-  if (name == "min-max" || name == "minmax") out = Logic::min_max;
-  else if (name == "product") out = Logic::product;
-  else if (name == "lukasiewicz") out = Logic::lukasiewicz;
-  else return false;
+  if (name == "min-max" || name == "minmax")
+    out = Logic::min_max;
+  else if (name == "product")
+    out = Logic::product;
+  else if (name == "lukasiewicz")
+    out = Logic::lukasiewicz;
+  else
+    return false;
   return true;
 }
 

@@ -30,7 +30,7 @@ struct FuzzyMindDef {
   double carry_jerk_mps3 = 1.0;
   double max_turn_accel_rps2 = 2.0;
   double max_turn_jerk_rps3 = 20.0;
-  std::size_t trail_points = 300;   ///< side echoes, for fitting walls
+  std::size_t trail_points = 300;  ///< side echoes, for fitting walls
   std::string rules_dir = default_rules_dir();
   AnchoringDef anchoring;
   /// REACH plans its way round what the sonars found (off the map's walls) as well as what
@@ -108,11 +108,11 @@ private:
   ControlSpace space_;
   DeadReckoning odometry_;  ///< the pose the mind acts on: dead reckoning, corrected by H
   std::unique_ptr<FuzzyLocation> location_;
-  PathGrid paths_;  ///< the prior map's free space
-  bool localized_ = false;  ///< H has been reliable at least once (from ignorance: not yet)
-  int settled_cycles_ = 0;  ///< from ignorance: cycles H has been one narrow place
+  PathGrid paths_;                               ///< the prior map's free space
+  bool localized_ = false;                       ///< H has been reliable at least once (from ignorance: not yet)
+  int settled_cycles_ = 0;                       ///< from ignorance: cycles H has been one narrow place
   std::optional<Descriptors::PoseKnown> known_;  ///< how well H knows the pose, once settled
-  bool settled_ = true;     ///< H may be used (false from ignorance until it settles)
+  bool settled_ = true;                          ///< H may be used (false from ignorance until it settles)
   void localize(const OdometryIncrement& inc);
   SensingMemory recent_, trail_;
   OccupancyGrid grid_;
@@ -127,9 +127,9 @@ private:
   std::optional<Planner> planner_;
   TopologicalMap topo_;
   TaskPlan task_plan_;
-  double progress_best_m_ = 1e9;  ///< closest the robot has come to the current step's target
+  double progress_best_m_ = 1e9;           ///< closest the robot has come to the current step's target
   std::optional<double> no_plan_since_s_;  ///< when the planner last found no way (then the robot waits)
-  std::string last_area_;  ///< the room or corridor the robot was last surely in (in() above 0.9)
+  std::string last_area_;                  ///< the room or corridor the robot was last surely in (in() above 0.9)
   double progress_since_s_ = 0.0;
   struct Search {
     std::string door;

@@ -57,9 +57,7 @@ struct Segment {
 struct Rect {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 
-  [[nodiscard]] bool contains(const Vec2& p) const {
-    return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1;
-  }
+  [[nodiscard]] bool contains(const Vec2& p) const { return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1; }
   [[nodiscard]] Vec2 center() const { return {(x0 + x1) / 2, (y0 + y1) / 2}; }
   [[nodiscard]] double width() const { return x1 - x0; }
   [[nodiscard]] double height() const { return y1 - y0; }

@@ -30,8 +30,8 @@ struct LocalizationDef {
   /// A wall percept's heading core, and support beyond it. The reference's 20 and 90 deg
   /// let a line fitted across a corner (13 deg off a wall) pull H along a corridor: Edi's
   /// walls are fitted to side echoes over metres, and are straighter than that.
-  double theta_core_rad = 0.175;   ///< 10 deg
-  double theta_support_rad = 0.35; ///< 20 deg
+  double theta_core_rad = 0.175;    ///< 10 deg
+  double theta_support_rad = 0.35;  ///< 20 deg
   /// Dead reckoning widens H as odometry errs: by `growth` of the distance travelled, in
   /// steps of a cell (each step, a cell's neighbours rise to `dilation` of it).
   double growth = 0.05;
@@ -47,7 +47,7 @@ struct LocalizationDef {
   /// footprint (all the geometry allows), which loses real walls. Pinned by "localization:
   /// a wall percept counts as long as its echoes less the cone's footprint".
   double sonar_cone_rad = 0.0;
-  bool use_doors = true;                ///< door percepts as localizers (Fig. 13)
+  bool use_doors = true;  ///< door percepts as localizers (Fig. 13)
 };
 
 /// What a location says about the pose: its point estimate and uncertainty.
@@ -62,7 +62,7 @@ struct LocationEstimate {
 struct ApproximateMap {
   struct Wall {
     Vec2 a, b;
-    double angle_rad = 0;  ///< direction a -> b
+    double angle_rad = 0;       ///< direction a -> b
     double thickness_m = 0.15;  ///< sonars see a face, half this off the line
   };
   struct Door {
@@ -100,7 +100,8 @@ public:
 };
 
 /// A location for the given belief, or nothing for Kind::none.
-[[nodiscard]] std::unique_ptr<FuzzyLocation> make_location(const ApproximateMap& map, const Belief& belief, const LocalizationDef& def);
+[[nodiscard]] std::unique_ptr<FuzzyLocation> make_location(const ApproximateMap& map, const Belief& belief,
+                                                           const LocalizationDef& def);
 
 class GridLocation final : public FuzzyLocation {
 public:
@@ -127,7 +128,8 @@ public:
     std::vector<float> theta;  ///< per cell: the heading the match implies (if h > floor)
     float floor = 0.0f;
     [[nodiscard]] std::size_t at(int i, int j) const {
-      return static_cast<std::size_t>(j - box.j0) * static_cast<std::size_t>(box.width()) + static_cast<std::size_t>(i - box.i0);
+      return static_cast<std::size_t>(j - box.j0) * static_cast<std::size_t>(box.width()) +
+             static_cast<std::size_t>(i - box.i0);
     }
   };
   /// A localizer over the whole grid (or `box`), at `floor`.
@@ -137,7 +139,9 @@ public:
   [[nodiscard]] int nx() const { return nx_; }
   [[nodiscard]] int ny() const { return ny_; }
   [[nodiscard]] double cell_m() const { return def_.cell_m; }
-  [[nodiscard]] Vec2 cell_center(int i, int j) const { return origin_ + Vec2((i + 0.5) * def_.cell_m, (j + 0.5) * def_.cell_m); }
+  [[nodiscard]] Vec2 cell_center(int i, int j) const {
+    return origin_ + Vec2((i + 0.5) * def_.cell_m, (j + 0.5) * def_.cell_m);
+  }
   [[nodiscard]] float height(int i, int j) const { return h_[idx(i, j)]; }
   /// The number of separate groups of cells above the 0.5-cut (2 for Fig. 11d's ambiguity).
   [[nodiscard]] int modes() const override;
@@ -145,7 +149,9 @@ public:
   [[nodiscard]] int active_cells() const { return act_.width() * act_.height(); }
 
 private:
-  [[nodiscard]] std::size_t idx(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i); }
+  [[nodiscard]] std::size_t idx(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
   void set_vacuous();
   void dilate(float w);
   void shift(int di, int dj);
@@ -173,7 +179,7 @@ private:
   std::vector<std::pair<double, double>> rejected_lines_;
   bool rejected_now_ = false, fused_now_ = false;
   void apply_motion();
-  double travel_m_ = 0;             ///< travelled since the last dilation
+  double travel_m_ = 0;  ///< travelled since the last dilation
   LocationEstimate estimate_;
   Box act_;
 };

@@ -25,8 +25,8 @@ struct Activation {
 
 /// Read-only view of the mind's state after a cycle.
 struct MindView {
-  Pose2 estimate;                     ///< the mind's own point estimate of its pose (map frame)
-  bool has_estimate = false;          ///< false while the mind has no idea where it is
+  Pose2 estimate;                       ///< the mind's own point estimate of its pose (map frame)
+  bool has_estimate = false;            ///< false while the mind has no idea where it is
   std::vector<Activation> activations;  ///< every behavior the mind has built, in order; a replan may add some
   std::vector<std::string> events;      ///< what the executive noticed, oldest first (never shrinks)
   /// The fuzzy location H, if the mind localizes itself: its point estimate and the

@@ -45,7 +45,8 @@ private:
   [[nodiscard]] int cell(const Vec2& p) const;
   [[nodiscard]] Vec2 center(int k) const;
   [[nodiscard]] int nearest_free(int k, const std::vector<char>& blocked) const;
-  [[nodiscard]] bool clear(const Vec2& a, const Vec2& b, double min_clearance_m, const std::vector<char>& blocked) const;
+  [[nodiscard]] bool clear(const Vec2& a, const Vec2& b, double min_clearance_m,
+                           const std::vector<char>& blocked) const;
   [[nodiscard]] std::vector<Vec2> search(const Vec2& from, const Vec2& to, const std::vector<char>& blocked) const;
   void clearance_field();
   double cell_m_;

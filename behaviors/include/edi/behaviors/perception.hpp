@@ -9,12 +9,12 @@ namespace edi::behaviors {
 
 /// One sonar transducer's reading. The geometry is the mount in the robot frame.
 struct SonarReading {
-  double mount_x_m = 0.0;      ///< transducer position, robot frame (x forward)
-  double mount_y_m = 0.0;      ///< transducer position, robot frame (y left)
-  double angle_rad = 0.0;      ///< beam axis, robot frame
-  double range_m = 0.0;        ///< measured range; equals max_range_m when no echo came back
-  double max_range_m = 5.0;    ///< the sensor's maximum range
-  double time_s = 0.0;         ///< when the ping was taken (sim time)
+  double mount_x_m = 0.0;    ///< transducer position, robot frame (x forward)
+  double mount_y_m = 0.0;    ///< transducer position, robot frame (y left)
+  double angle_rad = 0.0;    ///< beam axis, robot frame
+  double range_m = 0.0;      ///< measured range; equals max_range_m when no echo came back
+  double max_range_m = 5.0;  ///< the sensor's maximum range
+  double time_s = 0.0;       ///< when the ping was taken (sim time)
 
   [[nodiscard]] bool has_echo() const { return range_m < max_range_m; }
 };

@@ -34,7 +34,7 @@ struct PlanStep {
 /// One goal's plan: the steps from the start to the goal (start first; the last one holds
 /// the goal), and the perceptual rules.
 struct Plan {
-  std::string goal;  ///< the goal proposition, e.g. "reached(Room-5)"
+  std::string goal;   ///< the goal proposition, e.g. "reached(Room-5)"
   std::string start;  ///< where the plan starts from, e.g. "in(Office)" (empty: anywhere)
   std::vector<PlanStep> steps;
   std::vector<PlanStep> perceptual;
@@ -62,8 +62,8 @@ public:
 
   /// goto and fetch as plans; wander as KEEP-OFF alone. `delivering`: a fetch whose cup is
   /// loaded already needs only the way back. Throws NoPlan.
-  [[nodiscard]] TaskPlan plan_task(const PriorMap& map, const TopologicalMap& topo, const Vec2& start, const TaskSpec& task,
-                                   bool delivering = false) const;
+  [[nodiscard]] TaskPlan plan_task(const PriorMap& map, const TopologicalMap& topo, const Vec2& start,
+                                   const TaskSpec& task, bool delivering = false) const;
 
   [[nodiscard]] const std::vector<Schema>& schemas() const { return schemas_; }
 

@@ -8,14 +8,14 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace edi::behaviors {
 
 struct MapWall {
-  Vec2 a, b;                 ///< segment end points, meters
+  Vec2 a, b;  ///< segment end points, meters
   double thickness_m = 0.15;
 };
 
@@ -24,19 +24,19 @@ enum class PlaceKind { room, corridor, spot };
 struct MapPlace {
   std::string id;
   PlaceKind kind = PlaceKind::room;
-  Rect rect;              ///< as drawn, about its centre
-  double angle_rad = 0;   ///< how far the map has it rotated about that centre
+  Rect rect;             ///< as drawn, about its centre
+  double angle_rad = 0;  ///< how far the map has it rotated about that centre
 };
 
 enum class DoorState { open, closed };
 
 struct MapDoor {
   std::string id;
-  Vec2 at;                        ///< believed centre (meaningless if !position_known)
+  Vec2 at;  ///< believed centre (meaningless if !position_known)
   double width_m = 0.9;
-  double wall_angle_rad = 0.0;    ///< direction of the wall the door sits in
+  double wall_angle_rad = 0.0;  ///< direction of the wall the door sits in
   DoorState state = DoorState::open;
-  bool position_known = true;     ///< false: the map knows the door exists, not where
+  bool position_known = true;       ///< false: the map knows the door exists, not where
   Vec2 wall_a{0, 0}, wall_b{0, 0};  ///< the stretch of wall the door is on, as mapped
   std::vector<std::string> connects;
 };
@@ -76,7 +76,8 @@ struct PriorMap {
     for (const auto& id : d.connects)
       if (const auto* p = map.place(id)) {
         double a = 1e9, b = -1e9;
-        for (const Vec2& c : {Vec2(p->rect.x0, p->rect.y0), Vec2(p->rect.x1, p->rect.y0), Vec2(p->rect.x0, p->rect.y1), Vec2(p->rect.x1, p->rect.y1)}) {
+        for (const Vec2& c : {Vec2(p->rect.x0, p->rect.y0), Vec2(p->rect.x1, p->rect.y0), Vec2(p->rect.x0, p->rect.y1),
+                              Vec2(p->rect.x1, p->rect.y1)}) {
           a = std::min(a, dir.dot(c - d.at));
           b = std::max(b, dir.dot(c - d.at));
         }
@@ -98,7 +99,9 @@ struct PriorMap {
   double best = 1.0;
   for (const auto& w : map.walls) {
     const Vec2 u = w.b - w.a;
-    if (u.norm() < 1e-6 || std::abs(std::remainder(std::atan2(u.y(), u.x()) - d.wall_angle_rad, std::numbers::pi)) > 0.2) continue;
+    if (u.norm() < 1e-6 ||
+        std::abs(std::remainder(std::atan2(u.y(), u.x()) - d.wall_angle_rad, std::numbers::pi)) > 0.2)
+      continue;
     const double dist = distance_to_segment(d.at, w.a, w.b);
     if (dist < best) {
       best = dist;
@@ -113,8 +116,8 @@ struct PriorMap {
 /// The robot's initial fuzzy location as the level states it.
 struct Belief {
   enum class Kind { exact, ignorance, uncertain } kind = Kind::exact;
-  Pose2 pose;                 ///< centre of the belief (exact: the start pose as believed)
-  double sigma_x_m = 0.0;     ///< half-widths of the uncertainty, for Kind::uncertain
+  Pose2 pose;              ///< centre of the belief (exact: the start pose as believed)
+  double sigma_x_m = 0.0;  ///< half-widths of the uncertainty, for Kind::uncertain
   double sigma_y_m = 0.0;
   double sigma_theta_rad = 0.0;
 };
@@ -129,11 +132,11 @@ struct BodySpec {
 
 struct TaskSpec {
   enum class Kind { go_to, fetch, wander, localize } kind = Kind::wander;
-  std::string place;     ///< go_to target
-  std::string pickup;    ///< fetch
-  std::string deliver;   ///< fetch
-  double handoff_s = 0;  ///< fetch: how long to wait at the pickup
-  double duration_s = 0; ///< wander, localize
+  std::string place;        ///< go_to target
+  std::string pickup;       ///< fetch
+  std::string deliver;      ///< fetch
+  double handoff_s = 0;     ///< fetch: how long to wait at the pickup
+  double duration_s = 0;    ///< wander, localize
   std::vector<Vec2> route;  ///< localize (optional)
   std::string plan_file;    ///< a hand-written plan (context rules), if the level gives one
   std::string plan_text;

@@ -9,9 +9,9 @@
 namespace edi::behaviors {
 
 struct ReactiveWandererDef {
-  double cruise_fraction = 0.6;  ///< cruise speed as a fraction of the body's max speed
-  double stop_range_m = 0.35;    ///< front clearance (from the body's edge) at which to stop
-  double slow_range_m = 1.5;     ///< front clearance below which to slow and turn
+  double cruise_fraction = 0.6;        ///< cruise speed as a fraction of the body's max speed
+  double stop_range_m = 0.35;          ///< front clearance (from the body's edge) at which to stop
+  double slow_range_m = 1.5;           ///< front clearance below which to slow and turn
   double front_half_angle_rad = 0.75;  ///< sonars within this angle of ahead count as front
 };
 

@@ -26,7 +26,10 @@ class RuleError : public std::runtime_error {
 public:
   RuleError(const std::string& file, int line, int col, const std::string& message)
       : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + message),
-        file_(file), line_(line), col_(col), message_(message) {}
+        file_(file),
+        line_(line),
+        col_(col),
+        message_(message) {}
   [[nodiscard]] const std::string& message() const { return message_; }
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] int line() const { return line_; }
@@ -42,7 +45,7 @@ class RuleSet {
 public:
   struct Predicate {
     std::string name;
-    int input = -1;          ///< -1: external, its value is set from C++
+    int input = -1;  ///< -1: external, its value is set from C++
     FuzzySet set = FuzzySet::singleton(0);
   };
   struct Term {
@@ -54,7 +57,7 @@ public:
   };
   struct Rule {
     Formula antecedent;
-    int variable = -1;   ///< control rule: the variable and term
+    int variable = -1;  ///< control rule: the variable and term
     int term = -1;
     std::string behavior;  ///< context rule: the behavior it blends in
     int line = 0;
@@ -124,6 +127,7 @@ struct RuleParseOptions {
 [[nodiscard]] RuleSet parse_rules(const std::string& text, const std::string& file, const ControlSpace& space,
                                   const RuleParseOptions& options = {});
 /// Reads and parses a rule file. Throws RuleError (also when it cannot be read).
-[[nodiscard]] RuleSet load_rules(const std::string& path, const ControlSpace& space, const RuleParseOptions& options = {});
+[[nodiscard]] RuleSet load_rules(const std::string& path, const ControlSpace& space,
+                                 const RuleParseOptions& options = {});
 
 }  // namespace edi::behaviors

@@ -45,7 +45,7 @@ struct Schema {
   std::vector<std::string> params;  ///< e.g. {"?d"}
   std::vector<Atom> statics;
   std::vector<Clause> requires_;
-  std::vector<Clause> perceives;    ///< atom: the descriptor (a single argument)
+  std::vector<Clause> perceives;  ///< atom: the descriptor (a single argument)
   std::vector<Clause> achieves;
   std::string file;
   int line = 0;

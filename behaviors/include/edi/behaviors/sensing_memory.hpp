@@ -53,7 +53,7 @@ class OccupancyGrid {
 public:
   struct Def {
     double cell_m = 0.1;
-    int cells = 100;            ///< the grid is cells x cells (10 m square by default)
+    int cells = 100;  ///< the grid is cells x cells (10 m square by default)
     double hit = 0.35, miss = 0.08, decay = 0.01;
     /// The sonar's full cone width. Nothing in the cone was nearer than the echo: the misses
     /// go along rays 0.35 of the cone's width either side of the axis as well as along it.

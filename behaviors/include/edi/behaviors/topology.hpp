@@ -20,9 +20,9 @@ struct TopoNode {
 };
 
 struct TopoEdge {
-  int a = -1, b = -1;    ///< areas (rooms or corridors)
-  std::string door;      ///< empty: a direct connection
-  Vec2 at{0, 0};         ///< the door, or the middle of the shared boundary
+  int a = -1, b = -1;  ///< areas (rooms or corridors)
+  std::string door;    ///< empty: a direct connection
+  Vec2 at{0, 0};       ///< the door, or the middle of the shared boundary
   DoorState state = DoorState::open;
 };
 

@@ -34,7 +34,7 @@ struct BodyShape {
   Vec2 center{0, 0};      ///< a circle's centre
   double radius_m = 0.0;  ///< a circle's radius
   std::array<Vec2, 8> corners{};
-  int corner_count = 0;   ///< a polygon's corners, counter-clockwise
+  int corner_count = 0;  ///< a polygon's corners, counter-clockwise
 };
 
 /// Every shape of the body, world frame, into `out` (cleared first; reused by callers that
@@ -56,15 +56,15 @@ struct SonarComp {
 
 /// Differential drive: the velocity layer between the mind's command and the wheels.
 struct DriveComp {
-  double half_track_m = 0.16;          ///< wheel distance from the axle's centre
+  double half_track_m = 0.16;  ///< wheel distance from the axle's centre
   double max_speed_mps = 0.6;
   double max_turn_rps = 1.745;
-  double max_accel_mps2 = 0.8;         ///< speed ramp
-  double max_turn_accel_rps2 = 3.5;    ///< turn-rate ramp
-  behaviors::Command command;          ///< what the mind asked for
-  double speed_mps = 0.0;              ///< ramped set point
+  double max_accel_mps2 = 0.8;       ///< speed ramp
+  double max_turn_accel_rps2 = 3.5;  ///< turn-rate ramp
+  behaviors::Command command;        ///< what the mind asked for
+  double speed_mps = 0.0;            ///< ramped set point
   double turn_rps = 0.0;
-  double wheel_left_mps = 0.0;         ///< wheel surface speeds (what encoders measure)
+  double wheel_left_mps = 0.0;  ///< wheel surface speeds (what encoders measure)
   double wheel_right_mps = 0.0;
 };
 
@@ -72,11 +72,11 @@ struct DriveComp {
 struct OdometryComp {
   OdometryDef def;
   Rng rng;
-  double travel_left_m = 0.0;   ///< since the last control cycle
+  double travel_left_m = 0.0;  ///< since the last control cycle
   double travel_right_m = 0.0;
-  double last_wheel_left_mps = 0.0;   ///< wheel speeds during the previous step
+  double last_wheel_left_mps = 0.0;  ///< wheel speeds during the previous step
   double last_wheel_right_mps = 0.0;
-  Pose2 pose;                   ///< pure dead-reckoned pose, for metrics
+  Pose2 pose;                              ///< pure dead-reckoned pose, for metrics
   behaviors::OdometryIncrement increment;  ///< the last control cycle's, robot frame
 };
 
@@ -91,11 +91,11 @@ struct MindComp {
 struct WalkerComp {
   PersonDef def;
   std::size_t next_waypoint = 0;
-  int direction = 1;            ///< for non-looping paths walked back and forth
+  int direction = 1;  ///< for non-looping paths walked back and forth
   double pause_until_s = 0.0;
   double sway_phase_rad = 0.0;
   double sway_freq_hz = 0.2;
-  double yield_factor = 1.0;    ///< 1 walking freely, 0 waiting for the robot
+  double yield_factor = 1.0;  ///< 1 walking freely, 0 waiting for the robot
   bool finished = false;
 };
 
@@ -120,14 +120,14 @@ struct CupComp {
   bool filled = false;
   double filled_at_s = 0.0;
   double temperature_c = 0.0;
-  Vec2 slosh_m{0, 0};        ///< pendulum displacement (equivalent), meters
+  Vec2 slosh_m{0, 0};  ///< pendulum displacement (equivalent), meters
   Vec2 slosh_vel_mps{0, 0};
-  double wave_m = 0.0;       ///< current wave height at the wall
+  double wave_m = 0.0;  ///< current wave height at the wall
   double max_wave_m = 0.0;
   double spilled_ml = 0.0;
   bool spilling = false;
   double spill_peak_m = 0.0;  ///< highest wave of the spill under way
-  Vec2 last_velocity{0, 0};  ///< the robot's, one step ago
+  Vec2 last_velocity{0, 0};   ///< the robot's, one step ago
 };
 
 }  // namespace edi::engine

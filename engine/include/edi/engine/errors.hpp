@@ -13,7 +13,9 @@ public:
   /// `where` is a JSON Pointer ("/robot/sonar/range_m"), "line L, column C", or empty.
   InputError(std::string file, std::string where, std::string message)
       : std::runtime_error(format(file, where, message)),
-        file_(std::move(file)), where_(std::move(where)), message_(std::move(message)) {}
+        file_(std::move(file)),
+        where_(std::move(where)),
+        message_(std::move(message)) {}
 
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] const std::string& where() const { return where_; }

@@ -28,8 +28,8 @@ using behaviors::PlaceKind;
 /// What the robot's prior map says about one object (the per-object `map` key).
 struct MapNote {
   bool known = true;
-  Vec2 offset{0, 0};        ///< placed wrong by this much in the map
-  double rotate_rad = 0.0;  ///< extension: rotated about the object's centre in the map
+  Vec2 offset{0, 0};               ///< placed wrong by this much in the map
+  double rotate_rad = 0.0;         ///< extension: rotated about the object's centre in the map
   std::optional<DoorState> state;  ///< doors: what the map believes
   bool position_unknown = false;   ///< doors: the map knows it exists, not where
 };
@@ -103,7 +103,7 @@ struct ZoneDef {
   std::string kind = "wet";
   Rect rect;
   double friction = kWetFriction;
-  static constexpr double kWetFriction = 0.15;  ///< a wet zone's friction, unless it says
+  static constexpr double kWetFriction = 0.15;   ///< a wet zone's friction, unless it says
   static constexpr double kFloorFriction = 0.8;  ///< any other zone's: the floor's own
 };
 

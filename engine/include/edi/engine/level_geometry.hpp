@@ -21,8 +21,7 @@ struct WallPiece {
 /// The walls as solid pieces, with a gap cut for each door where `cut(door)` is true.
 /// Pieces that meet at a polyline corner are lengthened by half the thickness so that
 /// corners are closed; cut ends are not. Doors must already be attached to their walls.
-[[nodiscard]] std::vector<WallPiece> cut_walls(const Level& level,
-                                               const std::function<bool(const DoorDef&)>& cut);
+[[nodiscard]] std::vector<WallPiece> cut_walls(const Level& level, const std::function<bool(const DoorDef&)>& cut);
 
 /// Distance from p to the solid box of a wall piece (0 inside).
 [[nodiscard]] double distance_to_piece(const Vec2& p, const WallPiece& piece);

@@ -10,8 +10,8 @@ namespace edi::engine {
 /// The true range along one ray from `origin` in direction `angle_rad` (world frame), or
 /// nothing if the nearest surface is beyond `range_m` or too oblique. `self` is ignored.
 struct RayEcho {
-  bool hit = false;        ///< a surface within range
-  bool echo = false;       ///< ... and its echo came back
+  bool hit = false;   ///< a surface within range
+  bool echo = false;  ///< ... and its echo came back
   double range_m = 0.0;
   double incidence_rad = 0.0;
 };

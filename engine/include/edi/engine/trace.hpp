@@ -20,7 +20,7 @@ public:
     Pose2 truth, estimate;
     double speed_mps = 0, turn_rps = 0;
     behaviors::MindView::Location location;  ///< H, if the mind localizes itself
-    std::vector<double> activation;  ///< by behavior index; behaviors added later are missing
+    std::vector<double> activation;          ///< by behavior index; behaviors added later are missing
   };
   [[nodiscard]] const std::vector<Row>& rows() const { return rows_; }
   [[nodiscard]] const std::vector<std::string>& behaviors() const { return behaviors_; }

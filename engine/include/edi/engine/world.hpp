@@ -19,9 +19,9 @@ class b2Body;
 
 namespace edi::engine {
 
-inline constexpr double kPhysicsDt_s = 1.0 / 60.0;  ///< fixed physics step, s
-inline constexpr int kStepsPerControl = 6;        ///< control cycle every 6 steps: 10 Hz
-inline constexpr double kGravity_mps2 = 9.81;          ///< for wheel normal forces, m/s^2
+inline constexpr double kPhysicsDt_s = 1.0 / 60.0;                 ///< fixed physics step, s
+inline constexpr int kStepsPerControl = 6;                         ///< control cycle every 6 steps: 10 Hz
+inline constexpr double kGravity_mps2 = 9.81;                      ///< for wheel normal forces, m/s^2
 inline constexpr double kFloorFriction = ZoneDef::kFloorFriction;  ///< friction off any zone
 
 struct Event {
@@ -33,7 +33,7 @@ struct Event {
 struct Scoring {
   int collisions = 0;
   double min_clearance_people_m = INFINITY;
-  std::string closest_person;        ///< who, and when, for a level author chasing a near miss
+  std::string closest_person;  ///< who, and when, for a level author chasing a near miss
   double closest_person_at_s = 0.0;
   double path_length_m = 0.0;
   Vec2 last_position{0, 0};
@@ -107,7 +107,8 @@ private:
   void build();
   b2Body* create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind, const std::string& id);
   Entity add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id);
-  Entity spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind, const std::string& streams);
+  Entity spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind,
+                     const std::string& streams);
 
   Level level_;
   std::uint64_t seed_;

@@ -12,9 +12,9 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <string>
-#include <memory>
 #include <thread>
 #include <vector>
 
@@ -93,7 +93,7 @@ private:
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Job> queue_;
-  int in_flight_ = 0;  ///< jobs taken off the queue and not yet written
+  int in_flight_ = 0;         ///< jobs taken off the queue and not yet written
   std::vector<Image> spare_;  ///< frames written, handed back for the next ones
   bool stopping_ = false;
   std::exception_ptr error_;

@@ -41,7 +41,8 @@ struct Overlay {
 /// and the trail's dots (a primitive each in GL). The recorder paints it on an encoder
 /// thread, off the simulation's.
 struct CpuLayer {
-  std::vector<std::array<Vec2, 3>> cones;  ///< each cone with an echo: transducer, and its two edges at the echo's range
+  std::vector<std::array<Vec2, 3>>
+      cones;  ///< each cone with an echo: transducer, and its two edges at the echo's range
   std::vector<Vec2> dots;
   double dot_radius_px = 1.2;
   void paint(Image& img) const;
@@ -65,10 +66,10 @@ public:
   [[nodiscard]] Image draw_level(const engine::World& world, const behaviors::PriorMap& map);
 
   // Colours, shared with tests.
-  static constexpr Rgba kFloor{0.93f, 0.92f, 0.89f, 1}, kWall{0.22f, 0.22f, 0.25f, 1}, kDoorClosed{0.55f, 0.33f, 0.14f, 1},
-      kDoorOpen{0.75f, 0.62f, 0.45f, 0.45f}, kFurniture{0.50f, 0.42f, 0.33f, 1}, kCart{0.36f, 0.47f, 0.58f, 1},
-      kPerson{0.85f, 0.55f, 0.25f, 1}, kEdi{0.50f, 0.18f, 0.70f, 1}, kWet{0.55f, 0.75f, 0.95f, 0.55f},
-      kBackground{0.16f, 0.16f, 0.18f, 1}, kMap{0.10f, 0.45f, 0.85f, 0.9f};
+  static constexpr Rgba kFloor{0.93f, 0.92f, 0.89f, 1}, kWall{0.22f, 0.22f, 0.25f, 1},
+      kDoorClosed{0.55f, 0.33f, 0.14f, 1}, kDoorOpen{0.75f, 0.62f, 0.45f, 0.45f}, kFurniture{0.50f, 0.42f, 0.33f, 1},
+      kCart{0.36f, 0.47f, 0.58f, 1}, kPerson{0.85f, 0.55f, 0.25f, 1}, kEdi{0.50f, 0.18f, 0.70f, 1},
+      kWet{0.55f, 0.75f, 0.95f, 0.55f}, kBackground{0.16f, 0.16f, 0.18f, 1}, kMap{0.10f, 0.45f, 0.85f, 0.9f};
 
 private:
   void begin_frame(Image& target);
