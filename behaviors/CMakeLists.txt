@@ -2,15 +2,6 @@
 # never on Box2D, the engine or rendering.
 add_library(edi_behaviors
   src/behavior_registry.cpp
-  src/behaviors/common.cpp
-  src/behaviors/cross.cpp
-  src/behaviors/face.cpp
-  src/behaviors/find.cpp
-  src/behaviors/follow.cpp
-  src/behaviors/keep_off.cpp
-  src/behaviors/reach.cpp
-  src/behaviors/sense.cpp
-  src/behaviors/still.cpp
   src/blending.cpp
   src/descriptors.cpp
   src/features.cpp
@@ -31,6 +22,10 @@ add_library(edi_behaviors
   src/rule_parser.cpp
   src/rule_set.cpp
 )
+# One file pair a behavior (src/behaviors/NAME.{hpp,cpp}): a new pair is picked up without
+# an edit here (docs/mind.md, "Adding a behavior").
+file(GLOB EDI_BEHAVIOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/behaviors/*.cpp)
+target_sources(edi_behaviors PRIVATE ${EDI_BEHAVIOR_SOURCES})
 # The behaviors' own headers (src/behaviors/NAME.hpp) are the library's: the mind reaches
 # them through the registry, the tests include them directly.
 target_include_directories(edi_behaviors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -12,43 +12,34 @@
 
 namespace edi::behaviors {
 
-const std::vector<BehaviorType>& behavior_types() {
-  using A = const BehaviorArgs&;
-  static const std::vector<BehaviorType> types = {
-      {"KEEP-OFF", BehaviorArg::none,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<KeepOff>(a.rules_dir, a.space); }},
-      {"STILL", BehaviorArg::none,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Still>(a.rules_dir, a.space); }},
-      {"FOLLOW", BehaviorArg::corridor,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> {
-         return std::make_unique<Follow>(a.rules_dir, a.space, a.id, a.task_goal());
-       }},
-      {"CROSS", BehaviorArg::door,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Cross>(a.rules_dir, a.space, a.id); }},
-      {"SENSE", BehaviorArg::corridor,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Sense>(a.rules_dir, a.space, a.id); }},
-      {"FIND", BehaviorArg::door,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> { return std::make_unique<Find>(a.rules_dir, a.space, a.id); }},
-      {"FACE", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> {
-         return std::make_unique<Face>(a.rules_dir, a.space, a.id, a.target);
-       }},
-      {"REACH", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> {
-         return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target);
-       }},
-      {"GOTO", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> {
-         return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target);
-       },
-       true},
-      {"GO-TO", BehaviorArg::target,
-       [](A a) -> std::unique_ptr<FuzzyBehavior> {
-         return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target);
-       },
-       true},
+namespace {
+
+std::vector<BehaviorType>& registry() {
+  static std::vector<BehaviorType> types = {
+      {"KEEP-OFF", BehaviorArg::none, &KeepOff::build},   {"STILL", BehaviorArg::none, &Still::build},
+      {"FOLLOW", BehaviorArg::corridor, &Follow::build},  {"CROSS", BehaviorArg::door, &Cross::build},
+      {"SENSE", BehaviorArg::corridor, &Sense::build},    {"FIND", BehaviorArg::door, &Find::build},
+      {"FACE", BehaviorArg::target, &Face::build},        {"REACH", BehaviorArg::target, &Reach::build},
+      {"GOTO", BehaviorArg::target, &Reach::build, true}, {"GO-TO", BehaviorArg::target, &Reach::build, true},
   };
   return types;
+}
+
+}  // namespace
+
+const std::vector<BehaviorType>& behavior_types() { return registry(); }
+
+void add_behavior_type(const BehaviorType& type) {
+  for (auto& t : registry())
+    if (std::string(t.name) == type.name) {
+      t = type;
+      return;
+    }
+  registry().push_back(type);
+}
+
+void remove_behavior_type(const std::string& name) {
+  std::erase_if(registry(), [&](const BehaviorType& t) { return name == t.name; });
 }
 
 const BehaviorType* find_behavior_type(const std::string& name) {

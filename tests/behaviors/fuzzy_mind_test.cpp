@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <optional>
 
@@ -288,4 +290,53 @@ TEST_CASE("mind: the fuzzy mind shows its descriptors, grid, rules and H through
   CHECK(*located.location_possibility({start.x_m + 3, start.y_m, start.theta_rad}) < 0.5);
   room.localization.kind = LocalizationSpec::Kind::none;
   CHECK_FALSE(FuzzyMind(room).location_possibility(start).has_value());
+}
+
+namespace {
+// The recipe of docs/mind.md, "Adding a behavior", followed from outside the library: a
+// rule file and a schema in a rules directory, one class, one registry line.
+class Spin final : public FuzzyBehavior {
+public:
+  Spin(const std::string& dir, const ControlSpace& space)
+      : FuzzyBehavior("SPIN", load_rules(dir + "/spin.rules", space)) {}
+  void update(const BehaviorInputs&) override { rules_mut().update_predicates(); }
+  static std::unique_ptr<FuzzyBehavior> build(const BehaviorArgs& a) {
+    return std::make_unique<Spin>(a.rules_dir, a.space);
+  }
+};
+}  // namespace
+
+TEST_CASE("mind: a behavior added by the recipe (rule file, schema, class, registry line) runs in a plan",
+          "[mind][registry]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "edi_recipe_rules";
+  fs::remove_all(dir);
+  fs::copy(test::source_path("behaviors/rules"), dir);
+  std::ofstream(dir / "spin.rules") << "# SPIN: turn left on the spot.\ninclude \"terms.rules\"\n"
+                                       "IF 1 THEN turn sharp_left\nIF 1 THEN speed stop\n";
+  std::ofstream(dir / "spin.schema")
+      << "# SPIN, for the planner: stops, from anywhere.\nbehavior SPIN\nachieves stopped\n";
+  add_behavior_type({"SPIN", BehaviorArg::none, &Spin::build});
+  CHECK_THAT(behavior_names_expected(), Catch::EndsWith(", or SPIN"));
+  CHECK_NOTHROW(Planner::from_dir(dir.string()));  // its schema is read with the others
+
+  MindSetup s;
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
+  s.task.kind = TaskSpec::Kind::wander;
+  s.task.plan_file = "spin.plan";
+  s.task.plan_text = "IF 1 THEN SPIN\n";
+  s.belief.pose = {2, 2, 0};
+  FuzzyMindDef def;
+  def.rules_dir = dir.string();
+  FuzzyMind m(s, def);
+  Command c;
+  for (int i = 0; i < 20; ++i) c = m.step(Perception{0.1 * i, {}, {}, {}});
+  CHECK(c.turn_rps > 0.5);  // sharp left, through the velocity layer's ramp
+  CHECK(std::abs(c.speed_mps) < 0.05);
+  REQUIRE(m.view().activations.size() == 1);
+  CHECK(m.view().activations[0].name == "SPIN");
+  CHECK(m.view().activations[0].degree == 1.0);
+  remove_behavior_type("SPIN");
+  CHECK(find_behavior_type("SPIN") == nullptr);
+  fs::remove_all(dir);
 }

@@ -10,6 +10,10 @@ namespace edi::behaviors {
 class Cross final : public FuzzyBehavior {
 public:
   Cross(const std::string& rules_dir, const ControlSpace& space, std::string door);
+  /// Its factory for the registry (behavior_registry.cpp).
+  [[nodiscard]] static std::unique_ptr<FuzzyBehavior> build(const BehaviorArgs& a) {
+    return std::make_unique<Cross>(a.rules_dir, a.space, a.id);
+  }
   void update(const BehaviorInputs& in) override;
 
 private:

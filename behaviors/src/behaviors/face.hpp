@@ -8,6 +8,10 @@ namespace edi::behaviors {
 class Face final : public FuzzyBehavior {
 public:
   Face(const std::string& rules_dir, const ControlSpace& space, std::string target, Vec2 fallback);
+  /// Its factory for the registry (behavior_registry.cpp).
+  [[nodiscard]] static std::unique_ptr<FuzzyBehavior> build(const BehaviorArgs& a) {
+    return std::make_unique<Face>(a.rules_dir, a.space, a.id, a.target);
+  }
   void update(const BehaviorInputs& in) override;
 
 private:

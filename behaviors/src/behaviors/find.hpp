@@ -8,6 +8,10 @@ namespace edi::behaviors {
 class Find final : public FuzzyBehavior {
 public:
   Find(const std::string& rules_dir, const ControlSpace& space, std::string door);
+  /// Its factory for the registry (behavior_registry.cpp).
+  [[nodiscard]] static std::unique_ptr<FuzzyBehavior> build(const BehaviorArgs& a) {
+    return std::make_unique<Find>(a.rules_dir, a.space, a.id);
+  }
   void update(const BehaviorInputs& in) override;
 
 private:

@@ -9,6 +9,10 @@ namespace edi::behaviors {
 class Follow final : public FuzzyBehavior {
 public:
   Follow(const std::string& rules_dir, const ControlSpace& space, std::string corridor, Vec2 toward);
+  /// Its factory for the registry (behavior_registry.cpp).
+  [[nodiscard]] static std::unique_ptr<FuzzyBehavior> build(const BehaviorArgs& a) {
+    return std::make_unique<Follow>(a.rules_dir, a.space, a.id, a.task_goal());
+  }
   void update(const BehaviorInputs& in) override;
   [[nodiscard]] std::optional<Vec2> toward() const override { return toward_; }
   void set_toward(const Vec2& p) override { toward_ = p; }

@@ -11,6 +11,10 @@ namespace edi::behaviors {
 class Reach final : public FuzzyBehavior {
 public:
   Reach(const std::string& rules_dir, const ControlSpace& space, std::string place, Vec2 fallback);
+  /// Its factory for the registry (behavior_registry.cpp).
+  [[nodiscard]] static std::unique_ptr<FuzzyBehavior> build(const BehaviorArgs& a) {
+    return std::make_unique<Reach>(a.rules_dir, a.space, a.id, a.target);
+  }
   void update(const BehaviorInputs& in) override;
   [[nodiscard]] double here() const;  ///< TargetHere: the degree of goal achievement
   [[nodiscard]] std::optional<double> achieved() const override { return here(); }

@@ -8,6 +8,10 @@ namespace edi::behaviors {
 class Still final : public FuzzyBehavior {
 public:
   Still(const std::string& rules_dir, const ControlSpace& space);
+  /// Its factory for the registry (behavior_registry.cpp).
+  [[nodiscard]] static std::unique_ptr<FuzzyBehavior> build(const BehaviorArgs& a) {
+    return std::make_unique<Still>(a.rules_dir, a.space);
+  }
   void update(const BehaviorInputs&) override { rules_mut().update_predicates(); }
 };
 

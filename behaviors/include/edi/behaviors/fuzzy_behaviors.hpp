@@ -104,6 +104,12 @@ struct BehaviorType {
 /// Every behavior a plan may name, in the order errors list them
 /// (behaviors/src/behavior_registry.cpp; docs/mind.md says how to add one).
 [[nodiscard]] const std::vector<BehaviorType>& behavior_types();
+/// Adds a behavior type from outside the library (a test, an example, a user's plugin),
+/// or replaces the one of that name. Call it before minds are built: the registry is read,
+/// unlocked, by every mind of a batch.
+void add_behavior_type(const BehaviorType& type);
+/// Takes a behavior type out again (a test's, once done).
+void remove_behavior_type(const std::string& name);
 /// The type with this name, or nullptr.
 [[nodiscard]] const BehaviorType* find_behavior_type(const std::string& name);
 /// "KEEP-OFF, STILL, FOLLOW(corridor), ..., or REACH(place)": what a plan may name.
