@@ -607,7 +607,8 @@ Command FuzzyMind::velocity_layer(double speed, double turn) {
       ahead = std::min(ahead, q.x() - setup_.body.radius_m);
   // Half the clearance beyond a 5 cm stand-off: it stops short of what is ahead.
   const double cap = std::max(0.0, ahead - 0.05) / 2;
-  double target = std::clamp(speed, -0.2, setup_.body.max_speed_mps);
+  // No faster backwards than the speed universe reaches (terms.rules), forwards than the body.
+  double target = std::clamp(speed, space_.var(ControlSpace::kSpeed).min, setup_.body.max_speed_mps);
   if (target > 0) target = std::min(target, cap);
   constexpr double dt = 0.1;
   Command cmd;

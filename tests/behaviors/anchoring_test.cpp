@@ -242,8 +242,8 @@ TEST_CASE("occupancy grid: nothing in the cone was nearer than the echo, off its
   // A cone that grazed a person 2.5 m ahead put its echo on its axis, 0.44 m to the side
   // of him: a smeared cell. A later beam, its axis 9 deg off that cell (inside its 25 deg
   // cone), echoes off a wall 4 m away: nothing was within that cone nearer than 4 m. Taking
-  // its misses along its axis only, the smeared cell stood, and FOLLOW saw the walker 0.4 m
-  // wider than he is, on the side where the wider lane was (coffee_run).
+  // its misses along its axis only, the smeared cell would stand, and FOLLOW would see the
+  // person 0.4 m wider than he is, on the side where the wider lane is.
   const Pose2 at{0, 0, 0};
   const double cone = 0.436;
   const Vec2 smear{2.5, 0.0};

@@ -120,9 +120,9 @@ TEST_CASE("features: scattered echoes give no walls", "[features]") {
 
 TEST_CASE("features: an echo or two past a door's width of nothing do not lengthen a wall", "[features]") {
   // A shelf's face, 2.5 m of echoes, and one stray echo in line with it a metre beyond its
-  // end (a cone that caught the room's wall). As the wall's end, it made the face a metre
-  // longer than the map's shelf, and the localizer moved the robot half a metre along it
-  // to fit (coffee_run, the library's side door).
+  // end (a cone that caught the room's wall). As the wall's end, it would make the face a
+  // metre longer than the map's shelf, and the localizer would move the robot along it to
+  // fit.
   std::deque<Vec2> pts;
   wall(pts, 1.0, 0, -2.5, 0.0);
   pts.push_back({1.0, 1.0});
@@ -140,8 +140,8 @@ TEST_CASE("features: an echo or two past a door's width of nothing do not length
 
 TEST_CASE("features: echoes in line with a gap wider than any door are not one wall", "[features]") {
   // Seen from a doorway, a cart's face in the corridor and a shelf's end in the room
-  // beyond line up, 2.4 m apart: fitted as one wall, it drew the robot's estimate 0.6 m
-  // off (coffee_run, map errors, seed 2).
+  // beyond line up, 2.4 m apart: fitted as one slanted wall, matched to the room's wall,
+  // it would draw the robot's estimate off.
   //   ============          ======   y = 1   (1.2 m, a gap of 2.4 m, 0.7 m)
   //          robot ->
   std::deque<Vec2> pts;

@@ -252,8 +252,8 @@ TEST_CASE("FOLLOW: a person seen head-on takes the width of its face, not the st
   // from y = 0.9 to 1.4, across the robot's line. The body goes on behind that face, away
   // from the robot along the beams: ahead, not sideways. The right side, 0.9 m from the
   // wall to the smoker, is the lane (the robot is 0.5 m wide). Taking each echo's body
-  // sideways, off the robot's line, closed that side too (coffee_run, smoker-3 passed at
-  // 0.04 m): no lane, and the robot held straight on, into the smoker.
+  // sideways, off the robot's line, would close that side too: no lane, and the robot
+  // would hold straight on, into the smoker.
   const OccupancyGrid smoker =
       grid_seeing({2, 1.0, 0}, front_of({-0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4}));
   REQUIRE(smoker.at({3.55, 0.95}) > 0.5);
@@ -267,8 +267,8 @@ TEST_CASE("FOLLOW: turned 60 deg off its way beside a person close ahead, it kee
   // A person standing on the centerline, 1.5 m ahead of where the robot first sees it.
   // Sidestepping to the left of them, KEEP-OFF has turned the robot 60 deg to the right,
   // toward them. The lane is still the one beside them, on the left: FOLLOW turns back to
-  // it. (Sought only within 50 deg of the corridor's way, the lane was the centerline,
-  // into the person: the walker standing in the coffee run's corridor, passed at 0.02 m.)
+  // it. (Sought only within 50 deg of the corridor's way, the lane would be the
+  // centerline, into the person.)
   CorridorC fx;
   Follow& f = fx.follow;
   const Pose2 on_line{2, 1.2, 0};
@@ -326,8 +326,7 @@ TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[b
 TEST_CASE("CROSS: close before the door and a little off its axis, aims on ahead, not back", "[behaviors]") {
   // 0.37 m before the door, 0.15 m to its side, facing through. The point on the axis it
   // lines up on is ahead of it, not 0.3 m before the door (beside the robot, 65 deg to its
-  // right): turning to that, it stopped, turned away and paced the doorway's front for a
-  // minute (coffee_run, Door-Office on the way home).
+  // right): turning to that, it would stop, turn away and pace the doorway's front.
   Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   Cross c(kDir, kSpace, "D");
@@ -394,8 +393,8 @@ TEST_CASE("CROSS: finds the opening on a wall 0.4 m beyond where the descriptor 
 TEST_CASE("CROSS: in the doorway, keeps to the opening it saw rather than the map's door", "[behaviors]") {
   // The opening the grid showed is centred at y = -0.4, the map's door at y = 0. In the
   // doorway (where the jambs are beside the robot and no longer sought), the robot on the
-  // opening's axis goes straight on; going back to the map's door there turned it into
-  // the jamb (coffee_run, Door-Office on the way home).
+  // opening's axis goes straight on; going back to the map's door there would turn it into
+  // the jamb.
   Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   const Pose2 before{4, -0.4, 0}, in_doorway{4.95, -0.4, 0};
@@ -409,9 +408,9 @@ TEST_CASE("CROSS: in the doorway, keeps to the opening it saw rather than the ma
 
 TEST_CASE("CROSS: out of context for a blink in the doorway, it goes on the way it was going", "[behaviors]") {
   // Just past the door's line, in() wavers and the plan's CROSS drops out of context for a
-  // cycle. Picking its side afresh there, CROSS took the side the robot had just come from
-  // for the one to leave, and took it back out of the doorway (coffee_run, Door-Office on
-  // the way home, seven minutes). Only out of context for 3 s is the side forgotten.
+  // cycle. Picking its side afresh there, CROSS would take the side the robot has just come
+  // from for the one to leave, and take it back out of the doorway. Only out of context for
+  // 3 s is the side forgotten.
   Descriptors desc(door_at_5());
   const SensingMemory none = memory_with({});
   Cross c(kDir, kSpace, "D");
@@ -451,7 +450,7 @@ TEST_CASE(
   // A corridor wall on the right, parallel, 0.29 m from the robot's edge: the front-right
   // arc sees it ahead, obliquely, 0.6 m off. A person abreast on the left, 0.15 m off.
   // Both sides near: the robot keeps to the middle by the sides (away from the person),
-  // rather than swerving from the wall ahead toward the person (coffee_run, smoker-3).
+  // rather than swerving from the wall ahead toward the person.
   std::vector<Vec2> pts;
   for (double x = -0.2; x <= 1.0; x += 0.1) pts.push_back({x, -0.535});
   pts.push_back({0.05, 0.4});

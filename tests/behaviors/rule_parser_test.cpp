@@ -154,27 +154,25 @@ TEST_CASE("rules: the control space is what terms.rules declares with output, as
   const std::string other = "output turn \"deg/s\" range -90 90 resolution 180 defuzzifier centroid default 0\n";
   CHECK_THAT(parse_error(other).message(), Catch::Contains("over another range"));
   // Bad declarations: one line each, with the line and column.
-  try {
-    (void)ControlSpace::from_file(write(
-        "bad.rules", "# the space\noutput turn \"deg/s\" range 5 -5 resolution 10 defuzzifier centroid default 0\n"));
-    FAIL("an empty range was accepted");
-  } catch (const RuleError& e) {
-    CHECK(e.line() == 2);
-    CHECK_THAT(e.message(), Catch::Contains("expected MIN < MAX"));
-  }
-  try {
-    (void)ControlSpace::from_file(
-        write("one.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier middle default 0\n"));
-    FAIL("an unknown defuzzifier was accepted");
-  } catch (const RuleError& e) {
-    CHECK_THAT(e.message(), Catch::Contains("expected centroid or mode-safe"));
-  }
-  try {
-    (void)ControlSpace::from_file(
-        write("speedless.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier centroid default 0\n"));
-    FAIL("a space without speed was accepted");
-  } catch (const RuleError& e) {
-    CHECK_THAT(e.message(), Catch::Contains("expected two: turn, then speed"));
-  }
+  const auto space_error = [&](const std::string& name, const std::string& text) {
+    try {
+      (void)ControlSpace::from_file(write(name, text));
+    } catch (const RuleError& e) {
+      return e;
+    }
+    FAIL(name << " was accepted");
+    throw;
+  };
+  const RuleError empty = space_error(
+      "bad.rules", "# the space\noutput turn \"deg/s\" range 5 -5 resolution 10 defuzzifier centroid default 0\n");
+  CHECK(empty.line() == 2);
+  CHECK_THAT(empty.message(), Catch::Contains("expected MIN < MAX"));
+  CHECK_THAT(space_error("one.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier middle default 0\n")
+                 .message(),
+             Catch::Contains("expected centroid or mode-safe"));
+  CHECK_THAT(
+      space_error("speedless.rules", "output turn \"deg/s\" range -5 5 resolution 10 defuzzifier centroid default 0\n")
+          .message(),
+      Catch::Contains("expected two: turn, then speed"));
   std::filesystem::remove_all(dir);
 }

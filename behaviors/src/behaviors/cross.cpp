@@ -9,9 +9,8 @@
 namespace edi::behaviors {
 
 using detail::bearing_deg;
-using detail::load;
-
 using detail::free_span;
+using detail::load;
 using detail::occupied_cells;
 
 Cross::Cross(const std::string& dir, const ControlSpace& space, std::string door)

@@ -9,9 +9,8 @@
 
 namespace edi::behaviors {
 
-using detail::load;
-
 using detail::free_span;
+using detail::load;
 using detail::occupied_cells;
 using detail::widest_gap;
 

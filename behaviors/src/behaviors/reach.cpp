@@ -11,7 +11,6 @@ namespace edi::behaviors {
 
 using detail::bearing_deg;
 using detail::load;
-
 using detail::occupied_cells;
 
 Reach::Reach(const std::string& dir, const ControlSpace& space, std::string place, Vec2 fallback)
