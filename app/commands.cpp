@@ -46,15 +46,16 @@ void print_summary(std::ostream& out, const engine::EpisodeResult& r) {
   }
 }
 
-std::uint64_t parse_u64(const std::string& s, const std::string& what) {
+}  // namespace
+
+std::uint64_t parse_count(const std::string& s, const std::string& what, std::uint64_t max) {
   std::uint64_t v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size())
-    throw InputError("edi", what, "found '" + s + "', expected a non-negative integer");
+  const std::string range = "an integer from 0 to " + std::to_string(max);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v > max)
+    throw InputError("edi", what, "found '" + s + "', expected " + range);
   return v;
 }
-
-}  // namespace
 
 namespace {
 
@@ -226,11 +227,11 @@ int batch_command(const BatchArgs& args) {
   // Seeds: "A..B" inclusive, or one seed.
   std::uint64_t first = 1, last = 1;
   if (const auto dots = args.seeds.find(".."); dots != std::string::npos) {
-    first = parse_u64(args.seeds.substr(0, dots), "--seeds");
-    last = parse_u64(args.seeds.substr(dots + 2), "--seeds");
+    first = parse_count(args.seeds.substr(0, dots), "--seeds", kMaxSeed);
+    last = parse_count(args.seeds.substr(dots + 2), "--seeds", kMaxSeed);
     if (last < first) throw InputError("edi", "--seeds", "found '" + args.seeds + "', expected A..B with A <= B");
   } else {
-    first = last = parse_u64(args.seeds, "--seeds");
+    first = last = parse_count(args.seeds, "--seeds", kMaxSeed);
   }
   if (last - first >= 1000000)
     throw InputError("edi", "--seeds", "found '" + args.seeds + "', expected at most a million seeds");
@@ -239,8 +240,8 @@ int batch_command(const BatchArgs& args) {
     const auto slash = args.shard.find('/');
     if (slash == std::string::npos)
       throw InputError("edi", "--shard", "found '" + args.shard + "', expected I/N such as 1/4");
-    shard_i = parse_u64(args.shard.substr(0, slash), "--shard");
-    shard_n = parse_u64(args.shard.substr(slash + 1), "--shard");
+    shard_i = parse_count(args.shard.substr(0, slash), "--shard", 1000000);
+    shard_n = parse_count(args.shard.substr(slash + 1), "--shard", 1000000);
     if (shard_n == 0 || shard_i == 0 || shard_i > shard_n)
       throw InputError("edi", "--shard", "found '" + args.shard + "', expected I/N with 1 <= I <= N");
   }

@@ -9,6 +9,13 @@
 
 namespace edi::app {
 
+/// The largest seed: the level format's (JSON numbers are exact integers up to 2^53 - 1).
+inline constexpr std::uint64_t kMaxSeed = 9007199254740991ULL;
+
+/// A whole number from the command line, in [0, max]: a sign, a fraction, an overflow or
+/// anything else is InputError naming the option (`what`), what was found and the range.
+[[nodiscard]] std::uint64_t parse_count(const std::string& s, const std::string& what, std::uint64_t max);
+
 struct RunArgs {
   std::string level;
   std::optional<std::uint64_t> seed;

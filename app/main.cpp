@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "edi 0.1.0");
 
   RunArgs run;
-  std::uint64_t seed = 0;
+  std::string seed;
   auto* run_cmd = app.add_subcommand("run", "Run one episode headless and print the pass checks");
   run_cmd->add_option("level", run.level, "Level file (edi-level/1 JSON)")->required();
   auto* seed_opt = run_cmd->add_option("--seed", seed, "Seed for every random stream (default: the level's)");
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*seed_opt) run.seed = seed;
+    if (*seed_opt) run.seed = parse_count(seed, "--seed", kMaxSeed);
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check);
     if (*batch_cmd) return batch_command(batch);

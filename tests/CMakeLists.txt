@@ -24,6 +24,7 @@ add_executable(edi_tests
   behaviors/rule_parser_test.cpp
   behaviors/topology_test.cpp
   engine/cup_test.cpp
+  engine/atomic_file_test.cpp
   engine/determinism_test.cpp
   engine/golden_test.cpp
   engine/disturbances_test.cpp

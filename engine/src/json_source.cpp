@@ -2,6 +2,8 @@
 
 #include "edi/engine/errors.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -62,6 +64,15 @@ std::string strip_nlohmann_prefix(std::string what) {
 }  // namespace
 
 std::string read_text_file(const std::string& path) {
+  // Only a regular file is read: a directory, a device or a FIFO is said to be one, not
+  // read as an empty or endless text (cli_test: "a directory, a FIFO or /dev/null as a
+  // level is named for what it is").
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw InputError(path, "", "is a directory; expected a file");
+    if (!S_ISREG(st.st_mode))
+      throw InputError(path, "", "not a regular file (a device, a FIFO or a socket); expected a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", std::string("cannot open file: ") + std::strerror(errno));
   std::ostringstream ss;

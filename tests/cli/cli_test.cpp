@@ -2,6 +2,7 @@
 #include "edi/render/png.hpp"
 #include "support/test_world.hpp"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -334,4 +335,68 @@ TEST_CASE("cli: batch prints one JSON line per episode and a pass-rate table and
   std::getline(lines_in, first);
   CHECK(nlohmann::json::parse(first)["level"] == "empty_room");
   fs::remove(out);
+}
+
+TEST_CASE("cli: every bad command line exits 2 with one line, prints nothing and writes nothing", "[cli][bad_cli]") {
+  // tests/data/bad_cli/cases.tsv: the arguments, then a fragment of the one-line error.
+  // @OUT@ is an empty scratch directory that must stay empty.
+  const fs::path out = fresh_dir("bad-cli");
+  fs::create_directories(out);
+  std::ifstream in(edi::test::source_path("tests/data/bad_cli/cases.tsv"));
+  int cases = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::string args = line.substr(0, line.find('\t'));
+    const std::string fragment = line.substr(line.find('\t') + 1);
+    for (auto at = args.find("@OUT@"); at != std::string::npos; at = args.find("@OUT@"))
+      args.replace(at, 5, out.string());
+    const Result r = run_edi(args);
+    INFO("edi " << args << "\n" << r.err);
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Contains(fragment));
+    CHECK(fs::is_empty(out));
+    ++cases;
+  }
+  CHECK(cases >= 30);
+  fs::remove_all(out);
+}
+
+TEST_CASE("cli: outputs onto -, /dev/stdout, a symlink and a FIFO are written through, never replaced",
+          "[cli][output]") {
+  // `-` and /dev/stdout: standard output, the link staying the system's.
+  const Result png = run_edi("render levels/empty_room.json -o -");
+  CHECK(png.code == 0);
+  CHECK(png.out.rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+  const Result lines_out = run_edi("batch levels/empty_room.json --seeds 1..2 --out /dev/stdout");
+  CHECK(lines_out.code == 0);
+  // (The table follows the lines on standard output, as it does whenever --out is given.)
+  const auto episodes = [](const std::string& text) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find("{\"level\""); at != std::string::npos; at = text.find("{\"level\"", at + 1)) ++n;
+    return n;
+  };
+  CHECK(episodes(lines_out.out) == 2);
+  CHECK_THAT(lines_out.out, Catch::Contains("empty_room") && Catch::Contains("2/2"));
+  CHECK(fs::is_symlink("/dev/stdout"));
+  // A trace onto a symlink: the target gets the rows, the link stays.
+  const fs::path dir = fresh_dir("links");
+  fs::create_directories(dir);
+  std::ofstream(dir / "real.csv") << "";
+  fs::create_symlink("real.csv", dir / "link.csv");
+  CHECK(run_edi("run levels/empty_room.json --quiet --trace '" + (dir / "link.csv").string() + "'").code == 0);
+  CHECK(fs::is_symlink(dir / "link.csv"));
+  std::ifstream real(dir / "real.csv");
+  std::string header;
+  std::getline(real, header);
+  CHECK_THAT(header, Catch::StartsWith("t_s"));
+  // A batch's lines into a FIFO with a reader.
+  const fs::path fifo = dir / "lines";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const Result via_fifo = run_edi("batch levels/empty_room.json --seeds 1..2 --out '" + fifo.string() + "' & cat '" +
+                                  fifo.string() + "'; wait");
+  CHECK(episodes(via_fifo.out) == 2);
+  CHECK(fs::is_fifo(fifo));
+  fs::remove_all(dir);
 }
