@@ -9,6 +9,8 @@
 #include "edi/engine/trace.hpp"
 #include "edi/render/recorder.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,10 +20,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
+#include <sstream>
 #include <thread>
 
 namespace edi::app {
@@ -223,6 +228,56 @@ int check_command(const CheckArgs& args) {
   return rc;
 }
 
+namespace {
+
+std::string hex64(std::uint64_t h) {
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  for (const unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// What makes two batch lines the same episode: the level's content (and whether it ran as
+// drawn), the seed, and the build that ran it (the executable's own bytes).
+const std::string& build_id() {
+  static const std::string id = hex64(fnv1a(file_bytes("/proc/self/exe")));
+  return id;
+}
+
+// The episodes already in a batch's --out file, by "level hash/seed", for --resume. A line
+// that is not whole JSON (the torn last line of a killed batch) or is of another build is
+// left out; a torn tail of a regular file is cut off, so that appending starts on a line.
+std::map<std::string, nlohmann::ordered_json> read_done(const std::string& path) {
+  std::map<std::string, nlohmann::ordered_json> done;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return done;
+  const std::string text = file_bytes(path);
+  std::size_t from = 0, whole = 0;
+  for (std::size_t nl; (nl = text.find('\n', from)) != std::string::npos; from = nl + 1) {
+    whole = nl + 1;
+    const auto j = nlohmann::ordered_json::parse(text.substr(from, nl - from), nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("batch") || !j["batch"].is_object()) continue;
+    const auto& b = j["batch"];
+    if (b.value("build", "") != build_id() || !j.contains("seed")) continue;
+    done[b.value("level_hash", "") + "/" + std::to_string(j["seed"].get<std::uint64_t>())] = j;
+  }
+  if (whole < text.size()) std::filesystem::resize_file(path, whole);
+  return done;
+}
+
+}  // namespace
+
 int batch_command(const BatchArgs& args) {
   // Seeds: "A..B" inclusive, or one seed.
   std::uint64_t first = 1, last = 1;
@@ -259,6 +314,12 @@ int batch_command(const BatchArgs& args) {
     const auto parent = std::filesystem::path(args.out).parent_path();
     if (!parent.empty()) engine::ensure_directory(parent.string());
   }
+  if (args.resume && args.out.empty())
+    throw InputError("edi", "--resume", "found no --out; expected --out FILE to resume");
+  std::vector<std::string> level_hash;  // in the order of `levels`
+  for (const auto& f : args.levels)
+    if (!engine::is_json_schema_file(f))
+      level_hash.push_back(hex64(fnv1a(args.as_drawn ? "as-drawn" : "", fnv1a(file_bytes(f)))));
 
   struct Job {
     std::size_t level;
@@ -270,34 +331,91 @@ int batch_command(const BatchArgs& args) {
     for (std::uint64_t s = first; s <= last; ++s, ++k)
       if (k % shard_n == shard_i - 1) jobs.push_back({l, s});
 
-  std::vector<engine::EpisodeResult> results(jobs.size());
+  // Each episode's line: the episode.json document, and what --resume knows it by.
+  auto line_of = [&](const engine::EpisodeResult& r, std::size_t level) {
+    auto j = engine::to_json(r);
+    j["batch"] = {{"level_hash", level_hash[level]}, {"build", build_id()}};
+    return j;
+  };
+  // With --out, the lines already there (--resume) stand, and the rest are appended as the
+  // episodes finish, in job order, each in one write and flushed: a batch killed at any
+  // point leaves every line written before whole (a torn last line is cut off on resume).
+  std::map<std::string, nlohmann::ordered_json> done_before;
+  if (args.resume) done_before = read_done(args.out);
+  std::vector<nlohmann::ordered_json> lines_of(jobs.size());
+  std::vector<char> have(jobs.size(), 0);
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (const auto it = done_before.find(level_hash[jobs[i].level] + "/" + std::to_string(jobs[i].seed));
+        it != done_before.end()) {
+      lines_of[i] = it->second;
+      have[i] = 1;
+    }
+  int out_fd = -1;
+  if (!args.out.empty()) {
+    struct stat st {};
+    const bool regular = ::stat(args.out.c_str(), &st) != 0 || S_ISREG(st.st_mode);
+    out_fd = ::open(args.out.c_str(), O_WRONLY | O_CREAT | O_APPEND | (args.resume || !regular ? 0 : O_TRUNC), 0644);
+    if (out_fd < 0) throw InputError(args.out, "", std::string("cannot write: ") + std::strerror(errno));
+  }
+  std::vector<std::size_t> todo;  // the jobs to run, in order
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (!have[i]) todo.push_back(i);
+  std::mutex out_mutex;
+  std::size_t flushed = 0;  // todo[0..flushed) are in the file
+  auto flush_ready = [&] {  // under out_mutex
+    for (; flushed < todo.size() && have[todo[flushed]]; ++flushed) {
+      const std::string text = lines_of[todo[flushed]].dump() + "\n";
+      if (out_fd >= 0 && ::write(out_fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+        throw InputError(args.out, "", std::string("cannot write: ") + std::strerror(errno));
+    }
+  };
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex progress_mutex;
+  std::exception_ptr failure;
   const bool tty = ::isatty(STDERR_FILENO);
   auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+    for (std::size_t t; (t = next.fetch_add(1)) < todo.size();) {
+      const std::size_t i = todo[t];
       engine::EpisodeOptions opt;
       opt.seed = jobs[i].seed;
-      results[i] = engine::run_episode(levels[jobs[i].level].level, opt);
+      auto line = line_of(engine::run_episode(levels[jobs[i].level].level, opt), jobs[i].level);
+      {
+        std::lock_guard lock(out_mutex);
+        lines_of[i] = std::move(line);
+        have[i] = 1;
+        try {
+          flush_ready();
+        } catch (...) {
+          if (!failure) failure = std::current_exception();
+          next = todo.size();
+        }
+      }
       const std::size_t n = ++done;
       if (tty) {
         std::lock_guard lock(progress_mutex);
-        std::fprintf(stderr, "\r%zu/%zu episodes", n, jobs.size());
+        std::fprintf(stderr, "\r%zu/%zu episodes", n, todo.size());
       }
     }
   };
+
   std::vector<std::thread> pool;
-  for (int t = 0; t < std::min<int>(args.jobs, static_cast<int>(std::max<std::size_t>(1, jobs.size()))); ++t)
+  for (int t = 0; t < std::min<int>(args.jobs, static_cast<int>(std::max<std::size_t>(1, todo.size()))); ++t)
     pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (tty) std::fprintf(stderr, "\n");
+  if (out_fd >= 0) ::close(out_fd);
+  if (failure) std::rethrow_exception(failure);
 
-  std::string lines;
-  for (const auto& r : results) lines += engine::to_json(r).dump() + "\n";
   if (args.out.empty())
-    std::cout << lines;
-  else
-    engine::write_file_atomic(args.out, lines);
+    for (const auto& j : lines_of) std::cout << j.dump() << "\n";
+  struct Row {
+    std::string level;
+    std::uint64_t seed;
+    bool passed;
+  };
+  std::vector<Row> results;
+  for (const auto& j : lines_of)
+    results.push_back({j.value("level", ""), j.value("seed", std::uint64_t{0}), j.value("passed", false)});
 
   // The table: pass rate per level and the failing seeds.
   std::ostream& table = args.out.empty() ? std::cerr : std::cout;

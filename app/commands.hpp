@@ -52,8 +52,9 @@ struct BatchArgs {
   std::string seeds;  ///< "A..B" or "N"
   int jobs = 1;
   std::string shard;  ///< "I/N", 1-based
-  std::string out;    ///< JSON lines file; empty: stdout
+  std::string out;    ///< JSON lines file, each episode appended as it is done; empty: stdout
   bool as_drawn = false;
+  bool resume = false;  ///< keep --out's lines and run only the episodes not in it yet
 };
 int batch_command(const BatchArgs& args);
 

@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--shard", batch.shard, "Run only shard I of N (1-based), for array jobs");
   batch_cmd->add_option("--out", batch.out, "Write the JSON lines to this file instead of stdout");
   batch_cmd->add_flag("--as-drawn", batch.as_drawn, "Run the levels as drawn, without their per-seed disturbances");
+  batch_cmd->add_flag("--resume", batch.resume,
+                      "Keep the lines already in --out and run only the episodes missing (same level, seed, build)");
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string cmd = argv[1];

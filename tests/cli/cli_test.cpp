@@ -400,3 +400,49 @@ TEST_CASE("cli: outputs onto -, /dev/stdout, a symlink and a FIFO are written th
   CHECK(fs::is_fifo(fifo));
   fs::remove_all(dir);
 }
+
+TEST_CASE("cli: a batch killed with SIGKILL keeps its lines, and --resume gives the episodes of an unbroken run",
+          "[cli][batch]") {
+  const fs::path dir = fresh_dir("resume");
+  fs::create_directories(dir);
+  const std::string whole = (dir / "whole.jsonl").string(), part = (dir / "part.jsonl").string();
+  const std::string batch = "batch levels/empty_room.json levels/door_offset.json --seeds 1..6 --jobs 1 --out ";
+  REQUIRE(run_edi(batch + "'" + whole + "'").code == 0);
+  // Killed once its third line is down (each line is appended, whole, as its episode ends).
+  const std::string killer = "(" + std::string("'") + EDI_BINARY + "' " + batch + "'" + part +
+                             "' > /dev/null 2>&1 & p=$!; while [ $(cat '" + part +
+                             "' 2>/dev/null | wc -l) -lt 3 ]; do sleep 0.05; done; kill -9 $p; wait $p); true; ";
+  REQUIRE(run_edi("--version", killer).code == 0);
+  std::ifstream in(part);
+  std::vector<std::string> kept;
+  for (std::string line; std::getline(in, line);) kept.push_back(line);
+  in.close();
+  REQUIRE(kept.size() >= 3);
+  REQUIRE(kept.size() < 12);
+  for (const auto& l : kept) CHECK_FALSE(nlohmann::json::parse(l, nullptr, false).is_discarded());
+  // A torn last line, as a kill in mid-write leaves: ignored, and cut off.
+  std::ofstream(part, std::ios::app) << "{\"level\": \"empty_ro";
+  const Result resumed = run_edi(batch + "'" + part + "' --resume");
+  CHECK(resumed.code == 0);
+  CHECK_THAT(resumed.out, Catch::Contains("empty_room") && Catch::Contains("6/6"));
+  // The same episodes, each once, as the run that was never interrupted.
+  const auto episodes = [](const std::string& file) {
+    std::map<std::string, std::string> by;
+    std::ifstream f(file);
+    for (std::string line; std::getline(f, line);) {
+      const auto j = nlohmann::json::parse(line);
+      const std::string key = j["level"].get<std::string>() + "/" + std::to_string(j["seed"].get<int>());
+      CHECK(by.count(key) == 0);
+      by[key] = j["metrics"]["state_hash"].get<std::string>();
+    }
+    return by;
+  };
+  const auto a = episodes(whole), b = episodes(part);
+  CHECK(a.size() == 12);
+  CHECK(a == b);
+  // Resumed again with nothing left to run, it runs nothing and still prints the table.
+  const Result again = run_edi(batch + "'" + part + "' --resume");
+  CHECK(again.code == 0);
+  CHECK(episodes(part).size() == 12);
+  fs::remove_all(dir);
+}

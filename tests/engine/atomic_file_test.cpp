@@ -12,6 +12,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -33,6 +34,29 @@ std::string slurp(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// Runs `body` in a child process (so that a limit or a user it takes on stays there) and
+// returns the child's exit code: `body`'s return value.
+int in_child(const std::function<int()>& body) {
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) ::_exit(body());
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  return WEXITSTATUS(status);
+}
+
+// 0 when writing `path` fails with one error naming `name`; 1 when it is written; 2 when the
+// error names something else.
+int fails_naming(const fs::path& path, const std::string& data, const std::string& name) {
+  try {
+    write_file_atomic(path.string(), data);
+  } catch (const InputError& e) {
+    return std::string(e.what()).find(name) != std::string::npos ? 0 : 2;
+  }
+  return 1;
 }
 
 }  // namespace
@@ -103,26 +127,30 @@ TEST_CASE("output: a full disk is one error, and the file there before is left a
   const fs::path dir = fresh_dir("full");
   const fs::path f = dir / "episode.json";
   std::ofstream(f) << "the old episode";
-  // A file-size limit of 4 kB stands in for a full disk (as `ulimit -f` does), in a child
-  // process so that the limit stays there.
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit small{4096, 4096};
-    ::setrlimit(RLIMIT_FSIZE, &small);
-    try {
-      write_file_atomic(f.string(), std::string(100000, 'x'));
-    } catch (const InputError& e) {
-      ::_exit(std::string(e.what()).find("episode.json") != std::string::npos ? 0 : 2);
-    }
-    ::_exit(1);
-  }
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);  // 1: no error; 2: an error not naming the file
+  // A file-size limit of 4 kB stands in for a full disk (as `ulimit -f` does).
+  CHECK(in_child([&] {
+          std::signal(SIGXFSZ, SIG_IGN);
+          const rlimit small{4096, 4096};
+          ::setrlimit(RLIMIT_FSIZE, &small);
+          return fails_naming(f, std::string(100000, 'x'), "episode.json");
+        }) == 0);
   CHECK(slurp(f) == "the old episode");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);  // no temporary left
+  fs::remove_all(dir);
+}
+
+TEST_CASE("output: a read-only directory is one error naming the file, for a user who cannot write there", "[output]") {
+  const fs::path dir = fresh_dir("readonly");
+  fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                           fs::perms::others_read | fs::perms::others_exec);
+  const fs::path f = dir / "trace.csv";
+  // As root every directory is writable: the child gives up root for nobody's (65534), as
+  // a user running edi would be (3: it could not).
+  CHECK(in_child([&] {
+          if (::getuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) return 3;
+          return fails_naming(f, "rows", "trace.csv");
+        }) == 0);
+  CHECK(fs::is_empty(dir));
+  fs::permissions(dir, fs::perms::owner_all);
   fs::remove_all(dir);
 }
