@@ -7,7 +7,9 @@ add_library(edi_behaviors
   src/features.cpp
   src/fuzzy_behaviors.cpp
   src/fuzzy_mind.cpp
+  src/fuzzy_mind_executive.cpp
   src/localization.cpp
+  src/localization_motion.cpp
   src/localization_triangular.cpp
   src/path_grid.cpp
   src/planner.cpp

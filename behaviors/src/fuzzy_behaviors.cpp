@@ -1,12 +1,10 @@
-// The fuzzy behaviors' common part: the rules directory, the sectors, and the base class.
-// Each behavior is a file pair in behaviors/src/behaviors/; its rules are in behaviors/rules/.
+// The fuzzy behaviors' common part: the sectors, the base class's debug view and inputs,
+// and target_point. Each behavior is a file pair in behaviors/src/behaviors/; its rules are
+// in behaviors/rules/.
 #include "edi/behaviors/fuzzy_behaviors.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <numbers>
-#include <optional>
 #include <utility>
 
 namespace edi::behaviors {
