@@ -314,8 +314,9 @@ int batch_command(const BatchArgs& args) {
     const auto parent = std::filesystem::path(args.out).parent_path();
     if (!parent.empty()) engine::ensure_directory(parent.string());
   }
-  if (args.resume && args.out.empty())
-    throw InputError("edi", "--resume", "found no --out; expected --out FILE to resume");
+  const bool out_stdout = args.out == "-";  // the lines streamed to standard output
+  if (args.resume && (args.out.empty() || out_stdout))
+    throw InputError("edi", "--resume", "found no --out file; expected --out FILE to resume");
   std::vector<std::string> level_hash;  // in the order of `levels`
   for (const auto& f : args.levels)
     if (!engine::is_json_schema_file(f))
@@ -350,8 +351,8 @@ int batch_command(const BatchArgs& args) {
       lines_of[i] = it->second;
       have[i] = 1;
     }
-  int out_fd = -1;
-  if (!args.out.empty()) {
+  int out_fd = out_stdout ? STDOUT_FILENO : -1;
+  if (!args.out.empty() && !out_stdout) {
     struct stat st {};
     const bool regular = ::stat(args.out.c_str(), &st) != 0 || S_ISREG(st.st_mode);
     out_fd = ::open(args.out.c_str(), O_WRONLY | O_CREAT | O_APPEND | (args.resume || !regular ? 0 : O_TRUNC), 0644);
@@ -403,7 +404,7 @@ int batch_command(const BatchArgs& args) {
     pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (tty) std::fprintf(stderr, "\n");
-  if (out_fd >= 0) ::close(out_fd);
+  if (out_fd >= 0 && !out_stdout) ::close(out_fd);
   if (failure) std::rethrow_exception(failure);
 
   if (args.out.empty())
@@ -418,7 +419,7 @@ int batch_command(const BatchArgs& args) {
     results.push_back({j.value("level", ""), j.value("seed", std::uint64_t{0}), j.value("passed", false)});
 
   // The table: pass rate per level and the failing seeds.
-  std::ostream& table = args.out.empty() ? std::cerr : std::cout;
+  std::ostream& table = args.out.empty() || out_stdout ? std::cerr : std::cout;
   std::map<std::string, std::pair<int, std::vector<std::uint64_t>>> by_level;
   std::vector<std::string> order;
   for (const auto& r : results) {

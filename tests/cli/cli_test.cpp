@@ -380,6 +380,12 @@ TEST_CASE("cli: outputs onto -, /dev/stdout, a symlink and a FIFO are written th
   CHECK(episodes(lines_out.out) == 2);
   CHECK_THAT(lines_out.out, Catch::Contains("empty_room") && Catch::Contains("2/2"));
   CHECK(fs::is_symlink("/dev/stdout"));
+  // `--out -`: the lines streamed to standard output, the table to standard error.
+  const Result dash = run_edi("batch levels/empty_room.json --seeds 1..2 --out -");
+  CHECK(dash.code == 0);
+  CHECK(episodes(dash.out) == 2);
+  CHECK(lines(dash.out) == 2);
+  CHECK_FALSE(fs::exists(fs::path(EDI_SOURCE_DIR) / "-"));
   // A trace onto a symlink: the target gets the rows, the link stays.
   const fs::path dir = fresh_dir("links");
   fs::create_directories(dir);
