@@ -62,6 +62,16 @@ std::uint64_t parse_count(const std::string& s, const std::string& what, std::ui
   return v;
 }
 
+behaviors::MindFactory mind_factory(const std::string& name) {
+  try {
+    return behaviors::resolve_mind(name);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError("edi", "--mind", e.what());
+  }
+}
+
 namespace {
 
 // Progress while recording: a bar on a terminal, a plain line every 10 % otherwise.
@@ -142,6 +152,8 @@ int run_command(const RunArgs& args) {
 
   engine::EpisodeOptions opt;
   opt.seed = args.seed.value_or(level.seed);
+  opt.mind_factory = mind_factory(args.mind);
+  opt.mind_name = args.mind;
   std::unique_ptr<render::Recorder> recorder;
   Progress progress(engine::episode_end_s(level), !args.record_dir.empty() && !args.quiet);
   engine::Trace trace;
@@ -255,7 +267,7 @@ const std::string& build_id() {
   return id;
 }
 
-// The episodes already in a batch's --out file, by "level hash/seed", for --resume. A line
+// The episodes already in a batch's --out file, by "level hash/mind/seed", for --resume. A line
 // that is not whole JSON (the torn last line of a killed batch) or is of another build is
 // left out; a torn tail of a regular file is cut off, so that appending starts on a line.
 std::map<std::string, nlohmann::ordered_json> read_done(const std::string& path) {
@@ -270,7 +282,8 @@ std::map<std::string, nlohmann::ordered_json> read_done(const std::string& path)
     if (j.is_discarded() || !j.is_object() || !j.contains("batch") || !j["batch"].is_object()) continue;
     const auto& b = j["batch"];
     if (b.value("build", "") != build_id() || !j.contains("seed")) continue;
-    done[b.value("level_hash", "") + "/" + std::to_string(j["seed"].get<std::uint64_t>())] = j;
+    done[b.value("level_hash", "") + "/" + j.value("mind", "fuzzy") + "/" +
+         std::to_string(j["seed"].get<std::uint64_t>())] = j;
   }
   if (whole < text.size()) std::filesystem::resize_file(path, whole);
   return done;
@@ -310,6 +323,19 @@ int batch_command(const BatchArgs& args) {
       if (args.as_drawn) levels.back().level = engine::as_drawn(levels.back().level);
     }
   if (levels.empty()) throw InputError("edi", "batch", "no level among the files given; expected at least one level");
+  // Each --mind given (a comma list or the option repeated), resolved before any work.
+  std::vector<std::string> minds;
+  for (const auto& m : args.minds)
+    for (std::size_t from = 0;;) {
+      const std::size_t comma = std::min(m.find(',', from), m.size());
+      const std::string name = m.substr(from, comma - from);
+      if (std::find(minds.begin(), minds.end(), name) == minds.end()) minds.push_back(name);
+      if (comma == m.size()) break;
+      from = comma + 1;
+    }
+  if (minds.empty()) minds.push_back("fuzzy");
+  std::vector<behaviors::MindFactory> factories;
+  for (const auto& m : minds) factories.push_back(mind_factory(m));
   if (!args.out.empty()) {
     const auto parent = std::filesystem::path(args.out).parent_path();
     if (!parent.empty()) engine::ensure_directory(parent.string());
@@ -323,14 +349,19 @@ int batch_command(const BatchArgs& args) {
       level_hash.push_back(hex64(fnv1a(args.as_drawn ? "as-drawn" : "", fnv1a(file_bytes(f)))));
 
   struct Job {
-    std::size_t level;
+    std::size_t level, mind;
     std::uint64_t seed;
   };
   std::vector<Job> jobs;
   std::uint64_t k = 0;
   for (std::size_t l = 0; l < levels.size(); ++l)
-    for (std::uint64_t s = first; s <= last; ++s, ++k)
-      if (k % shard_n == shard_i - 1) jobs.push_back({l, s});
+    for (std::size_t m = 0; m < minds.size(); ++m)
+      for (std::uint64_t s = first; s <= last; ++s, ++k)
+        if (k % shard_n == shard_i - 1) jobs.push_back({l, m, s});
+  // What --resume knows an episode by: the level's content, the mind and the seed.
+  auto key_of = [](const std::string& hash, const std::string& mind, std::uint64_t seed) {
+    return hash + "/" + mind + "/" + std::to_string(seed);
+  };
 
   // Each episode's line: the episode.json document, and what --resume knows it by.
   auto line_of = [&](const engine::EpisodeResult& r, std::size_t level) {
@@ -346,7 +377,7 @@ int batch_command(const BatchArgs& args) {
   std::vector<nlohmann::ordered_json> lines_of(jobs.size());
   std::vector<char> have(jobs.size(), 0);
   for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (const auto it = done_before.find(level_hash[jobs[i].level] + "/" + std::to_string(jobs[i].seed));
+    if (const auto it = done_before.find(key_of(level_hash[jobs[i].level], minds[jobs[i].mind], jobs[i].seed));
         it != done_before.end()) {
       lines_of[i] = it->second;
       have[i] = 1;
@@ -379,6 +410,8 @@ int batch_command(const BatchArgs& args) {
       const std::size_t i = todo[t];
       engine::EpisodeOptions opt;
       opt.seed = jobs[i].seed;
+      opt.mind_factory = factories[jobs[i].mind];
+      opt.mind_name = minds[jobs[i].mind];
       auto line = line_of(engine::run_episode(levels[jobs[i].level].level, opt), jobs[i].level);
       {
         std::lock_guard lock(out_mutex);
@@ -409,39 +442,35 @@ int batch_command(const BatchArgs& args) {
 
   if (args.out.empty())
     for (const auto& j : lines_of) std::cout << j.dump() << "\n";
-  struct Row {
-    std::string level;
-    std::uint64_t seed;
-    bool passed;
-  };
-  std::vector<Row> results;
-  for (const auto& j : lines_of)
-    results.push_back({j.value("level", ""), j.value("seed", std::uint64_t{0}), j.value("passed", false)});
-
-  // The table: pass rate per level and the failing seeds.
+  // The table: pass rate per level (and mind, when more than one ran) and the failing seeds.
   std::ostream& table = args.out.empty() || out_stdout ? std::cerr : std::cout;
-  std::map<std::string, std::pair<int, std::vector<std::uint64_t>>> by_level;
+  std::map<std::string, std::pair<int, std::vector<std::uint64_t>>> by_row;
   std::vector<std::string> order;
-  for (const auto& r : results) {
-    if (!by_level.count(r.level)) order.push_back(r.level);
-    auto& e = by_level[r.level];
-    if (r.passed)
+  for (const auto& j : lines_of) {
+    std::string row = j.value("level", "");
+    if (minds.size() > 1) row += " [" + j.value("mind", "fuzzy") + "]";
+    if (!by_row.count(row)) order.push_back(row);
+    auto& e = by_row[row];
+    if (j.value("passed", false))
       ++e.first;
     else
-      e.second.push_back(r.seed);
+      e.second.push_back(j.value("seed", std::uint64_t{0}));
   }
+  std::size_t width = 24;
+  for (const auto& name : order) width = std::max(width, name.size());
   char head[160];
-  std::snprintf(head, sizeof head, "%-24s %7s %9s  %s\n", "level", "passed", "rate", "failing seeds");
+  std::snprintf(head, sizeof head, "%-*s %7s %9s  %s\n", static_cast<int>(width),
+                minds.size() > 1 ? "level [mind]" : "level", "passed", "rate", "failing seeds");
   table << head;
   bool all = true;
   for (const auto& name : order) {
-    const auto& [passed, failing] = by_level[name];
+    const auto& [passed, failing] = by_row[name];
     const int total = passed + static_cast<int>(failing.size());
     std::string seeds;
     for (std::size_t i = 0; i < failing.size(); ++i) seeds += (i ? "," : "") + std::to_string(failing[i]);
-    char row[256];
-    std::snprintf(row, sizeof row, "%-24s %3d/%-3d %8.1f%%  %s\n", name.c_str(), passed, total, 100.0 * passed / total,
-                  seeds.empty() ? "-" : seeds.c_str());
+    char row[512];
+    std::snprintf(row, sizeof row, "%-*s %3d/%-3d %8.1f%%  %s\n", static_cast<int>(width), name.c_str(), passed, total,
+                  100.0 * passed / total, seeds.empty() ? "-" : seeds.c_str());
     table << row;
     all = all && failing.empty();
   }

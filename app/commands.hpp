@@ -2,6 +2,8 @@
 // The `edi` subcommands, free of CLI parsing so that the heavy CLI11 header stays in
 // main.cpp. Each returns the process exit code: 0 pass/valid, 1 failed level, 2 bad input.
 
+#include "edi/behaviors/mind_registry.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,7 +27,8 @@ struct RunArgs {
   bool quiet = false;
   bool json = false;
   bool video = false;
-  bool as_drawn = false;  ///< without the level's per-seed disturbances
+  bool as_drawn = false;       ///< without the level's per-seed disturbances
+  std::string mind = "fuzzy";  ///< a registered mind (behaviors::resolve_mind)
 };
 int run_command(const RunArgs& args);
 
@@ -54,8 +57,12 @@ struct BatchArgs {
   std::string shard;  ///< "I/N", 1-based
   std::string out;    ///< JSON lines file, each episode appended as it is done; empty: stdout
   bool as_drawn = false;
-  bool resume = false;  ///< keep --out's lines and run only the episodes not in it yet
+  bool resume = false;                      ///< keep --out's lines and run only the episodes not in it yet
+  std::vector<std::string> minds{"fuzzy"};  ///< each level and seed is run with each
 };
+
+/// The factory of a --mind name; InputError naming --mind when there is no such mind.
+[[nodiscard]] behaviors::MindFactory mind_factory(const std::string& name);
 int batch_command(const BatchArgs& args);
 
 }  // namespace edi::app

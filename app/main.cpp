@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");
   run_cmd->add_flag("--video", run.video, "With --record and ffmpeg installed, also write episode.mp4");
   run_cmd->add_flag("--as-drawn", run.as_drawn, "Run the level as drawn, without its per-seed disturbances");
+  run_cmd->add_option("--mind", run.mind, "The mind to run: " + edi::behaviors::mind_names_expected())
+      ->default_str("fuzzy");
 
   PlanArgs plan;
   auto* plan_cmd = app.add_subcommand("plan", "Print the context-rule plan the planner builds for the level's task");
@@ -56,6 +58,11 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--jobs", batch.jobs, "Episodes run in parallel")->check(CLI::Range(1, 256));
   batch_cmd->add_option("--shard", batch.shard, "Run only shard I of N (1-based), for array jobs");
   batch_cmd->add_option("--out", batch.out, "Write the JSON lines to this file instead of stdout");
+  batch_cmd
+      ->add_option("--mind", batch.minds,
+                   "The minds to run, each on every level and seed (a comma list, or repeated): " +
+                       edi::behaviors::mind_names_expected())
+      ->default_str("fuzzy");
   batch_cmd->add_flag("--as-drawn", batch.as_drawn, "Run the levels as drawn, without their per-seed disturbances");
   batch_cmd->add_flag("--resume", batch.resume,
                       "Keep the lines already in --out and run only the episodes missing (same level, seed, build)");

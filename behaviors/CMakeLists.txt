@@ -20,6 +20,7 @@ add_library(edi_behaviors
   src/defuzzify.cpp
   src/formula.cpp
   src/fuzzy_set.cpp
+  src/mind_registry.cpp
   src/reactive_wanderer.cpp
   src/rule_parser.cpp
   src/rule_set.cpp

@@ -18,6 +18,7 @@ add_executable(edi_tests
   behaviors/reactive_wanderer_test.cpp
   behaviors/localization_test.cpp
   behaviors/localization_levels_test.cpp
+  behaviors/mind_registry_test.cpp
   behaviors/path_grid_test.cpp
   behaviors/planner_test.cpp
   behaviors/plan_levels_test.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace edi::engine {
 namespace {
@@ -199,30 +200,97 @@ double episode_end_s(const Level& level) {
   return timed_task ? std::min(spec.duration_s, level.pass.time_limit_s) : level.pass.time_limit_s;
 }
 
-EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  World world(level, {options.seed, true, options.mind_factory});
+struct Episode::State {
+  State(const Level& level, const EpisodeOptions& opts)
+      : wall_start(std::chrono::steady_clock::now()),
+        options(opts),
+        world(level, {opts.seed, true, opts.mind_factory}),
+        max_steps(static_cast<std::int64_t>(std::ceil(episode_end_s(level) / kPhysicsDt_s - 1e-9))) {}
+  std::chrono::steady_clock::time_point wall_start;
+  EpisodeOptions options;
+  World world;
   TaskMonitor task;
   Metrics metrics;
-  const auto& spec = level.task.spec;
-  const auto max_steps = static_cast<std::int64_t>(std::ceil(episode_end_s(level) / kPhysicsDt_s - 1e-9));
-
+  std::int64_t max_steps;
   bool interrupted = false;
-  while (world.steps() < max_steps && !task.done_at_s) {
-    world.step();
+  bool in_step = false;  ///< advance_to_control() stopped inside a step
+
+  // What follows every physics step: the task monitor, the metrics, the observer.
+  void after_step() {
     task.update(world);
     if (world.steps() % kStepsPerControl == 0) metrics.sample(world);
     if (options.observer) options.observer(world);
-    if (options.stop && options.stop()) {
-      interrupted = true;
-      break;
-    }
+    if (options.stop && options.stop()) interrupted = true;
   }
+};
 
+Episode::Episode(const Level& level, const EpisodeOptions& options) : s_(std::make_unique<State>(level, options)) {}
+Episode::~Episode() = default;
+
+bool Episode::over() const {
+  return s_->interrupted || s_->task.done_at_s.has_value() || s_->world.steps() >= s_->max_steps;
+}
+
+const World& Episode::world() const { return s_->world; }
+
+bool Episode::task_done() const { return s_->task.done_at_s.has_value(); }
+
+std::string Episode::target_place() const {
+  const auto& spec = s_->world.level().task.spec;
+  if (spec.kind == TaskKind::go_to) return spec.place;
+  if (spec.kind != TaskKind::fetch || s_->task.phase == TaskMonitor::Phase::done) return {};
+  return s_->task.phase == TaskMonitor::Phase::to_deliver ? spec.deliver : spec.pickup;
+}
+
+bool Episode::step() {
+  if (s_->in_step) throw std::logic_error("Episode::step() between advance_to_control() and finish_control_step()");
+  if (over()) return false;
+  s_->world.step();
+  s_->after_step();
+  return !over();
+}
+
+bool Episode::advance_to_control() {
+  if (s_->in_step) return true;
+  while (!over()) {
+    if (s_->world.step_sense()) {
+      s_->in_step = true;
+      return true;
+    }
+    s_->world.step_act();
+    s_->after_step();
+  }
+  return false;
+}
+
+void Episode::finish_control_step() {
+  if (!s_->in_step) return;
+  s_->in_step = false;
+  mind_system(s_->world);
+  s_->world.step_act();
+  s_->after_step();
+}
+
+EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
+  Episode episode(level, options);
+  while (episode.step()) {
+  }
+  return episode.result();
+}
+
+EpisodeResult Episode::result() const {
+  const World& world = s_->world;
+  const Level& level = world.level();
+  const TaskMonitor& task = s_->task;
+  const Metrics& metrics = s_->metrics;
+  const EpisodeOptions& options = s_->options;
+  const bool interrupted = s_->interrupted;
+  const auto& spec = level.task.spec;
   EpisodeResult r;
   r.interrupted = interrupted;
   r.level = level.name;
   r.seed = options.seed;
+  r.mind = options.mind_name;
   r.sim_time_s = world.time_s();
   r.events = world.events();
   const Scoring& s = world.scoring();
@@ -322,7 +390,7 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   char hash[20];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
   m["state_hash"] = hash;
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - s_->wall_start).count();
   return r;
 }
 
@@ -330,6 +398,7 @@ nlohmann::ordered_json to_json(const EpisodeResult& r) {
   nlohmann::ordered_json j;
   j["level"] = r.level;
   j["seed"] = r.seed;
+  j["mind"] = r.mind;
   j["passed"] = r.passed;
   j["checks"] = nlohmann::ordered_json::array();
   for (const auto& c : r.checks) {

@@ -5,18 +5,21 @@
 
 namespace edi::engine {
 
+behaviors::Perception World::perception_of(Entity e) const {
+  behaviors::Perception p;
+  p.time_s = time_s();
+  if (const auto* s = sonars.find(e)) p.sonar = s->pending;
+  if (const auto* o = odometries.find(e)) p.odometry = o->increment;
+  if (const auto* c = cups.find(e)) p.cup_full = c->filled;
+  return p;
+}
+
 void mind_system(World& w) {
   for (std::size_t i = 0; i < w.minds.size(); ++i) {
     MindComp& m = w.minds.at(i);
     const Entity e = w.minds.owner(i);
-    behaviors::Perception p;
-    p.time_s = w.time_s();
-    if (auto* s = w.sonars.find(e)) {
-      p.sonar = std::move(s->pending);
-      s->pending.clear();
-    }
-    if (auto* o = w.odometries.find(e)) p.odometry = o->increment;
-    if (const auto* c = w.cups.find(e)) p.cup_full = c->filled;
+    behaviors::Perception p = w.perception_of(e);
+    if (auto* s = w.sonars.find(e)) s->pending.clear();
     const behaviors::Command cmd = m.mind->step(p);
     if (auto* d = w.drives.find(e)) d->command = cmd;
     // What the mind noticed (a door found closed, a replan) goes into the episode's log.

@@ -91,7 +91,15 @@ behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
   // Total ignorance: the mind is not told where the robot starts, not even by accident.
   if (s.belief.kind == behaviors::Belief::Kind::ignorance)
     s.belief.pose = {level.size.x() / 2, level.size.y() / 2, 0.0};
-  s.body = {level.robot.radius_m, level.robot.max_speed_mps, level.robot.max_turn_rps, level.robot.sonar.cone_rad};
+  s.body.radius_m = level.robot.radius_m;
+  s.body.max_speed_mps = level.robot.max_speed_mps;
+  s.body.max_turn_rps = level.robot.max_turn_rps;
+  s.body.sonar_cone_rad = level.robot.sonar.cone_rad;
+  s.body.sonar_range_m = level.robot.sonar.range_m;
+  // As fire_sonar_ring() places them (sonar.cpp): on the rim, at mount_rad.
+  for (const auto& t : level.robot.sonar.transducers)
+    s.body.sonars.push_back(
+        {level.robot.radius_m * std::cos(t.mount_rad), level.robot.radius_m * std::sin(t.mount_rad), t.beam_rad});
   s.task = level.task.spec;
   s.localization = level.robot.localization;
   // The map's declared noise (a position error of that sigma on every feature, and a

@@ -210,13 +210,21 @@ Entity World::add_robot(const Vec2& at, double heading_rad, std::unique_ptr<beha
 }
 
 void World::step() {
+  if (step_sense()) mind_system(*this);
+  step_act();
+}
+
+bool World::step_sense() {
   door_system(*this);
   people_system(*this);
   physics_->Step(static_cast<float>(kPhysicsDt_s), 8, 3);
   ++steps_;
   sonar_system(*this);
   odometry_system(*this);
-  if (steps_ % kStepsPerControl == 0) mind_system(*this);
+  return steps_ % kStepsPerControl == 0;
+}
+
+void World::step_act() {
   drive_system(*this);
   cup_system(*this);
   scoring_system(*this);

@@ -337,6 +337,19 @@ TEST_CASE("cli: batch prints one JSON line per episode and a pass-rate table and
   fs::remove(out);
 }
 
+TEST_CASE("cli: batch --mind runs each mind on every level and seed, one table row each", "[cli][batch][minds]") {
+  const Result r = run_edi("batch levels/empty_room.json --seeds 1..2 --mind fuzzy,wander");
+  REQUIRE(lines(r.out) == 4);
+  std::istringstream in(r.out);
+  std::vector<std::string> minds;
+  for (std::string line; std::getline(in, line);) minds.push_back(nlohmann::json::parse(line)["mind"]);
+  CHECK(minds == std::vector<std::string>{"fuzzy", "fuzzy", "wander", "wander"});
+  CHECK_THAT(r.err, Catch::Contains("empty_room [fuzzy]") && Catch::Contains("empty_room [wander]"));
+  // The reactive wanderer drives without a plan: its episode is not the fuzzy mind's.
+  const Result one = run_edi("run levels/empty_room.json --mind wander --json --quiet");
+  CHECK(nlohmann::json::parse(one.out)["metrics"]["mind"] == "reactive-wanderer");
+}
+
 TEST_CASE("cli: every bad command line exits 2 with one line, prints nothing and writes nothing", "[cli][bad_cli]") {
   // tests/data/bad_cli/cases.tsv: the arguments, then a fragment of the one-line error.
   // @OUT@ is an empty scratch directory that must stay empty.

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace edi;
 using namespace edi::engine;
@@ -101,4 +102,39 @@ TEST_CASE("episode: a fetch reports smoothness, slosh, the coffee's temperature 
   CHECK((double(m["max_slosh_fraction"]) >= 1.0) == (double(m["spilled_ml"]) > 0.0));
   CHECK(double(m["ldlj"]) < 0);
   CHECK(double(m["path_irregularity_rad_per_m"]) > 0);
+}
+
+TEST_CASE("episode: stepping to each control cycle from outside is run_episode's episode", "[episode][determinism]") {
+  const Level L = load_level(test::source_path("levels/closed_door.json")).level;
+  EpisodeOptions opt;
+  opt.seed = 2;
+  const EpisodeResult whole = run_episode(L, opt);
+  Episode e(L, opt);
+  int cycles = 0;
+  std::size_t readings = 0;
+  while (e.advance_to_control()) {
+    readings += e.world().perception_of(e.world().robot()).sonar.size();
+    e.finish_control_step();
+    ++cycles;
+  }
+  const EpisodeResult outside = e.result();
+  CHECK(outside.metrics["state_hash"] == whole.metrics["state_hash"]);
+  CHECK(outside.passed == whole.passed);
+  CHECK(outside.sim_time_s == whole.sim_time_s);
+  CHECK(cycles == static_cast<int>(std::floor(whole.sim_time_s * 10 + 1e-6)));
+  CHECK(readings > 0);
+  CHECK_FALSE(e.step());  // over: nothing more happens
+}
+
+TEST_CASE("episode: the task's target place follows the fetch's phases", "[episode]") {
+  const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
+  EpisodeOptions opt;
+  opt.seed = 1;
+  Episode e(L, opt);
+  CHECK(e.target_place() == L.task.spec.pickup);
+  bool saw_deliver = false;
+  while (e.step())
+    if (e.target_place() == L.task.spec.deliver) saw_deliver = true;
+  if (e.result().passed) CHECK(e.task_done());
+  CHECK(saw_deliver == e.result().metrics["coffee_loaded"].get<bool>());
 }

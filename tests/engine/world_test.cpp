@@ -1,5 +1,6 @@
 // Building the world from a level: walls with door gaps, carts with floor friction.
 #include "edi/engine/level_geometry.hpp"
+#include "edi/engine/level_loader.hpp"
 #include "support/test_world.hpp"
 
 #include <box2d/box2d.h>
@@ -82,4 +83,23 @@ TEST_CASE("world: Box2D's step timers are Edi's free stand-ins (engine/src/box2d
   World w(test::level_from_json(test::room_json(6, 6, 2, 3, 0)), {1, false});
   for (int i = 0; i < 10; ++i) w.step();
   CHECK(w.physics().GetProfile().step == 0.0f);
+}
+
+TEST_CASE("world: stepping in halves is the same episode as step()", "[world][determinism]") {
+  // A loop that answers for the mind from outside (edi.Env) steps the world as
+  // step_sense(), mind_system() when due, step_act(): the same world, bit for bit.
+  const Level L = load_level(test::source_path("levels/room5.json")).level;
+  World whole(L, {4, true});
+  World halves(L, {4, true});
+  for (int i = 0; i < 1200; ++i) {
+    whole.step();
+    if (halves.step_sense()) {
+      const auto seen = halves.perception_of(halves.robot());
+      mind_system(halves);
+      CHECK(halves.minds.get(halves.robot()).last_perception.sonar.size() == seen.sonar.size());
+    }
+    halves.step_act();
+  }
+  CHECK(whole.state_hash() == halves.state_hash());
+  CHECK(whole.robot_pose().x_m == halves.robot_pose().x_m);
 }

@@ -122,12 +122,21 @@ struct Belief {
   double sigma_theta_rad = 0.0;
 };
 
+/// Where a sonar transducer sits on the body, robot frame (x forward, y left): the same
+/// values a SonarReading from it carries.
+struct SonarMount {
+  double x_m = 0.0, y_m = 0.0;
+  double angle_rad = 0.0;  ///< beam axis
+};
+
 /// The robot's own body, as far as the mind knows it.
 struct BodySpec {
   double radius_m = 0.25;
   double max_speed_mps = 0.6;
   double max_turn_rps = 1.745;
-  double sonar_cone_rad = 0.436;  ///< the sonars' full cone width: the robot knows its own sensors
+  double sonar_cone_rad = 0.436;   ///< the sonars' full cone width: the robot knows its own sensors
+  std::vector<SonarMount> sonars;  ///< its transducers, in the order the ring fires them
+  double sonar_range_m = 5.0;      ///< their maximum range
 };
 
 struct TaskSpec {

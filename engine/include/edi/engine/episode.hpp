@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ struct Check {
 struct EpisodeResult {
   std::string level;
   std::uint64_t seed = 0;
+  std::string mind = "fuzzy";  ///< the name the mind was chosen by (EpisodeOptions::mind_name)
   bool passed = false;
   std::vector<Check> checks;
   double sim_time_s = 0.0;
@@ -40,6 +42,8 @@ struct EpisodeOptions {
   std::function<void(const World&)> observer;
   /// The mind to run (empty: Edi's own). See WorldDef::mind_factory.
   std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
+  /// The name it was chosen by (`--mind`), for episode.json and batch tables.
+  std::string mind_name = "fuzzy";
   /// Asked after every physics step: true stops the episode there (an interrupted run, Ctrl-C).
   std::function<bool()> stop = {};
 };
@@ -47,6 +51,41 @@ struct EpisodeOptions {
 /// When an episode stops at the latest: the task's duration (wander, localize) or the
 /// time limit, whichever comes first.
 [[nodiscard]] double episode_end_s(const Level& level);
+
+/// An episode that can be stepped from outside: run_episode() steps one to its end, and a
+/// loop that answers for the mind itself (edi.Env in Python) stops at each control cycle.
+/// Scoring is ground truth and never reaches the mind.
+class Episode {
+public:
+  Episode(const Level& level, const EpisodeOptions& options);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  /// One physics step, the mind answering inside it. False once the episode is over.
+  bool step();
+  /// Steps until a control cycle is due and stops inside that step, before the mind is
+  /// asked: world().perception_of(robot) is then what it will be given. False if the
+  /// episode ended first. Then finish_control_step() asks the mind and ends the step.
+  /// Pinned by "episode: stepping to each control cycle from outside is run_episode's
+  /// episode" (tests/engine/episode_test.cpp).
+  bool advance_to_control();
+  void finish_control_step();
+
+  /// The task is done, time is up or the episode was stopped.
+  [[nodiscard]] bool over() const;
+  [[nodiscard]] bool task_done() const;
+  /// The place the task wants the robot at now (go_to's place; a fetch's pickup, then its
+  /// delivery place), or "" when there is none.
+  [[nodiscard]] std::string target_place() const;
+  [[nodiscard]] const World& world() const;
+  /// The checks and metrics of what has happened so far.
+  [[nodiscard]] EpisodeResult result() const;
+
+private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 [[nodiscard]] EpisodeResult run_episode(const Level& level, const EpisodeOptions& options);
 

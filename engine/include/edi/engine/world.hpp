@@ -57,6 +57,16 @@ public:
   /// Advances by one fixed physics step, running: doors and people, physics, sensors,
   /// the mind (every kStepsPerControl steps), actuators.
   void step();
+  /// step() in its two halves, for a mind that answers from outside the step (a Python
+  /// loop): step_sense() runs doors, people, physics and the sensors and says whether a
+  /// control cycle is due; then, when it is, mind_system(); then step_act() runs the
+  /// actuators, the cup and scoring. step() is exactly step_sense(), mind_system() when
+  /// due, step_act(): pinned by "world: stepping in halves is the same episode as step()"
+  /// (tests/engine/world_test.cpp).
+  bool step_sense();
+  void step_act();
+  /// What the robot's mind will be given at this control cycle, without consuming it.
+  [[nodiscard]] behaviors::Perception perception_of(Entity robot) const;
 
   [[nodiscard]] double time_s() const { return static_cast<double>(steps_) * kPhysicsDt_s; }
   [[nodiscard]] std::int64_t steps() const { return steps_; }

@@ -1,0 +1,79 @@
+#include "edi/behaviors/mind_registry.hpp"
+
+#include "edi/behaviors/reactive_wanderer.hpp"
+
+#include <mutex>
+
+namespace edi::behaviors {
+namespace {
+
+struct Scheme {
+  std::string name, summary;
+  std::function<MindFactory(const std::string&)> resolve;
+};
+
+struct Registry {
+  std::vector<MindType> types{
+      {"fuzzy", "the paper's fuzzy behavior-based controller: behaviors, anchoring, blending, plans, localization",
+       [](const MindSetup& s) { return make_mind(s); }},
+      {"wander", "a crisp reactive (Braitenberg-style) wanderer: the baseline, with no map and no task",
+       [](const MindSetup& s) { return std::make_unique<ReactiveWanderer>(s); }},
+  };
+  std::vector<Scheme> schemes;
+  std::mutex mutex;
+};
+
+Registry& registry() {
+  static Registry r;
+  return r;
+}
+
+}  // namespace
+
+const std::vector<MindType>& mind_types() { return registry().types; }
+
+void add_mind_type(MindType type) {
+  auto& r = registry();
+  std::lock_guard lock(r.mutex);
+  for (auto& t : r.types)
+    if (t.name == type.name) {
+      t = std::move(type);
+      return;
+    }
+  r.types.push_back(std::move(type));
+}
+
+void add_mind_scheme(const std::string& scheme, const std::string& summary,
+                     std::function<MindFactory(const std::string& arg)> resolve) {
+  auto& r = registry();
+  std::lock_guard lock(r.mutex);
+  for (auto& s : r.schemes)
+    if (s.name == scheme) {
+      s = {scheme, summary, std::move(resolve)};
+      return;
+    }
+  r.schemes.push_back({scheme, summary, std::move(resolve)});
+}
+
+std::string mind_names_expected() {
+  auto& r = registry();
+  std::vector<std::string> names;
+  for (const auto& t : r.types) names.push_back(t.name);
+  for (const auto& s : r.schemes) names.push_back(s.name + ":ARG");
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return out;
+}
+
+MindFactory resolve_mind(const std::string& name) {
+  auto& r = registry();
+  for (const auto& t : r.types)
+    if (t.name == name) return t.build;
+  if (const auto colon = name.find(':'); colon != std::string::npos)
+    for (const auto& s : r.schemes)
+      if (name.compare(0, colon, s.name) == 0 && colon == s.name.size()) return s.resolve(name.substr(colon + 1));
+  throw UnknownMind("found '" + name + "', expected " + mind_names_expected());
+}
+
+}  // namespace edi::behaviors

@@ -1,0 +1,49 @@
+// The minds a level can be run with, by name.
+#include "edi/behaviors/mind_registry.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace edi::behaviors;
+
+namespace {
+MindSetup a_setup() {
+  MindSetup s;
+  s.map.size = {6, 4};
+  s.task.kind = TaskSpec::Kind::wander;
+  s.task.duration_s = 10;
+  s.localization.kind = LocalizationSpec::Kind::none;
+  return s;
+}
+
+class Still final : public Mind {
+public:
+  Command step(const Perception&) override { return {}; }
+  [[nodiscard]] const MindView& view() const override { return view_; }
+  [[nodiscard]] std::string name() const override { return "still"; }
+
+private:
+  MindView view_;
+};
+}  // namespace
+
+TEST_CASE("minds: --mind resolves the registered names and schemes, and an unknown one is an error listing them",
+          "[minds]") {
+  CHECK(resolve_mind("wander")(a_setup())->name() == "reactive-wanderer");
+  CHECK(resolve_mind("fuzzy")(a_setup())->name() == "fuzzy");
+  CHECK_THROWS_WITH(resolve_mind("nope"),
+                    Catch::StartsWith("found 'nope', expected fuzzy") && Catch::Contains("wander"));
+
+  add_mind_type({"test-still", "stands still", [](const MindSetup&) { return std::make_unique<Still>(); }});
+  CHECK(resolve_mind("test-still")(a_setup())->name() == "still");
+  std::string seen;
+  add_mind_scheme("test", "a scheme", [&](const std::string& arg) -> MindFactory {
+    if (arg.empty()) throw UnknownMind("found 'test:', expected test:NAME");
+    seen = arg;
+    return [](const MindSetup&) { return std::make_unique<Still>(); };
+  });
+  CHECK(resolve_mind("test:abc")(a_setup())->name() == "still");
+  CHECK(seen == "abc");
+  CHECK_THROWS_WITH(resolve_mind("test:"), "found 'test:', expected test:NAME");
+  CHECK_THROWS_WITH(resolve_mind("tes:x"), Catch::Contains("test-still or test:ARG"));
+  CHECK(mind_names_expected().find("test:ARG") != std::string::npos);
+}
