@@ -9,7 +9,7 @@ EDI      := $(BUILD)/edi
 DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libvalijson-dev libcli11-dev \
   libosmesa6-dev libpng-dev libdeflate-dev libfreetype-dev fonts-dejavu-core \
-  catch2 libbenchmark-dev libfuzzylite-dev libenki-dev
+  catch2 libbenchmark-dev libfuzzylite-dev libenki-dev python3-dev pybind11-dev python3-numpy
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
@@ -100,8 +100,9 @@ pictures: build
 
 # The test suite built with AddressSanitizer and UBSan (leaks inside OSMesa suppressed:
 # tests/lsan.supp). About 8 minutes from a clean tree on 2 cores; CI runs it after make test.
+# Without the Python module: one built with ASan cannot load into an uninstrumented python3.
 test-asan: deps
-	cmake -S . -B $(BUILD)-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDI_SANITIZE=ON -DEDI_BENCH=OFF -DEDI_WERROR=$(WERROR) > $(BUILD)-asan.configure.log 2>&1 \
+	cmake -S . -B $(BUILD)-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDI_SANITIZE=ON -DEDI_BENCH=OFF -DEDI_PYTHON=OFF -DEDI_WERROR=$(WERROR) > $(BUILD)-asan.configure.log 2>&1 \
 	  || { cat $(BUILD)-asan.configure.log; exit 1; }
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -412,7 +412,15 @@ int batch_command(const BatchArgs& args) {
       opt.seed = jobs[i].seed;
       opt.mind_factory = factories[jobs[i].mind];
       opt.mind_name = minds[jobs[i].mind];
-      auto line = line_of(engine::run_episode(levels[jobs[i].level].level, opt), jobs[i].level);
+      nlohmann::ordered_json line;
+      try {
+        line = line_of(engine::run_episode(levels[jobs[i].level].level, opt), jobs[i].level);
+      } catch (...) {  // a mind that failed (a Python controller's error): the batch stops
+        std::lock_guard lock(out_mutex);
+        if (!failure) failure = std::current_exception();
+        next = todo.size();
+        return;
+      }
       {
         std::lock_guard lock(out_mutex);
         lines_of[i] = std::move(line);

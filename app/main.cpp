@@ -6,6 +6,9 @@
 #include "edi/render/gl_context.hpp"
 
 #include <CLI/CLI.hpp>
+#if EDI_PYTHON
+#include "edi/python/controller.hpp"
+#endif
 
 #include <csignal>
 #include <iostream>
@@ -16,6 +19,9 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) or a full disk makes a write fail with an error, which is
   // reported as such, rather than kill the process.
   std::signal(SIGXFSZ, SIG_IGN);
+#if EDI_PYTHON
+  edi::python::register_python_minds();
+#endif
   CLI::App app{"Edi: a sandbox for robot control under uncertainty (Saffiotti 1997)", "edi"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "edi 0.1.0");
@@ -100,6 +106,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const edi::behaviors::RuleError& e) {  // a bad rule file in the rules directory
     std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const edi::behaviors::MindError& e) {  // a controller that failed mid-episode
+    std::cerr << "edi: " << e.what() << "\n";
     return 2;
   } catch (const edi::render::RenderError& e) {
     std::cerr << "edi: " << e.what() << "\n";

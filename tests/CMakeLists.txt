@@ -91,3 +91,16 @@ if(EDI_BENCH)
     message(STATUS "Enki (libenki-dev) not found: edi_vs_enki is not built")
   endif()
 endif()
+
+# `import edi` (python/): Python's unittest, one ctest per TestCase class, against the
+# module in build/python and the edi binary.
+if(EDI_PYTHON)
+  foreach(suite TestLevel TestBatch TestEnv TestPythonMind TestExamples)
+    add_test(NAME "python: ${suite} (tests/python/test_edi.py)"
+             COMMAND ${Python_EXECUTABLE} -m unittest -v test_edi.${suite}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties("python: ${suite} (tests/python/test_edi.py)" PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;EDI_SOURCE_DIR=${PROJECT_SOURCE_DIR};EDI_BINARY=$<TARGET_FILE:edi>;PYTHONDONTWRITEBYTECODE=1"
+      TIMEOUT 300)
+  endforeach()
+endif()

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,14 @@ public:
   /// The possibility, in [0, 1], of `pose` (map frame) under the mind's fuzzy location H;
   /// nothing when the mind keeps no H.
   [[nodiscard]] virtual std::optional<double> location_possibility(const Pose2& /*pose*/) const { return std::nullopt; }
+};
+
+/// A mind that cannot go on: its controller raised an error or answered what is not a
+/// command (NaN, the wrong shape). It ends the episode; the CLI reports it in one line,
+/// exit 2.
+class MindError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
 };
 
 class Mind : public MindInspection {
