@@ -11,6 +11,9 @@ DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
   libosmesa6-dev libpng-dev libdeflate-dev libfreetype-dev fonts-dejavu-core \
   catch2 libbenchmark-dev libfuzzylite-dev libenki-dev python3-dev pybind11-dev python3-numpy
 
+# Debian's python3, which python3-dev's headers and the module in build/python are for.
+PYTHON   ?= /usr/bin/python3
+
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
 .PHONY: all deps configure build test demo bench levels pictures golden format test-asan fuzz soak clean
@@ -73,6 +76,7 @@ bench: build
 	$(BUILD)/tests/edi_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/tests/edi_scale assets/readme/scale.png
 	$(BUILD)/tests/edi_vs_enki --robots 1,10,100 --seconds 60
+	PYTHONPATH=$(BUILD)/python $(PYTHON) tests/bench/env_step_bench.py
 
 # A two-hour simulated wander with people (real-time factor, RSS, NaN) and 1,000 episode
 # resets in one process (RSS): about a minute; exits 1 if a target is missed.

@@ -278,7 +278,7 @@ EpisodeResult run_episode(const Level& level, const EpisodeOptions& options) {
   return episode.result();
 }
 
-EpisodeResult Episode::result() const {
+EpisodeResult Episode::result(bool with_metrics) const {
   const World& world = s_->world;
   const Level& level = world.level();
   const TaskMonitor& task = s_->task;
@@ -292,7 +292,7 @@ EpisodeResult Episode::result() const {
   r.seed = options.seed;
   r.mind = options.mind_name;
   r.sim_time_s = world.time_s();
-  r.events = world.events();
+  if (with_metrics) r.events = world.events();
   const Scoring& s = world.scoring();
   const PassDef& pass = level.pass;
 
@@ -331,6 +331,7 @@ EpisodeResult Episode::result() const {
   if (metrics.jerk_n > 0) rms_jerk = std::sqrt(metrics.jerk_sq_sum / metrics.jerk_n);
   if (pass.max_rms_jerk_mps3) r.checks.push_back(check_max("max_rms_jerk_mps3", rms_jerk, *pass.max_rms_jerk_mps3));
   r.passed = !interrupted && std::all_of(r.checks.begin(), r.checks.end(), [](const Check& c) { return c.passed; });
+  if (!with_metrics) return r;
 
   auto& m = r.metrics;
   m["mind"] = world.minds.size() ? world.minds.at(0).mind->name() : "none";

@@ -308,7 +308,7 @@ public:
     collisions_ = w.scoring().collisions;
 
     const bool over = episode_->over();
-    const engine::EpisodeResult r = episode_->result();
+    const engine::EpisodeResult r = episode_->result(over);
     if (over && r.passed) reward += 1.0;
     py::dict info;
     info["t"] = w.time_s();

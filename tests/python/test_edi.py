@@ -304,6 +304,17 @@ class TestExamples(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("passed: True", r.stdout)
 
+    def test_the_readme_python_example_runs_as_shown(self):
+        with open(os.path.join(SOURCE, "README.md")) as f:
+            readme = f.read()
+        section = readme[readme.index("## Your own mind"):]
+        code = section[section.index("```python\n") + len("```python\n"):]
+        code = code[:code.index("```")]
+        r = subprocess.run([sys.executable, "-c", code], cwd=SOURCE, capture_output=True, text=True,
+                           env=dict(os.environ))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(r.stdout.strip(), ("True", "False"))
+
     def test_the_baselines_do_what_they_say(self):
         wander = edi.Level(level("wander")).run(seed=1, mind="python:" + os.path.join(EXAMPLES, "braitenberg.py"))
         self.assertGreater(wander["metrics"]["path_length_m"], 40.0)

@@ -79,8 +79,9 @@ public:
   /// delivery place), or "" when there is none.
   [[nodiscard]] std::string target_place() const;
   [[nodiscard]] const World& world() const;
-  /// The checks and metrics of what has happened so far.
-  [[nodiscard]] EpisodeResult result() const;
+  /// The checks and metrics of what has happened so far; without metrics, the checks and
+  /// `passed` alone (no events, no metrics: cheap enough for every control cycle).
+  [[nodiscard]] EpisodeResult result(bool with_metrics = true) const;
 
 private:
   struct State;
