@@ -265,11 +265,13 @@ py::object load_controller(const std::string& path) {
 namespace {
 // The interpreter the edi command starts for its first python: mind, kept for the
 // process's life. The GIL is let go at once: each episode's thread takes it per step.
+// Python's own signal handlers are not installed: Ctrl-C stays the command's, which stops
+// the episode and finishes its files.
 void ensure_interpreter() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (Py_IsInitialized()) return;
-    py::initialize_interpreter();
+    py::initialize_interpreter(/*init_signal_handlers=*/false);
     PyEval_SaveThread();
   });
 }

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -77,9 +78,10 @@ ChosenMind choose_mind(const py::handle& mind) {
 
 // One episode, with its recording (frames, summary.png, episode.json) when `record` is set.
 engine::EpisodeResult run_one(const engine::Level& level, std::uint64_t seed, const ChosenMind& mind,
-                              const std::string& record) {
+                              const std::string& record, std::function<bool()> stop) {
   engine::EpisodeOptions opt;
   opt.seed = seed;
+  opt.stop = std::move(stop);
   opt.mind_factory = mind.factory;
   opt.mind_name = mind.name;
   std::unique_ptr<render::Recorder> recorder;
@@ -96,6 +98,62 @@ engine::EpisodeResult run_one(const engine::Level& level, std::uint64_t seed, co
   return r;
 }
 
+// Ctrl-C while episodes run with the GIL let go: Python's handler only notes the signal,
+// so the thread that called in (the main thread, where signals are handled) looks every
+// tenth of a second, and the episodes stop at their next step. Then KeyboardInterrupt is
+// raised, as for any long call.
+class Interrupts {
+public:
+  /// Asked by the episodes (any thread), without the GIL.
+  [[nodiscard]] bool stop() const { return stop_.load(std::memory_order_relaxed); }
+  /// On the calling thread, with the GIL let go: true once a signal's handler raised.
+  bool poll() {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      error_ = std::make_unique<py::error_already_set>();
+      stop_ = true;
+    }
+    return stop_;
+  }
+  /// With the GIL: raises what the handler raised, if it did.
+  void raise() {
+    if (error_) {
+      auto e = std::move(error_);
+      e->restore();
+      throw py::error_already_set();
+    }
+  }
+
+private:
+  std::atomic<bool> stop_{false};
+  std::unique_ptr<py::error_already_set> error_;
+};
+
+// Runs `work` on a thread of its own while the calling thread polls for Ctrl-C.
+template <class Work>
+void with_interrupts(Interrupts& interrupts, Work work) {
+  std::atomic<bool> finished{false};
+  std::exception_ptr failure;
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        work();
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      finished = true;
+    });
+    while (!finished) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!finished) interrupts.poll();
+    }
+    worker.join();
+  }
+  interrupts.raise();
+  if (failure) std::rethrow_exception(failure);
+}
+
 class PyLevel {
 public:
   PyLevel(const std::string& path, bool as_drawn) : path_(path), loaded_(engine::load_level(path)) {
@@ -108,10 +166,10 @@ public:
   py::object run(std::optional<std::uint64_t> seed, const py::object& mind, const std::string& record) const {
     const ChosenMind chosen = choose_mind(mind);
     engine::EpisodeResult r;
-    {
-      py::gil_scoped_release release;
-      r = run_one(level(), seed.value_or(level().seed), chosen, record);
-    }
+    Interrupts interrupts;
+    with_interrupts(interrupts, [&] {
+      r = run_one(level(), seed.value_or(level().seed), chosen, record, [&] { return interrupts.stop(); });
+    });
     return to_python(engine::to_json(r));
   }
 
@@ -167,15 +225,16 @@ py::list batch(const py::handle& levels, const py::handle& seeds, int jobs, cons
     for (std::size_t m = 0; m < mv.size(); ++m)
       for (const auto s : sv) todo.push_back({l, m, s});
   std::vector<engine::EpisodeResult> results(todo.size());
-  {
-    py::gil_scoped_release release;
+  Interrupts interrupts;
+  with_interrupts(interrupts, [&] {
     std::atomic<std::size_t> next{0};
     std::mutex failure_mutex;
     std::exception_ptr failure;
     auto worker = [&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < todo.size();) {
+      for (std::size_t i; (i = next.fetch_add(1)) < todo.size() && !interrupts.stop();) {
         try {
-          results[i] = run_one(lv[todo[i].level]->level(), todo[i].seed, mv[todo[i].mind], "");
+          results[i] = run_one(lv[todo[i].level]->level(), todo[i].seed, mv[todo[i].mind], "",
+                               [&] { return interrupts.stop(); });
         } catch (...) {
           std::lock_guard lock(failure_mutex);
           if (!failure) failure = std::current_exception();
@@ -187,11 +246,8 @@ py::list batch(const py::handle& levels, const py::handle& seeds, int jobs, cons
     for (int t = 0; t < std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, todo.size()))); ++t)
       pool.emplace_back(worker);
     for (auto& t : pool) t.join();
-    if (failure) {
-      py::gil_scoped_acquire gil;
-      std::rethrow_exception(failure);
-    }
-  }
+    if (failure) std::rethrow_exception(failure);
+  });
   py::list out;
   for (const auto& r : results) out.append(to_python(engine::to_json(r)));
   return out;

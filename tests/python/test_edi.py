@@ -64,6 +64,21 @@ class TestLevel(unittest.TestCase):
         with self.assertRaises(ValueError):
             edi.Level(level("empty_room")).run(mind=42)
 
+    def test_ctrl_c_stops_a_long_run_with_keyboard_interrupt(self):
+        code = ("import edi, sys\nprint('start', flush=True)\ntry:\n"
+                "    edi.batch(['levels/coffee_run.json'], range(1, 50), jobs=2)\n"
+                "except KeyboardInterrupt:\n    print('interrupted', flush=True)\n    sys.exit(7)\n")
+        p = subprocess.Popen([sys.executable, "-c", code], cwd=SOURCE, stdout=subprocess.PIPE, text=True,
+                             env=dict(os.environ))
+        self.assertEqual(p.stdout.readline().strip(), "start")
+        import signal
+        import time
+        time.sleep(1.0)
+        p.send_signal(signal.SIGINT)
+        out, _ = p.communicate(timeout=20)
+        self.assertEqual(p.returncode, 7)
+        self.assertIn("interrupted", out)
+
     def test_minds_lists_the_registry(self):
         self.assertEqual(edi.minds()[:2], ["fuzzy", "wander"])
 
