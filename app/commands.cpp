@@ -5,6 +5,7 @@
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_loader.hpp"
+#include "edi/engine/level_transform.hpp"
 #include "edi/engine/prior_map.hpp"
 #include "edi/engine/trace.hpp"
 #include "edi/render/recorder.hpp"
@@ -218,6 +219,39 @@ int render_command(const RenderArgs& args) {
   if (!parent.empty()) engine::ensure_directory(parent.string());
   render::write_png(args.output, scene.draw_level(world, engine::build_prior_map(level, level.seed)),
                     render::PngCompression::small);
+  return 0;
+}
+
+int transform_command(const TransformArgs& args) {
+  const int chosen = static_cast<int>(args.mirror_x) + static_cast<int>(args.mirror_y) + (args.rotate ? 1 : 0);
+  if (chosen != 1)
+    throw InputError(
+        "edi", "transform",
+        "found " + std::to_string(chosen) + " transforms, expected one of --mirror-x, --mirror-y, --rotate");
+  engine::LevelTransform t = engine::LevelTransform::mirror_x;
+  if (args.mirror_y) t = engine::LevelTransform::mirror_y;
+  if (args.rotate) {
+    if (*args.rotate != 90 && *args.rotate != 180 && *args.rotate != 270)
+      throw InputError("edi", "--rotate", "found " + std::to_string(*args.rotate) + ", expected 90, 180 or 270");
+    t = *args.rotate == 90    ? engine::LevelTransform::rotate_90
+        : *args.rotate == 180 ? engine::LevelTransform::rotate_180
+                              : engine::LevelTransform::rotate_270;
+  }
+  (void)engine::load_level(args.level);  // bad input fails here, with its pointer
+  std::ifstream in(args.level, std::ios::binary);
+  const auto doc = nlohmann::ordered_json::parse(in);
+  namespace fs = std::filesystem;
+  const bool to_stdout = args.output == "-";
+  const std::string from_dir = fs::path(args.level).parent_path().string();
+  const std::string to_dir = to_stdout ? std::string(".") : fs::path(args.output).parent_path().string();
+  const auto out = engine::transform_level(doc, t, from_dir.empty() ? "." : from_dir, to_dir.empty() ? "." : to_dir);
+  const std::string text = out.dump(2) + "\n";
+  // What is written is a valid level: checked before it is (in its directory, where its
+  // plan file is looked for).
+  if (!to_stdout && !fs::path(args.output).parent_path().empty())
+    engine::ensure_directory(fs::path(args.output).parent_path().string());
+  (void)engine::load_level_text(text, to_stdout ? "-" : args.output);
+  engine::write_file_atomic(args.output, text);
   return 0;
 }
 

@@ -44,6 +44,15 @@ struct RenderArgs {
 };
 int render_command(const RenderArgs& args);
 
+struct TransformArgs {
+  std::string level;
+  std::string output;
+  bool mirror_x = false, mirror_y = false;
+  std::optional<int> rotate;  ///< 90, 180 or 270
+};
+/// Writes the level mirrored or turned (engine::transform_level).
+int transform_command(const TransformArgs& args);
+
 struct CheckArgs {
   std::vector<std::string> levels;
   bool quiet = false;

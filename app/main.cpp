@@ -52,6 +52,15 @@ int main(int argc, char** argv) {
   render_cmd->add_option("level", still.level, "Level file")->required();
   render_cmd->add_option("-o,--output", still.output, "PNG file to write")->required();
 
+  TransformArgs transform;
+  auto* transform_cmd = app.add_subcommand(
+      "transform", "Write the level mirrored or turned: every position, rect, heading, path and map offset with it");
+  transform_cmd->add_option("level", transform.level, "Level file")->required();
+  transform_cmd->add_option("-o,--output", transform.output, "Level file to write (- for standard output)")->required();
+  transform_cmd->add_flag("--mirror-x", transform.mirror_x, "Mirror in x: x -> W - x");
+  transform_cmd->add_flag("--mirror-y", transform.mirror_y, "Mirror in y: y -> H - y");
+  transform_cmd->add_option("--rotate", transform.rotate, "Turn counter-clockwise by 90, 180 or 270 degrees");
+
   CheckArgs check;
   auto* check_cmd = app.add_subcommand("check", "Validate level files: FILE: /json/pointer: message per error");
   check_cmd->add_option("levels", check.levels, "Level files")->required();
@@ -75,9 +84,9 @@ int main(int argc, char** argv) {
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string cmd = argv[1];
-    if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render" && cmd != "plan") {
+    if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render" && cmd != "plan" && cmd != "transform") {
       std::cerr << "edi: unknown command '" << cmd
-                << "'; expected run, check, batch, render or plan (see edi --help)\n";
+                << "'; expected run, check, batch, render, plan or transform (see edi --help)\n";
       return 2;
     }
   }
@@ -101,6 +110,7 @@ int main(int argc, char** argv) {
     if (*batch_cmd) return batch_command(batch);
     if (*render_cmd) return render_command(still);
     if (*plan_cmd) return plan_command(plan);
+    if (*transform_cmd) return transform_command(transform);
   } catch (const edi::engine::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

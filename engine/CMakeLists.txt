@@ -21,6 +21,7 @@ add_library(edi_engine
   src/level_parse.cpp
   src/level_schema.cpp
   src/level_semantics.cpp
+  src/level_transform.cpp
   src/mind_host.cpp
   src/odometry.cpp
   src/people.cpp

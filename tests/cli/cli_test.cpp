@@ -350,6 +350,20 @@ TEST_CASE("cli: batch --mind runs each mind on every level and seed, one table r
   CHECK(nlohmann::json::parse(one.out)["metrics"]["mind"] == "reactive-wanderer");
 }
 
+TEST_CASE("cli: edi transform writes a level that runs from anywhere, its plan file found", "[cli][transform]") {
+  const fs::path dir = fresh_dir("transform");
+  const std::string out = (dir / "sub" / "cf.json").string();
+  const Result t = run_edi("transform levels/corridor_follow.json --rotate 90 -o '" + out + "'");
+  REQUIRE(t.code == 0);
+  const Result r = run_edi("run '" + out + "' --json --quiet");
+  CHECK(r.code <= 1);  // its hand-written plan (a file beside the input) was found: not 2
+  CHECK(nlohmann::json::parse(r.out)["level"] == "corridor_follow_rot90");
+  const Result piped = run_edi("transform levels/room5.json --mirror-y -o -");
+  CHECK(piped.code == 0);
+  CHECK(nlohmann::json::parse(piped.out)["name"] == "room5_mirror_y");
+  fs::remove_all(dir);
+}
+
 TEST_CASE("cli: every bad command line exits 2 with one line, prints nothing and writes nothing", "[cli][bad_cli]") {
   // tests/data/bad_cli/cases.tsv: the arguments, then a fragment of the one-line error.
   // @OUT@ is an empty scratch directory that must stay empty.
