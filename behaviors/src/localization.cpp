@@ -38,6 +38,9 @@ constexpr double kPairSpread = 1.0;
 // are matched to than each other: what a line fitted to sonar echoes over a metre or two
 // is off, and more.
 constexpr double kPairAngle_rad = 0.14;  // 8 deg
+// H has one heading when the mean heading vector over its 0.8-cut is this long: its cells
+// within about 20 deg of one another (cos 20 deg).
+constexpr double kOneHeading = 0.94;
 
 // How far off H's heading a wall seen may be matched to a wall of the map.
 double match_heading_tol(const LocationEstimate& e, const LocalizationDef& d) {
@@ -133,6 +136,8 @@ GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, cons
   ny_ = std::max(1, static_cast<int>(std::ceil((map.size.y() + 2.0) / def_.cell_m)));
   const std::size_t n = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   h_.assign(n, 0.0f), th_.assign(n, static_cast<float>(belief.pose.theta_rad)), tw_.assign(n, 0.0f);
+  rx_.assign(n, 0.0f);
+  ry_.assign(n, 0.0f);
   if (belief.kind == Belief::Kind::ignorance) {
     set_vacuous();
   } else {
@@ -164,6 +169,8 @@ void GridLocation::set_vacuous() {
   std::fill(h_.begin(), h_.end(), 1.0f);
   std::fill(th_.begin(), th_.end(), 0.0f);
   std::fill(tw_.begin(), tw_.end(), static_cast<float>(kPi));
+  std::fill(rx_.begin(), rx_.end(), 0.0f);
+  std::fill(ry_.begin(), ry_.end(), 0.0f);
   act_ = full();
 }
 
@@ -176,6 +183,7 @@ GridLocation::Localizer GridLocation::blank_localizer(float floor, const Box& bo
       static_cast<std::size_t>(std::max(0, box.width())) * static_cast<std::size_t>(std::max(0, box.height()));
   l.h.assign(n, floor);
   l.theta.assign(n, 0.0f);
+  l.ambiguous.assign(n, 0);
   l.floor = floor;
   return l;
 }
@@ -209,7 +217,44 @@ void GridLocation::recompute_box() {
   act_ = b;
 }
 
+// Which of several matches about as good a cell keeps must not depend on the order the map
+// lists its walls and doors in (a mirrored floor lists them the other way round). While
+// headings are open (from ignorance, or H spread over headings), a second pass over the
+// matches marks the cells where another match about as good implies a heading far from
+// the best one: fuse() narrows their position but not their heading. Pinned by
+// "localization: from ignorance, which wall the map lists first does not choose the
+// heading".
+bool GridLocation::headings_open() const {
+  return estimate_.vacuous || estimate_.half_theta_rad > deg_to_rad(20) || !one_heading();
+}
+
+bool GridLocation::one_heading() const { return !estimate_.vacuous && estimate_.heading_resultant >= kOneHeading; }
+
 void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
+  wall_matches(w, l, Pass::best);
+  if (headings_open()) wall_matches(w, l, Pass::ambiguity);
+}
+
+void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
+  door_matches(p, l, Pass::best);
+  if (headings_open()) door_matches(p, l, Pass::ambiguity);
+}
+
+void GridLocation::match(Localizer& l, std::size_t r, float fit, double theta, Pass pass) const {
+  if (pass == Pass::best) {
+    if (fit > l.h[r]) {
+      l.h[r] = fit;
+      l.theta[r] = static_cast<float>(theta);
+    }
+    return;
+  }
+  constexpr float kAsGood = 0.05f;
+  if (fit > l.floor && fit >= l.h[r] - kAsGood &&
+      std::abs(wrap_angle(theta - l.theta[r])) > def_.theta_core_rad + def_.theta_support_rad)
+    l.ambiguous[r] = 1;
+}
+
+void GridLocation::wall_matches(const WallPercept& w, Localizer& l, Pass pass) const {
   const double phi = w.angle_rad;
   const double core = map_.uncertainty_m + def_.cell_m, slope = 2 * def_.cell_m;
   // While tracking, a wall seen lies within the map's wall as far as its surface may end
@@ -218,15 +263,14 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
   // there. Pinned by "localization: while tracking, a wall seen may run past the map's wall
   // end by the cone's smear" and "levels: localize_ignorance: from the vacuous location to
   // the true pose".
-  const auto ends = estimate_.vacuous ? std::make_pair(w.a, w.b) : detail::surface_ends(w, def_.sonar_cone_rad);
+  const auto ends = !one_heading() ? std::make_pair(w.a, w.b) : detail::surface_ends(w, def_.sonar_cone_rad);
   for (const auto& mw : map_.walls) {
     const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
     const double dw = n.dot(mw.a), t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)),
                  t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
     for (int k = 0; k < 2; ++k) {
       const double theta = wrap_angle(mw.angle_rad - phi + k * kPi);
-      if (!estimate_.vacuous &&
-          std::abs(wrap_angle(theta - estimate_.pose.theta_rad)) > match_heading_tol(estimate_, def_))
+      if (one_heading() && std::abs(wrap_angle(theta - estimate_.pose.theta_rad)) > match_heading_tol(estimate_, def_))
         continue;
       // The robot is on the line n . r = dw -+ rho, placed along the wall so that the
       // percept overlaps the wall.
@@ -265,20 +309,17 @@ void GridLocation::wall_localizer(const WallPercept& w, Localizer& l) const {
           // weighed by how well that heading fits the cell's.
           const auto fit = static_cast<float>(
               mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
-          if (fit > l.h[r]) {
-            l.h[r] = fit;
-            l.theta[r] = static_cast<float>(theta);
-          }
+          match(l, r, fit, theta, pass);
         }
     }
   }
 }
 
-void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
+void GridLocation::door_matches(const DoorPercept& p, Localizer& l, Pass pass) const {
   const double core = map_.uncertainty_m + def_.cell_m / 2 + 0.1, slope = 2 * def_.cell_m;
   // Where the gap is, as far as H can tell: on the stretch where an unplaced door may be, it
   // may be that door, and says nothing.
-  if (!estimate_.vacuous) {
+  if (one_heading()) {
     const Vec2 seen = estimate_.pose.position() + rotate(p.center, estimate_.pose.theta_rad);
     for (const auto& [a, b] : map_.unplaced)
       if (distance_to_segment(seen, a, b) < 1.0 + std::max(estimate_.half_x_m, estimate_.half_y_m)) return;
@@ -297,7 +338,7 @@ void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
       // (At most 2 m: when H's core has spread along a corridor, a door two rooms away is
       // more likely a gap misread than the place.)
       const double gx = std::clamp(estimate_.half_x_m, 1.0, 2.0), gy = std::clamp(estimate_.half_y_m, 1.0, 2.0);
-      if (!estimate_.vacuous && (std::abs(off.x()) > gx || std::abs(off.y()) > gy)) continue;
+      if (one_heading() && (std::abs(off.x()) > gx || std::abs(off.y()) > gy)) continue;
       const int i0 = std::max(l.box.i0, static_cast<int>((r.x() - core - slope - origin_.x()) / def_.cell_m));
       const int i1 = std::min(l.box.i1, static_cast<int>((r.x() + core + slope - origin_.x()) / def_.cell_m));
       const int j0 = std::max(l.box.j0, static_cast<int>((r.y() - core - slope - origin_.y()) / def_.cell_m));
@@ -308,10 +349,7 @@ void GridLocation::door_localizer(const DoorPercept& p, Localizer& l) const {
           const double mu = band((cell_center(i, j) - r).norm(), core, slope);
           const auto fit = static_cast<float>(
               mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
-          if (fit > l.h[k2]) {
-            l.h[k2] = fit;
-            l.theta[k2] = static_cast<float>(theta);
-          }
+          match(l, k2, fit, theta, pass);
         }
     }
 }
@@ -334,10 +372,13 @@ void GridLocation::fuse(const Localizer& l) {
     for (int i = act_.i0; i <= act_.i1; ++i) {
       const std::size_t q = idx(i, j);
       const float v = lh(i, j);
-      if (v > 0.5f && v > l.floor) {
+      if (v > 0.5f && v > l.floor && !(l.box.contains(i, j) && l.ambiguous[l.at(i, j)])) {
         // The heading, where the match is good: towards what the percept implies, and surer.
         // (As far as the cell's own heading is uncertain: from ignorance, all the way.)
-        const double pull = tw_[q] / (tw_[q] + def_.theta_core_rad + deg_to_rad(20));
+        // A heading not known at all (from ignorance) is the percept's: pulled part of the
+        // way from the 0 it holds, it would lean towards 0, a preference for one direction
+        // of the floor over the others (the symmetry test of localize_ignorance).
+        const double pull = tw_[q] >= kPi * 0.999f ? 1.0 : tw_[q] / (tw_[q] + def_.theta_core_rad + deg_to_rad(20));
         th_[q] = static_cast<float>(wrap_angle(th_[q] + pull * wrap_angle(l.theta[l.at(i, j)] - th_[q])));
         tw_[q] = std::max(static_cast<float>(deg_to_rad(2.0)),
                           std::min(tw_[q], 0.5f * tw_[q] + static_cast<float>(deg_to_rad(2.5))));
@@ -362,7 +403,7 @@ void GridLocation::observe(const Percepts& percepts) {
   // to its edge (a band as wide as the map's uncertainty overlaps a band a metre off).
   // The one that would move the robot further is left out.
   std::vector<char> left_out(percepts.walls.size(), 0);
-  if (!estimate_.vacuous) {
+  if (one_heading()) {
     // "Parallel" as far as the localizer cares: it matches a wall to the map's within H's
     // heading uncertainty and the heading fit's support.
     const double tol = match_heading_tol(estimate_, def_);
@@ -404,7 +445,7 @@ void GridLocation::observe(const Percepts& percepts) {
     const bool was_rejected = rejected_now_;
     rejected_now_ = false;
     fuse(l);
-    if (rejected_now_ && !estimate_.vacuous) {
+    if (rejected_now_ && one_heading()) {
       // Where H puts this wall; a line like one already rejected is the same thing again.
       const double angle = std::fmod(w.angle_rad + estimate_.pose.theta_rad + 4 * kPi, kPi);
       const Vec2 n{-std::sin(angle), std::cos(angle)};
@@ -473,6 +514,7 @@ void GridLocation::update_estimate() {
   estimate_.half_x_m = (x1 - x0 + def_.cell_m) / 2;
   estimate_.half_y_m = (y1 - y0 + def_.cell_m) / 2;
   estimate_.half_theta_rad = stw / sw;
+  estimate_.heading_resultant = std::hypot(ss, sc) / sw;
   estimate_.vacuous = above_half > h_.size() / 2 && estimate_.half_theta_rad > kPi / 2;
   if (estimate_.vacuous) estimate_.reliability = 0;
 }

@@ -18,12 +18,13 @@ void GridLocation::shift(int di, int dj) {
   if (di == 0 && dj == 0) return;
   // Move the active box's contents; what it leaves behind falls to the bias.
   const Box from = act_;
-  std::vector<float> h, th, tw;
+  std::vector<float> h, th, tw, rx, ry;
   for (int j = from.j0; j <= from.j1; ++j)
     for (int i = from.i0; i <= from.i1; ++i) {
       const std::size_t q = idx(i, j);
-      h.push_back(h_[q]), th.push_back(th_[q]), tw.push_back(tw_[q]);
+      h.push_back(h_[q]), th.push_back(th_[q]), tw.push_back(tw_[q]), rx.push_back(rx_[q]), ry.push_back(ry_[q]);
       h_[q] = static_cast<float>(def_.bias);
+      rx_[q] = ry_[q] = 0.0f;
     }
   Box to{nx_, -1, ny_, -1};
   std::size_t k = 0;
@@ -35,6 +36,8 @@ void GridLocation::shift(int di, int dj) {
       h_[q] = h[k];
       th_[q] = th[k];
       tw_[q] = tw[k];
+      rx_[q] = rx[k];
+      ry_[q] = ry[k];
       to.i0 = std::min(to.i0, u);
       to.i1 = std::max(to.i1, u);
       to.j0 = std::min(to.j0, v);
@@ -75,8 +78,10 @@ void GridLocation::dilate(float w) {
             fj = v;
           }
         }
-      if (fi != i || fj != j)
+      if (fi != i || fj != j) {
         h_[idx(i, j)] = best, th_[idx(i, j)] = th_[idx(fi, fj)], tw_[idx(i, j)] = tw_[idx(fi, fj)];
+        rx_[idx(i, j)] = ry_[idx(i, j)] = 0.0f;  // possible through a neighbour: anywhere in it
+      }
     }
   act_ = b;
 }
@@ -85,24 +90,41 @@ void GridLocation::apply_motion() {
   // Each cell moves by the pending motion turned to its own heading; a cell whose heading
   // is unknown (core over 90 deg) stays, its neighbours being as possible (dilation).
   const Box from = act_;
-  std::vector<float> h, th, tw;
+  std::vector<float> h, th, tw, off, rx, ry;
   std::vector<int> ti, tj;
   for (int j = from.j0; j <= from.j1; ++j)
     for (int i = from.i0; i <= from.i1; ++i) {
       const std::size_t q = idx(i, j);
-      Vec2 c = cell_center(i, j);
+      // From where in the cell the pose has got to: a motion of less than a cell, rounded
+      // to whole cells each time, would be lost (across the grid's axes) or doubled (along
+      // them). Pinned by "localization: headings apart, each cell moves its own way at the
+      // speed driven".
+      Vec2 c = cell_center(i, j) + Vec2(rx_[q], ry_[q]);
       if (tw_[q] <= kPi / 2) c += rotate({pending_.x_m, pending_.y_m}, th_[q]);
       const int u = static_cast<int>(std::floor((c.x() - origin_.x()) / def_.cell_m)),
                 v = static_cast<int>(std::floor((c.y() - origin_.y()) / def_.cell_m));
+      const Vec2 rest = c - cell_center(u, v);
       h.push_back(h_[q]), th.push_back(static_cast<float>(wrap_angle(th_[q] + pending_.theta_rad))),
           tw.push_back(tw_[q]), ti.push_back(u), tj.push_back(v);
+      rx.push_back(static_cast<float>(rest.x()));
+      ry.push_back(static_cast<float>(rest.y()));
+      off.push_back(static_cast<float>(rest.norm()));
       h_[q] = static_cast<float>(def_.bias);
+      rx_[q] = ry_[q] = 0.0f;
     }
+  // Of two cells as possible that land in one, the one that lands nearer its middle is
+  // kept, never the first in the scan's order: that would favour one direction of the floor
+  // (a mirrored floor is scanned the other way round). Pinned by "levels: localize_ignorance
+  // mirrored and turned is localized as often as drawn, seeds 1-5".
+  std::vector<float> landed(h_.size(), INFINITY);
   Box to{nx_, -1, ny_, -1};
   for (std::size_t k = 0; k < h.size(); ++k) {
     if (ti[k] < 0 || tj[k] < 0 || ti[k] >= nx_ || tj[k] >= ny_) continue;
     const std::size_t q = idx(ti[k], tj[k]);
-    if (h[k] <= h_[q]) continue;
+    if (h[k] < h_[q] || (h[k] == h_[q] && !(off[k] < landed[q]))) continue;
+    landed[q] = off[k];
+    rx_[q] = rx[k];
+    ry_[q] = ry[k];
     h_[q] = h[k];
     th_[q] = th[k];
     tw_[q] = tw[k];
@@ -118,8 +140,7 @@ void GridLocation::apply_motion() {
 
 void GridLocation::predict(const OdometryIncrement& inc) {
   const double d = std::hypot(inc.dx_m, inc.dy_m);
-  const bool one_heading = !estimate_.vacuous && estimate_.half_theta_rad <= deg_to_rad(20);
-  if (one_heading) {
+  if (one_heading() && estimate_.half_theta_rad <= deg_to_rad(20)) {
     // One heading for all: shift the whole of H, keeping the part of a cell not yet moved.
     if (pending_.x_m != 0 || pending_.y_m != 0 || pending_.theta_rad != 0) apply_motion();
     carry_ += rotate({inc.dx_m, inc.dy_m}, estimate_.pose.theta_rad + inc.dtheta_rad / 2);

@@ -2,10 +2,13 @@
 #include "edi/behaviors/fuzzy_mind.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/level_loader.hpp"
+#include "edi/engine/level_transform.hpp"
 #include "edi/engine/trace.hpp"
 #include "support/test_world.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <fstream>
 
 using namespace edi;
 
@@ -45,6 +48,25 @@ TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pos
     CHECK(r.passed);
     CHECK(metric(r, "converged_s") > 0);
     CHECK(metric(r, "converged_s") < 120);
+  }
+}
+
+TEST_CASE("levels: localize_ignorance mirrored and turned is localized as often as drawn, seeds 1-5",
+          "[levels][localization][symmetry]") {
+  // The mind has no preferred direction of the floor: from ignorance, in a room seen in a
+  // mirror or from another side, H ends at the true pose as in the drawn one.
+  std::ifstream in(test::source_path("levels/localize_ignorance.json"));
+  const auto doc = nlohmann::ordered_json::parse(in);
+  const std::string dir = test::source_path("levels");
+  for (const auto t : {engine::LevelTransform::mirror_x, engine::LevelTransform::mirror_y,
+                       engine::LevelTransform::rotate_90, engine::LevelTransform::rotate_180}) {
+    const auto lvl = engine::load_level_text(engine::transform_level(doc, t, dir, dir).dump(), dir + "/t.json").level;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const auto r = engine::run_episode(lvl, {seed, {}, {}});
+      INFO(lvl.name << " seed " << seed);
+      CHECK(r.passed);
+      CHECK(metric(r, "converged_s") > 0);
+    }
   }
 }
 

@@ -398,3 +398,63 @@ TEST_CASE("localization: while tracking, a wall seen may run past the map's wall
   // Without the cone's smear, the echoes' extent is the wall's: H is drawn back.
   CHECK(after(0) < 2.85);
 }
+
+namespace {
+// A rectangular room 8 x 5 m, its walls listed in `order` (a permutation of 0..3).
+ApproximateMap room(const std::vector<int>& order) {
+  const Vec2 c[4] = {{0, 0}, {8, 0}, {8, 5}, {0, 5}};
+  PriorMap m;
+  m.size = {8, 5};
+  for (const int k : order) m.walls.push_back({c[k], c[(k + 1) % 4], 0.15});
+  return ApproximateMap::from(m, 0.05);
+}
+}  // namespace
+
+TEST_CASE("localization: from ignorance, which wall the map lists first does not choose the heading",
+          "[localization][symmetry]") {
+  // A wall seen 1.2 m on the right, then another 2 m ahead: in a rectangle each fits several
+  // walls of the map, at headings a quarter turn apart. Where two fit a cell about as well,
+  // the cell keeps no heading from either; so H is the same whatever order the map lists
+  // its walls in (a mirrored floor lists them the other way round).
+  LocalizationDef def;
+  GridLocation a(room({0, 1, 2, 3}), ignorance(), def), b(room({3, 2, 1, 0}), ignorance(), def);
+  WallPercept ahead;
+  ahead.angle_rad = std::numbers::pi / 2;
+  ahead.rho_m = -2.0;
+  ahead.a = {2.0, -1.5};
+  ahead.b = {2.0, 1.5};
+  ahead.support = 30;
+  for (auto* g : {&a, &b}) {
+    Percepts p;
+    p.walls = {wall_right(1.2)};
+    g->observe(p);
+    p.walls = {ahead};
+    g->observe(p);
+  }
+  int differ = 0, possible = 0;
+  for (double x = 0.3; x < 8; x += 0.2)
+    for (double y = 0.3; y < 5; y += 0.2)
+      for (int k = 0; k < 24; ++k) {
+        const Pose2 pose{x, y, k * std::numbers::pi / 12};
+        const double ma = a.membership(pose), mb = b.membership(pose);
+        if (std::abs(ma - mb) > 1e-6) ++differ;
+        if (ma > 0.5) ++possible;
+      }
+  CHECK(differ == 0);
+  CHECK(possible > 0);
+}
+
+TEST_CASE("localization: headings apart, each cell moves its own way at the speed driven", "[localization]") {
+  // A location whose heading is known only within 40 deg moves cell by cell, each by its own
+  // heading. Driven 3 m at 45 deg in 5 cm steps, its estimate moves 3 m at 45 deg: a cell's
+  // motion of less than a cell is kept, not rounded away (which lost every diagonal step) or
+  // up to a whole cell (which doubled a step along the grid).
+  LocalizationDef def;
+  const auto map = walls_only(20, 0.05);
+  GridLocation g(map, at(4, 1.2, std::numbers::pi / 4, 0.3, 0.3, deg_to_rad(40)), def);
+  const Pose2 start = g.estimate().pose;
+  for (int k = 0; k < 60; ++k) g.predict({0.05, 0.0, 0.0});
+  const Vec2 moved = g.estimate().pose.position() - start.position();
+  CHECK(moved.norm() == Approx(3.0).margin(0.35));
+  CHECK(std::atan2(moved.y(), moved.x()) == Approx(std::numbers::pi / 4).margin(0.12));
+}

@@ -56,6 +56,10 @@ struct LocationEstimate {
   double half_x_m = 0, half_y_m = 0, half_theta_rad = 0;  ///< the 0.8-cut's half-extent
   double reliability = 0;  ///< how well percepts agree with H (0: vacuous or contradicted)
   bool vacuous = false;    ///< total ignorance: nothing known
+  /// The length of the mean heading vector over the 0.8-cut: 1 when H has one heading, near
+  /// 0 when it holds several (the four ways a rectangular room can be seen): then the
+  /// point estimate's heading means nothing.
+  double heading_resultant = 1.0;
 };
 
 /// The approximate map: the map's features as fuzzy poses, widened by their uncertainty.
@@ -126,6 +130,9 @@ public:
     Box box;                   ///< the cells it covers; elsewhere it is `floor`
     std::vector<float> h;      ///< per cell of the box
     std::vector<float> theta;  ///< per cell: the heading the match implies (if h > floor)
+    /// per cell: matches about as good imply headings far apart (another wall of the map
+    /// explains the percept there as well), so the match says where, not which way
+    std::vector<char> ambiguous;
     float floor = 0.0f;
     [[nodiscard]] std::size_t at(int i, int j) const {
       return static_cast<std::size_t>(j - box.j0) * static_cast<std::size_t>(box.width()) +
@@ -165,15 +172,30 @@ private:
   }
   void wall_localizer(const WallPercept& w, Localizer& l) const;
   void door_localizer(const DoorPercept& d, Localizer& l) const;
+  /// The matches of a percept, in two passes: the best per cell, then (while headings are
+  /// open) the cells another match about as good leaves ambiguous.
+  enum class Pass { best, ambiguity };
+  [[nodiscard]] bool headings_open() const;
+  /// The point estimate stands for H: H is not vacuous and has one heading. Otherwise
+  /// gates and motions that go by the point estimate are not used (from ignorance, with
+  /// several headings left, its mean heading points nowhere in particular). Pinned by
+  /// "levels: localize_ignorance mirrored and turned is localized as often as drawn, seeds 1-5".
+  [[nodiscard]] bool one_heading() const;
+  void wall_matches(const WallPercept& w, Localizer& l, Pass pass) const;
+  void door_matches(const DoorPercept& d, Localizer& l, Pass pass) const;
+  void match(Localizer& l, std::size_t r, float fit, double theta, Pass pass) const;
 
   ApproximateMap map_;
   LocalizationDef def_;
   Vec2 origin_{0, 0};
   int nx_ = 0, ny_ = 0;
   std::vector<float> h_, th_, tw_;  ///< height, heading centre, heading core half-width
-  Vec2 carry_{0, 0};                ///< sub-cell part of the translation not applied yet
-  Pose2 pending_;                   ///< motion not applied yet while headings differ cell to cell
-  int rejected_ = 0;                ///< cycles in a row whose walls fitted no possible pose
+  /// Where in its cell each cell's pose has got to while headings differ (apply_motion):
+  /// the part of its own motion not yet a whole cell, kept rather than rounded away.
+  std::vector<float> rx_, ry_;
+  Vec2 carry_{0, 0};  ///< sub-cell part of the translation not applied yet
+  Pose2 pending_;     ///< motion not applied yet while headings differ cell to cell
+  int rejected_ = 0;  ///< cycles in a row whose walls fitted no possible pose
   /// The walls rejected in those cycles, as lines placed through H (direction in [0, pi),
   /// offset): one unmapped thing in view for long (a cart's side) is not H being wrong.
   std::vector<std::pair<double, double>> rejected_lines_;
