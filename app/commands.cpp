@@ -4,6 +4,7 @@
 #include "edi/engine/atomic_file.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
+#include "edi/engine/generator.hpp"
 #include "edi/engine/level_loader.hpp"
 #include "edi/engine/level_transform.hpp"
 #include "edi/engine/prior_map.hpp"
@@ -219,6 +220,16 @@ int render_command(const RenderArgs& args) {
   if (!parent.empty()) engine::ensure_directory(parent.string());
   render::write_png(args.output, scene.draw_level(world, engine::build_prior_map(level, level.seed)),
                     render::PngCompression::small);
+  return 0;
+}
+
+int generate_command(const GenerateArgs& args) {
+  const auto kind = engine::generate_kind(args.kind);
+  if (!kind) throw InputError("edi", "--kind", "found '" + args.kind + "', expected goto, fetch, localize or any");
+  const std::string text = engine::generate_level(args.seed, *kind).dump(2) + "\n";
+  const auto parent = std::filesystem::path(args.output).parent_path();
+  if (args.output != "-" && !parent.empty()) engine::ensure_directory(parent.string());
+  engine::write_file_atomic(args.output, text);
   return 0;
 }
 

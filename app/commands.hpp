@@ -44,6 +44,14 @@ struct RenderArgs {
 };
 int render_command(const RenderArgs& args);
 
+struct GenerateArgs {
+  std::uint64_t seed = 1;
+  std::string kind = "any";  ///< goto, fetch, localize or any
+  std::string output;
+};
+/// Writes the generated office floor of the seed (engine::generate_level).
+int generate_command(const GenerateArgs& args);
+
 struct TransformArgs {
   std::string level;
   std::string output;

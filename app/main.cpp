@@ -52,6 +52,14 @@ int main(int argc, char** argv) {
   render_cmd->add_option("level", still.level, "Level file")->required();
   render_cmd->add_option("-o,--output", still.output, "PNG file to write")->required();
 
+  GenerateArgs generate;
+  std::string generate_seed;
+  auto* generate_cmd = app.add_subcommand("generate", "Write a generated office floor: the same seed, the same file");
+  auto* generate_seed_opt =
+      generate_cmd->add_option("--seed", generate_seed, "Which floor (a whole number)")->required();
+  generate_cmd->add_option("--kind", generate.kind, "The task: goto, fetch, localize or any")->default_str("any");
+  generate_cmd->add_option("-o,--output", generate.output, "Level file to write (- for standard output)")->required();
+
   TransformArgs transform;
   auto* transform_cmd = app.add_subcommand(
       "transform", "Write the level mirrored or turned: every position, rect, heading, path and map offset with it");
@@ -84,9 +92,10 @@ int main(int argc, char** argv) {
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string cmd = argv[1];
-    if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render" && cmd != "plan" && cmd != "transform") {
+    if (cmd != "run" && cmd != "check" && cmd != "batch" && cmd != "render" && cmd != "plan" && cmd != "transform" &&
+        cmd != "generate") {
       std::cerr << "edi: unknown command '" << cmd
-                << "'; expected run, check, batch, render, plan or transform (see edi --help)\n";
+                << "'; expected run, check, batch, render, plan, transform or generate (see edi --help)\n";
       return 2;
     }
   }
@@ -111,6 +120,10 @@ int main(int argc, char** argv) {
     if (*render_cmd) return render_command(still);
     if (*plan_cmd) return plan_command(plan);
     if (*transform_cmd) return transform_command(transform);
+    if (*generate_cmd) {
+      if (*generate_seed_opt) generate.seed = parse_count(generate_seed, "--seed", kMaxSeed);
+      return generate_command(generate);
+    }
   } catch (const edi::engine::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

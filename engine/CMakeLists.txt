@@ -22,6 +22,7 @@ add_library(edi_engine
   src/level_schema.cpp
   src/level_semantics.cpp
   src/level_transform.cpp
+  src/generator.cpp
   src/mind_host.cpp
   src/odometry.cpp
   src/people.cpp

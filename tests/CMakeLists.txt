@@ -35,6 +35,7 @@ add_executable(edi_tests
   engine/episode_test.cpp
   engine/level_loader_test.cpp
   engine/level_transform_test.cpp
+  engine/generator_test.cpp
   engine/people_test.cpp
   engine/prior_map_test.cpp
   engine/rng_test.cpp

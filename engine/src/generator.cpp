@@ -1,0 +1,411 @@
+#include "edi/engine/generator.hpp"
+
+#include "edi/engine/errors.hpp"
+#include "edi/engine/level_loader.hpp"
+#include "edi/engine/level_transform.hpp"
+#include "edi/engine/rng.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace edi::engine {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+double r2(double v) { return std::round(v * 100) / 100; }
+Json pt(double x, double y) { return Json::array({r2(x), r2(y)}); }
+
+enum class Shape { straight, L, T, cross };
+const char* shape_name(Shape s) {
+  switch (s) {
+    case Shape::straight: return "straight";
+    case Shape::L: return "L";
+    case Shape::T: return "T";
+    case Shape::cross: return "crossing";
+  }
+  return "";
+}
+
+struct Room {
+  std::string id;
+  double x0, y0, x1, y1;
+  bool corridor_above;  ///< the corridor it opens on is above it (its door on y1), else below (y0)
+  std::vector<std::string> doors;
+  [[nodiscard]] double cx() const { return (x0 + x1) / 2; }
+  [[nodiscard]] double cy() const { return (y0 + y1) / 2; }
+};
+
+struct Door {
+  std::string id;
+  double x, y, width;
+  bool horizontal;  ///< on a wall along x
+  bool to_corridor;
+};
+
+// One attempt at a floor; nothing when this attempt's draw is not a valid level (the caller
+// draws again from the next attempt's stream).
+class Floor {
+public:
+  Floor(std::uint64_t seed, int attempt, GenerateKind kind)
+      : rng_(seed, "generate/" + std::to_string(attempt)), seed_(seed), kind_(kind) {}
+
+  Json build() {
+    draw_layout();
+    draw_rooms();
+    draw_doors();
+    draw_furniture();
+    draw_task();
+    draw_people_and_things();
+    return document();
+  }
+
+private:
+  double u(double lo, double hi) { return rng_.uniform(lo, hi); }
+  bool chance(double p) { return rng_.uniform() < p; }
+  int pick(int n) { return std::min(n - 1, static_cast<int>(rng_.uniform() * n)); }
+
+  void draw_layout() {
+    const double x = rng_.uniform();
+    shape_ = x < 0.25 ? Shape::straight : x < 0.45 ? Shape::L : x < 0.75 ? Shape::T : Shape::cross;
+    W_ = std::round(u(18, 30));
+    cw_ = std::round(u(1.8, 2.8) * 10) / 10;
+    db_ = std::round(u(4.0, 5.5) * 10) / 10;
+    yt_ = db_ + cw_;
+    H_ = std::round((yt_ + u(4.0, 6.0)) * 2) / 2;
+    xb_ = shape_ == Shape::L ? W_ - cw_ : std::round(u(0.35, 0.65) * W_ * 10) / 10;
+    overlap_ = chance(0.5);
+    walls_.push_back({{"points", Json::array({pt(0, 0), pt(W_, 0), pt(W_, H_), pt(0, H_)})}, {"closed", true}});
+    auto wall = [&](double ax, double ay, double bx, double by) {
+      walls_.push_back({{"points", Json::array({pt(ax, ay), pt(bx, by)})}});
+    };
+    // The main corridor's walls, with gaps where a branch joins it.
+    if (shape_ == Shape::cross) {
+      wall(0, db_, xb_, db_);
+      wall(xb_ + cw_, db_, W_, db_);
+    } else {
+      wall(0, db_, W_, db_);
+    }
+    if (shape_ == Shape::straight) {
+      wall(0, yt_, W_, yt_);
+    } else {
+      wall(0, yt_, xb_, yt_);
+      if (shape_ != Shape::L) wall(xb_ + cw_, yt_, W_, yt_);
+      wall(xb_, yt_, xb_, H_);
+      if (shape_ != Shape::L) wall(xb_ + cw_, yt_, xb_ + cw_, H_);
+    }
+    if (shape_ == Shape::cross) {
+      wall(xb_, 0, xb_, db_);
+      wall(xb_ + cw_, 0, xb_ + cw_, db_);
+    }
+    places_.push_back(place("Corr-main", "corridor", 0, db_, W_, yt_));
+    if (shape_ != Shape::straight)
+      places_.push_back(place("Corr-north", "corridor", xb_, overlap_ ? db_ : yt_, xb_ + cw_, H_));
+    if (shape_ == Shape::cross)
+      places_.push_back(place("Corr-south", "corridor", xb_, 0, xb_ + cw_, overlap_ ? yt_ : db_));
+  }
+
+  static Json place(const std::string& id, const char* kind, double x0, double y0, double x1, double y1) {
+    return {{"id", id}, {"kind", kind}, {"rect", Json::array({r2(x0), r2(y0), r2(x1), r2(y1)})}};
+  }
+
+  // The rooms of a band along the main corridor, split across by dividers.
+  void band(double x0, double x1, double y0, double y1, bool corridor_above, int branch_side) {
+    std::vector<double> cuts{x0};
+    for (double at = x0; x1 - at > 0.01;) {
+      double w = u(3.4, 6.0);
+      if (x1 - (at + w) < 3.4) w = x1 - at;
+      at = std::round((at + w) * 10) / 10;
+      if (x1 - at < 0.3) at = x1;
+      cuts.push_back(at);
+    }
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      Room r{"R" + std::to_string(rooms_.size() + 1), cuts[k], y0, cuts[k + 1], y1, corridor_above, {}};
+      rooms_.push_back(r);
+      // Which room touches the branch corridor: its door may open onto the branch.
+      if ((branch_side < 0 && k == 0) || (branch_side > 0 && k + 2 == cuts.size()))
+        branch_room_.push_back(rooms_.size() - 1);
+      if (k > 0) walls_.push_back({{"points", Json::array({pt(cuts[k], y0), pt(cuts[k], y1)})}});
+    }
+  }
+
+  void draw_rooms() {
+    // Below the main corridor, then above it.
+    if (shape_ == Shape::cross) {
+      band(0, xb_, 0, db_, true, +1);
+      band(xb_ + cw_, W_, 0, db_, true, -1);
+    } else {
+      band(0, W_, 0, db_, true, 0);
+    }
+    switch (shape_) {
+      case Shape::straight: band(0, W_, yt_, H_, false, 0); break;
+      case Shape::L: band(0, xb_, yt_, H_, false, +1); break;
+      case Shape::T:
+      case Shape::cross:
+        band(0, xb_, yt_, H_, false, +1);
+        band(xb_ + cw_, W_, yt_, H_, false, -1);
+        break;
+    }
+    for (const auto& r : rooms_) places_.push_back(place(r.id, "room", r.x0, r.y0, r.x1, r.y1));
+  }
+
+  void add_door(Room& r, double x, double y, bool horizontal, bool to_corridor) {
+    Door d{"D" + std::to_string(doors_.size() + 1), r2(x),      r2(y),
+           std::round(u(0.9, 1.1) * 20) / 20,       horizontal, to_corridor};
+    doors_.push_back(d);
+    r.doors.push_back(d.id);
+  }
+
+  void draw_doors() {
+    for (std::size_t k = 0; k < rooms_.size(); ++k) {
+      Room& r = rooms_[k];
+      const bool onto_branch =
+          std::find(branch_room_.begin(), branch_room_.end(), k) != branch_room_.end() && chance(0.5);
+      if (onto_branch) {
+        // On the branch's wall: the room's side that is the branch's.
+        const double x = std::abs(r.x1 - xb_) < 0.05 ? r.x1 : r.x0;
+        add_door(r, x, u(r.y0 + 1.0, r.y1 - 1.0), false, true);
+      } else {
+        add_door(r, u(r.x0 + 1.0, r.x1 - 1.0), r.corridor_above ? r.y1 : r.y0, true, true);
+      }
+    }
+    // A second door, onto the next room of the band, for some.
+    for (std::size_t k = 0; k + 1 < rooms_.size(); ++k) {
+      Room &a = rooms_[k], &b = rooms_[k + 1];
+      if (std::abs(a.x1 - b.x0) > 1e-6 || std::abs(a.y0 - b.y0) > 1e-6 || !chance(0.35)) continue;
+      add_door(a, a.x1, u(a.y0 + 1.6, a.y1 - 1.6), false, false);
+      b.doors.push_back(doors_.back().id);
+    }
+  }
+
+  void draw_furniture() {
+    for (const auto& r : rooms_) {
+      if (!chance(0.65)) continue;
+      // A desk along the outer wall, clear of the dividers.
+      const double dw = std::round(u(1.2, 1.6) * 10) / 10, dh = std::round(u(0.6, 0.8) * 10) / 10;
+      if (r.x1 - r.x0 < dw + 1.8) continue;
+      const double cx = u(r.x0 + 0.8 + dw / 2, r.x1 - 0.8 - dw / 2);
+      const double cy = r.corridor_above ? r.y0 + 0.2 + dh / 2 : r.y1 - 0.2 - dh / 2;
+      Json f{{"id", "desk-" + r.id}, {"shape", "box"}, {"center", pt(cx, cy)}, {"size", Json::array({dw, dh})}};
+      if (!chance(0.7)) {
+        f["map"] = {{"known", false}};
+      } else if (chance(0.3)) {
+        f["map"] = {{"offset", pt(u(-0.3, 0.3), u(-0.3, 0.3))}};
+      }
+      furniture_.push_back(f);
+    }
+  }
+
+  // Where the robot may stand in a room: its middle, away from the desk along the outer wall.
+  static std::pair<double, double> room_spot(const Room& r) {
+    return {r.cx(), r.cy() + (r.corridor_above ? 0.4 : -0.4)};
+  }
+
+  void draw_task() {
+    GenerateKind k = kind_;
+    if (k == GenerateKind::any) {
+      const double x = rng_.uniform();
+      k = x < 0.45 ? GenerateKind::go_to : x < 0.8 ? GenerateKind::fetch : GenerateKind::localize;
+    }
+    kind_ = k;
+    const int n = static_cast<int>(rooms_.size());
+    const int start_room = pick(n);
+    int a = pick(n - 1);
+    if (a >= start_room) ++a;
+    in_corridor_ = chance(0.3);
+    if (in_corridor_) {
+      start_ = {u(1.5, W_ - 1.5), (db_ + yt_) / 2};
+    } else {
+      start_ = room_spot(rooms_[static_cast<std::size_t>(start_room)]);
+    }
+    heading_ = std::round(u(-180, 180));
+    const Room& ra = rooms_[static_cast<std::size_t>(a)];
+    auto manhattan = [](std::pair<double, double> p, std::pair<double, double> q) {
+      return std::abs(p.first - q.first) + std::abs(p.second - q.second);
+    };
+    if (k == GenerateKind::go_to) {
+      task_ = {{"kind", "goto"}, {"place", ra.id}};
+      time_limit_ = std::round(90 + 3.0 * manhattan(start_, {ra.cx(), ra.cy()}));
+    } else if (k == GenerateKind::fetch) {
+      int b = pick(n - 1);
+      if (b >= a) ++b;
+      const Room& rb = rooms_[static_cast<std::size_t>(b)];
+      const auto [px, py] = room_spot(ra);
+      const auto [qx, qy] = room_spot(rb);
+      places_.push_back(place("Bar", "spot", px - 0.5, py - 0.5, px + 0.5, py + 0.5));
+      places_.push_back(place("Desk", "spot", qx - 0.5, qy - 0.5, qx + 0.5, qy + 0.5));
+      task_ = {{"kind", "fetch"}, {"pickup", "Bar"}, {"deliver", "Desk"}, {"handoff_s", 5}};
+      time_limit_ = std::round(150 + 3.0 * (manhattan(start_, {px, py}) + manhattan({px, py}, {qx, qy})));
+    } else {
+      task_ = {{"kind", "localize"}, {"duration_s", 120}};
+      time_limit_ = 130;
+    }
+    // Doors closed that the map believes open: a room's corridor door, where its second door
+    // leads round (the level is checked: a target cut off is another draw).
+    for (const auto& r : rooms_)
+      if (r.doors.size() >= 2 && chance(0.3)) closed_.push_back(r.doors.front());
+  }
+
+  [[nodiscard]] bool clear_of(double x, double y, double r) const {
+    if (std::hypot(x - start_.first, y - start_.second) < r + 1.5) return false;
+    for (const auto& [px, py] : taken_)
+      if (std::hypot(x - px, y - py) < r + 1.0) return false;
+    for (const auto& d : doors_)
+      if (std::hypot(x - d.x, y - d.y) < r + 1.2) return false;
+    return true;
+  }
+
+  void draw_people_and_things() {
+    const double yc = (db_ + yt_) / 2;
+    // People standing by a corridor's wall, a walker along it.
+    const int standing = pick(4);
+    for (int k = 0; k < standing; ++k) {
+      const bool north = chance(0.5);
+      const double x = u(1.0, W_ - 1.0), y = north ? yt_ - 0.35 : db_ + 0.35;
+      if (!clear_of(x, y, 0.25)) continue;
+      taken_.emplace_back(x, y);
+      people_.push_back(
+          {{"id", "p" + std::to_string(people_.size() + 1)}, {"at", pt(x, y)}, {"sway_m", r2(u(0.03, 0.12))}});
+    }
+    if (shape_ != Shape::straight && chance(0.3)) {
+      const double x = xb_ + cw_ / 2 + (chance(0.5) ? -1 : 1) * (cw_ / 2 - 0.35), y = u(yt_ + 1.0, H_ - 1.0);
+      if (clear_of(x, y, 0.25)) {
+        taken_.emplace_back(x, y);
+        people_.push_back({{"id", "p" + std::to_string(people_.size() + 1)}, {"at", pt(x, y)}, {"sway_m", 0.05}});
+      }
+    }
+    if (chance(0.4)) {
+      const bool from_left = chance(0.5);
+      const double x0 = from_left ? 1.5 : W_ - 1.5, x1 = from_left ? W_ - 1.5 : 1.5;
+      if (std::hypot(x0 - start_.first, yc - start_.second) > 3.0) {
+        taken_.emplace_back(x0, yc);
+        people_.push_back({{"id", "walker"},
+                           {"at", pt(x0, yc)},
+                           {"path", Json::array({pt(x0, yc), pt(x1, yc)})},
+                           {"speed_mps", r2(u(0.5, 0.9))},
+                           {"loop", false},
+                           {"start_s", std::round(u(0, 30))}});
+      }
+    }
+    if (chance(0.4)) {
+      const bool north = chance(0.5);
+      const double x = u(2.0, W_ - 2.0), y = north ? yt_ - 0.35 : db_ + 0.35;
+      if (clear_of(x, y, 0.55)) {
+        taken_.emplace_back(x, y);
+        carts_.push_back({{"id", "cart"}, {"center", pt(x, y)}, {"size", Json::array({0.9, 0.5})}});
+      }
+    }
+    if (chance(0.4)) {
+      const double len = u(2.0, 4.0), x = u(1.0, W_ - 1.0 - len);
+      zones_.push_back({{"kind", "wet"},
+                        {"rect", Json::array({r2(x), r2(db_), r2(x + len), r2(yt_)})},
+                        {"friction", r2(u(0.15, 0.3))}});
+    }
+  }
+
+  Json document() {
+    static const char* kind_words[] = {"any", "goto", "fetch", "localize"};
+    const std::string kind = kind_words[static_cast<int>(kind_)];
+    Json doc;
+    doc["format"] = "edi-level/1";
+    doc["name"] = "gen_" + kind + "_" + std::to_string(seed_);
+    doc["title"] = std::string("A generated office: a ") + shape_name(shape_) + " corridor, " +
+                   std::to_string(rooms_.size()) + " rooms, " + kind;
+    doc["description"] = "edi generate --seed " + std::to_string(seed_) + " --kind " + kind;
+    doc["seed"] = 1;
+    doc["size"] = Json::array({W_, H_});
+    // Map errors: interior walls off by up to 0.3 m, doors misplaced along their wall by up
+    // to 0.4 m.
+    for (std::size_t k = 1; k < walls_.size(); ++k)
+      if (chance(0.25)) walls_[k]["map"] = {{"offset", pt(u(-0.3, 0.3), u(-0.3, 0.3))}};
+    doc["walls"] = walls_;
+    doc["places"] = places_;
+    Json doors = Json::array();
+    for (const auto& d : doors_) {
+      Json j{{"id", d.id}, {"at", pt(d.x, d.y)}, {"width", d.width}};
+      const bool closed = std::find(closed_.begin(), closed_.end(), d.id) != closed_.end();
+      if (closed) j["state"] = "closed";
+      Json map = Json::object();
+      if (closed) map["state"] = "open";
+      if (chance(0.3)) {
+        const double off = u(-0.4, 0.4);
+        map["offset"] = d.horizontal ? pt(off, 0) : pt(0, off);
+      }
+      if (!map.empty()) j["map"] = map;
+      doors.push_back(j);
+    }
+    doc["doors"] = doors;
+    if (!furniture_.empty()) doc["furniture"] = furniture_;
+    if (!carts_.empty()) doc["carts"] = carts_;
+    if (!people_.empty()) doc["people"] = people_;
+    if (!zones_.empty()) doc["zones"] = zones_;
+    Json robot{{"at", pt(start_.first, start_.second)}, {"heading_deg", heading_}};
+    if (kind_ == GenerateKind::localize) {
+      if (chance(0.35)) {
+        robot["belief"] = "ignorance";
+      } else {
+        robot["belief"] = {{"at", pt(start_.first + u(-0.3, 0.3), start_.second + u(-0.3, 0.3))},
+                           {"heading_deg", std::round(heading_ + u(-8, 8))},
+                           {"uncertainty", Json::array({0.6, 0.6, 15})}};
+      }
+    }
+    doc["robot"] = robot;
+    doc["task"] = task_;
+    Json pass{{"time_limit_s", time_limit_}};
+    if (kind_ == GenerateKind::localize) pass["max_position_error_m"] = 0.5;
+    doc["pass"] = pass;
+    return doc;
+  }
+
+  Rng rng_;
+  std::uint64_t seed_;
+  GenerateKind kind_;
+  Shape shape_ = Shape::straight;
+  double W_ = 20, H_ = 12, cw_ = 2, db_ = 4, yt_ = 6, xb_ = 10;
+  bool overlap_ = false, in_corridor_ = false;
+  Json walls_ = Json::array(), places_ = Json::array(), furniture_ = Json::array(), people_ = Json::array(),
+       carts_ = Json::array(), zones_ = Json::array(), task_;
+  std::vector<Room> rooms_;
+  std::vector<std::size_t> branch_room_;
+  std::vector<Door> doors_;
+  std::vector<std::string> closed_;
+  std::vector<std::pair<double, double>> taken_;
+  std::pair<double, double> start_{1, 1};
+  double heading_ = 0, time_limit_ = 300;
+};
+
+}  // namespace
+
+std::optional<GenerateKind> generate_kind(const std::string& word) {
+  if (word == "any") return GenerateKind::any;
+  if (word == "goto") return GenerateKind::go_to;
+  if (word == "fetch") return GenerateKind::fetch;
+  if (word == "localize") return GenerateKind::localize;
+  return std::nullopt;
+}
+
+Json generate_level(std::uint64_t seed, GenerateKind kind) {
+  // The floor's orientation is the seed's too: as drawn, mirrored, or turned.
+  Rng orient(seed, "generate/orientation");
+  const int o = std::min(5, static_cast<int>(orient.uniform() * 6));
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    Json doc = Floor(seed, attempt, kind).build();
+    if (o > 0) {
+      const std::string name = doc["name"];
+      doc = transform_level(doc, static_cast<LevelTransform>(o - 1), ".", ".");
+      doc["name"] = name;
+    }
+    try {
+      (void)load_level_text(doc.dump(), doc["name"].get<std::string>() + ".json");
+      return doc;
+    } catch (const InputError&) {
+      // this draw is not a level (a target cut off by a closed door, a body on a wall): the next
+    }
+  }
+  throw std::runtime_error("edi generate: no valid floor for seed " + std::to_string(seed));
+}
+
+}  // namespace edi::engine
