@@ -16,7 +16,7 @@ PYTHON   ?= /usr/bin/python3
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench levels pictures golden format test-asan fuzz soak clean
+.PHONY: all deps configure build test demo bench levels pictures golden format test-asan fuzz soak suite clean
 
 all: build
 
@@ -77,6 +77,12 @@ bench: build
 	$(BUILD)/tests/edi_scale assets/readme/scale.png
 	$(BUILD)/tests/edi_vs_enki --robots 1,10,100 --seconds 60
 	PYTHONPATH=$(BUILD)/python $(PYTHON) tests/bench/env_step_bench.py
+
+# The mind on floors no one tuned it on: generated floors (train seeds 1-300, held out
+# 10001-10300) and every shipped level mirrored and turned; build/suite/report.md. About
+# ten minutes on 2 cores; resumes where it stopped.
+suite: build
+	$(PYTHON) tests/suite/suite.py --edi $(EDI) --out $(BUILD)/suite --jobs $(JOBS)
 
 # A two-hour simulated wander with people (real-time factor, RSS, NaN) and 1,000 episode
 # resets in one process (RSS): about a minute; exits 1 if a target is missed.

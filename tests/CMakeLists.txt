@@ -106,3 +106,15 @@ if(EDI_PYTHON)
       TIMEOUT 300)
   endforeach()
 endif()
+
+if(NOT Python_EXECUTABLE)
+  find_program(Python_EXECUTABLE python3 REQUIRED)
+endif()
+# The suite's machinery on a sliver of it (make suite runs the whole): two generated floors
+# per split and every shipped level in its five orientations, one seed; the report written.
+add_test(NAME "suite: tests/suite/suite.py writes its report (two floors a split, one seed)"
+         COMMAND ${CMAKE_COMMAND} -E env
+                 ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/suite/suite.py --edi $<TARGET_FILE:edi>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/suite-smoke --jobs 2 --train 1..2 --heldout 10001..10002 --seeds 1..1)
+set_tests_properties("suite: tests/suite/suite.py writes its report (two floors a split, one seed)" PROPERTIES
+  TIMEOUT 600 PASS_REGULAR_EXPRESSION "### invariance")

@@ -338,6 +338,7 @@ EpisodeResult Episode::result(bool with_metrics) const {
   m["task_done"] = task.done_at_s.has_value();
   m["path_length_m"] = s.path_length_m;
   m["collisions"] = s.collisions;
+  m["doors_seen_closed_open"] = s.doors_seen_closed_open;
   if (std::isfinite(s.min_clearance_people_m)) {
     m["min_clearance_people_m"] = s.min_clearance_people_m;
     m["closest_person"] = s.closest_person;

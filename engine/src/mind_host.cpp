@@ -3,6 +3,8 @@
 // returns a Command. Nothing else.
 #include "edi/engine/world.hpp"
 
+#include <string_view>
+
 namespace edi::engine {
 
 behaviors::Perception World::perception_of(Entity e) const {
@@ -24,7 +26,17 @@ void mind_system(World& w) {
     if (auto* d = w.drives.find(e)) d->command = cmd;
     // What the mind noticed (a door found closed, a replan) goes into the episode's log.
     const auto& events = m.mind->view().events;
-    for (; m.events_logged < events.size(); ++m.events_logged) w.log(events[m.events_logged]);
+    for (; m.events_logged < events.size(); ++m.events_logged) {
+      const std::string& what = events[m.events_logged];
+      // "door D seen closed" of a door open now: the mind was wrong (scoring only).
+      constexpr std::string_view kDoor = "door ", kClosed = " seen closed";
+      if (e == w.robot() && what.size() > kDoor.size() + kClosed.size() && what.starts_with(kDoor) &&
+          what.ends_with(kClosed)) {
+        const std::string id = what.substr(kDoor.size(), what.size() - kDoor.size() - kClosed.size());
+        if (const DoorComp* d = w.door(id); d && d->state == DoorState::open) ++w.scoring().doors_seen_closed_open;
+      }
+      w.log(what);
+    }
     m.last_perception = std::move(p);
   }
 }

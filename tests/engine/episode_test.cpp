@@ -138,3 +138,31 @@ TEST_CASE("episode: the task's target place follows the fetch's phases", "[episo
   if (e.result().passed) CHECK(e.task_done());
   CHECK(saw_deliver == e.result().metrics["coffee_loaded"].get<bool>());
 }
+
+namespace {
+// A mind that says, at its first cycle, that both doors of the level are closed.
+class SaysDoorsClosed final : public behaviors::Mind {
+public:
+  behaviors::Command step(const behaviors::Perception&) override {
+    if (view_.events.empty()) view_.events = {"door Open-door seen closed", "door Shut-door seen closed"};
+    return {};
+  }
+  [[nodiscard]] const behaviors::MindView& view() const override { return view_; }
+  [[nodiscard]] std::string name() const override { return "says-doors-closed"; }
+
+private:
+  behaviors::MindView view_;
+};
+}  // namespace
+
+TEST_CASE("episode: a door the mind sees closed while it stands open is counted as a wrong belief", "[episode]") {
+  const Level L = test::level_from_json(R"({"format": "edi-level/1", "name": "two_doors", "size": [10, 6],
+    "walls": [{"points": [[0, 0], [10, 0], [10, 6], [0, 6]], "closed": true}, {"points": [[5, 0], [5, 6]]}],
+    "places": [{"id": "A", "kind": "room", "rect": [0, 0, 5, 6]}, {"id": "B", "kind": "room", "rect": [5, 0, 10, 6]}],
+    "doors": [{"id": "Open-door", "at": [5, 1.5], "width": 0.9}, {"id": "Shut-door", "at": [5, 4.5], "width": 0.9, "state": "closed"}],
+    "robot": {"at": [2, 3]}, "task": {"kind": "wander", "duration_s": 2}})");
+  EpisodeOptions opt;
+  opt.mind_factory = [](const behaviors::MindSetup&) { return std::make_unique<SaysDoorsClosed>(); };
+  const EpisodeResult r = run_episode(L, opt);
+  CHECK(r.metrics["doors_seen_closed_open"] == 1);  // the open one; the shut one was right
+}

@@ -37,6 +37,9 @@ struct Scoring {
   double closest_person_at_s = 0.0;
   double path_length_m = 0.0;
   Vec2 last_position{0, 0};
+  /// Times the mind said a door was closed ("door D seen closed") while it stood open: a
+  /// belief the world contradicts, counted for the suite (mind_system).
+  int doors_seen_closed_open = 0;
 };
 
 struct WorldDef {
