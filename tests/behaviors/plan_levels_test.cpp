@@ -162,3 +162,15 @@ TEST_CASE(
     CHECK(r.passed);
   }
 }
+
+TEST_CASE("levels: t_junction: from one corridor into another that abuts it, to a room off the branch, seeds 1-5",
+          "[levels][planner]") {
+  // The corridors meet edge to edge: nothing overlaps, and the plan turns across the
+  // junction (FOLLOW to it, REACH into the branch, FOLLOW along it to the door).
+  const auto lvl = engine::load_level(test::source_path("levels/t_junction.json")).level;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto r = engine::run_episode(lvl, {seed, {}, {}});
+    INFO("seed " << seed);
+    CHECK(r.passed);
+  }
+}

@@ -80,6 +80,21 @@ TEST_CASE("planner: the plan for Fig. 9's map has exactly the rule structure of 
   CHECK(parse_rules(text, "fig9", space, opt).rules().size() == 8);
 }
 
+TEST_CASE("planner: from a corridor into one that abuts it, FOLLOW to the junction, then REACH into it", "[planner]") {
+  // Fig. 9's map with Corr-1 drawn edge to edge with Corr-2 (a T's branch starting at the
+  // main corridor's wall): following Corr-2 never puts the robot in Corr-1, so FOLLOW claims
+  // only to bring it near, and REACH takes it across the junction. Overlapping, the plan is
+  // Fig. 9's (above).
+  PriorMap m = fig9();
+  m.places[1].rect = {8, 2, 10, 14};
+  m.doors[0].position_known = true;
+  const Plan p = planner().plan(m, TopologicalMap(m), {2, 1}, goal_of("Room-5"));
+  CHECK(rules_of(p).front() == "in(Corr-2) AND NOT near(Corr-1) -> FOLLOW(Corr-2)");
+  CHECK(behaviors_of(p) == std::vector<std::string>{"FOLLOW(Corr-2)", "REACH(Corr-1)", "FOLLOW(Corr-1)",
+                                                    "CROSS(Door-5)", "REACH(Room-5)", "STILL"});
+  CHECK(p.steps[1].context == "near(Corr-1) AND in(Corr-2) AND NOT in(Corr-1)");
+}
+
 TEST_CASE("planner: a door the map places needs no FIND, and a goto ends reaching the place", "[planner]") {
   PriorMap m = fig9();
   m.doors[0].position_known = true;
