@@ -207,7 +207,12 @@ bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts,
     if (std::abs(c.dot(n) - w.rho_m) > def_.leaf_offset_m) continue;
     // Echoes across the opening on both sides of its middle: a leaf spans it, while an open
     // door believed a little off its place (a drifting estimate) shows wall on one side only.
-    const double t = c.dot(dir), half = d.width_m / 2 - 0.1;
+    // Only where no jamb's echo can be smeared to from here (half a cone's width at the
+    // door's range, in from each jamb): from further, an open door looks shut. Pinned by
+    // "anchoring: an open door seen from across the room is not seen closed".
+    const double smear = c.norm() * std::tan(def_.sonar_cone_rad / 2);
+    const double t = c.dot(dir), half = d.width_m / 2 - std::max(0.1, smear);
+    if (half < 0.1) continue;
     int before = 0, after = 0;
     for (double a : w.along) {
       if (a > t - half && a < t - 0.05) ++before;

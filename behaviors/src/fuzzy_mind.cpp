@@ -31,6 +31,7 @@ constexpr double kFurnitureMargin = 0.5;
 // sought as far off the map's wall as the map may be".
 AnchoringDef anchoring_for(AnchoringDef def, const MindSetup& setup) {
   def.leaf_offset_m += setup.localization.map_uncertainty_m;
+  def.sonar_cone_rad = setup.body.sonar_cone_rad;
   return def;
 }
 

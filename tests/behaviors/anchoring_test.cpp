@@ -184,6 +184,22 @@ TEST_CASE("anchoring: wall where the map has a door is a door seen closed", "[an
   CHECK(open.closed("D") == 0.0);
 }
 
+TEST_CASE("anchoring: an open door seen from across the room is not seen closed", "[anchoring]") {
+  // From 2.5 m a sonar's cone is 1.1 m wide where it meets the wall: the echoes off an
+  // open door's jambs are placed on the beams' axes, across the whole of its 0.9 m opening,
+  // as a leaf's would be. Nothing there tells a leaf from a gap; from 1 m, it does.
+  Percepts p;
+  WallPercept w = wall_on_left(2.5);
+  p.walls.push_back(w);
+  Descriptors far(corridor_map());
+  far.anchor(p, {10, 2.0, 0});
+  CHECK(far.closed("D") == 0.0);
+  p.walls[0] = wall_on_left(1.0);
+  Descriptors near(corridor_map());
+  near.anchor(p, {10, 3.5, 0});
+  CHECK(near.closed("D") == 1.0);
+}
+
 TEST_CASE("anchoring: a closed door's leaf is sought as far off the map's wall as the map may be", "[anchoring]") {
   // The door's wall seen 1.4 m to the left where the map has it 1 m off: the map's wall is
   // 0.4 m out (map errors of 0.3 m, and the estimate's).

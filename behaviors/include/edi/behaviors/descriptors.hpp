@@ -32,6 +32,11 @@ struct AnchoringDef {
   /// How far from the map's wall line a wall percept may lie and still be the wall a closed
   /// door's leaf stands in: the estimate's error across the wall, plus the map's own.
   double leaf_offset_m = 0.2;
+  /// The sonars' cone (full width): an echo off a jamb is placed on the beam's axis, up to
+  /// half a cone's width at its range into the opening, so from afar an open door's gap
+  /// fills with its jambs' echoes. Only the part of the opening no jamb's echo can reach
+  /// from where the robot is tells a leaf.
+  double sonar_cone_rad = 0.436;
   /// A door is seen as a gap only from the side: once the robot turns to cross it, no
   /// percept matches. Its anchoring lasts longer, so the crossing can finish.
   int door_grace_cycles = 20;
