@@ -115,7 +115,7 @@ void GridLocation::apply_motion() {
   // Of two cells as possible that land in one, the one that lands nearer its middle is
   // kept, never the first in the scan's order: that would favour one direction of the floor
   // (a mirrored floor is scanned the other way round). Pinned by "levels: localize_ignorance
-  // mirrored and turned is localized as often as drawn, seeds 1-5".
+  // mirrored and turned is localized as often as drawn".
   std::vector<float> landed(h_.size(), INFINITY);
   Box to{nx_, -1, ny_, -1};
   for (std::size_t k = 0; k < h.size(); ++k) {

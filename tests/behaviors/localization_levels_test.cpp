@@ -51,7 +51,7 @@ TEST_CASE("levels: localize_ignorance: from the vacuous location to the true pos
   }
 }
 
-TEST_CASE("levels: localize_ignorance mirrored and turned is localized as often as drawn, seeds 1-5",
+TEST_CASE("levels: localize_ignorance mirrored and turned is localized as often as drawn",
           "[levels][localization][symmetry]") {
   // The mind has no preferred direction of the floor: from ignorance, in a room seen in a
   // mirror or from another side, H ends at the true pose as in the drawn one.

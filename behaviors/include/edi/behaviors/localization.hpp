@@ -179,7 +179,7 @@ private:
   /// The point estimate stands for H: H is not vacuous and has one heading. Otherwise
   /// gates and motions that go by the point estimate are not used (from ignorance, with
   /// several headings left, its mean heading points nowhere in particular). Pinned by
-  /// "levels: localize_ignorance mirrored and turned is localized as often as drawn, seeds 1-5".
+  /// "levels: localize_ignorance mirrored and turned is localized as often as drawn".
   [[nodiscard]] bool one_heading() const;
   void wall_matches(const WallPercept& w, Localizer& l, Pass pass) const;
   void door_matches(const DoorPercept& d, Localizer& l, Pass pass) const;
