@@ -172,6 +172,12 @@ std::optional<Vec2> FuzzyMind::into(const std::string& door, const std::string& 
   return p->rect.distance(md->at + 0.5 * n) <= p->rect.distance(md->at - 0.5 * n) ? n : Vec2(-n);
 }
 
+bool FuzzyMind::inside_other(const std::string& id) const {
+  for (const auto& n : topo_.nodes())
+    if (n.kind != PlaceKind::spot && n.id != id && inside(n.id) > 0.5) return true;
+  return false;
+}
+
 double FuzzyMind::inside(const std::string& id) const {
   // How deep inside the place: the estimate drifts, so a place is entered for sure only
   // some way past its edge (and a spot is "at" as soon as the robot is on it).
@@ -222,11 +228,12 @@ const std::vector<FuzzyMind::PredicateType>& FuzzyMind::predicate_types() {
       // Until its first step hands over, a leg's robot is where the leg was planned from:
       // in a doorway, where a replan may find it, in() holds on neither side, and no step
       // of the plan would be in context. Pinned by "mind: a leg planned from a doorway
-      // starts: its first step is in context before the robot is through".
+      // starts: its first step is in context before the robot is through". Not once the
+      // robot is well inside another area: it has left for where the plan does not go.
       {"in", true,
        [](M m, S name, S id) {
          if (m.planner_ && m.step_reached_ == 0)
-           if (const Plan* leg = m.current_leg(); leg && leg->start == name) return 1.0;
+           if (const Plan* leg = m.current_leg(); leg && leg->start == name && !m.inside_other(id)) return 1.0;
          return m.inside(id);
        }},
       // Abreast of a door in a 2.4 m corridor is near it.

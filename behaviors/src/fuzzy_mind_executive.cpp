@@ -14,6 +14,8 @@ namespace {
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving, or trying elsewhere
 constexpr double kNoProgress_s = 60.0;    // this long without progress, short of the goal: replan
 constexpr double kNoPlanRetry_s = 20.0;   // this long without a way to the goal: look again
+constexpr double kUncovered_s = 3.0;      // this long with no rule of the plan holding: plan again
+constexpr double kThroughDoor_m = 1.5;    // this near a door and past its line is through it
 
 }  // namespace
 
@@ -42,8 +44,20 @@ void FuzzyMind::replan(double t) {
   // against a closed door) plans from the wrong one, and that plan has no door in it.
   // Pinned by "mind: a replan starts from the area the robot was last surely in, not one
   // the estimate has drifted into".
+  // Not when the estimate is inside an area that a door believed open, close by, joins to
+  // that one: then the robot went through (a swerve round a walker ends in a doorway), and
+  // a plan from the area it left has no step for where it is. Pinned by "mind: a robot
+  // that strays through an open door out of its plan's areas plans again from where it is".
+  bool went_through = false;
+  for (const auto& e : topo_.edges()) {
+    if (e.door.empty() || e.state != DoorState::open) continue;
+    const TopoNode& a = topo_.nodes()[static_cast<std::size_t>(e.a)];
+    const TopoNode& b = topo_.nodes()[static_cast<std::size_t>(e.b)];
+    const TopoNode* other = a.id == last_area_ ? &b : b.id == last_area_ ? &a : nullptr;
+    if (other && other->rect.contains(here) && (e.at - here).norm() < kThroughDoor_m) went_through = true;
+  }
   for (const auto& n : topo_.nodes())
-    if (n.id == last_area_ && n.rect.distance(here) < 1.0) {
+    if (!went_through && n.id == last_area_ && n.rect.distance(here) < 1.0) {
       const Rect in{n.rect.x0 + 0.3, n.rect.y0 + 0.3, n.rect.x1 - 0.3, n.rect.y1 - 0.3};
       if (in.x0 < in.x1 && in.y0 < in.y1)
         here = {std::clamp(here.x(), in.x0, in.x1), std::clamp(here.y(), in.y0, in.y1)};
@@ -53,6 +67,7 @@ void FuzzyMind::replan(double t) {
   step_reached_ = 0;
   progress_best_m_ = 1e9;
   progress_since_s_ = t;
+  covered_since_s_ = t;
   std::string text;
   try {
     task_plan_ = planner_->plan_task(setup_.map, topo_, here, setup_.task, delivering);
@@ -103,6 +118,24 @@ void FuzzyMind::monitor(double t) {
       if (name == leg->steps[k].behavior && name != "STILL") step_reached_ = std::max(step_reached_, k);
   }
   if (step_reached_ != was) progress_best_m_ = 1e9;
+  // The plan covers where the robot is: some step of it, or KEEP-OFF, in context. A robot
+  // pushed out of the plan's areas (through a doorway, by a swerve round someone) has no
+  // behavior in charge and stands there; plan again from where it is. Pinned by "mind: a
+  // robot that strays through an open door out of its plan's areas plans again from where
+  // it is".
+  double covered = 0.0;
+  for (std::size_t i = 0; i < behaviors_.size(); ++i) {
+    const std::string& name = behaviors_[i]->name();
+    const bool step = name == "KEEP-OFF" || std::any_of(leg->steps.begin(), leg->steps.end(),
+                                                        [&](const PlanStep& s) { return s.behavior == name; });
+    if (step) covered = std::max(covered, plan_->activations()[i].context);
+  }
+  if (covered > 0.1) covered_since_s_ = t;
+  if (t - covered_since_s_ > kUncovered_s) {
+    note("no rule of the plan holds here");
+    replan(t);
+    return;
+  }
   // A door ahead on the route that the map believes open is seen closed (anchored as a
   // closed door). Not one being crossed: from inside a doorway its jambs fool the test.
   const Vec2 here = odometry_.pose().position();

@@ -7,10 +7,17 @@
 namespace edi::behaviors {
 namespace {
 
-// Is p on (within half the thickness of) some wall of the map?
+// How far off its true line a map's wall may be drawn: a surveyed office plan is out by
+// up to 0.3 m (the generator's map errors), and a wall that far off the boundary between
+// two places still closes it. No further: a junction's opening, 1.8 m or more, keeps more
+// than 0.6 m of its width clear of the walls that end at it. Pinned by "topology: a wall
+// the map draws 0.3 m off the boundary between two rooms still walls it".
+constexpr double kWallDrawnOff_m = 0.4;
+
+// Is p on some wall of the map, as far as the map's walls may be off?
 bool walled(const PriorMap& map, const Vec2& p) {
   for (const auto& w : map.walls)
-    if (distance_to_segment(p, w.a, w.b) <= w.thickness_m / 2 + 0.2) return true;  // map walls are only roughly placed
+    if (distance_to_segment(p, w.a, w.b) <= w.thickness_m / 2 + kWallDrawnOff_m) return true;
   return false;
 }
 

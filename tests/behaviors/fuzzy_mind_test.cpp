@@ -202,6 +202,46 @@ TEST_CASE("mind: a replan starts from the area the robot was last surely in, not
   CHECK(last == "replan via E");
 }
 
+TEST_CASE("mind: a robot that strays through an open door out of its plan's areas plans again from where it is",
+          "[mind]") {
+  // A corridor C along y = 0..2 with rooms A (x 0..6) and B (x 6..12) above it, each with
+  // an open door onto it, DA at x = 3 and DB at x = 9. The goal S is in B. The robot starts
+  // in C by DA facing A, is carried 2 m forward, through DA into A, and stands there: the
+  // plan (FOLLOW(C), CROSS(DB), ...) has no step for A. It plans again, from A (not from C,
+  // the area it was last surely in): by DA and DB. The carrying stands for a swerve round
+  // someone that ends through a doorway.
+  MindSetup s;
+  s.map.size = {12, 6};
+  s.map.places.push_back({"C", PlaceKind::corridor, {0, 0, 12, 2}, 0});
+  s.map.places.push_back({"A", PlaceKind::room, {0, 2, 6, 6}, 0});
+  s.map.places.push_back({"B", PlaceKind::room, {6, 2, 12, 6}, 0});
+  s.map.places.push_back({"S", PlaceKind::spot, {9, 4, 10, 5}, 0});
+  s.map.walls.push_back({{0, 2}, {12, 2}, 0.15});
+  s.map.walls.push_back({{6, 2}, {6, 6}, 0.15});
+  s.map.doors.push_back(door("DA", {3, 2}, 0, DoorState::open, {"C", "A"}));
+  s.map.doors.push_back(door("DB", {9, 2}, 0, DoorState::open, {"C", "B"}));
+  s.task.kind = TaskSpec::Kind::go_to;
+  s.task.place = "S";
+  start_at(s, {3, 1.0, std::numbers::pi / 2});
+  FuzzyMind m(s);
+  REQUIRE(m.task_plan().legs.front().doors() == std::vector<std::string>{"DB"});
+  double t = 0;
+  auto step = [&](double forward_m) {
+    Perception p;
+    p.time_s = (t += 0.1);
+    p.odometry.dx_m = forward_m;
+    m.step(p);
+  };
+  for (int k = 0; k < 10; ++k) step(0.0);
+  for (int k = 0; k < 100; ++k) step(0.0145);  // to y = 2.45: through DA, not yet surely in A
+  std::vector<std::string> replans;
+  for (int k = 0; k < 60; ++k) step(0.0);  // 6 s, well short of the 60 s of no progress
+  for (const auto& e : m.view().events)
+    if (e.rfind("replan", 0) == 0) replans.push_back(e);
+  REQUIRE_FALSE(replans.empty());
+  CHECK(replans.front() == "replan via DA, DB");
+}
+
 TEST_CASE("mind: a plan naming an unknown behavior or place is a rule error with its line", "[mind]") {
   MindSetup s;
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});

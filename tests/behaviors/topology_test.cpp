@@ -9,6 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <numbers>
+#include <tuple>
+
 using namespace edi;
 using namespace edi::behaviors;
 
@@ -64,4 +67,33 @@ TEST_CASE("topology: areas that overlap or share an unwalled boundary connect di
   CHECK(direct == 2);  // Corr-A - Corr-B, Corr-B - Hall
   CHECK(doors_of(m, t, {1, 1}, "Hall").empty());
   CHECK_THROWS_AS(doors_of(m, t, {1, 1}, "Closet"), NoPlan);
+}
+
+TEST_CASE("topology: a wall the map draws 0.3 m off the boundary between two rooms still walls it", "[topology]") {
+  // Two rooms one above the other, the wall between them on y = 5 but drawn at y = 4.7 (a
+  // map error); their only way between is through the corridor beside them. A junction's
+  // opening 1.8 m wide, with its walls ending at it, stays open.
+  PriorMap m;
+  m.places.push_back({"Low", PlaceKind::room, {0, 0, 5, 5}, 0});
+  m.places.push_back({"High", PlaceKind::room, {0, 5, 5, 9}, 0});
+  m.places.push_back({"Corr", PlaceKind::corridor, {5, 0, 7, 9}, 0});
+  m.places.push_back({"Branch", PlaceKind::corridor, {7, 3, 12, 4.8}, 0});
+  m.walls.push_back({{0, 4.7}, {5, 4.7}, 0.15});  // drawn 0.3 m off
+  m.walls.push_back({{5, 0}, {5, 9}, 0.15});
+  m.walls.push_back({{7, 0}, {7, 3}, 0.15});
+  m.walls.push_back({{7, 4.8}, {7, 9}, 0.15});
+  for (const auto& [id, y, room] : {std::tuple{"DL", 2.0, "Low"}, std::tuple{"DH", 7.0, "High"}}) {
+    MapDoor d;
+    d.id = id;
+    d.at = {5, y};
+    d.width_m = 1.0;
+    d.wall_angle_rad = std::numbers::pi / 2;
+    d.connects = {room, "Corr"};
+    m.doors.push_back(d);
+  }
+  const TopologicalMap t(m);
+  int direct = 0;
+  for (const auto& e : t.edges()) direct += e.door.empty();
+  CHECK(direct == 1);  // Corr - Branch only
+  CHECK(doors_of(m, t, {2, 2}, "High") == std::vector<std::string>{"DL", "DH"});
 }

@@ -87,6 +87,8 @@ private:
   /// in(X) or at(X) as the estimate and the doors perceived have it (predicate may take a
   /// leg's start area as given).
   [[nodiscard]] double inside(const std::string& id) const;
+  /// Well inside (above 0.5) some room or corridor other than `id`.
+  [[nodiscard]] bool inside_other(const std::string& id) const;
   [[nodiscard]] Vec2 place_point(const std::string& id, int line) const;
   void update_task_phase(const Perception& p);
   /// Parses a plan's text, builds the behaviors it names that do not exist yet, and blends
@@ -131,6 +133,7 @@ private:
   std::optional<double> no_plan_since_s_;  ///< when the planner last found no way (then the robot waits)
   std::string last_area_;                  ///< the room or corridor the robot was last surely in (in() above 0.9)
   double progress_since_s_ = 0.0;
+  double covered_since_s_ = 0.0;  ///< when some step of the plan (or KEEP-OFF) was last in context
   struct Search {
     std::string door;
     std::vector<Vec2> sweep;  ///< the ends of the stretch still to visit
