@@ -6,6 +6,7 @@
 #include "edi/engine/rng.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -223,12 +224,9 @@ private:
     }
     heading_ = std::round(u(-180, 180));
     const Room& ra = rooms_[static_cast<std::size_t>(a)];
-    auto manhattan = [](std::pair<double, double> p, std::pair<double, double> q) {
-      return std::abs(p.first - q.first) + std::abs(p.second - q.second);
-    };
     if (k == GenerateKind::go_to) {
       task_ = {{"kind", "goto"}, {"place", ra.id}};
-      time_limit_ = std::round(90 + 3.0 * manhattan(start_, {ra.cx(), ra.cy()}));
+      goals_ = {{ra.cx(), ra.cy()}};
     } else if (k == GenerateKind::fetch) {
       int b = pick(n - 1);
       if (b >= a) ++b;
@@ -238,15 +236,129 @@ private:
       places_.push_back(place("Bar", "spot", px - 0.5, py - 0.5, px + 0.5, py + 0.5));
       places_.push_back(place("Desk", "spot", qx - 0.5, qy - 0.5, qx + 0.5, qy + 0.5));
       task_ = {{"kind", "fetch"}, {"pickup", "Bar"}, {"deliver", "Desk"}, {"handoff_s", 5}};
-      time_limit_ = std::round(150 + 3.0 * (manhattan(start_, {px, py}) + manhattan({px, py}, {qx, qy})));
+      goals_ = {{px, py}, {qx, qy}};
     } else {
       task_ = {{"kind", "localize"}, {"duration_s", 120}};
-      time_limit_ = 130;
     }
     // Doors closed that the map believes open: a room's corridor door, where its second door
     // leads round (the level is checked: a target cut off is another draw).
     for (const auto& r : rooms_)
       if (r.doors.size() >= 2 && chance(0.3)) closed_.push_back(r.doors.front());
+    // The time limit, fair to the route: 90 s (150 for a fetch: the pour, two departures)
+    // and 3 s a metre of the way a robot that knows the map would drive, finding a closed
+    // door shut only on reaching it. Pinned by "generate: the time limit pays for the way
+    // round a closed door the map believes open".
+    time_limit_ = k == GenerateKind::localize ? 130.0
+                  : std::round((k == GenerateKind::fetch ? 150 : 90) + 3.0 * route_length());
+  }
+
+  // The areas (rooms, corridors) as rectangles.
+  [[nodiscard]] std::vector<std::array<double, 4>> area_rects() const {
+    std::vector<std::array<double, 4>> out;
+    for (const auto& r : rooms_) out.push_back({r.x0, r.y0, r.x1, r.y1});
+    out.push_back({0, db_, W_, yt_});
+    if (shape_ != Shape::straight) out.push_back({xb_, yt_, xb_ + cw_, H_});
+    if (shape_ == Shape::cross) out.push_back({xb_, 0, xb_ + cw_, db_});
+    return out;
+  }
+
+  // The points a way passes: each door's two sides, 0.4 m out on either side of its
+  // centre (a way through a door goes from one to the other; one along a corridor past a
+  // door touches neither), and where a branch meets the main corridor (in both).
+  struct Waypoint {
+    double x, y;
+    int door = -1;  ///< the door it is a side of, if any
+  };
+  [[nodiscard]] std::vector<Waypoint> waypoints() const {
+    std::vector<Waypoint> pts;
+    for (std::size_t k = 0; k < doors_.size(); ++k) {
+      const Door& d = doors_[k];
+      const double ox = d.horizontal ? 0.0 : 0.4, oy = d.horizontal ? 0.4 : 0.0;
+      pts.push_back({d.x - ox, d.y - oy, static_cast<int>(k)});
+      pts.push_back({d.x + ox, d.y + oy, static_cast<int>(k)});
+    }
+    if (shape_ != Shape::straight) pts.push_back({xb_ + cw_ / 2, yt_});
+    if (shape_ == Shape::cross) pts.push_back({xb_ + cw_ / 2, db_});
+    return pts;
+  }
+
+  // The shortest way from `from` to `to`, through the waypoints and no door in `shut`: each
+  // leg inside one area, measured as the robot drives it there, along the axes
+  // (Manhattan), and 0.8 m through a door. Returns its length and the waypoints passed, in
+  // order; nothing if there is none.
+  using Pt = std::pair<double, double>;
+  [[nodiscard]] std::optional<std::pair<double, std::vector<std::size_t>>> shortest(
+      Pt from, Pt to, const std::vector<Waypoint>& pts, const std::vector<bool>& shut) const {
+    const auto areas = area_rects();
+    std::vector<Pt> node{from, to};
+    for (const auto& p : pts) node.emplace_back(p.x, p.y);
+    const std::size_t n = node.size();
+    auto inside = [](const std::array<double, 4>& a, const Pt& q) {
+      return q.first >= a[0] - 0.05 && q.first <= a[2] + 0.05 && q.second >= a[1] - 0.05 && q.second <= a[3] + 0.05;
+    };
+    auto leg = [&](std::size_t i, std::size_t j) -> std::optional<double> {
+      if (i >= 2 && j >= 2 && pts[i - 2].door >= 0 && pts[i - 2].door == pts[j - 2].door)
+        return shut[static_cast<std::size_t>(pts[i - 2].door)] ? std::nullopt : std::optional<double>(0.8);
+      for (const auto& a : areas)
+        if (inside(a, node[i]) && inside(a, node[j]))
+          return std::abs(node[i].first - node[j].first) + std::abs(node[i].second - node[j].second);
+      return std::nullopt;
+    };
+    std::vector<double> dist(n, 1e18);
+    std::vector<std::size_t> prev(n, n);
+    std::vector<bool> done(n, false);
+    dist[0] = 0;
+    for (;;) {
+      std::size_t u = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!done[i] && dist[i] < 1e17 && (u == n || dist[i] < dist[u])) u = i;
+      if (u == n || u == 1) break;
+      done[u] = true;
+      for (std::size_t v = 0; v < n; ++v)
+        if (!done[v])
+          if (const auto d = leg(u, v); d && dist[u] + *d < dist[v]) dist[v] = dist[u] + *d, prev[v] = u;
+    }
+    if (dist[1] > 1e17) return std::nullopt;
+    std::vector<std::size_t> via;
+    for (std::size_t v = prev[1]; v != 0 && v < n; v = prev[v]) via.insert(via.begin(), v - 2);
+    return std::pair{dist[1], via};
+  }
+
+  // The length of the task's way as a robot that knows the map drives it: along the way
+  // the map shows, up to the first door that is shut though the map has it open, and from
+  // in front of it on the shortest way with that door known shut, and so on; goal after
+  // goal.
+  [[nodiscard]] double route_length() const {
+    const std::vector<Waypoint> pts = waypoints();
+    std::vector<bool> known_shut(doors_.size(), false);
+    auto closed = [&](int k) {
+      return std::find(closed_.begin(), closed_.end(), doors_[static_cast<std::size_t>(k)].id) != closed_.end();
+    };
+    double total = 0;
+    Pt at = start_;
+    for (const auto& goal : goals_) {
+      for (std::size_t guard = 0; guard <= doors_.size(); ++guard) {
+        const auto way = shortest(at, goal, pts, known_shut);
+        if (!way) return total;  // (cannot be: the level check rejects a goal cut off)
+        // The first door on it that is shut: the way goes from one side to the other.
+        std::optional<std::size_t> front;
+        for (std::size_t k = 0; k + 1 < way->second.size() && !front; ++k) {
+          const Waypoint &p = pts[way->second[k]], &q = pts[way->second[k + 1]];
+          if (p.door >= 0 && p.door == q.door && closed(p.door)) front = way->second[k];
+        }
+        if (!front) {
+          total += way->first;
+          break;
+        }
+        const Pt stop{pts[*front].x, pts[*front].y};
+        const auto to_door = shortest(at, stop, pts, known_shut);
+        total += to_door ? to_door->first : 0.0;
+        at = stop;
+        known_shut[static_cast<std::size_t>(pts[*front].door)] = true;
+      }
+      at = goal;
+    }
+    return total;
   }
 
   [[nodiscard]] bool clear_of(double x, double y, double r) const {
@@ -374,6 +486,7 @@ private:
   std::vector<std::string> closed_;
   std::vector<std::pair<double, double>> taken_;
   std::pair<double, double> start_{1, 1};
+  std::vector<std::pair<double, double>> goals_;  ///< where the task takes the robot, in order
   double heading_ = 0, time_limit_ = 300;
 };
 

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -63,4 +64,54 @@ TEST_CASE("generate: a kind asked for is the task, and a closed door has another
   }
   CHECK(generate_kind("goto") == GenerateKind::go_to);
   CHECK_FALSE(generate_kind("wander").has_value());
+}
+
+TEST_CASE("generate: the time limit pays for the way round a closed door the map believes open", "[generate]") {
+  // A goto's limit is 90 s and 3 s a metre of the way. The way is never shorter than the
+  // straight Manhattan distance; and where the target room's door is shut (the map has it
+  // open), it goes to that door, back out and round through the room's other door:
+  // never shorter than start -> shut door -> other door -> target, less the 0.4 m the
+  // robot stops in front of the shut door.
+  auto manhattan = [](const nlohmann::ordered_json& a, double bx, double by) {
+    return std::abs(a[0].get<double>() - bx) + std::abs(a[1].get<double>() - by);
+  };
+  int round = 0;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
+    INFO("seed " << seed);
+    const auto doc = generate_level(seed, GenerateKind::go_to);
+    const double limit = doc["pass"]["time_limit_s"];
+    const auto& start = doc["robot"]["at"];
+    nlohmann::ordered_json rect;
+    for (const auto& p : doc["places"])
+      if (p["id"] == doc["task"]["place"]) rect = p["rect"];
+    const double x0 = rect[0], y0 = rect[1], x1 = rect[2], y1 = rect[3];
+    const double tx = (x0 + x1) / 2, ty = (y0 + y1) / 2;
+    CHECK(limit >= 90 + 3 * manhattan(start, tx, ty) - 1);  // (positions and limit rounded)
+    const nlohmann::ordered_json* shut = nullptr;
+    const nlohmann::ordered_json* other = nullptr;
+    for (const auto& d : doc["doors"]) {
+      const double x = d["at"][0], y = d["at"][1];
+      const bool on_x = (std::abs(x - x0) < 0.05 || std::abs(x - x1) < 0.05) && y > y0 && y < y1;
+      const bool on_y = (std::abs(y - y0) < 0.05 || std::abs(y - y1) < 0.05) && x > x0 && x < x1;
+      if (!on_x && !on_y) continue;
+      (d.value("state", "open") == "closed" ? shut : other) = &d;
+    }
+    if (!shut || !other) continue;
+    const auto& s = (*shut)["at"];
+    const auto& o = (*other)["at"];
+    // From the corridor, with the shut door the nearer way in by 2 m: the map's way is
+    // through it.
+    bool in_corridor = false;
+    for (const auto& p : doc["places"])
+      if (p["kind"] == "corridor" && start[0] >= p["rect"][0] && start[0] <= p["rect"][2] &&
+          start[1] >= p["rect"][1] && start[1] <= p["rect"][3])
+        in_corridor = true;
+    if (!in_corridor || manhattan(start, s[0], s[1]) + manhattan(s, tx, ty) >
+                            manhattan(start, o[0], o[1]) + manhattan(o, tx, ty) - 2)
+      continue;
+    ++round;
+    const double way = manhattan(start, s[0], s[1]) + manhattan(s, o[0], o[1]) + manhattan(o, tx, ty) - 0.8;
+    CHECK(limit >= 90 + 3 * way - 1);
+  }
+  CHECK(round > 5);  // the case comes up
 }
