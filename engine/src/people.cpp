@@ -18,6 +18,9 @@ constexpr double kYieldStop_m = 0.45;  // clearance to the robot at which a walk
 constexpr double kYieldSlow_m = 1.4;   // clearance at which it starts to slow down
 constexpr double kYieldCos = 0.35;     // the robot is "in the way" within ~70 deg of ahead
 constexpr double kArrive_m = 0.1;
+constexpr double kAsideFrom_m = 2.0;    // clearance at which a walker meeting the robot starts to step aside
+constexpr double kAside_m = 0.6;        // how far off the line of their path, at most
+constexpr double kAsideSpeed_mps = 0.3;  // how fast they step across
 
 Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& robot, double robot_r) {
   const double t = w.time_s();
@@ -42,7 +45,22 @@ Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& robot, double ro
   const double ahead = rel.norm() > 1e-9 ? rel.normalized().dot(dir) : 1.0;
   p.yield_factor =
       ahead > kYieldCos ? std::clamp((clearance - kYieldStop_m) / (kYieldSlow_m - kYieldStop_m), 0.0, 1.0) : 1.0;
-  return dir * (p.def.speed_mps * p.yield_factor);
+  // Give way, as people in a corridor do: meeting the robot, step aside, away from the
+  // side it is on, up to 0.6 m off the line of the path (a wall stops them sooner), and
+  // drift back to the line once past. Without it a walker down the middle of a corridor
+  // 2 m wide leaves no way past it with 0.1 m to spare, and a robot waiting at the wall is
+  // waited for in turn. Pinned by "people: a walker meeting the robot steps aside, away
+  // from it, and passes".
+  const Vec2 from = p.next_waypoint > 0 ? p.def.path[p.next_waypoint - 1] : p.def.at;
+  const Vec2 seg = p.def.path[p.next_waypoint] - from;
+  const Vec2 u = seg.norm() > 1e-6 ? Vec2(seg.normalized()) : dir;
+  const Vec2 n{-u.y(), u.x()};  // the path's left
+  Vec2 aside{0, 0};
+  if (ahead > kYieldCos && clearance < kAsideFrom_m) {
+    const double away = n.dot(rel) >= 0 ? -1.0 : 1.0;
+    if (away * n.dot(pos - from) < kAside_m) aside = away * kAsideSpeed_mps * n;
+  }
+  return dir * (p.def.speed_mps * p.yield_factor) + aside;
 }
 
 Vec2 sway(const World& w, const WalkerComp& p, const Vec2& pos) {

@@ -35,6 +35,33 @@ TEST_CASE("people: a walker waits for a robot standing in its way instead of wal
   CHECK(w.walkers.at(0).yield_factor == Approx(0.0).margin(0.05));
 }
 
+TEST_CASE("people: a walker meeting the robot steps aside, away from it, and passes", "[people]") {
+  // A corridor 2 m wide (the room's walls); the walker comes down its middle, Edi stands
+  // 0.55 m off it, close to the wall on the walker's left. Walking on down the middle, the
+  // walker would pass 0.05 m from Edi (and it waited for Edi, still "ahead", to move). It
+  // steps to its right, away from Edi, passes with room to spare, and walks on to its
+  // path's end. Mirrored (Edi to the walker's right), it steps left.
+  for (const double side : {1.0, -1.0}) {
+    INFO("Edi on the walker's " << (side > 0 ? "left" : "right"));
+    const double ey = 1.0 + side * 0.55;
+    World w(test::level_from_json(test::room_json(
+                20, 2, 10, ey, 180, "",
+                R"("people": [{"at": [2, 1], "path": [[2, 1], [18, 1]], "loop": false, "speed_mps": 0.8}])")),
+            {1, false});
+    double min_clearance = INFINITY, most_aside = 0;
+    for (int i = 0; i < 30 * 60; ++i) {
+      w.step();
+      const Vec2 p = person_position(w, 0);
+      min_clearance = std::min(min_clearance, (p - w.robot_pose().position()).norm() - 0.5);
+      most_aside = std::max(most_aside, -side * (p.y() - 1.0));
+    }
+    CHECK(w.scoring().collisions == 0);
+    CHECK(min_clearance > 0.15);
+    CHECK(most_aside > 0.15);  // away from Edi
+    CHECK(w.walkers.at(0).finished);
+  }
+}
+
 TEST_CASE("people: a walker whose way is clear walks its path to the end", "[people]") {
   World w(test::level_from_json(test::room_json(
               20, 4, 10, 0.6, 0, "",
