@@ -242,6 +242,42 @@ TEST_CASE("mind: a robot that strays through an open door out of its plan's area
   CHECK(replans.front() == "replan via DA, DB");
 }
 
+TEST_CASE("mind: across the edge where two corridors abut, some step of the plan is in charge all the way",
+          "[mind]") {
+  // A corridor A along y = 0..2 and a branch B above it, x = 4..6, drawn edge to edge at
+  // y = 2 (a T). The goal S is up the branch. The robot, in A below the branch and facing
+  // it, is carried 2.5 m north across the edge: REACH(B) needs in(A), the steps in B need
+  // in(B), and measured from the walls alone neither held for the 0.2 m either side of the
+  // edge. Now some step of the plan (or KEEP-OFF) is in context at every cycle.
+  MindSetup s;
+  s.map.size = {10, 10};
+  s.map.places.push_back({"A", PlaceKind::corridor, {0, 0, 10, 2}, 0});
+  s.map.places.push_back({"B", PlaceKind::corridor, {4, 2, 6, 10}, 0});
+  s.map.places.push_back({"S", PlaceKind::spot, {4.5, 7.5, 5.5, 8.5}, 0});
+  s.map.walls.push_back({{0, 2}, {4, 2}, 0.15});
+  s.map.walls.push_back({{6, 2}, {10, 2}, 0.15});
+  s.map.walls.push_back({{4, 2}, {4, 10}, 0.15});
+  s.map.walls.push_back({{6, 2}, {6, 10}, 0.15});
+  s.task.kind = TaskSpec::Kind::go_to;
+  s.task.place = "S";
+  start_at(s, {5, 1.0, std::numbers::pi / 2});
+  FuzzyMind m(s);
+  REQUIRE_THAT(m.plan_text(), Catch::Contains("THEN REACH(B)"));
+  double t = 0, weakest = 1.0;
+  for (int k = 0; k < 125; ++k) {
+    Perception p;
+    p.time_s = (t += 0.1);
+    p.odometry.dx_m = k < 10 ? 0.0 : 0.02;  // to y = 3.3
+    m.step(p);
+    if (k < 10) continue;
+    double top = 0.0;
+    for (const auto& a : m.view().activations)
+      if (a.name.rfind("SENSE", 0) != 0) top = std::max(top, a.degree);
+    weakest = std::min(weakest, top);
+  }
+  CHECK(weakest > 0.3);
+}
+
 TEST_CASE("mind: a plan naming an unknown behavior or place is a rule error with its line", "[mind]") {
   MindSetup s;
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 5, 5}, 0});
