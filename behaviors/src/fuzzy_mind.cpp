@@ -368,8 +368,10 @@ Command FuzzyMind::step(const Perception& p) {
   } else if (setup_.task.kind == TaskSpec::Kind::fetch) {
     // A hand-written plan: FOLLOW heads for the current goal, the pickup, then the delivery.
     const std::string& goal = phase_ == Phase::delivering ? setup_.task.deliver : setup_.task.pickup;
+    // (Not CROSS: the goal need not be on the far side of every door the plan crosses.)
     for (auto& b : behaviors_)
-      if (const auto toward = b->toward()) b->set_toward(target_point(descriptors_, goal, *toward));
+      if (const auto toward = b->toward(); toward && b->name().rfind("CROSS(", 0) != 0)
+        b->set_toward(target_point(descriptors_, goal, *toward));
   }
   const BehaviorInputs in{pose,    &recent_, &descriptors_, setup_.body.radius_m,
                           &paths_, &grid_,   &sectors_,     def_.plan_round_sensed};

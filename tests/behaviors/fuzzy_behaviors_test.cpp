@@ -427,6 +427,32 @@ TEST_CASE("CROSS: out of context for a blink in the doorway, it goes on the way 
   CHECK(std::abs(recommend(c, {past, &none, &desc, 0.25}).turn_dps) > 20);  // forgotten: back through, behind it
 }
 
+TEST_CASE("CROSS: goes through toward the area its step leads into, whichever side of the door's line it was first on",
+          "[behaviors]") {
+  // The door D at (5, 0) in a wall along y. CROSS first runs with the robot at (8, 3):
+  // beyond the door's line, but (as on a floor where the door is on a branch's side wall
+  // and the robot comes down the main corridor) not in the room there. It then comes round
+  // to (4, 0), before the door, facing it. Left to the door's line, CROSS takes the first
+  // side for the one it came from and aims back, behind the robot; told by its step that
+  // the crossing leads into the area at (7, 0), it aims ahead, through the door.
+  Descriptors desc(door_at_5());
+  const SensingMemory none = memory_with({});
+  for (const bool told : {false, true}) {
+    INFO((told ? "told where the crossing leads" : "left to the door's line"));
+    Cross c(kDir, kSpace, "D");
+    c.set_context(1.0);
+    if (told) c.set_toward({7, 0});
+    recommend(c, {{8, 3, 0}, &none, &desc, 0.25});
+    const Out at = recommend(c, {{4, 0, 0}, &none, &desc, 0.25});
+    if (told) {
+      CHECK(std::abs(at.turn_dps) < 2);
+      CHECK(at.speed_mps > 0.05);
+    } else {
+      CHECK(std::abs(at.turn_dps) > 20);
+    }
+  }
+}
+
 TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it",
           "[behaviors]") {
   PriorMap map;

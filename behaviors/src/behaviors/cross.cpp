@@ -13,8 +13,8 @@ using detail::free_span;
 using detail::load;
 using detail::occupied_cells;
 
-Cross::Cross(const std::string& dir, const ControlSpace& space, std::string door)
-    : FuzzyBehavior("CROSS(" + door + ")", load(dir, "cross.rules", space)), door_(std::move(door)) {}
+Cross::Cross(const std::string& dir, const ControlSpace& space, std::string door, Vec2 hint)
+    : FuzzyBehavior("CROSS(" + door + ")", load(dir, "cross.rules", space)), door_(std::move(door)), hint_(hint) {}
 
 constexpr double kWallBand_m = 0.55;  // CROSS: how far off the descriptor's line a door's wall is sought
 
@@ -25,10 +25,17 @@ void Cross::update(const BehaviorInputs& in) {
     rules_mut().update_predicates();
     return;
   }
-  // The crossing direction: the door's normal, pointing away from the side we came from.
+  // The crossing direction: the door's normal, toward the area the plan's step leads into;
+  // without a step (a hand-written plan), away from the side the robot came from. That
+  // side, taken from the door's line alone, is wrong where the robot first sees the door
+  // from beyond its line but outside its room (down the main corridor, for a door on a
+  // branch's side wall) and then comes round to it.
   Vec2 n{-std::sin(d->wall_angle_rad), std::cos(d->wall_angle_rad)};
   const double along_now = n.dot(in.pose.position() - d->center);
-  if (side_ == 0) side_ = along_now <= 0 ? 1 : -1;
+  if (beyond_)
+    side_ = n.dot(*beyond_ - d->center) >= 0 ? 1 : -1;
+  else if (side_ == 0)
+    side_ = along_now <= 0 ? 1 : -1;
   n *= side_;
   // The opening as the grid shows it, close in front: the jambs are cells on the wall's
   // line left and right of the descriptor; the robot aims through the middle of the free
