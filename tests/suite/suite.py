@@ -55,8 +55,15 @@ def generate(edi, out, seeds):
 
 def batch(edi, files, seeds, out, jobs):
     run([edi, "batch", *files, "--seeds", seeds, "--jobs", str(jobs), "--out", out, "--resume"])
-    lines = [json.loads(l) for l in open(out) if l.strip()]
-    return lines
+    # The file keeps the lines of earlier builds too (--resume only skips what this build has
+    # run already, and appends): only this build's count, the last line's, one per episode.
+    docs = [json.loads(l) for l in open(out) if l.strip()]
+    build = docs[-1]["batch"]["build"] if docs else None
+    latest = {}
+    for d in docs:
+        if d["batch"]["build"] == build:
+            latest[(d["batch"]["level_hash"], d.get("mind", "fuzzy"), d["seed"])] = d
+    return list(latest.values())
 
 
 def category(level_file):
