@@ -65,8 +65,15 @@ Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& robot, double ro
 
 Vec2 sway(const World& w, const WalkerComp& p, const Vec2& pos) {
   if (p.def.sway_m <= 0) return Vec2(p.def.at - pos) / kVelocityTau_s;
+  // A figure longer one way than the other, along the person's axis (the wall they stand
+  // by, else a seeded one): along the floor's x for everyone, a corridor along y had its
+  // people sway across it, into the way, and a level turned a quarter turn was harder than
+  // the drawn one. Pinned by "people: a standing person's sway has no preferred direction
+  // of the floor".
   const double ph = 2.0 * std::numbers::pi * p.sway_freq_hz * w.time_s() + p.sway_phase_rad;
-  const Vec2 target = p.def.at + p.def.sway_m * Vec2(std::sin(ph), 0.6 * std::sin(1.7 * ph + 1.0));
+  const Vec2 local{std::sin(ph), 0.6 * std::sin(1.7 * ph + 1.0)};
+  const double c = std::cos(p.sway_axis_rad), s = std::sin(p.sway_axis_rad);
+  const Vec2 target = p.def.at + p.def.sway_m * Vec2(c * local.x() - s * local.y(), s * local.x() + c * local.y());
   return (target - pos) / kVelocityTau_s;
 }
 

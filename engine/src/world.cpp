@@ -5,6 +5,7 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -138,6 +139,8 @@ void World::build() {
   }
 
   Rng sway_rng(seed_, "people.sway");
+  Rng sway_axis_rng(seed_, "people.sway_axis");
+  constexpr double kSwayAlongWall_m = 1.5;  // a person this near a wall sways along it
   for (const auto& p : level_.people) {
     const Entity e = entities.create();
     b2Body* body = create_body(e, true, p.at, 0.0, BodyKind::person, p.id);
@@ -149,6 +152,20 @@ void World::build() {
     w.def = p;
     w.sway_phase_rad = sway_rng.uniform(0.0, 2.0 * std::numbers::pi);
     w.sway_freq_hz = sway_rng.uniform(0.12, 0.3);
+    // Standing by a wall, a person sways along it (as the drawn floor's people did along x,
+    // in corridors along x); away from walls, along a seeded axis. Either way the sway turns
+    // with the floor when the level is mirrored or turned.
+    w.sway_axis_rad = sway_axis_rng.uniform(0.0, std::numbers::pi);
+    double nearest = kSwayAlongWall_m;
+    for (const auto& wall : level_.walls)
+      for (const auto& [a, b] : wall_segments(wall)) {
+        const Vec2 ab = b - a;
+        const double t = ab.squaredNorm() > 1e-12 ? std::clamp((p.at - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        if (const double d = (a + t * ab - p.at).norm(); d < nearest) {
+          nearest = d;
+          w.sway_axis_rad = std::atan2(ab.y(), ab.x());
+        }
+      }
     w.pause_until_s = p.start_s;
     walkers.add(e, std::move(w));
   }

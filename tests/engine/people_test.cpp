@@ -97,3 +97,40 @@ TEST_CASE("people: a standing person sways within sway_m of where they stand", "
   CHECK(max_off > 0.03);
   CHECK(max_off < 0.1 * std::hypot(1.0, 0.6) + 0.02);
 }
+
+TEST_CASE("people: a standing person's sway has no preferred direction of the floor", "[people]") {
+  // Away from walls, over seeds, a person sways as much along the floor's x as along its y
+  // (a seeded axis); by a wall, along the wall, whichever way the wall runs. Swaying along
+  // x for everyone, a corridor drawn along y had its people sway across it, into the
+  // robot's way, and the coffee run turned a quarter turn failed more often for passing
+  // one of them too close.
+  double along_x = 0, along_y = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    World w(test::level_from_json(test::room_json(10, 6, 2, 1, 0, "", R"("people": [{"at": [5, 3], "sway_m": 0.1}])")),
+            {seed, false});
+    for (int i = 0; i < 20 * 60; ++i) {
+      w.step();
+      const Vec2 d = person_position(w, 0) - Vec2(5, 3);
+      along_x += d.x() * d.x();
+      along_y += d.y() * d.y();
+    }
+  }
+  CHECK(along_x / along_y > 0.7);
+  CHECK(along_x / along_y < 1.4);
+}
+
+TEST_CASE("people: a person standing by a wall sways along it", "[people]") {
+  // Beside a wall along y (x = 0.5 m from the room's west wall), the sway is along y.
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    World w(test::level_from_json(test::room_json(6, 10, 4, 1, 0, "", R"("people": [{"at": [0.6, 5], "sway_m": 0.1}])")),
+            {seed, false});
+    double along = 0, across = 0;
+    for (int i = 0; i < 20 * 60; ++i) {
+      w.step();
+      const Vec2 d = person_position(w, 0) - Vec2(0.6, 5);
+      across += d.x() * d.x();
+      along += d.y() * d.y();
+    }
+    CHECK(along > 2 * across);
+  }
+}
