@@ -43,6 +43,18 @@ const engine::Check& check(const engine::EpisodeResult& r, const std::string& na
   FAIL("no check " << name);
   throw;
 }
+// Steps the mind one control cycle with nothing sensed, the robot carried `forward_m`
+// straight ahead (odometry only): where the robot is, without the world.
+struct Carry {
+  FuzzyMind& m;
+  double t = 0;
+  void operator()(double forward_m) {
+    Perception p;
+    p.time_s = (t += 0.1);
+    p.odometry.dx_m = forward_m;
+    m.step(p);
+  }
+};
 }  // namespace
 
 TEST_CASE("mind: without a plan in the level, the planner makes one", "[mind]") {
@@ -186,13 +198,7 @@ TEST_CASE("mind: a replan starts from the area the robot was last surely in, not
   start_at(s, {6, 1.2, std::numbers::pi / 2});
   FuzzyMind m(s);
   REQUIRE(m.task_plan().legs.front().doors() == std::vector<std::string>{"E"});
-  double t = 0;
-  auto step = [&](double forward_m) {
-    Perception p;
-    p.time_s = (t += 0.1);
-    p.odometry.dx_m = forward_m;
-    m.step(p);
-  };
+  Carry step{m};
   for (int k = 0; k < 10; ++k) step(0.0);
   for (int k = 0; k < 100; ++k) step(0.0115);  // to y = 2.35: in both as the map has them
   for (int k = 0; k < 650; ++k) step(0.0);     // no progress for 60 s: replan
@@ -225,13 +231,7 @@ TEST_CASE("mind: a robot that strays through an open door out of its plan's area
   start_at(s, {3, 1.0, std::numbers::pi / 2});
   FuzzyMind m(s);
   REQUIRE(m.task_plan().legs.front().doors() == std::vector<std::string>{"DB"});
-  double t = 0;
-  auto step = [&](double forward_m) {
-    Perception p;
-    p.time_s = (t += 0.1);
-    p.odometry.dx_m = forward_m;
-    m.step(p);
-  };
+  Carry step{m};
   for (int k = 0; k < 10; ++k) step(0.0);
   for (int k = 0; k < 100; ++k) step(0.0145);  // to y = 2.45: through DA, not yet surely in A
   std::vector<std::string> replans;
@@ -263,12 +263,10 @@ TEST_CASE("mind: across the edge where two corridors abut, some step of the plan
   start_at(s, {5, 1.0, std::numbers::pi / 2});
   FuzzyMind m(s);
   REQUIRE_THAT(m.plan_text(), Catch::Contains("THEN REACH(B)"));
-  double t = 0, weakest = 1.0;
+  Carry step{m};
+  double weakest = 1.0;
   for (int k = 0; k < 125; ++k) {
-    Perception p;
-    p.time_s = (t += 0.1);
-    p.odometry.dx_m = k < 10 ? 0.0 : 0.02;  // to y = 3.3
-    m.step(p);
+    step(k < 10 ? 0.0 : 0.02);  // to y = 3.3
     if (k < 10) continue;
     double top = 0.0;
     for (const auto& a : m.view().activations)
