@@ -52,7 +52,10 @@ struct Door {
 class Floor {
 public:
   Floor(std::uint64_t seed, int attempt, GenerateKind kind)
-      : rng_(seed, "generate/" + std::to_string(attempt)), seed_(seed), kind_(kind) {}
+      : rng_(seed, "generate/" + std::to_string(attempt)),
+        traffic_(seed, "generate/traffic/" + std::to_string(attempt)),
+        seed_(seed),
+        kind_(kind) {}
 
   Json build() {
     draw_layout();
@@ -61,6 +64,7 @@ public:
     draw_furniture();
     draw_task();
     draw_people_and_things();
+    draw_traffic();
     return document();
   }
 
@@ -418,6 +422,61 @@ private:
     }
   }
 
+  // People by doorways and a walker across the corridor, from a stream of their own (the
+  // rest of the floor is drawn as it was before they came).
+  void draw_traffic() {
+    auto u2 = [&](double lo, double hi) { return traffic_.uniform(lo, hi); };
+    auto chance2 = [&](double q) { return traffic_.uniform() < q; };
+    auto clear = [&](double x, double y) {
+      if (std::hypot(x - start_.first, y - start_.second) < 1.8) return false;
+      for (const auto& [px, py] : taken_)
+        if (std::hypot(x - px, y - py) < 1.2) return false;
+      return true;
+    };
+    auto shut = [&](const Door& d) { return std::find(closed_.begin(), closed_.end(), d.id) != closed_.end(); };
+    std::vector<const Door*> south, north;  // open doors on the main corridor's two walls
+    for (const auto& d : doors_) {
+      if (!d.to_corridor || !d.horizontal || shut(d)) continue;
+      if (std::abs(d.y - db_) < 0.05) south.push_back(&d);
+      if (std::abs(d.y - yt_) < 0.05) north.push_back(&d);
+    }
+    // A person standing beside a doorway, in the corridor: the way in is narrower there.
+    if (chance2(0.35)) {
+      const auto& side = chance2(0.5) ? south : north;
+      if (!side.empty()) {
+        const Door& d = *side[std::min(side.size() - 1, static_cast<std::size_t>(traffic_.uniform() * side.size()))];
+        const double x = d.x + (chance2(0.5) ? -1 : 1) * (d.width / 2 + 0.4);
+        const double y = std::abs(d.y - db_) < 0.05 ? db_ + 0.35 : yt_ - 0.35;
+        if (x > 0.6 && x < W_ - 0.6 && clear(x, y)) {
+          taken_.emplace_back(x, y);
+          people_.push_back({{"id", "p" + std::to_string(people_.size() + 1)}, {"at", pt(x, y)}, {"sway_m", 0.05}});
+        }
+      }
+    }
+    // A walker across the corridor, from a room on one side to one on the other, and back.
+    // (Not pausing: a walker pauses at every waypoint, and its waypoints by the doorways
+    // would have it stand in the robot's way.)
+    if (chance2(0.35) && !south.empty() && !north.empty()) {
+      const Door& a = *south[std::min(south.size() - 1, static_cast<std::size_t>(traffic_.uniform() * south.size()))];
+      const Door* b = nullptr;
+      for (const Door* n : north)
+        if (std::abs(n->x - a.x) < 6.0 && (!b || std::abs(n->x - a.x) < std::abs(b->x - a.x))) b = n;
+      if (b) {
+        const Json in_a = pt(a.x, db_ - 0.8), out_a = pt(a.x, db_ + 0.45), out_b = pt(b->x, yt_ - 0.45),
+                   in_b = pt(b->x, yt_ + 0.8);
+        if (clear(a.x, db_ - 0.8) && clear(b->x, yt_ + 0.8)) {
+          taken_.emplace_back(a.x, db_ - 0.8);
+          people_.push_back({{"id", "crosser"},
+                             {"at", in_a},
+                             {"path", Json::array({in_a, out_a, out_b, in_b, out_b, out_a, in_a})},
+                             {"speed_mps", r2(u2(0.5, 0.8))},
+                             {"loop", true},
+                             {"start_s", std::round(u2(0, 40))}});
+        }
+      }
+    }
+  }
+
   Json document() {
     static const char* kind_words[] = {"any", "goto", "fetch", "localize"};
     const std::string kind = kind_words[static_cast<int>(kind_)];
@@ -473,6 +532,7 @@ private:
   }
 
   Rng rng_;
+  Rng traffic_;  ///< people by doorways and across the corridor
   std::uint64_t seed_;
   GenerateKind kind_;
   Shape shape_ = Shape::straight;

@@ -16,6 +16,7 @@ TEST_CASE("generate: 2,000 seeds, every level valid, the same seed the same file
   std::map<std::string, int> tasks, shapes;
   std::set<std::string> sizes;
   int closed = 0, misplaced = 0, unknown_furniture = 0, walkers = 0, carts = 0, wet = 0, branch_doors = 0;
+  int crossers = 0, by_doors = 0;
   for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
     INFO("seed " << seed);
     const auto doc = generate_level(seed, GenerateKind::any);
@@ -33,7 +34,12 @@ TEST_CASE("generate: 2,000 seeds, every level valid, the same seed the same file
       if (d.map.offset.norm() > 0) ++misplaced;
     }
     for (const auto& f : L.furniture) unknown_furniture += f.map.known ? 0 : 1;
-    for (const auto& p : L.people) walkers += p.path.empty() ? 0 : 1;
+    for (const auto& p : L.people) {
+      walkers += p.path.empty() ? 0 : 1;
+      crossers += p.id == "crosser" ? 1 : 0;
+      for (const auto& d : L.doors)
+        if (p.path.empty() && (p.at - d.at).norm() < 1.2) ++by_doors;
+    }
     carts += static_cast<int>(L.carts.size());
     wet += static_cast<int>(L.zones.size());
     for (const auto& p : L.places)
@@ -49,6 +55,8 @@ TEST_CASE("generate: 2,000 seeds, every level valid, the same seed the same file
   CHECK(misplaced > 1000);
   CHECK(unknown_furniture > 500);
   CHECK(walkers > 300);
+  CHECK(crossers > 200);  // across the corridor, room to room
+  CHECK(by_doors > 200);  // standing beside a doorway
   CHECK(carts > 150);
   CHECK(wet > 300);
   CHECK(branch_doors > 1000);
