@@ -18,8 +18,8 @@ constexpr double kYieldStop_m = 0.45;  // clearance to the robot at which a walk
 constexpr double kYieldSlow_m = 1.4;   // clearance at which it starts to slow down
 constexpr double kYieldCos = 0.35;     // the robot is "in the way" within ~70 deg of ahead
 constexpr double kArrive_m = 0.1;
-constexpr double kAsideFrom_m = 2.0;     // clearance at which a walker meeting the robot starts to step aside
-constexpr double kAside_m = 0.6;         // how far off the line of their path, at most
+constexpr double kAsideFrom_m = 2.0;    // clearance at which a walker meeting the robot starts to step aside
+constexpr double kAside_m = 0.6;        // how far off the line of their path, at most
 constexpr double kAsideSpeed_mps = 0.3;  // how fast they step across
 
 Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& robot, double robot_r) {

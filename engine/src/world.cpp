@@ -158,11 +158,14 @@ void World::build() {
     w.sway_axis_rad = sway_axis_rng.uniform(0.0, std::numbers::pi);
     double nearest = kSwayAlongWall_m;
     for (const auto& wall : level_.walls)
-      for (const auto& [a, b] : wall_segments(wall))
-        if (const double d = distance_to_piece(p.at, {a, b, 0.0}); d < nearest) {
+      for (const auto& [a, b] : wall_segments(wall)) {
+        const Vec2 ab = b - a;
+        const double t = ab.squaredNorm() > 1e-12 ? std::clamp((p.at - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        if (const double d = (a + t * ab - p.at).norm(); d < nearest) {
           nearest = d;
-          w.sway_axis_rad = std::atan2(b.y() - a.y(), b.x() - a.x());
+          w.sway_axis_rad = std::atan2(ab.y(), ab.x());
         }
+      }
     w.pause_until_s = p.start_s;
     walkers.add(e, std::move(w));
   }

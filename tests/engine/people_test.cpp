@@ -122,9 +122,8 @@ TEST_CASE("people: a standing person's sway has no preferred direction of the fl
 TEST_CASE("people: a person standing by a wall sways along it", "[people]") {
   // Beside a wall along y (x = 0.5 m from the room's west wall), the sway is along y.
   for (const std::uint64_t seed : {1, 2, 3}) {
-    World w(
-        test::level_from_json(test::room_json(6, 10, 4, 1, 0, "", R"("people": [{"at": [0.6, 5], "sway_m": 0.1}])")),
-        {seed, false});
+    World w(test::level_from_json(test::room_json(6, 10, 4, 1, 0, "", R"("people": [{"at": [0.6, 5], "sway_m": 0.1}])")),
+            {seed, false});
     double along = 0, across = 0;
     for (int i = 0; i < 20 * 60; ++i) {
       w.step();

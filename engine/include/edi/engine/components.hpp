@@ -96,7 +96,7 @@ struct WalkerComp {
   double sway_phase_rad = 0.0;
   double sway_freq_hz = 0.2;
   double sway_axis_rad = 0.0;  ///< the direction of the sway's long axis (seeded: no direction of the floor preferred)
-  double yield_factor = 1.0;   ///< 1 walking freely, 0 waiting for the robot
+  double yield_factor = 1.0;  ///< 1 walking freely, 0 waiting for the robot
   bool finished = false;
 };
 
