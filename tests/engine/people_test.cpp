@@ -24,7 +24,7 @@ TEST_CASE("people: a walker waits for a robot standing in its way instead of wal
           20, 3, 10, 1.5, 180, "", R"("people": [{"at": [2, 1.5], "path": [[2, 1.5], [18, 1.5]], "loop": false}])")),
       {1, false});
   double min_clearance = INFINITY;
-  for (int i = 0; i < 20 * 60; ++i) {
+  for (int i = 0; i < 10 * 60; ++i) {  // it walks the 7 m in 6 s, and has waited 4 s
     w.step();
     min_clearance = std::min(min_clearance, (person_position(w, 0) - w.robot_pose().position()).norm() - 0.5);
   }
@@ -33,6 +33,36 @@ TEST_CASE("people: a walker waits for a robot standing in its way instead of wal
   CHECK(person_position(w, 0).x() < 10);
   CHECK(person_position(w, 0).x() > 8);  // it did come close, then waited
   CHECK(w.walkers.at(0).yield_factor == Approx(0.0).margin(0.05));
+}
+
+TEST_CASE("people: a walker the robot blocks for long turns back, and comes again once the way is clear", "[people]") {
+  // A corridor 1.4 m wide: no way past Edi, who stands on the walker's way at x = 10,
+  // facing along it. People do not wait for ever: after a few seconds the walker goes back
+  // to where it came from, waits there, and comes again. Edi, waiting for it in turn, is not
+  // left standing with it. Once Edi has driven on past the path's end, the walker walks it
+  // to the end.
+  World w(test::level_from_json(test::room_json(
+              20, 1.4, 10, 0.7, 0, "", R"("people": [{"at": [2, 0.7], "path": [[2, 0.7], [12, 0.7]], "loop": false}])")),
+          {1, false});
+  double min_clearance = INFINITY, closest_x = 0, back_to_x = INFINITY, then_again_x = 0;
+  for (int i = 0; i < 30 * 60; ++i) {
+    w.step();
+    const Vec2 p = person_position(w, 0);
+    min_clearance = std::min(min_clearance, (p - w.robot_pose().position()).norm() - 0.5);
+    closest_x = std::max(closest_x, p.x());
+    if (closest_x > 8) back_to_x = std::min(back_to_x, p.x());
+    if (back_to_x < 3) then_again_x = std::max(then_again_x, p.x());
+  }
+  CHECK(w.scoring().collisions == 0);
+  CHECK(min_clearance > 0.3);
+  CHECK(closest_x > 8);      // it came close,
+  CHECK(back_to_x < 3);      // turned back to where it came from,
+  CHECK(then_again_x > 6);   // and came again
+  CHECK_FALSE(w.walkers.at(0).finished);
+  test::drive_for(w, 8, 0.6, 0);  // Edi drives on, off the end of the walker's path
+  test::drive_for(w, 20, 0, 0);
+  CHECK(w.walkers.at(0).finished);
+  CHECK(w.scoring().collisions == 0);
 }
 
 TEST_CASE("people: a walker meeting the robot steps aside, away from it, and passes", "[people]") {
@@ -132,5 +162,22 @@ TEST_CASE("people: a person standing by a wall sways along it", "[people]") {
       along += d.y() * d.y();
     }
     CHECK(along > 2 * across);
+  }
+}
+
+TEST_CASE("people: a walker keeps clear of a robot closing in on it from the side", "[people]") {
+  // A room 10 m by 4 m; a walker goes along y = 2 at 0.6 m/s while Edi, 1.1 m to the side
+  // of its way, drives across it at 0.2 m/s. Edi starts at one of several moments, so that
+  // it comes up beside the walker (not ahead of it, where the walker yields) at some of them.
+  // The walker moves off, and nobody is touched.
+  for (int delay_s = 0; delay_s <= 8; ++delay_s) {
+    INFO("Edi starts after " << delay_s << " s");
+    World w(test::level_from_json(test::room_json(
+                10, 4, 5, 0.9, 90, "",
+                R"("people": [{"at": [1, 2], "path": [[1, 2], [9, 2]], "loop": false, "speed_mps": 0.6}])")),
+            {1, false});
+    test::drive_for(w, delay_s, 0, 0);
+    test::drive_for(w, 8, 0.2, 0);
+    CHECK(w.scoring().collisions == 0);
   }
 }
