@@ -178,10 +178,6 @@ bool FuzzyMind::inside_other(const std::string& id) const {
   return false;
 }
 
-// A sliver of overlap between two areas' rectangles is a shared edge (as the topology and
-// the schema facts have it: abuts).
-constexpr double kSharedEdge_m = 0.3;
-
 double FuzzyMind::inside(const std::string& id) const {
   // How deep inside the place: the estimate drifts, so a place is entered for sure only
   // some way past its edge (and a spot is "at" as soon as the robot is on it).
@@ -205,19 +201,14 @@ double FuzzyMind::inside(const std::string& id) const {
   // the edge where two corridors abut, some step of the plan is in charge all the way".
   const int self = topo_.node(id);
   for (const auto& e : topo_.edges()) {
-    if (!e.door.empty() || (e.a != self && e.b != self)) continue;
-    const Rect& mine = topo_.nodes()[static_cast<std::size_t>(self)].rect;
-    const Rect& other = topo_.nodes()[static_cast<std::size_t>(e.a == self ? e.b : e.a)].rect;
-    const double ox0 = std::max(mine.x0, other.x0), ox1 = std::min(mine.x1, other.x1);
-    const double oy0 = std::max(mine.y0, other.y0), oy1 = std::min(mine.y1, other.y1);
-    const bool vertical = ox1 - ox0 <= kSharedEdge_m, horizontal = oy1 - oy0 <= kSharedEdge_m;
-    if (vertical == horizontal) continue;  // they overlap (or only touch at a corner)
-    // Past the edge into this area (positive), and beside the edge's extent.
-    const double edge = vertical ? (ox0 + ox1) / 2 : (oy0 + oy1) / 2;
-    const double into_mine = vertical ? (mine.x0 + mine.x1) / 2 - edge : (mine.y0 + mine.y1) / 2 - edge;
-    const double past = (vertical ? here.x() - edge : here.y() - edge) * (into_mine > 0 ? 1.0 : -1.0);
-    const double beside = vertical ? std::max(oy0 - here.y(), here.y() - oy1) : std::max(ox0 - here.x(), here.x() - ox1);
-    if (beside < 0 && std::abs(past) < 1.0) v = std::max(v, through(past + 0.35));
+    if (!e.shared_edge || (e.a != self && e.b != self)) continue;
+    // Past the edge into this area (positive), beside the edge's extent.
+    const Segment& edge = *e.shared_edge;
+    const Vec2 along = (edge.b - edge.a).normalized();
+    Vec2 into{-along.y(), along.x()};
+    if (into.dot(topo_.nodes()[static_cast<std::size_t>(self)].rect.center() - edge.a) < 0) into = -into;
+    const double past = into.dot(here - edge.a), t = along.dot(here - edge.a);
+    if (t > 0 && t < (edge.b - edge.a).norm() && std::abs(past) < 1.0) v = std::max(v, through(past + 0.35));
   }
   // In a doorway, the door as perceived says better than the drifting estimate how far
   // through the robot is: past its line, on the place's side.

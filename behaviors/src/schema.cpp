@@ -11,10 +11,6 @@
 namespace edi::behaviors {
 namespace {
 
-// How far two areas' rects must overlap both ways to share floor (less is an edge they abut
-// along, give or take how a level draws it).
-constexpr double kShared_m = 0.3;
-
 // name/arity of what a schema may mention
 const std::map<std::string, int>& static_preds() {
   static const std::map<std::string, int> m{{"room", 1},   {"corridor", 1}, {"area", 1},     {"spot", 1},
@@ -231,11 +227,7 @@ Facts::Facts(const PriorMap& map, const TopologicalMap& topo) {
       // into the other) or only an edge (they abut: the robot must turn across it). Pinned
       // by "planner: from a corridor into one that abuts it, FOLLOW to the junction, then
       // REACH into it".
-      const Rect& ra = topo.nodes()[static_cast<std::size_t>(e.a)].rect;
-      const Rect& rb = topo.nodes()[static_cast<std::size_t>(e.b)].rect;
-      const double w = std::min(ra.x1, rb.x1) - std::max(ra.x0, rb.x0),
-                   h = std::min(ra.y1, rb.y1) - std::max(ra.y0, rb.y0);
-      const char* how = w > kShared_m && h > kShared_m ? "overlaps" : "abuts";
+      const char* how = e.shared_edge ? "abuts" : "overlaps";
       add(how, {a, b}), add(how, {b, a});
       continue;
     }

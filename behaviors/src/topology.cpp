@@ -21,14 +21,26 @@ bool walled(const PriorMap& map, const Vec2& p) {
   return false;
 }
 
+// A map's places are only roughly drawn: a sliver of overlap, or of gap, between two
+// rectangles is a shared boundary, not a way through (nor shared floor).
+constexpr double sliver = 0.3;
+
+// Where two areas that only abut meet: the middle line of the sliver between their
+// rectangles, along the boundary; nothing where they overlap (or meet at a corner).
+std::optional<Segment> shared_edge(const Rect& a, const Rect& b) {
+  const double x0 = std::max(a.x0, b.x0), x1 = std::min(a.x1, b.x1);
+  const double y0 = std::max(a.y0, b.y0), y1 = std::min(a.y1, b.y1);
+  const bool vertical = x1 - x0 <= sliver, horizontal = y1 - y0 <= sliver;
+  if (vertical == horizontal) return std::nullopt;
+  if (vertical) return Segment{{(x0 + x1) / 2, y0}, {(x0 + x1) / 2, y1}};
+  return Segment{{x0, (y0 + y1) / 2}, {x1, (y0 + y1) / 2}};
+}
+
 // Two areas are directly connected when their rectangles overlap, or share a boundary
 // with at least 0.6 m of it free of walls. Returns the middle of the opening.
 std::optional<Vec2> direct_opening(const PriorMap& map, const Rect& a, const Rect& b) {
   const double x0 = std::max(a.x0, b.x0), x1 = std::min(a.x1, b.x1);
   const double y0 = std::max(a.y0, b.y0), y1 = std::min(a.y1, b.y1);
-  // A map's places are only roughly drawn: a sliver of overlap, or of gap, between two
-  // rectangles is a shared boundary, not a way through.
-  constexpr double sliver = 0.3;
   if (x1 < x0 - sliver || y1 < y0 - sliver) return std::nullopt;                        // apart
   if (x1 - x0 > sliver && y1 - y0 > sliver) return Vec2((x0 + x1) / 2, (y0 + y1) / 2);  // overlapping
   // Along a shared boundary (the middle of the sliver): walk it and find the longest
@@ -64,8 +76,11 @@ TopologicalMap::TopologicalMap(const PriorMap& map) {
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     for (std::size_t j = i + 1; j < nodes_.size(); ++j) {
       if (nodes_[i].kind == PlaceKind::spot || nodes_[j].kind == PlaceKind::spot) continue;
-      if (auto at = direct_opening(map, nodes_[i].rect, nodes_[j].rect))
-        edges_.push_back({static_cast<int>(i), static_cast<int>(j), "", *at, DoorState::open});
+      if (auto at = direct_opening(map, nodes_[i].rect, nodes_[j].rect)) {
+        TopoEdge e{static_cast<int>(i), static_cast<int>(j), "", *at, DoorState::open, std::nullopt};
+        e.shared_edge = shared_edge(nodes_[i].rect, nodes_[j].rect);
+        edges_.push_back(std::move(e));
+      }
     }
   for (const auto& d : map.doors) {
     if (d.connects.size() != 2) continue;
@@ -76,7 +91,7 @@ TopologicalMap::TopologicalMap(const PriorMap& map) {
     std::erase_if(edges_, [&](const TopoEdge& e) {
       return e.door.empty() && ((e.a == a && e.b == b) || (e.a == b && e.b == a));
     });
-    edges_.push_back({a, b, d.id, d.at, d.state});
+    edges_.push_back({a, b, d.id, d.at, d.state, std::nullopt});
   }
 }
 

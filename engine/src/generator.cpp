@@ -252,8 +252,8 @@ private:
     // and 3 s a metre of the way a robot that knows the map would drive, finding a closed
     // door shut only on reaching it. Pinned by "generate: the time limit pays for the way
     // round a closed door the map believes open".
-    time_limit_ = k == GenerateKind::localize ? 130.0
-                  : std::round((k == GenerateKind::fetch ? 150 : 90) + 3.0 * route_length());
+    time_limit_ =
+        k == GenerateKind::localize ? 130.0 : std::round((k == GenerateKind::fetch ? 150 : 90) + 3.0 * route_length());
   }
 
   // The areas (rooms, corridors) as rectangles.

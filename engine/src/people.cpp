@@ -18,14 +18,14 @@ constexpr double kYieldStop_m = 0.45;  // clearance to the robot at which a walk
 constexpr double kYieldSlow_m = 1.4;   // clearance at which it starts to slow down
 constexpr double kYieldCos = 0.35;     // the robot is "in the way" within ~70 deg of ahead
 constexpr double kArrive_m = 0.1;
-constexpr double kAsideFrom_m = 2.0;    // clearance at which a walker meeting the robot starts to step aside
-constexpr double kAside_m = 0.6;        // how far off the line of their path, at most
+constexpr double kAsideFrom_m = 2.0;     // clearance at which a walker meeting the robot starts to step aside
+constexpr double kAside_m = 0.6;         // how far off the line of their path, at most
 constexpr double kAsideSpeed_mps = 0.3;  // how fast they step across
 constexpr double kGiveUp_s = 5.0;        // how long a walker waits for the robot before it turns back
 constexpr double kHeldUp_mps = 0.1;      // slowed for the robot and slower than this, a walker is held up by it
-constexpr double kLetPass_s = 3.0;
+constexpr double kLetPass_s = 3.0;       // how long it then waits where it came from, to let the robot by
 constexpr double kRepelSpeed_mps = 0.6;  // how fast a person moves off a robot touching them
-constexpr double kRepelRange_m = 0.15;   // the clearance over which that falls off by e       // how long it then waits where it came from, to let the robot by
+constexpr double kRepelRange_m = 0.15;   // the clearance over which that falls off by e
 
 Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& v, const Vec2& robot, double robot_r) {
   const double t = w.time_s();

@@ -242,8 +242,7 @@ TEST_CASE("mind: a robot that strays through an open door out of its plan's area
   CHECK(replans.front() == "replan via DA, DB");
 }
 
-TEST_CASE("mind: across the edge where two corridors abut, some step of the plan is in charge all the way",
-          "[mind]") {
+TEST_CASE("mind: across the edge where two corridors abut, some step of the plan is in charge all the way", "[mind]") {
   // A corridor A along y = 0..2 and a branch B above it, x = 4..6, drawn edge to edge at
   // y = 2 (a T). The goal S is up the branch. The robot, in A below the branch and facing
   // it, is carried 2.5 m north across the edge: REACH(B) needs in(A), the steps in B need

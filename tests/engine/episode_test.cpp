@@ -159,7 +159,8 @@ TEST_CASE("episode: a door the mind sees closed while it stands open is counted 
   const Level L = test::level_from_json(R"({"format": "edi-level/1", "name": "two_doors", "size": [10, 6],
     "walls": [{"points": [[0, 0], [10, 0], [10, 6], [0, 6]], "closed": true}, {"points": [[5, 0], [5, 6]]}],
     "places": [{"id": "A", "kind": "room", "rect": [0, 0, 5, 6]}, {"id": "B", "kind": "room", "rect": [5, 0, 10, 6]}],
-    "doors": [{"id": "Open-door", "at": [5, 1.5], "width": 0.9}, {"id": "Shut-door", "at": [5, 4.5], "width": 0.9, "state": "closed"}],
+    "doors": [{"id": "Open-door", "at": [5, 1.5], "width": 0.9},
+              {"id": "Shut-door", "at": [5, 4.5], "width": 0.9, "state": "closed"}],
     "robot": {"at": [2, 3]}, "task": {"kind": "wander", "duration_s": 2}})");
   EpisodeOptions opt;
   opt.mind_factory = [](const behaviors::MindSetup&) { return std::make_unique<SaysDoorsClosed>(); };

@@ -111,11 +111,11 @@ TEST_CASE("generate: the time limit pays for the way round a closed door the map
     // through it.
     bool in_corridor = false;
     for (const auto& p : doc["places"])
-      if (p["kind"] == "corridor" && start[0] >= p["rect"][0] && start[0] <= p["rect"][2] &&
-          start[1] >= p["rect"][1] && start[1] <= p["rect"][3])
+      if (p["kind"] == "corridor" && start[0] >= p["rect"][0] && start[0] <= p["rect"][2] && start[1] >= p["rect"][1] &&
+          start[1] <= p["rect"][3])
         in_corridor = true;
-    if (!in_corridor || manhattan(start, s[0], s[1]) + manhattan(s, tx, ty) >
-                            manhattan(start, o[0], o[1]) + manhattan(o, tx, ty) - 2)
+    if (!in_corridor ||
+        manhattan(start, s[0], s[1]) + manhattan(s, tx, ty) > manhattan(start, o[0], o[1]) + manhattan(o, tx, ty) - 2)
       continue;
     ++round;
     const double way = manhattan(start, s[0], s[1]) + manhattan(s, o[0], o[1]) + manhattan(o, tx, ty) - 0.8;

@@ -41,9 +41,10 @@ TEST_CASE("people: a walker the robot blocks for long turns back, and comes agai
   // to where it came from, waits there, and comes again. Edi, waiting for it in turn, is not
   // left standing with it. Once Edi has driven on past the path's end, the walker walks it
   // to the end.
-  World w(test::level_from_json(test::room_json(
-              20, 1.4, 10, 0.7, 0, "", R"("people": [{"at": [2, 0.7], "path": [[2, 0.7], [12, 0.7]], "loop": false}])")),
-          {1, false});
+  World w(
+      test::level_from_json(test::room_json(
+          20, 1.4, 10, 0.7, 0, "", R"("people": [{"at": [2, 0.7], "path": [[2, 0.7], [12, 0.7]], "loop": false}])")),
+      {1, false});
   double min_clearance = INFINITY, closest_x = 0, back_to_x = INFINITY, then_again_x = 0;
   for (int i = 0; i < 30 * 60; ++i) {
     w.step();
@@ -55,9 +56,9 @@ TEST_CASE("people: a walker the robot blocks for long turns back, and comes agai
   }
   CHECK(w.scoring().collisions == 0);
   CHECK(min_clearance > 0.3);
-  CHECK(closest_x > 8);      // it came close,
-  CHECK(back_to_x < 3);      // turned back to where it came from,
-  CHECK(then_again_x > 6);   // and came again
+  CHECK(closest_x > 8);     // it came close,
+  CHECK(back_to_x < 3);     // turned back to where it came from,
+  CHECK(then_again_x > 6);  // and came again
   CHECK_FALSE(w.walkers.at(0).finished);
   test::drive_for(w, 8, 0.6, 0);  // Edi drives on, off the end of the walker's path
   test::drive_for(w, 20, 0, 0);
@@ -152,8 +153,9 @@ TEST_CASE("people: a standing person's sway has no preferred direction of the fl
 TEST_CASE("people: a person standing by a wall sways along it", "[people]") {
   // Beside a wall along y (x = 0.5 m from the room's west wall), the sway is along y.
   for (const std::uint64_t seed : {1, 2, 3}) {
-    World w(test::level_from_json(test::room_json(6, 10, 4, 1, 0, "", R"("people": [{"at": [0.6, 5], "sway_m": 0.1}])")),
-            {seed, false});
+    World w(
+        test::level_from_json(test::room_json(6, 10, 4, 1, 0, "", R"("people": [{"at": [0.6, 5], "sway_m": 0.1}])")),
+        {seed, false});
     double along = 0, across = 0;
     for (int i = 0; i < 20 * 60; ++i) {
       w.step();

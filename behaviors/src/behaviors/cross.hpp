@@ -25,7 +25,7 @@ private:
   std::string door_;
   Vec2 hint_;                   ///< the door's place on the map (toward(), until a step sets beyond_)
   std::optional<Vec2> beyond_;  ///< the area the crossing leads into, as the plan's step has it
-  int side_ = 0;  ///< which side of the door the robot started on (+1 along the normal)
+  int side_ = 0;                ///< which side of the door the robot started on (+1 along the normal)
   /// Where the grid showed the opening, along the door's wall from the descriptor's centre:
   /// kept while the robot turns toward it, past where the jambs are looked for, and through
   /// the doorway.

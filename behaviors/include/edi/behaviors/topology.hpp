@@ -6,6 +6,7 @@
 
 #include "edi/behaviors/prior_map.hpp"
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct TopoEdge {
   std::string door;    ///< empty: a direct connection
   Vec2 at{0, 0};       ///< the door, or the middle of the shared boundary
   DoorState state = DoorState::open;
+  /// A direct connection between areas that share only an edge (they abut: a T drawn edge
+  /// to edge), not floor (they overlap): that edge, as a segment. Empty otherwise.
+  std::optional<Segment> shared_edge;
 };
 
 class TopologicalMap {

@@ -96,7 +96,7 @@ struct WalkerComp {
   double sway_phase_rad = 0.0;
   double sway_freq_hz = 0.2;
   double sway_axis_rad = 0.0;  ///< the direction of the sway's long axis (seeded: no direction of the floor preferred)
-  double yield_factor = 1.0;  ///< 1 walking freely, 0 waiting for the robot
+  double yield_factor = 1.0;   ///< 1 walking freely, 0 waiting for the robot
   double waiting_since_s = -1.0;  ///< when it began to wait for the robot (-1: not waiting)
   bool turned_back = false;       ///< walking back to the waypoint it came from, its way blocked
   bool finished = false;
