@@ -54,4 +54,18 @@ Vec2 target_point(const Descriptors& d, const std::string& id, const Vec2& fallb
   return fallback;
 }
 
+Vec2 just_inside(const Rect& area, const Vec2& door, double depth_m) {
+  // The edge nearest the door, by the door's signed distance inward from each (negative
+  // outside); then abreast of the door on it, and depth_m in (no deeper than the middle).
+  const double to_left = door.x() - area.x0, to_right = area.x1 - door.x();
+  const double to_bottom = door.y() - area.y0, to_top = area.y1 - door.y();
+  const double across_x = std::min(depth_m, area.width() / 2), across_y = std::min(depth_m, area.height() / 2);
+  const double y = std::clamp(door.y(), area.y0, area.y1), x = std::clamp(door.x(), area.x0, area.x1);
+  const double nearest = std::min({std::abs(to_left), std::abs(to_right), std::abs(to_bottom), std::abs(to_top)});
+  if (nearest == std::abs(to_left)) return {area.x0 + across_x, y};
+  if (nearest == std::abs(to_right)) return {area.x1 - across_x, y};
+  if (nearest == std::abs(to_bottom)) return {x, area.y0 + across_y};
+  return {x, area.y1 - across_y};
+}
+
 }  // namespace edi::behaviors

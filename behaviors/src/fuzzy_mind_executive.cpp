@@ -34,6 +34,12 @@ bool FuzzyMind::believed_open(const std::string& door) const {
 Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
   if (search_ && search_->door == s.target && !search_->sweep.empty()) return search_->sweep.front();
   if (const auto c = descriptors_.door_center(s.target)) return *c;
+  // A crossing leads into its area just beyond the door: CROSS takes its side of the door
+  // from this point. Pinned by "CROSS: told it leads into a long corridor, goes through
+  // into it, with the door's line seen a few degrees off".
+  if (!s.door.empty())
+    if (const auto* area = descriptors_.place(s.target); area && descriptors_.door(s.door))
+      return just_inside(area->rect, descriptors_.door(s.door)->center);
   return target_point(descriptors_, s.target, fallback);
 }
 

@@ -453,6 +453,44 @@ TEST_CASE("CROSS: goes through toward the area its step leads into, whichever si
   }
 }
 
+TEST_CASE(
+    "CROSS: told it leads into a long corridor, goes through into it, with the door's line seen a few degrees off",
+    "[behaviors]") {
+  // The door D at (5, 0), its wall along y but seen 7 deg off. Beyond it, a corridor from
+  // x = 5 to 7 that runs 19 m down the door's wall: its middle, (6, -9), lies on the robot's
+  // side of the door's tilted line. Told that the crossing leads to the corridor's middle,
+  // CROSS takes the side the robot is on for the one beyond and aims back at itself; told
+  // the point just inside the corridor, abreast of the door, it goes straight through.
+  PriorMap map;
+  map.doors.push_back({"D", {5, 0}, 0.9, deg_to_rad(97), DoorState::open, true, {5, 0}, {5, 0}, {}});
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  const Rect corridor{5, -19, 7, 1};
+  CHECK(just_inside(corridor, {5, 0}).isApprox(Vec2(5.5, 0)));
+  for (const bool middle : {true, false}) {
+    INFO((middle ? "told the corridor's middle" : "told the point just inside it"));
+    Cross c(kDir, kSpace, "D");
+    c.set_context(1.0);
+    c.set_toward(middle ? corridor.center() : just_inside(corridor, {5, 0}));
+    const Out at = recommend(c, {{4, 0, 0}, &none, &desc, 0.25});
+    if (middle) {
+      CHECK(std::abs(at.turn_dps) > 20);
+    } else {
+      CHECK(std::abs(at.turn_dps) < 10);  // onto the door's axis, 7 deg off the robot's heading
+      CHECK(at.speed_mps > 0.05);
+    }
+  }
+}
+
+TEST_CASE("just_inside: a crossing leads just inside its area, abreast of the door, whichever edge the door is on",
+          "[behaviors]") {
+  const Rect room{0, 0, 4, 3};
+  CHECK(just_inside(room, {0, 1}).isApprox(Vec2(0.5, 1)));       // on the left edge
+  CHECK(just_inside(room, {4.1, 2}).isApprox(Vec2(3.5, 2)));     // the map has it 0.1 m out
+  CHECK(just_inside(room, {2, 2.9}).isApprox(Vec2(2, 2.5)));     // 0.1 m in from the top
+  CHECK(just_inside(room, {1, 0}, 2.0).isApprox(Vec2(1, 1.5)));  // never past the middle
+}
+
 TEST_CASE("KEEP-OFF: passing a person abreast, between it and a wall, does not ease off the wall into it",
           "[behaviors]") {
   PriorMap map;

@@ -73,6 +73,12 @@ private:
 /// centre, or else `fallback`. Descriptors move as they are anchored, so targets do too.
 [[nodiscard]] Vec2 target_point(const Descriptors& d, const std::string& id, const Vec2& fallback);
 
+/// Where a crossing of the door at `door` into `area` leads: `depth_m` inside the area from
+/// the edge of it the door is on (or nearest to), abreast of the door. Not the area's centre:
+/// a corridor's is metres along the door's wall, and a door's line seen a few degrees off
+/// then puts that centre on the wrong side of it.
+[[nodiscard]] Vec2 just_inside(const Rect& area, const Vec2& door, double depth_m = 0.5);
+
 // ---- The registry: a behavior's name in a plan ("FOLLOW(Corr-1)") to the code that builds it.
 
 /// What the id in NAME(id) must name for a behavior to be built.
