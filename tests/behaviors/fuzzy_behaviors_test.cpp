@@ -84,6 +84,23 @@ TEST_CASE("REACH: turns toward the target, drives, and stops on it", "[behaviors
   CHECK(r.here() > 0.9);
 }
 
+TEST_CASE("REACH: close to its target and a little off it, turns to face it, and does not circle it", "[behaviors]") {
+  // The target 0.3 m away, 30 deg to the left: driving on would pass it 0.15 m off, at the
+  // edge of where it is reached, and the robot would drive past, turn round behind it
+  // and pass it again, for ever (a goto ran out of time inside its spot, so). It stops and
+  // turns to face it first. Straight ahead at the same distance, it drives on to it.
+  PriorMap map;
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  const double b = deg_to_rad(30);
+  Reach r(kDir, kSpace, "P", {0.3 * std::cos(b), 0.3 * std::sin(b)});
+  const Out off = recommend(r, {{0, 0, 0}, &none, &desc, 0.25});
+  CHECK(off.speed_mps < 0.01);  // (0.06 m/s before it was pinned: a "slow" in the blend)
+  CHECK(off.turn_dps > 10);
+  const Out facing = recommend(r, {{0, 0, b}, &none, &desc, 0.25});
+  CHECK(facing.speed_mps > 0.05);
+}
+
 TEST_CASE("REACH: a spot the sonars find against something is reached from beside it", "[behaviors]") {
   // The spot P is centred at (5, 5); the grid holds a desk's face 0.2 m beyond its centre
   // (the estimate 0.47 m off, the real desk lies across the spot as believed). The robot
@@ -180,6 +197,22 @@ TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[beha
   CHECK(on.speed_mps > 0.25);
 }
 
+TEST_CASE("FOLLOW: on its line and along the corridor, goes fast, and 20 deg off it no faster than medium",
+          "[behaviors]") {
+  // A corridor 2 m wide along x; the way is toward x = 20. On the centerline and heading
+  // along it, nothing in the way: FOLLOW's speed is "fast" (0.5 m/s), where it was held to
+  // "medium" (0.3) and a floor's time limit, at 3 s a metre, was spent at doors and corners.
+  // Turned 20 deg off the axis, it is "medium" again.
+  const PriorMap map = corridor_c(2);
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  Follow f(kDir, kSpace, "C", {20, 1});
+  CHECK(recommend(f, {{2, 1.0, 0}, &none, &desc, 0.25}).speed_mps > 0.45);
+  const double angled = recommend(f, {{2, 1.0, deg_to_rad(20)}, &none, &desc, 0.25}).speed_mps;
+  CHECK(angled < 0.35);
+  CHECK(angled > 0.2);
+}
+
 TEST_CASE("FOLLOW: passes something standing on the centerline half-way between it and the wall", "[behaviors]") {
   CorridorC fx;
   Follow& f = fx.follow;
@@ -192,6 +225,7 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   REQUIRE(grid.at({3.5, 1.35}) > 0.5);
   BehaviorInputs in = fx.inputs(on_line, &grid);
   CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
+  CHECK(recommend(f, in).speed_mps < 0.35);  // passing, not "fast"
   // Once beside the free side's middle (between the wall and the smoker: the smoker's
   // cells grown by 0.35 m end at y = 0.85, the wall's bound is at 0.325), straight on.
   in.pose = {2, 0.59, 0};

@@ -90,6 +90,7 @@ void Reach::update(const BehaviorInputs& in) {
   if (turn_sign_ != 0) bearing = turn_sign_ * std::abs(bearing);
   set("target_bearing_deg", bearing);
   set("target_distance_m", (goal_.value_or(p) - here).norm());
+  set("target_miss_m", (aim - here).norm() * std::abs(std::sin(deg_to_rad(std::min(std::abs(bearing), 90.0)))));
   rules_mut().update_predicates();
 }
 
