@@ -24,10 +24,10 @@ struct Result {
   std::string out, err;
 };
 
-Result run_edi(const std::string& args, const std::string& env = "") {
+// A shell script run from the source directory, its standard error captured.
+Result run_shell(const std::string& script) {
   const fs::path err = fs::temp_directory_path() / ("edi-cli-" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = std::string("cd '") + EDI_SOURCE_DIR + "' && " + env + "'" + EDI_BINARY + "' " + args +
-                          " 2>'" + err.string() + "'";
+  const std::string cmd = std::string("cd '") + EDI_SOURCE_DIR + "' && { " + script + "; } 2>'" + err.string() + "'";
   Result r;
   FILE* p = ::popen(cmd.c_str(), "r");
   REQUIRE(p);
@@ -41,6 +41,10 @@ Result run_edi(const std::string& args, const std::string& env = "") {
   r.err = ss.str();
   fs::remove(err);
   return r;
+}
+
+Result run_edi(const std::string& args, const std::string& env = "") {
+  return run_shell(env + "'" + EDI_BINARY + "' " + args);
 }
 
 // A directory of this process's own under the temporary directory, empty.
@@ -145,8 +149,15 @@ void check_recording_whole(const fs::path& dir) {
 
 TEST_CASE("cli: Ctrl-C during a recording stops the run and leaves a whole recording", "[cli][recording]") {
   const fs::path dir = fresh_dir("cli-interrupted");
-  // coffee_run records for about five seconds: SIGINT after one.
-  const Result r = record("levels/coffee_run.json", dir, "timeout --preserve-status -s INT 1 ");
+  // One SIGINT, once the recording is under way (its sixth frame is written). After a fixed
+  // second instead, `timeout` raced the start: on a loaded machine with a sanitized build
+  // the signal came before edi had set its handler, or twice (timeout signals its process
+  // group as well as the command), and a second one kills at once, by design, before
+  // episode.json is written.
+  const std::string d = "'" + dir.string() + "'";
+  const Result r = run_shell(std::string("'") + EDI_BINARY + "' run levels/coffee_run.json --quiet --record " + d +
+                             " & p=$!; while kill -0 $p 2>/dev/null && [ ! -e " + d +
+                             "/frames/frame_00005.png ]; do sleep 0.05; done; kill -INT $p 2>/dev/null; wait $p");
   INFO(r.err);
   CHECK(r.code == 130);
   CHECK(lines(r.err) == 1);
