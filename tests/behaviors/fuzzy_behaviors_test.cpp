@@ -224,7 +224,7 @@ TEST_CASE("FOLLOW: passes something standing on the centerline half-way between 
   const OccupancyGrid grid = grid_seeing(on_line, smoker);
   REQUIRE(grid.at({3.5, 1.35}) > 0.5);
   BehaviorInputs in = fx.inputs(on_line, &grid);
-  CHECK(recommend(f, in).turn_dps < -10);  // the free side is the right: turn right
+  CHECK(recommend(f, in).turn_dps < -10);    // the free side is the right: turn right
   CHECK(recommend(f, in).speed_mps < 0.35);  // passing, not "fast"
   // Once beside the free side's middle (between the wall and the smoker: the smoker's
   // cells grown by 0.35 m end at y = 0.85, the wall's bound is at 0.325), straight on.
