@@ -37,9 +37,8 @@ Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
   // A crossing leads into its area just beyond the door: CROSS takes its side of the door
   // from this point. Pinned by "CROSS: told it leads into a long corridor, goes through
   // into it, with the door's line seen a few degrees off".
-  if (!s.door.empty())
-    if (const auto* area = descriptors_.place(s.target); area && descriptors_.door(s.door))
-      return just_inside(area->rect, descriptors_.door(s.door)->center);
+  if (const auto* area = descriptors_.place(s.target); area && !s.door.empty())
+    if (const DoorDescriptor* d = descriptors_.door(s.door)) return just_inside(area->rect, d->center);
   return target_point(descriptors_, s.target, fallback);
 }
 

@@ -27,7 +27,7 @@ constexpr double kLetPass_s = 3.0;       // how long it then waits where it came
 constexpr double kRepelSpeed_mps = 0.6;  // how fast a person moves off a robot touching them
 constexpr double kRepelRange_m = 0.15;   // the clearance over which that falls off by e
 
-Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& v, const Vec2& robot, double robot_r) {
+Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& v, const Vec2& robot, double clearance) {
   const double t = w.time_s();
   if (p.finished || t < p.pause_until_s || p.def.path.empty()) return {0, 0};
   const Vec2 from = p.next_waypoint > 0 ? p.def.path[p.next_waypoint - 1] : p.def.at;
@@ -57,7 +57,6 @@ Vec2 walk(World& w, WalkerComp& p, const Vec2& pos, const Vec2& v, const Vec2& r
   const Vec2 dir = to.normalized();
   // Yield: slow down, then wait, while the robot is ahead and close.
   const Vec2 rel = robot - pos;
-  const double clearance = rel.norm() - robot_r - p.def.radius_m;
   const double ahead = rel.norm() > 1e-9 ? rel.normalized().dot(dir) : 1.0;
   p.yield_factor =
       ahead > kYieldCos ? std::clamp((clearance - kYieldStop_m) / (kYieldSlow_m - kYieldStop_m), 0.0, 1.0) : 1.0;
@@ -123,7 +122,7 @@ void people_system(World& w) {
     const Vec2 pos{body->GetPosition().x, body->GetPosition().y};
     const Vec2 v{body->GetLinearVelocity().x, body->GetLinearVelocity().y};
     const double clearance = (robot.position() - pos).norm() - robot_r - p.def.radius_m;
-    const Vec2 want = (p.def.path.empty() ? sway(w, p, pos) : walk(w, p, pos, v, robot.position(), robot_r)) +
+    const Vec2 want = (p.def.path.empty() ? sway(w, p, pos) : walk(w, p, pos, v, robot.position(), clearance)) +
                       keep_clear(pos, robot.position(), clearance);
     Vec2 f = body->GetMass() * (want - v) / kVelocityTau_s;
     if (f.norm() > kMaxForce_N) f *= kMaxForce_N / f.norm();
