@@ -9,14 +9,17 @@ EDI      := $(BUILD)/edi
 DEBIAN_PACKAGES := cmake ninja-build g++ pkg-config \
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libvalijson-dev libcli11-dev \
   libosmesa6-dev libpng-dev libdeflate-dev libfreetype-dev fonts-dejavu-core \
-  catch2 libbenchmark-dev libfuzzylite-dev libenki-dev python3-dev pybind11-dev python3-numpy
+  catch2 libbenchmark-dev libfuzzylite-dev libenki-dev python3-dev pybind11-dev python3-numpy ffmpeg
+
+# What only the tests need: the browser that plays episode.html, and what drives it.
+TEST_PACKAGES := chromium python3-websocket python3-pil
 
 # Debian's python3, which python3-dev's headers and the module in build/python are for.
 PYTHON   ?= /usr/bin/python3
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench levels pictures golden format test-asan fuzz soak suite clean
+.PHONY: all deps test-deps configure build test demo bench levels pictures golden format test-asan fuzz soak suite clean
 
 all: build
 
@@ -36,6 +39,9 @@ endef
 deps:
 	$(call install_missing,$(DEBIAN_PACKAGES))
 
+test-deps: deps
+	$(call install_missing,$(TEST_PACKAGES))
+
 # Re-running cmake on a configured tree takes a second and picks up WERROR changes.
 configure: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DEDI_WERROR=$(WERROR) > $(BUILD).configure.log 2>&1 \
@@ -44,7 +50,7 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+test: build test-deps
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600
 
 # Regenerates tests/data/golden_hashes.tsv, the state hash of every shipped level's
@@ -66,8 +72,9 @@ demo: build
 	@mkdir -p out
 	$(EDI) run levels/coffee_run.json --record out/coffee_run --video; rc=$$?; \
 	if [ $$rc -gt 1 ]; then exit $$rc; fi; \
-	echo "demo: out/coffee_run/summary.png (the run at a glance), out/coffee_run/frames/ (5 a second),"; \
-	echo "      out/coffee_run/episode.json (checks, events, metrics), out/coffee_run/episode.mp4 (with ffmpeg)"
+	echo "demo: out/coffee_run/episode.html (the player: open it in a browser), out/coffee_run/episode.mp4,"; \
+	echo "      out/coffee_run/summary.png (the run at a glance), out/coffee_run/frames/ (1280x720, 5 a second),"; \
+	echo "      out/coffee_run/episode.json (checks, events, metrics)"
 
 # Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite. Then the
 # scaling curves (whole runs), as a table and the README's plot; then Edi and Enki side by
@@ -111,7 +118,7 @@ pictures: build
 # The test suite built with AddressSanitizer and UBSan (leaks inside OSMesa suppressed:
 # tests/lsan.supp). About 8 minutes from a clean tree on 2 cores; CI runs it after make test.
 # Without the Python module: one built with ASan cannot load into an uninstrumented python3.
-test-asan: deps
+test-asan: test-deps
 	cmake -S . -B $(BUILD)-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDI_SANITIZE=ON -DEDI_BENCH=OFF -DEDI_PYTHON=OFF -DEDI_WERROR=$(WERROR) > $(BUILD)-asan.configure.log 2>&1 \
 	  || { cat $(BUILD)-asan.configure.log; exit 1; }
 	cmake --build $(BUILD)-asan -j $(JOBS)

@@ -64,6 +64,25 @@ std::uint64_t parse_count(const std::string& s, const std::string& what, std::ui
   return v;
 }
 
+void parse_frame_size(const std::string& text, RunArgs& args) {
+  const std::string expected = "expected WxH with W from " + std::to_string(render::kMinFrameWidth) + " to " +
+                               std::to_string(render::kMaxFrameWidth) + " and H from " +
+                               std::to_string(render::kMinFrameHeight) + " to " +
+                               std::to_string(render::kMaxFrameHeight) + ", both even (1280x720 by default)";
+  const auto x = text.find('x');
+  int w = 0, h = 0;
+  const char* end = text.data() + text.size();
+  const bool parsed = x != std::string::npos &&
+                      std::from_chars(text.data(), text.data() + x, w).ptr == text.data() + x && x + 1 < text.size() &&
+                      std::from_chars(text.data() + x + 1, end, h).ptr == end;
+  // Even sides: H.264 in yuv420p halves the colour planes, and a player pads an odd side.
+  if (!parsed || w < render::kMinFrameWidth || w > render::kMaxFrameWidth || h < render::kMinFrameHeight ||
+      h > render::kMaxFrameHeight || w % 2 || h % 2)
+    throw InputError("edi", "--size", "found '" + text + "', " + expected);
+  args.width = w;
+  args.height = h;
+}
+
 behaviors::MindFactory mind_factory(const std::string& name) {
   try {
     return behaviors::resolve_mind(name);
@@ -114,15 +133,26 @@ std::string find_in_path(const std::string& program) {
   return "";
 }
 
-void write_video(const std::string& dir, double fps, bool quiet) {
+render::Camera camera_of(const std::string& view) {
+  if (view == "floor") return render::Camera::floor;
+  if (view == "follow") return render::Camera::follow;
+  return render::Camera::automatic;
+}
+
+void write_video(const std::string& dir, double fps, int frames, bool quiet) {
   const std::string ffmpeg = find_in_path("ffmpeg");
   if (ffmpeg.empty()) {
     std::cerr << "edi: ffmpeg not found; --video skipped (the frames are in " << dir << "/frames)\n";
     return;
   }
   const std::string out = dir + "/episode.mp4", tmp = dir + "/episode.tmp.mp4";
+  // H.264 in yuv420p, what browsers play, at the rate the frames were taken; the index at
+  // the front (faststart) so that a browser starts playing before the whole file is read.
   const std::string cmd = "'" + ffmpeg + "' -y -loglevel error -framerate " + std::to_string(fps) + " -i '" + dir +
-                          "/frames/frame_%05d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + tmp + "'";
+                          "/frames/frame_%05d.png' -frames:v " + std::to_string(frames) +
+                          " -c:v libx264 -preset veryfast -crf 23 -pix_fmt yuv420p "
+                          "-movflags +faststart -f mp4 '" +
+                          tmp + "'";
   if (std::system(cmd.c_str()) != 0 || std::rename(tmp.c_str(), out.c_str()) != 0) {
     std::remove(tmp.c_str());
     std::cerr << "edi: ffmpeg failed; no video written (the frames are in " << dir << "/frames)\n";
@@ -165,7 +195,8 @@ int run_command(const RunArgs& args) {
     if (!parent.empty()) engine::ensure_directory(parent.string());
   }
   if (!args.record_dir.empty())
-    recorder = std::make_unique<render::Recorder>(level, render::RecorderDef{args.record_dir, args.fps});
+    recorder = std::make_unique<render::Recorder>(
+        level, render::RecorderDef{args.record_dir, args.fps, args.width, args.height, camera_of(args.view)});
   if (recorder || !args.trace_file.empty())
     opt.observer = [&](const engine::World& w) {
       if (!args.trace_file.empty()) trace.observe(w);
@@ -183,16 +214,19 @@ int run_command(const RunArgs& args) {
   if (recorder) {
     recorder->finish();
     engine::write_file_atomic((std::filesystem::path(args.record_dir) / "episode.json").string(), doc);
-    if (args.video) write_video(args.record_dir, args.fps, args.quiet);
+    recorder->write_viewer(doc);
+    if (args.video) write_video(args.record_dir, args.fps, recorder->frames_written(), args.quiet);
   }
   if (!args.trace_file.empty()) engine::write_file_atomic(args.trace_file, trace.csv());
   if (r.interrupted) {
     // Everything written is whole (each file went through a temporary name): say what.
-    std::cerr << "edi: interrupted at t = " << std::fixed << std::setprecision(1) << r.sim_time_s << " s"
-              << (recorder ? "; " + args.record_dir +
-                                 " holds the frames so far, summary.png and episode.json (\"interrupted\": true)"
-                           : std::string())
-              << "\n";
+    std::cerr
+        << "edi: interrupted at t = " << std::fixed << std::setprecision(1) << r.sim_time_s << " s"
+        << (recorder
+                ? "; " + args.record_dir +
+                      " holds the frames so far, summary.png, episode.json (\"interrupted\": true) and episode.html"
+                : std::string())
+        << "\n";
     return 128 + static_cast<int>(g_interrupted);
   }
   if (args.json) std::cout << doc;

@@ -24,6 +24,8 @@ struct RunArgs {
   std::string record_dir;
   std::string trace_file;
   double fps = 5.0;
+  int width = 1280, height = 720;  ///< --size WxH
+  std::string view = "auto";       ///< --view: auto, floor or follow
   bool quiet = false;
   bool json = false;
   bool video = false;
@@ -31,6 +33,8 @@ struct RunArgs {
   std::string mind = "fuzzy";  ///< a registered mind (behaviors::resolve_mind)
 };
 int run_command(const RunArgs& args);
+/// `--size WxH` into args' width and height; throws engine::InputError naming what it found.
+void parse_frame_size(const std::string& text, RunArgs& args);
 
 struct PlanArgs {
   std::string level;

@@ -35,9 +35,18 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--trace", run.trace_file,
                       "Write a CSV row per control cycle: pose, estimate, command, behavior activations");
   run_cmd->add_option("--fps", run.fps, "Frames per simulated second when recording")->check(CLI::Range(0.1, 60.0));
+  std::string size;
+  auto* size_opt = run_cmd->add_option("--size", size, "Frame size WxH when recording")->default_str("1280x720");
+  run_cmd
+      ->add_option("--view", run.view,
+                   "The frames' camera: floor (the whole floor), follow (Edi, close, with the floor in a corner) or "
+                   "auto (floor when the floor draws large enough)")
+      ->check(CLI::IsMember({"auto", "floor", "follow"}))
+      ->default_str("auto");
   run_cmd->add_flag("--quiet", run.quiet, "Print nothing but errors");
   run_cmd->add_flag("--json", run.json, "Print the episode.json document on stdout");
-  run_cmd->add_flag("--video", run.video, "With --record and ffmpeg installed, also write episode.mp4");
+  run_cmd->add_flag("--video", run.video,
+                    "With --record and ffmpeg installed, also write episode.mp4 (H.264, yuv420p, at --fps)");
   run_cmd->add_flag("--as-drawn", run.as_drawn, "Run the level as drawn, without its per-seed disturbances");
   run_cmd->add_option("--mind", run.mind, "The mind to run: " + edi::behaviors::mind_names_expected())
       ->default_str("fuzzy");
@@ -114,6 +123,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*seed_opt) run.seed = parse_count(seed, "--seed", kMaxSeed);
+    if (*size_opt) parse_frame_size(size, run);
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check);
     if (*batch_cmd) return batch_command(batch);

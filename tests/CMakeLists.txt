@@ -43,6 +43,7 @@ add_executable(edi_tests
   engine/sonar_test.cpp
   engine/world_test.cpp
   render/png_test.cpp
+  render/recording_test.cpp
   render/scene_test.cpp
   cli/cli_test.cpp
 )
@@ -111,6 +112,13 @@ endif()
 if(NOT Python_EXECUTABLE)
   find_program(Python_EXECUTABLE python3 REQUIRED)
 endif()
+# episode.html in a real browser: headless Chromium, driven over the DevTools protocol.
+add_test(NAME "viewer: episode.html plays in headless Chromium (tests/render/viewer_browser_test.py)"
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/render/viewer_browser_test.py $<TARGET_FILE:edi>
+                 ${PROJECT_SOURCE_DIR}/levels/empty_room.json ${CMAKE_CURRENT_BINARY_DIR}/viewer-browser)
+set_tests_properties("viewer: episode.html plays in headless Chromium (tests/render/viewer_browser_test.py)"
+                     PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "^ok: ")
+
 # The suite's machinery on a sliver of it (make suite runs the whole): two generated floors
 # per split and every shipped level in its five orientations, one seed; the report written.
 add_test(NAME "suite: tests/suite/suite.py writes its report (two floors a split, one seed)"

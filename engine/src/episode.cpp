@@ -31,6 +31,27 @@ struct TaskMonitor {
   double phase_s[3] = {0, 0, 0};  ///< time spent going to the pickup, in the handoff, carrying
 
   void update(World& w) {
+    step(w);
+    if (std::string now = phase_text(w.level().task.spec); now != w.task_phase) w.task_phase = std::move(now);
+  }
+
+  [[nodiscard]] std::string phase_text(const behaviors::TaskSpec& task) const {
+    switch (task.kind) {
+      case TaskKind::wander: return done_at_s ? "wandered" : "wandering";
+      case TaskKind::localize: return done_at_s ? "localized" : "localizing";
+      case TaskKind::go_to: return (done_at_s ? "arrived at " : "going to ") + task.place;
+      case TaskKind::fetch: break;
+    }
+    switch (phase) {
+      case Phase::to_pickup: return "going to " + task.pickup + " for the coffee";
+      case Phase::handoff: return "waiting at " + task.pickup + " for the coffee";
+      case Phase::to_deliver: return "carrying the coffee to " + task.deliver;
+      case Phase::done: break;
+    }
+    return "delivered to " + task.deliver;
+  }
+
+  void step(World& w) {
     const Level& L = w.level();
     const auto& task = L.task.spec;
     const Vec2 p = w.robot_pose().position();

@@ -76,7 +76,7 @@ ChosenMind choose_mind(const py::handle& mind) {
           "python"};
 }
 
-// One episode, with its recording (frames, summary.png, episode.json) when `record` is set.
+// One episode, with its recording (frames, summary.png, episode.json, episode.html) when `record` is set.
 engine::EpisodeResult run_one(const engine::Level& level, std::uint64_t seed, const ChosenMind& mind,
                               const std::string& record, std::function<bool()> stop) {
   engine::EpisodeOptions opt;
@@ -92,8 +92,9 @@ engine::EpisodeResult run_one(const engine::Level& level, std::uint64_t seed, co
   engine::EpisodeResult r = engine::run_episode(level, opt);
   if (recorder) {
     recorder->finish();
-    engine::write_file_atomic((std::filesystem::path(record) / "episode.json").string(),
-                              engine::to_json(r).dump(2) + "\n");
+    const std::string doc = engine::to_json(r).dump(2) + "\n";
+    engine::write_file_atomic((std::filesystem::path(record) / "episode.json").string(), doc);
+    recorder->write_viewer(doc);
   }
   return r;
 }
@@ -421,8 +422,9 @@ private:
     if (!recorder_) return;
     auto rec = std::move(recorder_);
     rec->finish();
-    engine::write_file_atomic((std::filesystem::path(*record_) / "episode.json").string(),
-                              engine::to_json(r).dump(2) + "\n");
+    const std::string doc = engine::to_json(r).dump(2) + "\n";
+    engine::write_file_atomic((std::filesystem::path(*record_) / "episode.json").string(), doc);
+    rec->write_viewer(doc);
   }
 
   engine::Level level_;

@@ -48,6 +48,15 @@ void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double al
       if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) <= r) blend(img.pixel(x, y), color, alpha);
 }
 
+void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alpha) {
+  const int n = static_cast<int>(std::ceil(std::max(std::abs(b.x() - a.x()), std::abs(b.y() - a.y()))));
+  for (int k = 0; k <= n; ++k) {
+    const Vec2 p = n == 0 ? a : a + (b - a) * (static_cast<double>(k) / n);
+    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    if (x >= 0 && y >= 0 && x < img.width && y < img.height) blend(img.pixel(x, y), color, alpha);
+  }
+}
+
 void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha) {
   // Row by row: where the row's centre line crosses the edges bounds the span of pixel
   // centres inside.
@@ -135,6 +144,30 @@ int Font::draw(Image& img, int x, int y, const std::string& text, int size_px, R
     pen += g.advance;
   }
   return pen - x;
+}
+
+Font::Extent Font::extent(const std::string& text, int size_px) {
+  Extent e;
+  int pen = 0, right = 0;
+  for (unsigned char ch : text) {
+    const Impl::Glyph& g = impl_->glyph(size_px, ch);
+    if (g.rows > 0 && g.width > 0) {
+      e.left = std::min(e.left, pen + g.left);
+      right = std::max(right, pen + g.left + g.width);
+      e.ascent = std::max(e.ascent, g.top);
+      e.descent = std::max(e.descent, g.rows - g.top);
+    }
+    pen += g.advance;
+  }
+  e.width = std::max(pen, right);
+  return e;
+}
+
+std::string Font::fit(const std::string& text, int size_px, int width_px) {
+  if (extent(text, size_px).width <= width_px) return text;
+  std::string cut = text;
+  while (!cut.empty() && extent(cut + "...", size_px).width > width_px) cut.pop_back();
+  return cut + "...";
 }
 
 }  // namespace edi::render

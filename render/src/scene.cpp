@@ -8,6 +8,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -99,11 +100,52 @@ View fit_view(const Vec2& size_m, int map_width, int hud_width) {
   return v;
 }
 
+View frame_view(const Vec2& size_m, int width, int height, int hud_width) {
+  View v;
+  const double margin_m = 0.5;
+  v.width = width;
+  v.height = height;
+  v.map_width = width - hud_width;
+  v.px_per_m = std::min(v.map_width / (size_m.x() + 2 * margin_m), height / (size_m.y() + 2 * margin_m));
+  v.x0_m = size_m.x() / 2 - v.map_width / v.px_per_m / 2;
+  v.y0_m = size_m.y() / 2 - height / v.px_per_m / 2;
+  return v;
+}
+
+double follow_px_per_m(const View& floor) { return std::max(floor.px_per_m, floor.height / 9.0); }
+
+View follow_view(const View& floor, const Vec2& size_m, const Vec2& center, double px_per_m) {
+  View v = floor;
+  v.px_per_m = px_per_m;
+  const double margin_m = 0.5;
+  // Per axis: centred on `center`, clamped to the floor and its margin where the floor is
+  // the larger, the floor centred where the view is.
+  auto place = [&](double c, double floor_m, double view_m) {
+    const double lo = -margin_m, hi = floor_m + margin_m;
+    if (hi - lo <= view_m) return (lo + hi) / 2 - view_m / 2;
+    return std::clamp(c - view_m / 2, lo, hi - view_m);
+  };
+  v.x0_m = place(center.x(), size_m.x(), v.map_width / px_per_m);
+  v.y0_m = place(center.y(), size_m.y(), v.height / px_per_m);
+  return v;
+}
+
+Camera resolve_camera(Camera camera, const View& floor) {
+  if (camera != Camera::automatic) return camera;
+  return floor.px_per_m >= kMinFloorPxPerM ? Camera::floor : Camera::follow;
+}
+
 // The GL frame is the map only: the HUD panel right of it is painted on the CPU, so
 // llvmpipe neither clears nor reads it back.
 SceneRenderer::SceneRenderer(View view) : view_(view), gl_(view.map_width, view.height) {}
 
 SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::set_view(const View& v) {
+  if (v.width != view_.width || v.height != view_.height || v.map_width != view_.map_width)
+    throw RenderError("a camera must keep the frame's size");
+  view_ = v;
+}
 
 void SceneRenderer::begin_frame(Image& target) {
   gl_.bind(target, view_.width);
@@ -118,14 +160,13 @@ void SceneRenderer::begin_frame(Image& target) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
-void SceneRenderer::draw_world(const engine::World& world) {
+void SceneRenderer::draw_world(const engine::World& world, const View& v) {
   const engine::Level& L = world.level();
   // The floor is most of the picture: clear to it, and paint the margins around it.
   glClearColor(kFloor[0], kFloor[1], kFloor[2], 1);
   glClear(GL_COLOR_BUFFER_BIT);
   color(kBackground);
-  const double w = view_.map_width / view_.px_per_m, h = view_.height / view_.px_per_m, x0 = view_.x0_m,
-               y0 = view_.y0_m;
+  const double w = v.map_width / v.px_per_m, h = v.height / v.px_per_m, x0 = v.x0_m, y0 = v.y0_m;
   quad({(x0 + 0) / 2, y0 + h / 2}, {-x0, h}, 0);                                            // left of the floor
   quad({(L.size.x() + x0 + w) / 2, y0 + h / 2}, {x0 + w - L.size.x(), h}, 0);               // right
   quad({L.size.x() / 2, (y0 + 0) / 2}, {L.size.x(), -y0}, 0);                               // below
@@ -286,9 +327,22 @@ void SceneRenderer::draw_into(Image& img, const engine::World& world, const Over
 CpuLayer SceneRenderer::draw_gl(Image& img, const engine::World& world, const Overlay& overlay) {
   CpuLayer layer;
   begin_frame(img);
-  draw_world(world);
+  draw_world(world, view_);
   draw_mind(world, overlay, layer);
+  if (overlay.inset.width() > 0) draw_inset(world, overlay);
   gl_.finish();
+  if (overlay.inset.width() > 0) {
+    // The cones and dots are painted later, over the whole map: the inset's pixels go back
+    // over them.
+    const Box& b = overlay.inset;
+    layer.keep = {std::max(0, b.x0 - 2), std::max(0, b.y0 - 2), std::min(view_.map_width, b.x1 + 2),
+                  std::min(view_.height, b.y1 + 2)};
+    const auto row = static_cast<std::size_t>(4 * layer.keep.width());
+    layer.kept.resize(row * static_cast<std::size_t>(layer.keep.height()));
+    for (int y = layer.keep.y0; y < layer.keep.y1; ++y)
+      std::copy_n(img.pixel(layer.keep.x0, y), row,
+                  layer.kept.data() + row * static_cast<std::size_t>(y - layer.keep.y0));
+  }
   // The trajectory, one dot a second (Fig. 6), a few pixels each: painted on the finished
   // image, where a dot costs a few pixel writes instead of llvmpipe's setup of a primitive,
   // which late in a long episode (900 dots) doubled the cost of a frame.
@@ -302,15 +356,49 @@ CpuLayer SceneRenderer::draw_gl(Image& img, const engine::World& world, const Ov
   return layer;
 }
 
+// The whole floor in a corner, under a frame: the same world drawn again into a viewport of
+// its own (GL's y runs up from the image's bottom row), Edi as a disc large enough to see,
+// and the follow camera's rectangle.
+void SceneRenderer::draw_inset(const engine::World& world, const Overlay& overlay) {
+  const Box& b = overlay.inset;
+  const View& iv = overlay.inset_view;
+  const int gl_y = view_.height - b.y1;
+  glEnable(GL_SCISSOR_TEST);
+  glViewport(b.x0 - 2, gl_y - 2, b.width() + 4, b.height() + 4);  // a 2-px frame round it
+  glScissor(b.x0 - 2, gl_y - 2, b.width() + 4, b.height() + 4);
+  glClearColor(0.95f, 0.95f, 0.95f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glViewport(b.x0, gl_y, b.width(), b.height());
+  glScissor(b.x0, gl_y, b.width(), b.height());
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(iv.x0_m, iv.x0_m + b.width() / iv.px_per_m, iv.y0_m, iv.y0_m + b.height() / iv.px_per_m, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  draw_world(world, View{iv.x0_m, iv.y0_m, iv.px_per_m, b.width(), b.height(), b.width()});
+  color(kEdi);
+  disc(world.robot_pose().position(), std::max(world.level().robot.radius_m, 3.0 / iv.px_per_m), 16);
+  color(0.9f, 0.1f, 0.1f, 1);
+  glLineWidth(2);
+  const double x0 = view_.x0_m, y0 = view_.y0_m, x1 = x0 + view_.map_width / view_.px_per_m,
+               y1 = y0 + view_.height / view_.px_per_m;
+  glBegin(GL_LINE_LOOP);
+  glVertex2d(x0, y0), glVertex2d(x1, y0), glVertex2d(x1, y1), glVertex2d(x0, y1);
+  glEnd();
+  glDisable(GL_SCISSOR_TEST);
+}
+
 void CpuLayer::paint(Image& img) const {
   for (const auto& c : cones) fill_triangle(img, c[0], c[1], c[2], {255, 217, 51}, 0.18);
   for (const Vec2& q : dots) fill_disc(img, q.x(), q.y(), dot_radius_px, {26, 26, 26}, 0.8);
+  const auto row = static_cast<std::size_t>(4 * keep.width());
+  for (int y = keep.y0; y < keep.y1 && !kept.empty(); ++y)
+    std::copy_n(kept.data() + row * static_cast<std::size_t>(y - keep.y0), row, img.pixel(keep.x0, y));
 }
 
 Image SceneRenderer::draw_level(const engine::World& world, const behaviors::PriorMap& map) {
   Image img;
   begin_frame(img);
-  draw_world(world);
+  draw_world(world, view_);
   color(kEdi);
   const Pose2 r = world.robot_pose();
   disc(r.position(), world.level().robot.radius_m);

@@ -254,7 +254,31 @@ TEST_CASE("cli: --record writes episode.json and an unwritable directory exits 2
   CHECK(fs::exists(dir / "episode.json"));
   CHECK(fs::exists(dir / "summary.png"));
   CHECK(fs::exists(dir / "frames" / "frame_00000.png"));
+  CHECK(fs::exists(dir / "episode.html"));
   CHECK_NOTHROW(nlohmann::json::parse(std::ifstream(dir / "episode.json")));
+  // Again, shorter and smaller, through the follow camera: the frames are the size asked
+  // for, and none of the longer run's frames is left behind.
+  const auto first_frames = std::distance(fs::directory_iterator(dir / "frames"), fs::directory_iterator());
+  auto level = nlohmann::json::parse(std::ifstream(edi::test::source_path("levels/empty_room.json")));
+  level["pass"]["time_limit_s"] = 3;
+  const fs::path short_level = fs::temp_directory_path() / "edi-cli-record-short.json";
+  std::ofstream(short_level) << level.dump();
+  const Result again =
+      run_edi("run " + short_level.string() + " --quiet --size 640x360 --view follow --record " + dir.string());
+  CHECK(again.code == 1);  // three seconds are too few to arrive
+  const auto frames = std::distance(fs::directory_iterator(dir / "frames"), fs::directory_iterator());
+  CHECK(frames == 16);  // 0 to 3 s at 5 a second
+  CHECK(frames < first_frames);
+  std::ifstream png(dir / "frames" / "frame_00003.png", std::ios::binary);
+  std::string head(24, '\0');
+  png.read(head.data(), 24);
+  auto be32 = [&](int at) {
+    return (static_cast<unsigned char>(head[at]) << 24) | (static_cast<unsigned char>(head[at + 1]) << 16) |
+           (static_cast<unsigned char>(head[at + 2]) << 8) | static_cast<unsigned char>(head[at + 3]);
+  };
+  CHECK(be32(16) == 640);  // IHDR's width and height
+  CHECK(be32(20) == 360);
+  fs::remove(short_level);
   fs::remove_all(dir);
 
   const fs::path file = fs::temp_directory_path() / "edi-cli-a-file";
@@ -280,6 +304,27 @@ TEST_CASE("cli: --video without ffmpeg says so and does not fail", "[cli][render
   CHECK_THAT(r.err, Catch::Contains("ffmpeg not found; --video skipped"));
   CHECK(fs::exists(dir / "summary.png"));
   CHECK_FALSE(fs::exists(dir / "episode.mp4"));
+  fs::remove_all(dir);
+  fs::remove(file);
+}
+
+TEST_CASE("cli: --video writes an H.264 MP4 in yuv420p at the rate the frames were recorded", "[cli][render]") {
+  if (std::system("command -v ffprobe > /dev/null 2>&1") != 0) FAIL("no ffprobe: make test installs Debian's ffmpeg");
+  const fs::path dir = fs::temp_directory_path() / "edi-cli-mp4";
+  fs::remove_all(dir);
+  auto level = nlohmann::json::parse(std::ifstream(edi::test::source_path("levels/empty_room.json")));
+  level["pass"]["time_limit_s"] = 4;
+  const fs::path file = fs::temp_directory_path() / "edi-cli-mp4.json";
+  std::ofstream(file) << level.dump();
+  const Result r = run_edi("run " + file.string() + " --record " + dir.string() + " --video --fps 4 --quiet");
+  CHECK(r.code == 1);
+  REQUIRE(fs::exists(dir / "episode.mp4"));
+  const Result probe = run_shell(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,pix_fmt,width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" +
+      (dir / "episode.mp4").string() + "'");
+  CHECK(probe.code == 0);
+  CHECK_THAT(probe.out, Catch::StartsWith("h264,1280,720,yuv420p,4/1,17"));  // 0 to 4 s at 4 a second
   fs::remove_all(dir);
   fs::remove(file);
 }

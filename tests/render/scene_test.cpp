@@ -131,15 +131,14 @@ TEST_CASE("render: a recording's frames are PNGs of the frame size, and a record
   const int n = record((base / "edi-rec-a").string());
   record((base / "edi-rec-b").string());
   CHECK(n == 13);  // at the first step, then every 0.5 s up to and including 6 s
-  const View v = fit_view(L.size, RecorderDef{}.map_width);
   for (const auto& entry : std::filesystem::directory_iterator(base / "edi-rec-a" / "frames")) {
     const Image img = decode_png(slurp(entry.path()));
-    CHECK(img.width == v.width);
-    CHECK(img.height == v.height);
+    CHECK(img.width == RecorderDef{}.width);
+    CHECK(img.height == RecorderDef{}.height);
     CHECK(slurp(entry.path()) == slurp(base / "edi-rec-b" / "frames" / entry.path().filename()));
   }
   const Image summary = decode_png(slurp(base / "edi-rec-a" / "summary.png"));
-  CHECK(summary.height > v.height);  // the activation strips hang below the map
+  CHECK(summary.height > RecorderDef{}.height);  // the activation strips hang below the map
   CHECK(slurp(base / "edi-rec-a" / "summary.png") == slurp(base / "edi-rec-b" / "summary.png"));
 }
 

@@ -114,6 +114,9 @@ public:
   Pool<CartComp> carts;
   Pool<ZoneComp> zones;
   Pool<CupComp> cups;
+  /// The task's phase in words ("carrying the coffee to Office"), for the pictures' HUD: set
+  /// by the episode's task monitor; empty where no episode runs a task.
+  std::string task_phase;
 
 private:
   class ContactListener;

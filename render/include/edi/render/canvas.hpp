@@ -15,6 +15,8 @@ using Rgb8 = std::array<unsigned char, 3>;
 
 void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb8 color, double alpha = 1.0);
 void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha = 1.0);
+/// A 1-px line, blended.
+void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alpha = 1.0);
 /// The pixels whose centres lie inside the triangle (corners in pixels, any order).
 void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha = 1.0);
 
@@ -27,6 +29,15 @@ public:
   Font& operator=(const Font&) = delete;
   /// Draws `text` with its baseline at y, starting at x; returns the advance in pixels.
   int draw(Image& img, int x, int y, const std::string& text, int size_px, Rgb8 color);
+  /// How far `text` reaches from its pen position: the ink left of the pen (<= 0), the
+  /// width right of it, and the rows above and below the baseline. Every pixel draw()
+  /// touches lies within it.
+  struct Extent {
+    int left = 0, width = 0, ascent = 0, descent = 0;
+  };
+  [[nodiscard]] Extent extent(const std::string& text, int size_px);
+  /// The longest prefix of `text` that fits `width_px`, ending in "..." when cut.
+  [[nodiscard]] std::string fit(const std::string& text, int size_px, int width_px);
 
 private:
   struct Impl;

@@ -1,12 +1,15 @@
 #pragma once
 // Recording an episode as pictures: frames at `fps` per simulated second
-// (DIR/frames/frame_NNNNN.png), and at the end DIR/summary.png — the map with the whole
-// trajectory (a dot a second, coloured by the dominant behavior) and the events, over the
-// behaviors' activation as stacked strips (Fig. 10, bottom). Every file is written to a
+// (DIR/frames/frame_NNNNN.png, 1280 x 720 unless told, through a camera on the floor or on
+// Edi, with the HUD), and at the end DIR/summary.png — the map with the whole trajectory (a
+// dot a second, coloured by the dominant behavior) and the events, labelled where no label
+// overlaps another, over the behaviors' activation as stacked strips (Fig. 10, bottom) —
+// and DIR/episode.html, the episode's player (viewer.hpp). Every file is written to a
 // temporary name and renamed.
 
 #include "edi/engine/world.hpp"
 #include "edi/render/canvas.hpp"
+#include "edi/render/hud.hpp"
 #include "edi/render/scene.hpp"
 
 #include <condition_variable>
@@ -23,7 +26,20 @@ namespace edi::render {
 struct RecorderDef {
   std::string dir;
   double fps = 5.0;
-  int map_width = 520;
+  int width = 1280, height = 720;  ///< the frames' size (16:9: what players and slides expect)
+  Camera camera = Camera::automatic;
+};
+
+/// The frame sizes a recording takes: what `--size` checks.
+inline constexpr int kMinFrameWidth = 480, kMinFrameHeight = 270, kMaxFrameWidth = 3840, kMaxFrameHeight = 2160;
+
+/// frame_NNNNN.png: the k-th frame's file in DIR/frames.
+[[nodiscard]] std::string frame_file_name(int k);
+
+/// One text label of summary.png and the box its ink lies in (tests check the layout).
+struct SummaryLabel {
+  std::string text;
+  Box box;
 };
 
 class Recorder {
@@ -39,31 +55,41 @@ public:
   /// Waits for the frames still being encoded, then writes summary.png. Rethrows an
   /// error met while writing a frame.
   void finish();
+  /// After finish(): writes DIR/episode.html, the player, around the episode's document
+  /// (what DIR/episode.json holds).
+  void write_viewer(const std::string& episode_json) const;
   [[nodiscard]] int frames_written() const { return frames_; }
+  /// The camera the frames are drawn through (automatic resolved).
+  [[nodiscard]] Camera camera() const { return camera_; }
+  /// summary.png's size and every label on it, after finish().
+  [[nodiscard]] int summary_width() const { return summary_w_; }
+  [[nodiscard]] int summary_height() const { return summary_h_; }
+  [[nodiscard]] const std::vector<SummaryLabel>& summary_labels() const { return summary_labels_; }
 
 private:
-  /// What the HUD shows, taken from the world on the simulation's thread.
-  struct Hud {
-    double t_s = 0;
-    std::vector<behaviors::Activation> activations;
-    std::string rule;  ///< the active context rule
-    bool cup = false, filled = false;
-    double coffee_c = 0, slosh = 0, spilled_ml = 0;
-  };
   [[nodiscard]] Hud hud_of(const engine::World& world) const;
-  /// The HUD: time, activation bars, the active context rule, the coffee.
-  void draw_hud(Image& img, const Hud& hud, Font& font) const;
+  /// The camera for this frame, and the overlay that goes with it.
+  [[nodiscard]] Overlay frame_overlay(const engine::World& world);
   struct Sample {
     double t;
     std::vector<double> activation;
   };
   struct Mark {
     Vec2 at;
+    double t;
     std::string what;
   };
   RecorderDef def_;
+  Vec2 floor_m_;
+  View floor_view_;  ///< the whole floor in a frame: the floor camera, and the summary's map
+  Camera camera_;
+  Box inset_;  ///< the whole floor in a corner of a follow camera's frame
+  View inset_view_;
   SceneRenderer scene_;
   Font font_;
+  std::vector<double> frame_times_;
+  int summary_w_ = 0, summary_h_ = 0;
+  std::vector<SummaryLabel> summary_labels_;
   Image background_;  ///< the map at t = 0, for the summary
   bool have_background_ = false;
   std::vector<std::string> behaviors_;
@@ -87,6 +113,7 @@ private:
     Image image;
     CpuLayer layer;  ///< painted on the encoder's thread, under the HUD
     Hud hud;
+    View view;  ///< the frame's camera, for the HUD's panel
   };
   void enqueue(Job job);
   void drain();
@@ -100,8 +127,5 @@ private:
   std::vector<std::unique_ptr<Font>> hud_fonts_;
   std::vector<std::thread> encoders_;
 };
-
-/// A colour per behavior index, distinct for the first ten.
-[[nodiscard]] Rgb8 behavior_color(std::size_t index);
 
 }  // namespace edi::render

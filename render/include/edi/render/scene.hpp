@@ -5,6 +5,7 @@
 
 #include "edi/engine/world.hpp"
 #include "edi/render/gl_context.hpp"
+#include "edi/render/layout.hpp"
 
 #include <array>
 #include <vector>
@@ -25,8 +26,29 @@ struct View {
 };
 
 /// A view that fits a floor of `size` meters into a `map_width`-wide map area, with a
-/// HUD panel of `hud_width` pixels on the right.
+/// HUD panel of `hud_width` pixels on the right; the image is as tall as the floor needs.
 [[nodiscard]] View fit_view(const Vec2& size_m, int map_width = 800, int hud_width = 200);
+
+/// How a frame looks at the office.
+enum class Camera {
+  floor,      ///< the whole floor
+  follow,     ///< Edi, close enough to read the sonar cones, the fuzzy location and the descriptors
+  automatic,  ///< floor where the whole floor is drawn large enough (kMinFloorPxPerM), else follow
+};
+
+/// A frame `width` x `height` with a HUD panel of `hud_width` on the right: the whole floor
+/// fitted into the rest and centred there.
+[[nodiscard]] View frame_view(const Vec2& size_m, int width, int height, int hud_width);
+/// The camera that follows: `floor`'s frame at `px_per_m`, centred on `center` but kept
+/// over the floor where the floor is larger than the view (no empty margin shown).
+[[nodiscard]] View follow_view(const View& floor, const Vec2& size_m, const Vec2& center, double px_per_m);
+/// The scale the follow camera draws at: 9 m across the frame's height, and never less
+/// than the floor view's.
+[[nodiscard]] double follow_px_per_m(const View& floor);
+/// Below this scale, the whole floor shows Edi too small to read, and `automatic` follows.
+inline constexpr double kMinFloorPxPerM = 40.0;
+/// What `automatic` resolves to for this floor view.
+[[nodiscard]] Camera resolve_camera(Camera camera, const View& floor);
 
 /// What the recorder adds to a frame that the world does not hold.
 struct Overlay {
@@ -34,6 +56,10 @@ struct Overlay {
   bool sonar = true;
   bool mind = true;
   bool robot = true;
+  /// A small map of the whole floor over the frame (follow camera), in pixels of the
+  /// map area, with Edi and the camera's rectangle on it; empty width: none.
+  Box inset;
+  View inset_view;  ///< the whole floor fitted into `inset`
 };
 
 /// What a frame paints on the CPU over the GL scene, in pixels: the sonar cones (large
@@ -45,6 +71,9 @@ struct CpuLayer {
       cones;  ///< each cone with an echo: transducer, and its two edges at the echo's range
   std::vector<Vec2> dots;
   double dot_radius_px = 1.2;
+  /// A region the layer leaves as GL drew it (the inset), and its pixels, put back after.
+  Box keep;
+  std::vector<std::uint8_t> kept;
   void paint(Image& img) const;
 };
 
@@ -55,6 +84,8 @@ public:
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
   [[nodiscard]] const View& view() const { return view_; }
+  /// Moves the camera: `v` must have the size the renderer was made with.
+  void set_view(const View& v);
   /// The world now, with the mind's state over it.
   [[nodiscard]] Image draw(const engine::World& world, const Overlay& overlay);
   /// The same into `out` (a recycled frame: no allocation, no page faults).
@@ -73,7 +104,8 @@ public:
 
 private:
   void begin_frame(Image& target);
-  void draw_world(const engine::World& world);
+  void draw_world(const engine::World& world, const View& v);
+  void draw_inset(const engine::World& world, const Overlay& overlay);
   void draw_mind(const engine::World& world, const Overlay& overlay, CpuLayer& layer);
   View view_;
   GlContext gl_;

@@ -1,0 +1,43 @@
+#pragma once
+// The HUD: the panel right of a frame's map. It shows, always and first, the time, the
+// task's phase, the coffee and the active context rule; below them every behavior's
+// activation, those in context first, in as many columns and as small rows as the panel
+// needs, so that no number of behaviors pushes anything off it.
+
+#include "edi/behaviors/mind.hpp"
+#include "edi/render/canvas.hpp"
+#include "edi/render/layout.hpp"
+#include "edi/render/scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace edi::render {
+
+/// What the HUD shows, taken from the world on the simulation's thread.
+struct Hud {
+  double t_s = 0;
+  std::string phase;  ///< the task's phase
+  std::vector<behaviors::Activation> activations;
+  std::string rule;  ///< the active context rule
+  bool cup = false, filled = false;
+  double coffee_c = 0, slosh = 0, spilled_ml = 0;
+};
+
+/// Where the HUD put each part, for tests: every box lies in the panel.
+struct HudLayout {
+  Box time, phase, coffee, rule, behaviors;
+  std::vector<std::size_t> shown;  ///< the behaviors given a bar, in order; the rest are counted in a line
+  int columns = 0;
+};
+
+/// The panel width a frame `width` wide gives the HUD.
+[[nodiscard]] int hud_width_for(int width);
+/// Draws the HUD into `img` right of `v.map_width`. Pinned by "HUD: time, phase, rule and
+/// coffee stay on the panel with any number of behaviors" (tests/render/hud_test.cpp).
+HudLayout draw_hud(Image& img, const View& v, const Hud& hud, Font& font);
+
+/// A colour per behavior index, distinct for the first twenty.
+[[nodiscard]] Rgb8 behavior_color(std::size_t index);
+
+}  // namespace edi::render
