@@ -6,71 +6,98 @@
 #include FT_FREETYPE_H
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <memory>
 #include <vector>
 
 namespace edi::render {
 namespace {
-void blend(unsigned char* p, Rgb8 c, double a) {
-  const int w = static_cast<int>(a * 256 + 0.5), keep = 256 - w;  // fixed point: exact for 0 and 1
+// One pixel, `w` of 256 of the colour (fixed point: exact for 0 and 256).
+void blend_w(unsigned char* p, Rgb8 c, int w) {
+  const int keep = 256 - w;
   for (int k = 0; k < 3; ++k)
     p[k] = static_cast<unsigned char>((p[k] * keep + c[static_cast<std::size_t>(k)] * w) >> 8);
   p[3] = 255;
 }
+
+// The rows and columns a fill may touch: the clip box within the image.
+Box clipped(const Image& img, const Box& clip) {
+  return {std::max(0, clip.x0), std::max(0, clip.y0), std::min(img.width, clip.x1), std::min(img.height, clip.y1)};
+}
+// A row's span [x0, x1] in one colour, `w` of 256 (fixed point: exact for 0 and 1). Opaque:
+// the first pixel written, then copied over the rest in doubling blocks. Blended: all four
+// bytes of a pixel by one rule (the alpha byte's colour is 255, so it stays 255), which the
+// compiler turns into vector arithmetic.
+void span(Image& img, int y, int x0, int x1, Rgb8 color, int w) {
+  if (x1 < x0) return;
+  unsigned char* q = img.pixel(0, y) + 4 * static_cast<std::ptrdiff_t>(x0);
+  const std::size_t n = 4 * static_cast<std::size_t>(x1 - x0 + 1);
+  if (w >= 256) {
+    const unsigned char px[4] = {color[0], color[1], color[2], 255};
+    std::memcpy(q, px, 4);
+    for (std::size_t done = 4; done < n; done *= 2) std::memcpy(q + done, q, std::min(done, n - done));
+    return;
+  }
+  const auto uw = static_cast<unsigned>(w), keep = 256 - uw;
+  const unsigned add[4] = {color[0] * uw, color[1] * uw, color[2] * uw, 255u * uw};
+  for (std::size_t i = 0; i < n; i += 4)
+    for (std::size_t k = 0; k < 4; ++k) q[i + k] = static_cast<unsigned char>((q[i + k] * keep + add[k]) >> 8);
+}
+int weight(double alpha) { return static_cast<int>(std::clamp(alpha, 0.0, 1.0) * 256 + 0.5); }
 }  // namespace
 
 void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb8 color, double alpha) {
-  x0 = std::max(0, x0);
-  y0 = std::max(0, y0);
-  x1 = std::min(img.width, x1);
-  y1 = std::min(img.height, y1);
-  for (int y = y0; y < y1; ++y) {
-    unsigned char* p = img.pixel(x0, y);
-    if (alpha >= 1.0) {
-      for (int x = x0; x < x1; ++x, p += 4) {
-        p[0] = color[0];
-        p[1] = color[1];
-        p[2] = color[2];
-        p[3] = 255;
-      }
-    } else {
-      for (int x = x0; x < x1; ++x, p += 4) blend(p, color, alpha);
-    }
+  const Box c = clipped(img, {x0, y0, x1, y1});
+  const int w = weight(alpha);
+  for (int y = c.y0; y < c.y1; ++y) span(img, y, c.x0, c.x1 - 1, color, w);
+}
+
+void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha, const Box& clip) {
+  const Box c = clipped(img, clip);
+  const int w = weight(alpha);
+  const int y0 = std::max(c.y0, static_cast<int>(std::ceil(cy - r - 0.5)));
+  const int y1 = std::min(c.y1 - 1, static_cast<int>(std::floor(cy + r - 0.5)));
+  for (int y = y0; y <= y1; ++y) {
+    const double dy = y + 0.5 - cy, h2 = r * r - dy * dy;
+    if (h2 < 0) continue;
+    const double half = std::sqrt(h2);
+    const int x0 = std::max(c.x0, static_cast<int>(std::ceil(cx - half - 0.5)));
+    const int x1 = std::min(c.x1 - 1, static_cast<int>(std::floor(cx + half - 0.5)));
+    if (x0 <= x1) span(img, y, x0, x1, color, w);
   }
 }
 
-void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha) {
-  const int x0 = static_cast<int>(std::floor(cx - r)), x1 = static_cast<int>(std::ceil(cx + r));
-  const int y0 = static_cast<int>(std::floor(cy - r)), y1 = static_cast<int>(std::ceil(cy + r));
-  for (int y = std::max(0, y0); y <= std::min(img.height - 1, y1); ++y)
-    for (int x = std::max(0, x0); x <= std::min(img.width - 1, x1); ++x)
-      if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) <= r) blend(img.pixel(x, y), color, alpha);
-}
-
-void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alpha) {
+void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alpha, const Box& clip) {
+  const Box c = clipped(img, clip);
+  const int w = weight(alpha);
   const int n = static_cast<int>(std::ceil(std::max(std::abs(b.x() - a.x()), std::abs(b.y() - a.y()))));
+  if (n > 100000) return;  // far off the picture: nothing of it is drawn at any scale a frame has
   for (int k = 0; k <= n; ++k) {
     const Vec2 p = n == 0 ? a : a + (b - a) * (static_cast<double>(k) / n);
     const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-    if (x >= 0 && y >= 0 && x < img.width && y < img.height) blend(img.pixel(x, y), color, alpha);
+    if (x >= c.x0 && y >= c.y0 && x < c.x1 && y < c.y1) blend_w(img.pixel(x, y), color, w);
   }
 }
 
-void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha) {
+void fill_convex(Image& img, const Vec2* v, int n, Rgb8 color, double alpha, const Box& clip) {
+  if (n < 3) return;
   // Row by row: where the row's centre line crosses the edges bounds the span of pixel
   // centres inside.
-  const Vec2 v[3] = {a, b, c};
-  const double top = std::min({a.y(), b.y(), c.y()}), bottom = std::max({a.y(), b.y(), c.y()});
-  const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))),
-            y1 = std::min(img.height - 1, static_cast<int>(std::floor(bottom - 0.5)));
-  const int w = static_cast<int>(alpha * 256 + 0.5), keep = 256 - w;
+  const Box c = clipped(img, clip);
+  double top = v[0].y(), bottom = v[0].y();
+  for (int i = 1; i < n; ++i) top = std::min(top, v[i].y()), bottom = std::max(bottom, v[i].y());
+  const int y0 = std::max(c.y0, static_cast<int>(std::ceil(top - 0.5)));
+  const int y1 = std::min(c.y1 - 1, static_cast<int>(std::floor(bottom - 0.5)));
+  const int w = weight(alpha);
   for (int y = y0; y <= y1; ++y) {
     const double yc = y + 0.5;
     double lo = 1e300, hi = -1e300;
-    for (int e = 0; e < 3; ++e) {
+    for (int e = 0; e < n; ++e) {
       const Vec2& p = v[e];
-      const Vec2& q = v[(e + 1) % 3];
+      const Vec2& q = v[(e + 1) % n];
       if ((p.y() <= yc && q.y() >= yc) || (q.y() <= yc && p.y() >= yc)) {
         const double x =
             p.y() == q.y() ? std::min(p.x(), q.x()) : p.x() + (yc - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
@@ -79,16 +106,15 @@ void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8
         hi = std::max(hi, x_other);
       }
     }
-    const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5))),
-              x1 = std::min(img.width - 1, static_cast<int>(std::floor(hi - 0.5)));
-    unsigned char* px = img.pixel(0, y);
-    for (int x = x0; x <= x1; ++x) {
-      unsigned char* q = px + 4 * x;
-      for (int k = 0; k < 3; ++k)
-        q[k] = static_cast<unsigned char>((q[k] * keep + color[static_cast<std::size_t>(k)] * w) >> 8);
-      q[3] = 255;
-    }
+    const int x0 = std::max(c.x0, static_cast<int>(std::ceil(lo - 0.5)));
+    const int x1 = std::min(c.x1 - 1, static_cast<int>(std::floor(hi - 0.5)));
+    if (x0 <= x1) span(img, y, x0, x1, color, w);
   }
+}
+
+void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha) {
+  const Vec2 v[3] = {a, b, c};
+  fill_convex(img, v, 3, color, alpha);
 }
 
 struct Font::Impl {
@@ -99,10 +125,11 @@ struct Font::Impl {
     int left = 0, top = 0, width = 0, rows = 0, advance = 0;
     std::vector<unsigned char> coverage;
   };
-  std::map<std::pair<int, unsigned char>, Glyph> cache;
+  // Per size, the 256 glyphs as they are first asked for.
+  std::map<int, std::array<std::unique_ptr<Glyph>, 256>> cache;
   const Glyph& glyph(int size, unsigned char ch) {
-    auto it = cache.find({size, ch});
-    if (it != cache.end()) return it->second;
+    auto& slot = cache[size][ch];
+    if (slot) return *slot;
     Glyph g;
     FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(size));
     if (!FT_Load_Char(face, ch, FT_LOAD_RENDER)) {
@@ -115,7 +142,8 @@ struct Font::Impl {
       for (int r = 0; r < g.rows; ++r)
         for (int c = 0; c < g.width; ++c) g.coverage.push_back(s->bitmap.buffer[r * s->bitmap.pitch + c]);
     }
-    return cache.emplace(std::make_pair(size, ch), std::move(g)).first->second;
+    slot = std::make_unique<Glyph>(std::move(g));
+    return *slot;
   }
 };
 
@@ -134,13 +162,15 @@ int Font::draw(Image& img, int x, int y, const std::string& text, int size_px, R
   int pen = x;
   for (unsigned char ch : text) {  // ASCII and Latin-1 are enough for labels
     const Impl::Glyph& g = impl_->glyph(size_px, ch);
-    for (int r = 0; r < g.rows; ++r)
-      for (int c = 0; c < g.width; ++c) {
-        const int px = pen + g.left + c, py = y - g.top + r;
-        if (px < 0 || py < 0 || px >= img.width || py >= img.height) continue;
-        const unsigned char a = g.coverage[static_cast<std::size_t>(r * g.width + c)];
-        if (a > 0) blend(img.pixel(px, py), color, a / 255.0);
-      }
+    // The glyph's box clipped to the image once, then its coverage as weights of 256.
+    const int c0 = std::max(0, -(pen + g.left)), c1 = std::min(g.width, img.width - (pen + g.left));
+    const int r0 = std::max(0, -(y - g.top)), r1 = std::min(g.rows, img.height - (y - g.top));
+    for (int r = r0; r < r1; ++r) {
+      const unsigned char* cov = g.coverage.data() + static_cast<std::size_t>(r * g.width);
+      unsigned char* row = img.pixel(0, y - g.top + r);
+      for (int c = c0; c < c1; ++c)
+        if (const int a = cov[c]) blend_w(row + 4 * static_cast<std::ptrdiff_t>(pen + g.left + c), color, a + (a >> 7));
+    }
     pen += g.advance;
   }
   return pen - x;

@@ -56,14 +56,66 @@ struct Compressor {
   libdeflate_compressor* c;
   ~Compressor() { libdeflate_free_compressor(c); }
 };
+
+// The PNG container round one zlib stream: signature, IHDR, IDAT, IEND.
+std::string png_file(std::size_t w, std::size_t h, bool rgba, const std::uint8_t* z, std::size_t zn) {
+  std::string out("\x89PNG\r\n\x1a\n", 8);
+  std::uint8_t ihdr[13];
+  for (int i = 0; i < 4; ++i)
+    ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
+  ihdr[8] = 8;  // 8-bit RGBA or RGB, deflate, adaptive filtering, no interlace
+  ihdr[9] = rgba ? 6 : 2;
+  ihdr[10] = 0;
+  ihdr[11] = 0;
+  ihdr[12] = 0;
+  out.reserve(8 + 25 + zn + 12 + 12);
+  put_chunk(out, "IHDR", ihdr, sizeof ihdr);
+  put_chunk(out, "IDAT", z, zn);
+  put_chunk(out, "IEND", nullptr, 0);
+  return out;
+}
+
+thread_local std::vector<std::uint8_t> t_zlib;  // a thread's stream buffer, reused: a frame's is megabytes
 }  // namespace
+
+// A frame as it lies in memory, RGBA (opaque): the runs are read straight off it.
+struct PngFrameWriter::Impl {
+  const Image& image;
+  detail::RunDeflate z;
+  Impl(const Image& img)
+      : image(img), z(t_zlib, 4 * static_cast<std::size_t>(img.width), static_cast<std::size_t>(img.height), 4) {}
+};
+
+PngFrameWriter::PngFrameWriter(const Image& image) {
+  if (image.width <= 0 || image.height <= 0) throw std::runtime_error("png: empty image");
+  impl_ = std::make_unique<Impl>(image);
+}
+PngFrameWriter::~PngFrameWriter() = default;
+
+void PngFrameWriter::rows(int y0, int y1) {
+  const Image& img = impl_->image;
+  if (y1 > y0)
+    impl_->z.rows(img.pixel(0, y0), 4 * static_cast<std::size_t>(img.width), static_cast<std::size_t>(y1 - y0));
+}
+
+std::string PngFrameWriter::finish() {
+  const std::size_t zn = impl_->z.finish();
+  return png_file(static_cast<std::size_t>(impl_->image.width), static_cast<std::size_t>(impl_->image.height), true,
+                  t_zlib.data(), zn);
+}
 
 std::string encode_png(const Image& image, PngCompression compression) {
   if (image.width <= 0 || image.height <= 0) throw std::runtime_error("png: empty image");
-  // Scanlines: a filter byte (0, none: flat colours compress well as they are) and RGB.
+  if (compression == PngCompression::fast) {
+    PngFrameWriter w(image);
+    w.rows(0, image.height);
+    return w.finish();
+  }
+  // A still: scanlines of a filter byte (0, none: flat colours compress well as they are)
+  // and RGB, for libdeflate.
   const auto w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
+  thread_local std::vector<std::uint8_t> raw;
   const std::size_t line = 1 + 3 * w;
-  thread_local std::vector<std::uint8_t> raw, z;  // reused: a frame is a megabyte
   raw.resize(line * h);
   for (std::size_t y = 0; y < h; ++y) {
     std::uint8_t* o = &raw[y * line];
@@ -75,36 +127,18 @@ std::string encode_png(const Image& image, PngCompression compression) {
     o[1] = p[1];
     o[2] = p[2];
   }
-  std::size_t zn = 0;
-  if (compression == PngCompression::fast) {
-    zn = detail::zlib_runs(raw.data(), raw.size(), line, 3, z);
-  } else {
-    // One compressor per thread: allocating one costs more than a small image.
-    thread_local std::unique_ptr<Compressor> comp;
-    if (!comp) {
-      libdeflate_compressor* c = libdeflate_alloc_compressor(9);
-      if (!c) throw std::runtime_error("png: cannot allocate a compressor");
-      comp.reset(new Compressor{c});
-    }
-    const std::size_t bound = libdeflate_zlib_compress_bound(comp->c, raw.size());
-    if (z.size() < bound) z.resize(bound);
-    zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), z.data(), bound);
-    if (zn == 0) throw std::runtime_error("png: compression failed");
+  // One compressor per thread: allocating one costs more than a small image.
+  thread_local std::unique_ptr<Compressor> comp;
+  if (!comp) {
+    libdeflate_compressor* c = libdeflate_alloc_compressor(9);
+    if (!c) throw std::runtime_error("png: cannot allocate a compressor");
+    comp.reset(new Compressor{c});
   }
-  std::string out("\x89PNG\r\n\x1a\n", 8);
-  std::uint8_t ihdr[13];
-  for (int i = 0; i < 4; ++i)
-    ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i)), ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
-  ihdr[8] = 8;  // 8-bit RGB, deflate, adaptive filtering, no interlace
-  ihdr[9] = 2;
-  ihdr[10] = 0;
-  ihdr[11] = 0;
-  ihdr[12] = 0;
-  out.reserve(8 + 25 + zn + 12 + 12);
-  put_chunk(out, "IHDR", ihdr, sizeof ihdr);
-  put_chunk(out, "IDAT", z.data(), zn);
-  put_chunk(out, "IEND", nullptr, 0);
-  return out;
+  const std::size_t bound = libdeflate_zlib_compress_bound(comp->c, raw.size());
+  if (t_zlib.size() < bound) t_zlib.resize(bound);
+  const std::size_t zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), t_zlib.data(), bound);
+  if (zn == 0) throw std::runtime_error("png: compression failed");
+  return png_file(w, h, false, t_zlib.data(), zn);
 }
 
 Image decode_png(const std::string& bytes) {

@@ -67,7 +67,7 @@ Recorder::Recorder(const engine::Level& level, RecorderDef def)
   // thread-safe).
   for (int k = 0; k < kEncoders; ++k) hud_fonts_.push_back(std::make_unique<Font>());
   for (int k = 0; k < kEncoders; ++k)
-    encoders_.emplace_back([this, k] { encode_loop(*hud_fonts_[static_cast<std::size_t>(k)], k == 0 ? 0 : 4); });
+    encoders_.emplace_back([this, k] { encode_loop(*hud_fonts_[static_cast<std::size_t>(k)], k == 0 ? 0 : 0); });
 }
 
 Recorder::~Recorder() {
@@ -81,6 +81,7 @@ Recorder::~Recorder() {
 }
 
 void Recorder::encode_loop(Font& font, std::size_t backlog) {
+  Image img(def_.width, def_.height);  // this encoder's frame, reused: no allocation, no page faults
   std::unique_lock lock(mutex_);
   while (true) {
     cv_.wait(lock, [&] { return stopping_ || queue_.size() > backlog; });
@@ -90,15 +91,22 @@ void Recorder::encode_loop(Font& font, std::size_t backlog) {
     ++in_flight_;
     lock.unlock();
     try {
-      job.layer.paint(job.image);
-      draw_hud(job.image, job.view, job.hud, font);
-      write_png(job.path, job.image);
+      // The HUD's panel first, then the map a band of rows at a time, each encoded while it
+      // is still in the cache: the frame is megabytes, the band a few hundred kilobytes.
+      draw_hud(img, job.view, job.hud, font);
+      PngFrameWriter png(img);
+      constexpr int kBand = 32;
+      for (int y = 0; y < img.height; y += kBand) {
+        compose(job.frame, img, y, y + kBand);
+        png.rows(y, std::min(img.height, y + kBand));
+      }
+      engine::write_file_atomic(job.path, png.finish());
     } catch (...) {
       std::lock_guard error_lock(mutex_);
       if (!error_) error_ = std::current_exception();
     }
+    job = {};  // lets go of its static layer before waiting for the next
     lock.lock();
-    spare_.push_back(std::move(job.image));
     --in_flight_;  // after writing, so drain() knows when the last one is done
     cv_.notify_all();
   }
@@ -203,16 +211,11 @@ void Recorder::observe(const engine::World& world) {
     next_frame_s_ += 1.0 / def_.fps;
     const Overlay o = frame_overlay(world);
     frame_times_.push_back(t);
-    Image img;
-    {
-      std::lock_guard lock(mutex_);
-      if (!spare_.empty()) img = std::move(spare_.back()), spare_.pop_back();
-    }
-    CpuLayer layer = scene_.draw_gl(img, world, o);
-    // The cones, the trail and the HUD are painted on the encoder's thread, from a
-    // snapshot: the simulation goes on.
-    enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_file_name(frames_++)).string(), std::move(img),
-             std::move(layer), hud_of(world), scene_.view()});
+    // The frame's shapes, the HUD and the PNG are painted and encoded on an encoder's
+    // thread, from this snapshot: the simulation goes on.
+    Frame f = scene_.frame(world, o);
+    enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_file_name(frames_++)).string(), std::move(f),
+             hud_of(world), scene_.view()});
   }
 }
 

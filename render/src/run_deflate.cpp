@@ -7,6 +7,10 @@
 #include <bit>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace edi::render::detail {
 namespace {
 
@@ -63,9 +67,19 @@ Code distance_code(std::size_t d) {
   return {reversed(static_cast<std::uint32_t>(c), 5) | (static_cast<std::uint32_t>(d - base[c]) << 5), 5 + extra};
 }
 
-// How many bytes from `a` equal those from `b`, up to `max`, eight at a time.
+// How many bytes from `a` equal those from `b`, up to `max`: sixteen at a time with SSE2
+// (every x86-64 has it), eight at a time elsewhere. Most of a frame is runs of flat colour,
+// and this comparing is most of the encoder's time.
 std::size_t match_length(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
   std::size_t k = 0;
+#if defined(__SSE2__)
+  for (; k + 16 <= max; k += 16) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + k));
+    const __m128i y = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + k));
+    const auto same = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(x, y)));
+    if (same != 0xffffu) return k + static_cast<std::size_t>(__builtin_ctz(~same));
+  }
+#endif
   for (; k + 8 <= max; k += 8) {
     std::uint64_t x, y;
     std::memcpy(&x, a + k, 8);
@@ -82,68 +96,89 @@ std::size_t match_length(const std::uint8_t* a, const std::uint8_t* b, std::size
   return k;
 }
 
-class BitWriter {
-public:
-  explicit BitWriter(std::uint8_t* out) : out_(out) {}
-  // At most 32 bits at a time; whole bytes leave four at a time.
-  void put(std::uint32_t bits, int n) {
-    acc_ |= static_cast<std::uint64_t>(bits) << used_;
-    used_ += n;
-    if (used_ >= 32) {
-      for (int i = 0; i < 4; ++i) *out_++ = static_cast<std::uint8_t>(acc_ >> (8 * i));
-      acc_ >>= 32;
-      used_ -= 32;
-    }
-  }
-  std::uint8_t* flush() {
-    for (; used_ > 0; used_ -= 8, acc_ >>= 8) *out_++ = static_cast<std::uint8_t>(acc_);
-    used_ = 0;
-    return out_;
-  }
-
-private:
-  std::uint8_t* out_;
-  std::uint64_t acc_ = 0;
-  int used_ = 0;
-};
+// match_length where a run shorter than three bytes counts as none (deflate's shortest):
+// three bytes compared inline first, as at a literal both runs fail at once.
+inline std::size_t run_of(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
+  if (max < 3 || a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) return 0;
+  return match_length(a, b, max);
+}
 
 }  // namespace
 
-std::size_t zlib_runs(const std::uint8_t* in, std::size_t n, std::size_t line, std::size_t pixel_bytes,
-                      std::vector<std::uint8_t>& out) {
-  static const Tables t;
+RunDeflate::RunDeflate(std::vector<std::uint8_t>& out, std::size_t row_bytes, std::size_t height,
+                       std::size_t pixel_bytes)
+    : out_(out), row_bytes_(row_bytes), pixel_bytes_(pixel_bytes) {
   // The worst case is all literals of nine bits; then the end code, a partial byte, the
   // zlib header and trailer, and the writer's four-byte stores.
+  const std::size_t n = (row_bytes + 1) * height, line = row_bytes + 1;
   const std::size_t bound = 2 + n + n / 8 + 16;
-  if (out.size() < bound) out.resize(bound);
-  out[0] = 0x78;  // deflate, 32 KiB window, no dictionary, "fastest" (RFC 1950)
-  out[1] = 0x01;
-  BitWriter w(out.data() + 2);
-  w.put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
-  const bool left_ok = pixel_bytes >= 1 && pixel_bytes <= 32768, up_ok = line >= 1 && line <= 32768;
-  const Code left = left_ok ? distance_code(pixel_bytes) : Code{}, up = up_ok ? distance_code(line) : Code{};
-  for (std::size_t i = 0; i < n;) {
-    const std::size_t max = std::min<std::size_t>(258, n - i);
-    const std::size_t run_left = left_ok && i >= pixel_bytes ? match_length(in + i, in + i - pixel_bytes, max) : 0;
-    const std::size_t run_up = up_ok && i >= line ? match_length(in + i, in + i - line, max) : 0;
-    if (run_left >= 3 && run_left >= run_up) {
-      w.put(t.length[run_left].bits, t.length[run_left].n);
-      w.put(left.bits, left.n);
-      i += run_left;
-    } else if (run_up >= 3) {
-      w.put(t.length[run_up].bits, t.length[run_up].n);
-      w.put(up.bits, up.n);
-      i += run_up;
-    } else {
-      w.put(t.literal[in[i]].bits, t.literal[in[i]].n);
-      ++i;
+  if (out_.size() < bound) out_.resize(bound);
+  out_[0] = 0x78;  // deflate, 32 KiB window, no dictionary, "fastest" (RFC 1950)
+  out_[1] = 0x01;
+  at_ = out_.data() + 2;
+  left_ok_ = pixel_bytes >= 1 && pixel_bytes <= 32768;
+  up_ok_ = line <= 32768;
+  put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
+}
+
+void RunDeflate::put(std::uint32_t bits, int n) {
+  acc_ |= static_cast<std::uint64_t>(bits) << used_;
+  used_ += n;
+  if (used_ >= 32) {  // whole bytes leave four at a time
+    for (int i = 0; i < 4; ++i) *at_++ = static_cast<std::uint8_t>(acc_ >> (8 * i));
+    acc_ >>= 32;
+    used_ -= 32;
+  }
+}
+
+void RunDeflate::rows(const std::uint8_t* first, std::size_t stride, std::size_t n) {
+  static const Tables t;
+  const Code left = left_ok_ ? distance_code(pixel_bytes_) : Code{};
+  const Code up = up_ok_ ? distance_code(row_bytes_ + 1) : Code{};
+  const std::uint8_t filter = 0;
+  for (std::size_t y = 0; y < n; ++y) {
+    const std::uint8_t* row = first + y * stride;
+    const std::uint8_t* above = up_ok_ ? previous_ : nullptr;  // `line` back in the stream
+    previous_ = row;
+    put(t.literal[0].bits, t.literal[0].n);
+    adler_ = libdeflate_adler32(libdeflate_adler32(adler_, &filter, 1), row, row_bytes_);
+    for (std::size_t i = 0; i < row_bytes_;) {
+      // Runs stay within the row: the next row's filter byte ends them.
+      const std::size_t max = std::min<std::size_t>(258, row_bytes_ - i);
+      const std::size_t run_left = left_ok_ && i >= pixel_bytes_ ? run_of(row + i, row + i - pixel_bytes_, max) : 0;
+      // A run to the left as long as a match goes is taken as it is: the row above could
+      // only tie (most of a frame is flat colour, so this halves the comparing).
+      const std::size_t run_up = above && run_left < max ? run_of(row + i, above + i, max) : 0;
+      if (run_left >= 3 && run_left >= run_up) {
+        put(t.length[run_left].bits, t.length[run_left].n);
+        put(left.bits, left.n);
+        i += run_left;
+      } else if (run_up >= 3) {
+        put(t.length[run_up].bits, t.length[run_up].n);
+        put(up.bits, up.n);
+        i += run_up;
+      } else {
+        put(t.literal[row[i]].bits, t.literal[row[i]].n);
+        ++i;
+      }
     }
   }
-  w.put(t.end.bits, t.end.n);
-  std::uint8_t* end = w.flush();
-  const std::uint32_t adler = libdeflate_adler32(1, in, n);
-  for (int s = 24; s >= 0; s -= 8) *end++ = static_cast<std::uint8_t>(adler >> s);
-  return static_cast<std::size_t>(end - out.data());
+}
+
+std::size_t RunDeflate::finish() {
+  static const Tables t;
+  put(t.end.bits, t.end.n);
+  for (; used_ > 0; used_ -= 8, acc_ >>= 8) *at_++ = static_cast<std::uint8_t>(acc_);
+  used_ = 0;
+  for (int s = 24; s >= 0; s -= 8) *at_++ = static_cast<std::uint8_t>(adler_ >> s);
+  return static_cast<std::size_t>(at_ - out_.data());
+}
+
+std::size_t zlib_rows(const std::uint8_t* rows, std::size_t stride, std::size_t row_bytes, std::size_t height,
+                      std::size_t pixel_bytes, std::vector<std::uint8_t>& out) {
+  RunDeflate z(out, row_bytes, height, pixel_bytes);
+  z.rows(rows, stride, height);
+  return z.finish();
 }
 
 }  // namespace edi::render::detail

@@ -93,7 +93,16 @@ TEST_CASE("png: both compressions decode (by libpng) to the image, whatever it h
       REQUIRE(back.height == img.height);
       CHECK(back.rgba == img.rgba);
     }
-  // Runs compress: the flat frame to under 1 % of its 624 kB of pixels.
-  CHECK(encode_png(flat, PngCompression::fast).size() < 6240);
+  // Runs compress: the flat frame to under 1 % of its 832 kB of RGBA pixels.
+  CHECK(encode_png(flat, PngCompression::fast).size() < 8320);
+  // A frame written a band of rows at a time is the same file as written at once.
+  for (const auto& img : images) {
+    INFO(img.width << " x " << img.height);
+    for (int band : {1, 7, 32}) {
+      PngFrameWriter w(img);
+      for (int y = 0; y < img.height; y += band) w.rows(y, std::min(img.height, y + band));
+      CHECK(w.finish() == encode_png(img, PngCompression::fast));
+    }
+  }
   CHECK(encode_png(flat, PngCompression::small).size() <= encode_png(flat, PngCompression::fast).size());
 }

@@ -108,6 +108,38 @@ TEST_CASE("camera: the follow camera draws Edi large in the middle, and the whol
   CHECK_THROWS_AS(scene.set_view(View{}), RenderError);
 }
 
+TEST_CASE(
+    "recording: frames through the follow camera are opaque everywhere, wet floor and inset too, and "
+    "reproducible",
+    "[render][recording]") {
+  // wet_corridor: 32 m long, so the automatic camera follows; its wet floors are blended.
+  const auto L = engine::load_level(test::source_path("levels/wet_corridor.json")).level;
+  auto record = [&](const std::string& dir) {
+    std::filesystem::remove_all(dir);
+    Recorder rec(L, {dir, 1.0});
+    CHECK(rec.camera() == Camera::follow);
+    engine::EpisodeOptions opt;
+    opt.observer = [&](const engine::World& w) { rec.observe(w); };
+    auto level = L;
+    level.pass.time_limit_s = 20;
+    (void)engine::run_episode(level, opt);
+    rec.finish();
+    return rec.frames_written();
+  };
+  const auto base = std::filesystem::temp_directory_path();
+  REQUIRE(record((base / "edi-rec-follow-a").string()) == 21);
+  record((base / "edi-rec-follow-b").string());
+  for (const char* name : {"frame_00000.png", "frame_00012.png", "frame_00020.png"}) {
+    const auto a = slurp(base / "edi-rec-follow-a" / "frames" / name);
+    CHECK(a == slurp(base / "edi-rec-follow-b" / "frames" / name));
+    const Image img = decode_png(a);
+    REQUIRE(img.width == 1280);
+    int translucent = 0;
+    for (std::size_t i = 3; i < img.rgba.size(); i += 4) translucent += img.rgba[i] != 255;
+    CHECK(translucent == 0);
+  }
+}
+
 TEST_CASE("HUD: time, phase, rule and coffee stay on the panel with any number of behaviors", "[render]") {
   Font font;
   for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}, std::pair{1920, 1080}}) {

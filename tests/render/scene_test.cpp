@@ -69,20 +69,32 @@ TEST_CASE("render: a sonar cone with an echo tints the floor it covers, on the C
   SceneRenderer scene(fit_view(L.size));
   Overlay o;
   o.mind = false;
-  Image gl;
-  const CpuLayer layer = scene.draw_gl(gl, w, o);
-  REQUIRE_FALSE(layer.cones.empty());
-  const Image img = scene.draw(w, o);
-  // A cone's middle, in pixels, back in the world: floor in the GL frame, yellower with
-  // the layer painted (the cone colour has more red than blue).
-  const auto& c = layer.cones.front();
-  const Vec2 mid_px = (c[0] + c[1] + c[2]) / 3;
+  const Frame f = scene.frame(w, o);
+  // A point on the axis of a cone with an echo, half-way to it.
+  const auto& sonar = w.sonars.get(w.robot());
+  const Pose2 p = w.robot_pose();
+  Vec2 mid{0, 0};
+  bool found = false;
+  for (const auto& r : sonar.latest)
+    if (!found && r.has_echo() && r.range_m > 1.0) {
+      const Vec2 mount = p.position() + rotate({r.mount_x_m, r.mount_y_m}, p.theta_rad);
+      const double a = p.theta_rad + r.angle_rad;
+      mid = mount + 0.5 * r.range_m * Vec2(std::cos(a), std::sin(a));
+      found = true;
+    }
+  REQUIRE(found);
+  // The static layer alone (the frame without its shapes) shows the floor there; with the
+  // shapes painted, it is yellower (the cone colour has more red than blue).
+  Frame bare = f;
+  bare.layer.clear();
+  Image plain(scene.view().width, scene.view().height), img(scene.view().width, scene.view().height);
+  compose(bare, plain);
+  compose(f, img);
   const View& v = scene.view();
-  const Vec2 mid{mid_px.x() / v.px_per_m + v.x0_m, (v.height - mid_px.y()) / v.px_per_m + v.y0_m};
-  CHECK(near_color(color_at(gl, v, mid), SceneRenderer::kFloor));
+  CHECK(near_color(color_at(plain, v, mid), SceneRenderer::kFloor));
   const auto tinted = color_at(img, v, mid);
   CHECK_FALSE(near_color(tinted, SceneRenderer::kFloor, 4));
-  CHECK(tinted[0] - tinted[2] > color_at(gl, v, mid)[0] - color_at(gl, v, mid)[2]);
+  CHECK(tinted[0] - tinted[2] > color_at(plain, v, mid)[0] - color_at(plain, v, mid)[2]);
 }
 
 TEST_CASE("render: a filled triangle covers the pixels whose centres are inside it", "[render]") {

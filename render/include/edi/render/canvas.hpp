@@ -3,6 +3,7 @@
 // Sans from fonts-dejavu-core), filled rectangles and dots with alpha.
 
 #include "edi/behaviors/geometry.hpp"
+#include "edi/render/layout.hpp"
 #include "edi/render/png.hpp"
 
 #include <array>
@@ -13,10 +14,17 @@ namespace edi::render {
 
 using Rgb8 = std::array<unsigned char, 3>;
 
+/// Everywhere: what a fill is clipped to when it is given no other box (the image still clips).
+inline constexpr Box kNoClip{-(1 << 29), -(1 << 29), 1 << 29, 1 << 29};
+
 void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb8 color, double alpha = 1.0);
-void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha = 1.0);
+/// The pixels whose centres lie inside the disc.
+void fill_disc(Image& img, double cx, double cy, double r, Rgb8 color, double alpha = 1.0, const Box& clip = kNoClip);
 /// A 1-px line, blended.
-void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alpha = 1.0);
+void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alpha = 1.0, const Box& clip = kNoClip);
+/// The pixels whose centres lie inside the convex polygon (corners in pixels, either
+/// winding), each blended once.
+void fill_convex(Image& img, const Vec2* corners, int n, Rgb8 color, double alpha = 1.0, const Box& clip = kNoClip);
 /// The pixels whose centres lie inside the triangle (corners in pixels, any order).
 void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha = 1.0);
 

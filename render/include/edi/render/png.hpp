@@ -3,6 +3,7 @@
 // compressed fast and stills small; files are written through a temporary name and renamed.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,12 +25,32 @@ struct Image {
 
 /// How a PNG is compressed.
 enum class PngCompression {
-  fast,   ///< runs of the pixel to the left or of the row above only: for frames
-  small,  ///< libdeflate at level 9: for stills (the summary, `edi render`)
+  fast,   ///< RGBA as it lies, runs of the pixel to the left or of the row above only: for frames
+  small,  ///< RGB, libdeflate at level 9: for stills (the summary, `edi render`)
 };
 
-/// Encodes to an RGB PNG (the alpha channel is dropped: frames are opaque).
+/// Encodes to a PNG: RGBA for `fast` (the image's alpha as it is: frames are opaque, 255
+/// everywhere), RGB for `small` (the alpha dropped).
 [[nodiscard]] std::string encode_png(const Image& image, PngCompression compression = PngCompression::fast);
+/// encode_png(image, fast) a band of rows at a time, top to bottom, so that each band is
+/// encoded while it is still in the cache from being drawn (a frame is megabytes; a band of
+/// 32 rows, a hundred and sixty kilobytes). The same bytes as encode_png.
+class PngFrameWriter {
+public:
+  explicit PngFrameWriter(const Image& image);
+  ~PngFrameWriter();
+  PngFrameWriter(const PngFrameWriter&) = delete;
+  PngFrameWriter& operator=(const PngFrameWriter&) = delete;
+  /// Rows [y0, y1), following the rows given before.
+  void rows(int y0, int y1);
+  /// The PNG file's bytes, once every row is given.
+  [[nodiscard]] std::string finish();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Decodes PNG bytes (tests, tools). Throws std::runtime_error on a bad stream.
 [[nodiscard]] Image decode_png(const std::string& bytes);
 /// encode_png, then an atomic write. Throws edi::engine::InputError if the path is unwritable.

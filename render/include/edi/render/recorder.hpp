@@ -110,8 +110,7 @@ private:
   void encode_loop(Font& font, std::size_t backlog);
   struct Job {
     std::string path;
-    Image image;
-    CpuLayer layer;  ///< painted on the encoder's thread, under the HUD
+    Frame frame;  ///< composed on the encoder's thread, under the HUD
     Hud hud;
     View view;  ///< the frame's camera, for the HUD's panel
   };
@@ -120,8 +119,7 @@ private:
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Job> queue_;
-  int in_flight_ = 0;         ///< jobs taken off the queue and not yet written
-  std::vector<Image> spare_;  ///< frames written, handed back for the next ones
+  int in_flight_ = 0;  ///< jobs taken off the queue and not yet written
   bool stopping_ = false;
   std::exception_ptr error_;
   std::vector<std::unique_ptr<Font>> hud_fonts_;

@@ -2,12 +2,16 @@
 // Drawing the office from above: the true world (floor, wet zones, walls, doors,
 // furniture, carts, people, Edi), and, where the mind provides them, what it believes
 // (occupancy grid, sonar cones and echoes, descriptors, anchored walls). It only reads.
+// What never moves is drawn by GL (OSMesa) once per region; what moves is a Layer of
+// shapes painted on the CPU over it.
 
 #include "edi/engine/world.hpp"
+#include "edi/render/canvas.hpp"
 #include "edi/render/gl_context.hpp"
 #include "edi/render/layout.hpp"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace edi::render {
@@ -62,20 +66,58 @@ struct Overlay {
   View inset_view;  ///< the whole floor fitted into `inset`
 };
 
-/// What a frame paints on the CPU over the GL scene, in pixels: the sonar cones (large
-/// translucent fills, where llvmpipe's rasterizer costs three times the CPU's span fill)
-/// and the trail's dots (a primitive each in GL). The recorder paints it on an encoder
-/// thread, off the simulation's.
-struct CpuLayer {
-  std::vector<std::array<Vec2, 3>>
-      cones;  ///< each cone with an echo: transducer, and its two edges at the echo's range
-  std::vector<Vec2> dots;
-  double dot_radius_px = 1.2;
-  /// A region the layer leaves as GL drew it (the inset), and its pixels, put back after.
-  Box keep;
-  std::vector<std::uint8_t> kept;
-  void paint(Image& img) const;
+/// What changes from frame to frame (doors, carts, people, Edi, the mind's overlays), as a
+/// list of shapes in pixels, painted in order on the CPU over the static layer: a frame's
+/// few hundred small shapes cost llvmpipe more in setup, clearing and reading back the
+/// whole frame than a span fill costs the CPU, and a list can be painted on another thread.
+class Layer {
+public:
+  void polygon(const Vec2* corners, int n, Rgb8 color, double alpha = 1.0);  ///< convex, any winding
+  void disc(const Vec2& center, double r, Rgb8 color, double alpha = 1.0);
+  /// A line `width` pixels wide (a quad); at most 1.5 pixels, a 1-pixel line.
+  void line(const Vec2& a, const Vec2& b, double width, Rgb8 color, double alpha = 1.0);
+  /// Paints every shape into `img`, shifted by `offset`, clipped to `clip` (pixels of img).
+  void paint(Image& img, const Vec2& offset, const Box& clip) const;
+  void clear();
+  [[nodiscard]] std::size_t size() const { return items_.size(); }
+
+private:
+  struct Item {
+    enum class Kind : std::uint8_t { polygon, disc, line } kind;
+    Rgb8 color;
+    float alpha;
+    std::uint32_t first, count;  ///< its points
+    float radius;
+    float top, bottom;  ///< the rows it spans, to skip it in bands it does not reach
+  };
+  void add(Item item, const Vec2* points, int n);
+  std::vector<Item> items_;
+  std::vector<Vec2> points_;
 };
+
+/// The world's parts that never move (the floor and the margin round it, wet floors,
+/// walls, furniture), drawn by GL once for a region at one scale and reused while the
+/// camera stays inside it.
+struct StaticLayer {
+  View view;  ///< the region: its bottom-left corner, scale, and the image's size
+  Image image;
+};
+
+/// One frame, taken on the simulation's thread and turned into pixels on any (compose).
+struct Frame {
+  std::shared_ptr<const StaticLayer> base;
+  int dx = 0, dy = 0;  ///< where the map area's top-left pixel lies in base's image
+  Layer layer;         ///< in the map area's pixels
+  std::shared_ptr<const StaticLayer> inset_base;
+  Layer inset_layer;  ///< in the inset's pixels
+  Box inset;
+  int map_width = 0, height = 0;
+};
+/// The frame's pixels into `out` (map area only; the panel right of it is left as it is).
+/// `out` must be at least map_width x height.
+void compose(const Frame& frame, Image& out);
+/// The same for rows [y0, y1) only: a band, drawn just before it is encoded.
+void compose(const Frame& frame, Image& out, int y0, int y1);
 
 class SceneRenderer {
 public:
@@ -84,14 +126,16 @@ public:
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
   [[nodiscard]] const View& view() const { return view_; }
-  /// Moves the camera: `v` must have the size the renderer was made with.
+  /// Moves the camera: `v` must have the size the renderer was made with. frame() moves it
+  /// by under a pixel, onto the static layer's pixels.
   void set_view(const View& v);
   /// The world now, with the mind's state over it.
   [[nodiscard]] Image draw(const engine::World& world, const Overlay& overlay);
   /// The same into `out` (a recycled frame: no allocation, no page faults).
   void draw_into(Image& out, const engine::World& world, const Overlay& overlay);
-  /// The GL part only: draw_into is this, then the returned layer painted on `out`.
-  [[nodiscard]] CpuLayer draw_gl(Image& out, const engine::World& world, const Overlay& overlay);
+  /// draw_into in its two halves: what the frame holds, taken now (the static layer drawn
+  /// again only when the camera has left it), for compose() to paint later on any thread.
+  [[nodiscard]] Frame frame(const engine::World& world, const Overlay& overlay);
   /// A still of a level for authors: the true world at t = 0, with the robot's prior map
   /// drawn dashed where it differs.
   [[nodiscard]] Image draw_level(const engine::World& world, const behaviors::PriorMap& map);
@@ -103,12 +147,15 @@ public:
       kWet{0.55f, 0.75f, 0.95f, 0.55f}, kBackground{0.16f, 0.16f, 0.18f, 1}, kMap{0.10f, 0.45f, 0.85f, 0.9f};
 
 private:
-  void begin_frame(Image& target);
-  void draw_world(const engine::World& world, const View& v);
-  void draw_inset(const engine::World& world, const Overlay& overlay);
-  void draw_mind(const engine::World& world, const Overlay& overlay, CpuLayer& layer);
+  /// The static layer over `region` (any size: drawn in tiles of the GL frame).
+  [[nodiscard]] std::shared_ptr<const StaticLayer> draw_static(const engine::World& world, const View& region);
+  void gl_static(const engine::World& world, const View& v);
+  void draw_bodies(const engine::World& world, const View& v, Layer& layer);
+  void draw_mind(const engine::World& world, const Overlay& overlay, Layer& layer);
   View view_;
   GlContext gl_;
+  Image tile_;
+  std::shared_ptr<const StaticLayer> base_, inset_base_;
   std::vector<engine::BodyShape> shapes_;  ///< one body's shapes, reused from body to body
 };
 
