@@ -75,7 +75,17 @@ std::string png_file(std::size_t w, std::size_t h, bool rgba, const std::uint8_t
   return out;
 }
 
-thread_local std::vector<std::uint8_t> t_zlib;  // a thread's stream buffer, reused: a frame's is megabytes
+// A thread's stream buffer, reused, and never cleared: a frame's bound is megabytes, of
+// which a stream writes a few per cent, and memory never written is never faulted in.
+struct StreamBuffer {
+  std::unique_ptr<std::uint8_t[]> data;
+  std::size_t size = 0;
+  std::uint8_t* at_least(std::size_t n) {
+    if (size < n) data.reset(new std::uint8_t[n]), size = n;  // uninitialised on purpose
+    return data.get();
+  }
+};
+thread_local StreamBuffer t_zlib;
 }  // namespace
 
 // A frame as it lies in memory, RGBA (opaque): the runs are read straight off it.
@@ -83,7 +93,10 @@ struct PngFrameWriter::Impl {
   const Image& image;
   detail::RunDeflate z;
   Impl(const Image& img)
-      : image(img), z(t_zlib, 4 * static_cast<std::size_t>(img.width), static_cast<std::size_t>(img.height), 4) {}
+      : image(img),
+        z(t_zlib.at_least(
+              detail::RunDeflate::bound(4 * static_cast<std::size_t>(img.width), static_cast<std::size_t>(img.height))),
+          4 * static_cast<std::size_t>(img.width), 4) {}
 };
 
 PngFrameWriter::PngFrameWriter(const Image& image) {
@@ -101,7 +114,7 @@ void PngFrameWriter::rows(int y0, int y1) {
 std::string PngFrameWriter::finish() {
   const std::size_t zn = impl_->z.finish();
   return png_file(static_cast<std::size_t>(impl_->image.width), static_cast<std::size_t>(impl_->image.height), true,
-                  t_zlib.data(), zn);
+                  t_zlib.data.get(), zn);
 }
 
 std::string encode_png(const Image& image, PngCompression compression) {
@@ -135,10 +148,9 @@ std::string encode_png(const Image& image, PngCompression compression) {
     comp.reset(new Compressor{c});
   }
   const std::size_t bound = libdeflate_zlib_compress_bound(comp->c, raw.size());
-  if (t_zlib.size() < bound) t_zlib.resize(bound);
-  const std::size_t zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), t_zlib.data(), bound);
+  const std::size_t zn = libdeflate_zlib_compress(comp->c, raw.data(), raw.size(), t_zlib.at_least(bound), bound);
   if (zn == 0) throw std::runtime_error("png: compression failed");
-  return png_file(w, h, false, t_zlib.data(), zn);
+  return png_file(w, h, false, t_zlib.data.get(), zn);
 }
 
 Image decode_png(const std::string& bytes) {

@@ -105,19 +105,13 @@ inline std::size_t run_of(const std::uint8_t* a, const std::uint8_t* b, std::siz
 
 }  // namespace
 
-RunDeflate::RunDeflate(std::vector<std::uint8_t>& out, std::size_t row_bytes, std::size_t height,
-                       std::size_t pixel_bytes)
+RunDeflate::RunDeflate(std::uint8_t* out, std::size_t row_bytes, std::size_t pixel_bytes)
     : out_(out), row_bytes_(row_bytes), pixel_bytes_(pixel_bytes) {
-  // The worst case is all literals of nine bits; then the end code, a partial byte, the
-  // zlib header and trailer, and the writer's four-byte stores.
-  const std::size_t n = (row_bytes + 1) * height, line = row_bytes + 1;
-  const std::size_t bound = 2 + n + n / 8 + 16;
-  if (out_.size() < bound) out_.resize(bound);
   out_[0] = 0x78;  // deflate, 32 KiB window, no dictionary, "fastest" (RFC 1950)
   out_[1] = 0x01;
-  at_ = out_.data() + 2;
+  at_ = out_ + 2;
   left_ok_ = pixel_bytes >= 1 && pixel_bytes <= 32768;
-  up_ok_ = line <= 32768;
+  up_ok_ = row_bytes + 1 <= 32768;
   put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
 }
 
@@ -171,14 +165,7 @@ std::size_t RunDeflate::finish() {
   for (; used_ > 0; used_ -= 8, acc_ >>= 8) *at_++ = static_cast<std::uint8_t>(acc_);
   used_ = 0;
   for (int s = 24; s >= 0; s -= 8) *at_++ = static_cast<std::uint8_t>(adler_ >> s);
-  return static_cast<std::size_t>(at_ - out_.data());
-}
-
-std::size_t zlib_rows(const std::uint8_t* rows, std::size_t stride, std::size_t row_bytes, std::size_t height,
-                      std::size_t pixel_bytes, std::vector<std::uint8_t>& out) {
-  RunDeflate z(out, row_bytes, height, pixel_bytes);
-  z.rows(rows, stride, height);
-  return z.finish();
+  return static_cast<std::size_t>(at_ - out_);
 }
 
 }  // namespace edi::render::detail

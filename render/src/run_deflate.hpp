@@ -7,32 +7,35 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace edi::render::detail {
 
-/// Compresses an image's scanlines: `height` rows of `row_bytes` each, `stride` apart from
-/// `rows`, each given filter byte 0 (none), with pixels `pixel_bytes` wide, into the start
-/// of `out` (grown when too small, never shrunk: a frame's buffer is reused without being
-/// cleared again); returns the stream's length. The image is read where it lies: no copy
-/// with the filter bytes put in. Any input is valid; what decompresses is always the
-/// scanlines exactly.
-std::size_t zlib_rows(const std::uint8_t* rows, std::size_t stride, std::size_t row_bytes, std::size_t height,
-                      std::size_t pixel_bytes, std::vector<std::uint8_t>& out);
-
-/// zlib_rows a few rows at a time, top to bottom, so that each band of an image can be
-/// encoded while it is still in the cache from being drawn. The rows given last stay the
-/// row "above" the next: they must stay where they are until then.
+/// A zlib stream of an image's scanlines, each given filter byte 0 (none), written a few
+/// rows at a time, top to bottom, so that each band of an image can be encoded while it is
+/// still in the cache from being drawn. The image is read where it lies: no copy with the
+/// filter bytes put in. Any input is valid; what decompresses is always the scanlines
+/// exactly. The rows given last stay the row "above" the next: they must stay where they
+/// are until then.
 class RunDeflate {
 public:
-  RunDeflate(std::vector<std::uint8_t>& out, std::size_t row_bytes, std::size_t height, std::size_t pixel_bytes);
+  /// The most a stream of `height` rows of `row_bytes` can take: every byte a literal of
+  /// nine bits, the end code, a partial byte, the zlib header and trailer, and the
+  /// writer's four-byte stores.
+  [[nodiscard]] static std::size_t bound(std::size_t row_bytes, std::size_t height) {
+    const std::size_t n = (row_bytes + 1) * height;
+    return 2 + n + n / 8 + 16;
+  }
+  /// Writes into `out`, which holds at least bound(row_bytes, height) bytes; pixels are
+  /// `pixel_bytes` wide.
+  RunDeflate(std::uint8_t* out, std::size_t row_bytes, std::size_t pixel_bytes);
+  /// `n` rows from `first`, `stride` bytes apart.
   void rows(const std::uint8_t* first, std::size_t stride, std::size_t n);
-  /// The stream's length in `out`.
+  /// The stream's length from `out`.
   std::size_t finish();
 
 private:
   void put(std::uint32_t bits, int n);  // at most 32 bits at a time
-  std::vector<std::uint8_t>& out_;
+  std::uint8_t* out_;
   std::uint8_t* at_ = nullptr;
   std::size_t row_bytes_, pixel_bytes_;
   bool left_ok_ = false, up_ok_ = false;

@@ -262,9 +262,18 @@ void SceneRenderer::gl_static(const engine::World& world, const View& v) {
 }
 
 std::shared_ptr<const StaticLayer> SceneRenderer::draw_static(const engine::World& world, const View& region) {
-  auto out = std::make_shared<StaticLayer>();
+  std::shared_ptr<StaticLayer> out;
+  for (auto& s : spare_)
+    if (s.use_count() == 1) out = s;  // held by the spares alone
+  if (!out) {
+    out = std::make_shared<StaticLayer>();
+    if (spare_.size() < 3) spare_.push_back(out);
+  }
   out->view = region;
-  out->image = Image(region.width, region.height);
+  // Every pixel is drawn over below: the buffer keeps its memory and is not cleared.
+  out->image.width = region.width;
+  out->image.height = region.height;
+  out->image.rgba.resize(static_cast<std::size_t>(region.width) * region.height * 4);
   // In tiles the size of the GL frame, top row first.
   const int tw = gl_.width(), th = gl_.height();
   const double ppm = region.px_per_m, top_m = region.y0_m + region.height / ppm;

@@ -156,6 +156,9 @@ private:
   GlContext gl_;
   Image tile_;
   std::shared_ptr<const StaticLayer> base_, inset_base_;
+  /// Static layers drawn before, kept for their memory: one no frame holds any more is
+  /// drawn over instead of a new one allocated (fresh pages cost a fault each).
+  std::vector<std::shared_ptr<StaticLayer>> spare_;
   std::vector<engine::BodyShape> shapes_;  ///< one body's shapes, reused from body to body
 };
 
