@@ -72,6 +72,8 @@ demo: build
 	@mkdir -p out
 	$(EDI) run levels/coffee_run.json --record out/coffee_run --video; rc=$$?; \
 	if [ $$rc -gt 1 ]; then exit $$rc; fi; \
+	for f in summary.png episode.json episode.html episode.mp4; do \
+	  [ -s out/coffee_run/$$f ] || { echo "demo: out/coffee_run/$$f was not written"; exit 1; }; done; \
 	echo "demo: out/coffee_run/episode.html (the player: open it in a browser), out/coffee_run/episode.mp4,"; \
 	echo "      out/coffee_run/summary.png (the run at a glance), out/coffee_run/frames/ (1280x720, 5 a second),"; \
 	echo "      out/coffee_run/episode.json (checks, events, metrics)"
@@ -103,8 +105,9 @@ PASSING_LEVELS := levels/empty_room.json levels/corridor_follow.json levels/wand
 levels: build
 	$(EDI) batch $(PASSING_LEVELS) --seeds 1..10 --jobs $(JOBS) --out $(BUILD)/levels.jsonl
 
-# The pictures in the README: a frame and the summary of door_offset (Fig. 8), the summary of room5 (Fig. 10),
-# the summary of coffee_run as drawn, seed 2.
+# The pictures in the README, 1280x720: a frame and the summary of door_offset (Fig. 8, the floor camera), the
+# summary of room5 (Fig. 10), the summary of coffee_run as drawn, seed 2, and a frame of it through the follow
+# camera at 120 s, as the closed door comes into view.
 pictures: build
 	$(EDI) run levels/door_offset.json --record $(BUILD)/pictures --quiet
 	mkdir -p assets/readme
@@ -112,8 +115,9 @@ pictures: build
 	cp $(BUILD)/pictures/summary.png assets/readme/door_offset_summary.png
 	$(EDI) run levels/room5.json --record $(BUILD)/pictures-room5 --quiet
 	cp $(BUILD)/pictures-room5/summary.png assets/readme/room5_summary.png
-	$(EDI) run levels/coffee_run.json --as-drawn --seed 2 --record $(BUILD)/pictures-coffee --fps 0.2 --quiet; [ $$? -le 1 ]
+	$(EDI) run levels/coffee_run.json --as-drawn --seed 2 --record $(BUILD)/pictures-coffee --fps 1 --quiet; [ $$? -le 1 ]
 	cp $(BUILD)/pictures-coffee/summary.png assets/readme/coffee_run_summary.png
+	cp $(BUILD)/pictures-coffee/frames/frame_00120.png assets/readme/coffee_run_follow_frame.png
 
 # The test suite built with AddressSanitizer and UBSan (leaks inside OSMesa suppressed:
 # tests/lsan.supp). About 8 minutes from a clean tree on 2 cores; CI runs it after make test.

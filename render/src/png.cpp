@@ -143,7 +143,7 @@ std::string encode_png(const Image& image, PngCompression compression) {
   // One compressor per thread: allocating one costs more than a small image.
   thread_local std::unique_ptr<Compressor> comp;
   if (!comp) {
-    libdeflate_compressor* c = libdeflate_alloc_compressor(9);
+    libdeflate_compressor* c = libdeflate_alloc_compressor(6);
     if (!c) throw std::runtime_error("png: cannot allocate a compressor");
     comp.reset(new Compressor{c});
   }

@@ -67,7 +67,7 @@ Recorder::Recorder(const engine::Level& level, RecorderDef def)
   // thread-safe).
   for (int k = 0; k < kEncoders; ++k) hud_fonts_.push_back(std::make_unique<Font>());
   for (int k = 0; k < kEncoders; ++k)
-    encoders_.emplace_back([this, k] { encode_loop(*hud_fonts_[static_cast<std::size_t>(k)], k == 0 ? 0 : 0); });
+    encoders_.emplace_back([this, k] { encode_loop(*hud_fonts_[static_cast<std::size_t>(k)], k == 0 ? 0 : 4); });
 }
 
 Recorder::~Recorder() {

@@ -26,7 +26,7 @@ struct Image {
 /// How a PNG is compressed.
 enum class PngCompression {
   fast,   ///< RGBA as it lies, runs of the pixel to the left or of the row above only: for frames
-  small,  ///< RGB, libdeflate at level 9: for stills (the summary, `edi render`)
+  small,  ///< RGB, libdeflate at level 6: for stills (the summary, `edi render`)
 };
 
 /// Encodes to a PNG: RGBA for `fast` (the image's alpha as it is: frames are opaque, 255

@@ -101,8 +101,9 @@ private:
   int frames_ = 0;
   double next_frame_s_ = 0.0, next_dot_s_ = 0.0;
 
-  // The HUD and the PNG encoding run on a thread of their own, so that they do not hold up
-  // the simulation. The font is used there only (and in finish(), once that thread idles).
+  // Composing a frame (the static layer's window and the shapes), the HUD and the PNG
+  // encoding run on threads of their own, so that they do not hold up the simulation. Each
+  // has its own font (FreeType faces are not thread-safe); font_ is finish()'s.
   /// Two encoders; the second works only on a backlog. Where the simulation is the slower
   /// side it sleeps (two busy encoders and the simulation on two cores thrash), and where
   /// encoding is, it takes the core the blocked simulation leaves.
