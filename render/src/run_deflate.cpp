@@ -70,7 +70,11 @@ Code distance_code(std::size_t d) {
 // How many bytes from `a` equal those from `b`, up to `max`: sixteen at a time with SSE2
 // (every x86-64 has it), eight at a time elsewhere. Most of a frame is runs of flat colour,
 // and this comparing is most of the encoder's time.
-std::size_t match_length(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline std::size_t
+match_length(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
   std::size_t k = 0;
 #if defined(__SSE2__)
   for (; k + 16 <= max; k += 16) {
@@ -99,30 +103,48 @@ std::size_t match_length(const std::uint8_t* a, const std::uint8_t* b, std::size
 // match_length where a run shorter than three bytes counts as none (deflate's shortest):
 // three bytes compared inline first, as at a literal both runs fail at once.
 inline std::size_t run_of(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
-  if (max < 3 || a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) return 0;
+  if (max < 4) {
+    if (max < 3 || a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) return 0;
+    return max == 3 || a[3] != b[3] ? 3 : 4;
+  }
+  std::uint32_t x, y;  // four bytes at once; the first three decide
+  std::memcpy(&x, a, 4);
+  std::memcpy(&y, b, 4);
+  const std::uint32_t d = x ^ y;
+  if constexpr (std::endian::native == std::endian::little) {
+    if (d & 0x00ffffffu) return 0;
+  } else {
+    if (d & 0xffffff00u) return 0;
+  }
   return match_length(a, b, max);
 }
 
 }  // namespace
 
+// The bit writer, at most 32 bits at a time; whole bytes leave four at a time, least
+// significant first. rows() works on a copy in locals, which the compiler keeps in
+// registers, and stores it back once.
+void RunDeflate::Bits::put(std::uint32_t bits, int n) {
+  acc |= static_cast<std::uint64_t>(bits) << used;
+  used += n;
+  if (used >= 32) {
+    std::uint8_t bytes[4];
+    for (int i = 0; i < 4; ++i) bytes[i] = static_cast<std::uint8_t>(acc >> (8 * i));
+    std::memcpy(at, bytes, 4);
+    at += 4;
+    acc >>= 32;
+    used -= 32;
+  }
+}
+
 RunDeflate::RunDeflate(std::uint8_t* out, std::size_t row_bytes, std::size_t pixel_bytes)
     : out_(out), row_bytes_(row_bytes), pixel_bytes_(pixel_bytes) {
   out_[0] = 0x78;  // deflate, 32 KiB window, no dictionary, "fastest" (RFC 1950)
   out_[1] = 0x01;
-  at_ = out_ + 2;
+  bits_.at = out_ + 2;
   left_ok_ = pixel_bytes >= 1 && pixel_bytes <= 32768;
   up_ok_ = row_bytes + 1 <= 32768;
-  put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
-}
-
-void RunDeflate::put(std::uint32_t bits, int n) {
-  acc_ |= static_cast<std::uint64_t>(bits) << used_;
-  used_ += n;
-  if (used_ >= 32) {  // whole bytes leave four at a time
-    for (int i = 0; i < 4; ++i) *at_++ = static_cast<std::uint8_t>(acc_ >> (8 * i));
-    acc_ >>= 32;
-    used_ -= 32;
-  }
+  bits_.put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
 }
 
 void RunDeflate::rows(const std::uint8_t* first, std::size_t stride, std::size_t n) {
@@ -130,42 +152,46 @@ void RunDeflate::rows(const std::uint8_t* first, std::size_t stride, std::size_t
   const Code left = left_ok_ ? distance_code(pixel_bytes_) : Code{};
   const Code up = up_ok_ ? distance_code(row_bytes_ + 1) : Code{};
   const std::uint8_t filter = 0;
+  const std::size_t row_bytes = row_bytes_, pb = left_ok_ ? pixel_bytes_ : row_bytes_;
+  Bits w = bits_;
   for (std::size_t y = 0; y < n; ++y) {
     const std::uint8_t* row = first + y * stride;
     const std::uint8_t* above = up_ok_ ? previous_ : nullptr;  // `line` back in the stream
     previous_ = row;
-    put(t.literal[0].bits, t.literal[0].n);
-    adler_ = libdeflate_adler32(libdeflate_adler32(adler_, &filter, 1), row, row_bytes_);
-    for (std::size_t i = 0; i < row_bytes_;) {
+    w.put(t.literal[0].bits, t.literal[0].n);
+    adler_ = libdeflate_adler32(libdeflate_adler32(adler_, &filter, 1), row, row_bytes);
+    for (std::size_t i = 0; i < row_bytes;) {
       // Runs stay within the row: the next row's filter byte ends them.
-      const std::size_t max = std::min<std::size_t>(258, row_bytes_ - i);
-      const std::size_t run_left = left_ok_ && i >= pixel_bytes_ ? run_of(row + i, row + i - pixel_bytes_, max) : 0;
+      const std::size_t max = std::min<std::size_t>(258, row_bytes - i);
+      const std::size_t run_left = i >= pb ? run_of(row + i, row + i - pb, max) : 0;
       // A run to the left as long as a match goes is taken as it is: the row above could
       // only tie (most of a frame is flat colour, so this halves the comparing).
       const std::size_t run_up = above && run_left < max ? run_of(row + i, above + i, max) : 0;
       if (run_left >= 3 && run_left >= run_up) {
-        put(t.length[run_left].bits, t.length[run_left].n);
-        put(left.bits, left.n);
+        w.put(t.length[run_left].bits, t.length[run_left].n);
+        w.put(left.bits, left.n);
         i += run_left;
       } else if (run_up >= 3) {
-        put(t.length[run_up].bits, t.length[run_up].n);
-        put(up.bits, up.n);
+        w.put(t.length[run_up].bits, t.length[run_up].n);
+        w.put(up.bits, up.n);
         i += run_up;
       } else {
-        put(t.literal[row[i]].bits, t.literal[row[i]].n);
+        w.put(t.literal[row[i]].bits, t.literal[row[i]].n);
         ++i;
       }
     }
   }
+  bits_ = w;
 }
 
 std::size_t RunDeflate::finish() {
   static const Tables t;
-  put(t.end.bits, t.end.n);
-  for (; used_ > 0; used_ -= 8, acc_ >>= 8) *at_++ = static_cast<std::uint8_t>(acc_);
-  used_ = 0;
-  for (int s = 24; s >= 0; s -= 8) *at_++ = static_cast<std::uint8_t>(adler_ >> s);
-  return static_cast<std::size_t>(at_ - out_);
+  Bits& w = bits_;
+  w.put(t.end.bits, t.end.n);
+  for (; w.used > 0; w.used -= 8, w.acc >>= 8) *w.at++ = static_cast<std::uint8_t>(w.acc);
+  w.used = 0;
+  for (int s = 24; s >= 0; s -= 8) *w.at++ = static_cast<std::uint8_t>(adler_ >> s);
+  return static_cast<std::size_t>(w.at - out_);
 }
 
 }  // namespace edi::render::detail

@@ -34,14 +34,17 @@ public:
   std::size_t finish();
 
 private:
-  void put(std::uint32_t bits, int n);  // at most 32 bits at a time
+  struct Bits {
+    std::uint64_t acc = 0;
+    int used = 0;
+    std::uint8_t* at = nullptr;
+    void put(std::uint32_t bits, int n);
+  };
   std::uint8_t* out_;
-  std::uint8_t* at_ = nullptr;
+  Bits bits_;
   std::size_t row_bytes_, pixel_bytes_;
   bool left_ok_ = false, up_ok_ = false;
   const std::uint8_t* previous_ = nullptr;
-  std::uint64_t acc_ = 0;
-  int used_ = 0;
   std::uint32_t adler_ = 1;
 };
 
