@@ -142,12 +142,15 @@ void Recorder::finish() {
     label(px(8), base - px(6), measure(font_, font_.fit(behaviors_[ub], text_size, x0 - px(16)), text_size),
           {20, 20, 20});
     fill_rect(img, x0, base - strip + 2, x1, base, {232, 232, 236});
-    for (const auto& smp : samples_) {
+    // Each sample from its time to the next one's, so that the strip has no gaps where a
+    // second is wider than a pixel.
+    auto x_at = [&](double t) { return x0 + static_cast<int>((x1 - x0) * t / t_end); };
+    for (std::size_t k = 0; k < samples_.size(); ++k) {
+      const auto& smp = samples_[k];
       if (ub >= smp.activation.size()) continue;
-      const int x = x0 + static_cast<int>((x1 - x0) * smp.t / t_end);
+      const int x = x_at(smp.t), next = k + 1 < samples_.size() ? x_at(samples_[k + 1].t) : x + 1;
       const int h = static_cast<int>(std::lround((strip - 4) * smp.activation[ub]));
-      fill_rect(img, x, base - h, x + std::max(1, (x1 - x0) / std::max<int>(1, static_cast<int>(samples_.size()))),
-                base, behavior_color(ub));
+      fill_rect(img, x, base - h, std::max(x + 1, next), base, behavior_color(ub));
     }
   }
   // The events with no room on the map.
