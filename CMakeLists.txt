@@ -19,10 +19,12 @@ option(EDI_PYTHON   "Build the Python module (import edi) and python: minds (pyb
 # The Python module links the libraries into a shared object, so they are built
 # position-independent; -fno-semantic-interposition keeps the calls between them direct
 # and inlinable, as in an executable (docs/performance.md).
+# Debian's python3: its headers are python3-dev's, and the packages the tests use
+# (python3-numpy, python3-websocket, python3-pil) are installed for it.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
 if(EDI_PYTHON)
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, whose headers python3-dev installs
-  endif()
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 2.6 REQUIRED CONFIG)
