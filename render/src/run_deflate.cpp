@@ -119,6 +119,20 @@ inline std::size_t run_of(const std::uint8_t* a, const std::uint8_t* b, std::siz
   return match_length(a, b, max);
 }
 
+#if defined(__SSE2__)
+// Bit j set where a run of at least three bytes starts at a + j, repeating l + j (the pixel
+// to the left) or u + j (the row above), for j < 16: a, l and u readable 18 bytes on.
+inline unsigned run_starts(const std::uint8_t* a, const std::uint8_t* l, const std::uint8_t* u) {
+  auto eq = [](const std::uint8_t* x, const std::uint8_t* y) {
+    return static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(
+        _mm_loadu_si128(reinterpret_cast<const __m128i*>(x)), _mm_loadu_si128(reinterpret_cast<const __m128i*>(y)))));
+  };
+  const unsigned from_left = eq(a, l) & eq(a + 1, l + 1) & eq(a + 2, l + 2);
+  const unsigned from_above = eq(a, u) & eq(a + 1, u + 1) & eq(a + 2, u + 2);
+  return from_left | from_above;
+}
+#endif
+
 }  // namespace
 
 // The bit writer, at most 32 bits at a time; whole bytes leave four at a time, least
@@ -178,6 +192,18 @@ void RunDeflate::rows(const std::uint8_t* first, std::size_t stride, std::size_t
       } else {
         w.put(t.literal[row[i]].bits, t.literal[row[i]].n);
         ++i;
+#if defined(__SSE2__)
+        // After a literal, more usually follow (anti-aliased text, blended edges): sixteen
+        // positions at a time, every literal up to the first where a run of three starts,
+        // without a branch per byte. The same decisions as the loop above.
+        while (above && i >= pb && i + 18 <= row_bytes) {
+          const unsigned starts = run_starts(row + i, row + i - pb, above + i);
+          const int k = starts ? __builtin_ctz(starts) : 16;
+          for (int j = 0; j < k; ++j) w.put(t.literal[row[i + j]].bits, t.literal[row[i + j]].n);
+          i += static_cast<std::size_t>(k);
+          if (starts) break;
+        }
+#endif
       }
     }
   }

@@ -25,7 +25,6 @@ void color(const Rgba& c) {
     glDisable(GL_BLEND);
   glColor4f(c[0], c[1], c[2], c[3]);
 }
-void color(float r, float g, float b, float a) { color(Rgba{r, g, b, a}); }
 
 void quad(const Vec2& center, const Vec2& size, double angle) {
   const Vec2 hx = rotate({size.x() / 2, 0}, angle), hy = rotate({0, size.y() / 2}, angle);
