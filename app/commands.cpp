@@ -213,8 +213,7 @@ int run_command(const RunArgs& args) {
   const std::string doc = engine::to_json(r).dump(2) + "\n";
   if (recorder) {
     recorder->finish();
-    engine::write_file_atomic((std::filesystem::path(args.record_dir) / "episode.json").string(), doc);
-    recorder->write_viewer(doc);
+    recorder->write_episode(doc);
     if (args.video) write_video(args.record_dir, args.fps, recorder->frames_written(), args.quiet);
   }
   if (!args.trace_file.empty()) engine::write_file_atomic(args.trace_file, trace.csv());

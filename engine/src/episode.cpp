@@ -32,8 +32,14 @@ struct TaskMonitor {
 
   void update(World& w) {
     step(w);
-    if (std::string now = phase_text(w.level().task.spec); now != w.task_phase) w.task_phase = std::move(now);
+    // The words only when the phase changes: this runs every physics step.
+    const int key = 2 * static_cast<int>(phase) + (done_at_s ? 1 : 0);
+    if (key != phase_shown) {
+      phase_shown = key;
+      w.task_phase = phase_text(w.level().task.spec);
+    }
   }
+  int phase_shown = -1;  ///< the phase (and whether done) World::task_phase says
 
   [[nodiscard]] std::string phase_text(const behaviors::TaskSpec& task) const {
     switch (task.kind) {

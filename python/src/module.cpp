@@ -2,7 +2,6 @@
 // The contract (observations, actions, the reward, errors) is docs/minds.md.
 #include "edi/behaviors/mind_registry.hpp"
 #include "edi/behaviors/rule_set.hpp"
-#include "edi/engine/atomic_file.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_loader.hpp"
@@ -20,7 +19,6 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -92,9 +90,7 @@ engine::EpisodeResult run_one(const engine::Level& level, std::uint64_t seed, co
   engine::EpisodeResult r = engine::run_episode(level, opt);
   if (recorder) {
     recorder->finish();
-    const std::string doc = engine::to_json(r).dump(2) + "\n";
-    engine::write_file_atomic((std::filesystem::path(record) / "episode.json").string(), doc);
-    recorder->write_viewer(doc);
+    recorder->write_episode(engine::to_json(r).dump(2) + "\n");
   }
   return r;
 }
@@ -422,9 +418,7 @@ private:
     if (!recorder_) return;
     auto rec = std::move(recorder_);
     rec->finish();
-    const std::string doc = engine::to_json(r).dump(2) + "\n";
-    engine::write_file_atomic((std::filesystem::path(*record_) / "episode.json").string(), doc);
-    rec->write_viewer(doc);
+    rec->write_episode(engine::to_json(r).dump(2) + "\n");
   }
 
   engine::Level level_;

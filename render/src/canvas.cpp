@@ -112,11 +112,6 @@ void fill_convex(Image& img, const Vec2* v, int n, Rgb8 color, double alpha, con
   }
 }
 
-void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha) {
-  const Vec2 v[3] = {a, b, c};
-  fill_convex(img, v, 3, color, alpha);
-}
-
 struct Font::Impl {
   FT_Library lib = nullptr;
   FT_Face face = nullptr;

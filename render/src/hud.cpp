@@ -49,8 +49,7 @@ int hud_width_for(int width) { return std::clamp(width / 4, 200, 400); }
 
 HudLayout draw_hud(Image& img, const View& v, const Hud& h, Font& font) {
   HudLayout out;
-  const double s = std::clamp(v.height / 720.0, 0.5, 2.0);  // sizes are for a 720-px frame
-  auto px = [&](double p) { return std::max(1, static_cast<int>(std::lround(p * s))); };
+  const UiScale px(v.height);
   const int x = v.map_width + px(14), right = v.width - px(12), width = right - x;
   fill_rect(img, v.map_width, 0, v.width, v.height, kPanel);
   char buf[128];

@@ -28,7 +28,7 @@ namespace {
 // The follow camera's inset: the whole floor, a quarter of the map's width (at most a third
 // of its height), in the top-left corner.
 std::pair<Box, View> inset_for(const View& frame, const Vec2& floor_m) {
-  const double margin_m = 0.5, fw = floor_m.x() + 2 * margin_m, fh = floor_m.y() + 2 * margin_m;
+  const double margin_m = kFloorMargin_m, fw = floor_m.x() + 2 * margin_m, fh = floor_m.y() + 2 * margin_m;
   const double ppm = std::min(0.24 * frame.map_width / fw, 0.3 * frame.height / fh);
   const int pad = std::max(6, frame.height / 72);
   const Box box{pad, pad, pad + static_cast<int>(std::lround(fw * ppm)), pad + static_cast<int>(std::lround(fh * ppm))};
@@ -93,7 +93,7 @@ void Recorder::encode_loop(Font& font, std::size_t backlog) {
     try {
       // The HUD's panel first, then the map a band of rows at a time, each encoded while it
       // is still in the cache: the frame is megabytes, the band a few hundred kilobytes.
-      draw_hud(img, job.view, job.hud, font);
+      draw_hud(img, floor_view_, job.hud, font);
       PngFrameWriter png(img);
       constexpr int kBand = 32;
       for (int y = 0; y < img.height; y += kBand) {
@@ -215,7 +215,7 @@ void Recorder::observe(const engine::World& world) {
     // thread, from this snapshot: the simulation goes on.
     Frame f = scene_.frame(world, o);
     enqueue({(std::filesystem::path(def_.dir) / "frames" / frame_file_name(frames_++)).string(), std::move(f),
-             hud_of(world), scene_.view()});
+             hud_of(world)});
   }
 }
 

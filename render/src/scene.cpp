@@ -62,7 +62,7 @@ void draw_shapes(const std::vector<engine::BodyShape>& shapes) {
 
 View fit_view(const Vec2& size_m, int map_width, int hud_width) {
   View v;
-  const double margin_m = 0.5;
+  const double margin_m = kFloorMargin_m;
   v.px_per_m = map_width / (size_m.x() + 2 * margin_m);
   v.map_width = map_width;
   v.width = map_width + hud_width;
@@ -74,7 +74,7 @@ View fit_view(const Vec2& size_m, int map_width, int hud_width) {
 
 View frame_view(const Vec2& size_m, int width, int height, int hud_width) {
   View v;
-  const double margin_m = 0.5;
+  const double margin_m = kFloorMargin_m;
   v.width = width;
   v.height = height;
   v.map_width = width - hud_width;
@@ -89,7 +89,7 @@ double follow_px_per_m(const View& floor) { return std::max(floor.px_per_m, floo
 View follow_view(const View& floor, const Vec2& size_m, const Vec2& center, double px_per_m) {
   View v = floor;
   v.px_per_m = px_per_m;
-  const double margin_m = 0.5;
+  const double margin_m = kFloorMargin_m;
   // Per axis: centred on `center`, clamped to the floor and its margin where the floor is
   // the larger, the floor centred where the view is.
   auto place = [&](double c, double floor_m, double view_m) {
@@ -307,7 +307,7 @@ Frame SceneRenderer::frame(const engine::World& world, const Overlay& overlay) {
   Frame f;
   f.map_width = view_.map_width;
   f.height = view_.height;
-  const double ppm = view_.px_per_m, margin_m = 0.5;
+  const double ppm = view_.px_per_m, margin_m = kFloorMargin_m;
   const Vec2 size = world.level().size;
   // What of the view the static layer must hold: the view within the floor and its margin.
   const Span need_x = clip_span(view_.x0_m, view_.x0_m + view_.map_width / ppm, -margin_m, size.x() + margin_m);

@@ -40,8 +40,7 @@ void Recorder::finish() {
   if (!have_background_) return;
   summary_labels_.clear();
   const View& v = floor_view_;
-  const double s = std::clamp(v.height / 720.0, 0.5, 2.0);
-  auto px = [&](double p) { return std::max(1, static_cast<int>(std::lround(p * s))); };
+  const UiScale px(v.height);
   const int nb = static_cast<int>(behaviors_.size());
   const int text_size = px(12), label_size = px(12);
 

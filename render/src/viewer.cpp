@@ -19,6 +19,11 @@ namespace {
 double rounded(double v, double unit) { return std::round(v / unit) * unit; }
 }  // namespace
 
+void Recorder::write_episode(const std::string& episode_json) const {
+  engine::write_file_atomic((std::filesystem::path(def_.dir) / "episode.json").string(), episode_json);
+  write_viewer(episode_json);
+}
+
 void Recorder::write_viewer(const std::string& episode_json) const {
   nlohmann::json d;
   d["episode"] = nlohmann::json::parse(episode_json);

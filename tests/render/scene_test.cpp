@@ -97,9 +97,10 @@ TEST_CASE("render: a sonar cone with an echo tints the floor it covers, on the C
   CHECK(tinted[0] - tinted[2] > color_at(plain, v, mid)[0] - color_at(plain, v, mid)[2]);
 }
 
-TEST_CASE("render: a filled triangle covers the pixels whose centres are inside it", "[render]") {
+TEST_CASE("render: a convex fill covers the pixels whose centres are inside it, each blended once", "[render]") {
   Image img(12, 12);
-  fill_triangle(img, {0, 0}, {10, 0}, {0, 10}, {255, 0, 0});
+  const Vec2 tri[3] = {{0, 0}, {10, 0}, {0, 10}};
+  fill_convex(img, tri, 3, {255, 0, 0});
   CHECK(img.pixel(1, 1)[0] == 255);
   CHECK(img.pixel(4, 4)[0] == 255);  // centre (4.5, 4.5): on the x + y = 9 side, inside
   CHECK(img.pixel(5, 5)[0] == 0);    // centre (5.5, 5.5): outside
@@ -107,9 +108,18 @@ TEST_CASE("render: a filled triangle covers the pixels whose centres are inside 
   CHECK(img.pixel(11, 0)[0] == 0);
   // Half-transparent: half-way to the colour; corners off the image are clipped.
   Image half(4, 4);
-  fill_triangle(half, {-10, -10}, {30, -10}, {-10, 30}, {200, 100, 0}, 0.5);
+  const Vec2 big[3] = {{-10, -10}, {30, -10}, {-10, 30}};
+  fill_convex(half, big, 3, {200, 100, 0}, 0.5);
   CHECK(half.pixel(0, 0)[0] == 100);
   CHECK(half.pixel(0, 0)[1] == 50);
+  // A quad is one shape, not two triangles: the pixels on its diagonal are blended once,
+  // like the rest; and nothing is painted outside the clip box.
+  Image quad(8, 8);
+  const Vec2 corners[4] = {{0, 0}, {8, 0}, {8, 8}, {0, 8}};
+  fill_convex(quad, corners, 4, {200, 0, 0}, 0.5, {0, 0, 8, 4});
+  for (int k = 0; k < 4; ++k) CHECK(quad.pixel(k, k)[0] == 100);
+  CHECK(quad.pixel(3, 1)[0] == 100);
+  CHECK(quad.pixel(5, 5)[0] == 0);
 }
 
 TEST_CASE("render: a closed door looks different from an open one", "[render]") {

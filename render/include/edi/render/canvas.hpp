@@ -25,8 +25,6 @@ void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alph
 /// The pixels whose centres lie inside the convex polygon (corners in pixels, either
 /// winding), each blended once.
 void fill_convex(Image& img, const Vec2* corners, int n, Rgb8 color, double alpha = 1.0, const Box& clip = kNoClip);
-/// The pixels whose centres lie inside the triangle (corners in pixels, any order).
-void fill_triangle(Image& img, const Vec2& a, const Vec2& b, const Vec2& c, Rgb8 color, double alpha = 1.0);
 
 class Font {
 public:

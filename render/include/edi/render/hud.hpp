@@ -9,6 +9,8 @@
 #include "edi/render/layout.hpp"
 #include "edi/render/scene.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,17 @@ struct HudLayout {
   Box time, phase, coffee, rule, behaviors;
   std::vector<std::size_t> shown;  ///< the behaviors given a bar, in order; the rest are counted in a line
   int columns = 0;
+};
+
+/// Sizes in pixels as drawn on a frame 720 px high, scaled to one `height` high (at most
+/// halved or doubled): the HUD and summary.png keep their proportions at any --size.
+class UiScale {
+public:
+  explicit UiScale(int height) : s_(std::clamp(height / 720.0, 0.5, 2.0)) {}
+  [[nodiscard]] int operator()(double px) const { return std::max(1, static_cast<int>(std::lround(px * s_))); }
+
+private:
+  double s_;
 };
 
 /// The panel width a frame `width` wide gives the HUD.

@@ -55,8 +55,10 @@ public:
   /// Waits for the frames still being encoded, then writes summary.png. Rethrows an
   /// error met while writing a frame.
   void finish();
-  /// After finish(): writes DIR/episode.html, the player, around the episode's document
-  /// (what DIR/episode.json holds).
+  /// After finish(): writes the episode's document as DIR/episode.json, and DIR/episode.html,
+  /// the player, around it.
+  void write_episode(const std::string& episode_json) const;
+  /// DIR/episode.html alone.
   void write_viewer(const std::string& episode_json) const;
   [[nodiscard]] int frames_written() const { return frames_; }
   /// The camera the frames are drawn through (automatic resolved).
@@ -113,7 +115,6 @@ private:
     std::string path;
     Frame frame;  ///< composed on the encoder's thread, under the HUD
     Hud hud;
-    View view;  ///< the frame's camera, for the HUD's panel
   };
   void enqueue(Job job);
   void drain();

@@ -29,6 +29,10 @@ struct View {
   }
 };
 
+/// The band of background round the floor that every view shows: a wall on the floor's
+/// edge is drawn whole, with room on its outer side.
+inline constexpr double kFloorMargin_m = 0.5;
+
 /// A view that fits a floor of `size` meters into a `map_width`-wide map area, with a
 /// HUD panel of `hud_width` pixels on the right; the image is as tall as the floor needs.
 [[nodiscard]] View fit_view(const Vec2& size_m, int map_width = 800, int hud_width = 200);
