@@ -25,3 +25,12 @@ target_include_directories(edi_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 # Link only OSMesa for GL: libOpenGL (glvnd) first makes glGetString return NULL.
 target_link_libraries(edi_render PUBLIC edi_engine PRIVATE PNG::PNG PkgConfig::LIBDEFLATE PkgConfig::OSMESA Freetype::Freetype)
 edi_target_warnings(edi_render)
+# The PNG encoder's inner loop again with AVX2 (32 bytes compared at a time), which
+# run_deflate.cpp calls only where the processor has it: frames are the same bytes either way.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx2 EDI_HAVE_MAVX2)
+if(EDI_HAVE_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(edi_render PRIVATE src/run_deflate_avx2.cpp)
+  set_source_files_properties(src/run_deflate_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_compile_definitions(edi_render PRIVATE EDI_RUN_DEFLATE_AVX2)
+endif()

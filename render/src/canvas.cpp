@@ -75,7 +75,17 @@ void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alph
   const int w = weight(alpha);
   const int n = static_cast<int>(std::ceil(std::max(std::abs(b.x() - a.x()), std::abs(b.y() - a.y()))));
   if (n > 100000) return;  // far off the picture: nothing of it is drawn at any scale a frame has
-  for (int k = 0; k <= n; ++k) {
+  // The steps whose row can lie in the clip box: the row is monotonic in k, so those steps
+  // are one interval; found with two steps to spare, and each step still checked (a frame
+  // is painted a band of rows at a time, and a long line crosses many bands).
+  int k0 = 0, k1 = n;
+  const double dy = b.y() - a.y();
+  if (n > 0 && dy != 0) {
+    const double ka = (c.y0 - a.y()) / dy * n, kb = (c.y1 - a.y()) / dy * n;
+    k0 = std::max(0, static_cast<int>(std::floor(std::min(ka, kb))) - 2);
+    k1 = std::min(n, static_cast<int>(std::ceil(std::max(ka, kb))) + 2);
+  }
+  for (int k = k0; k <= k1; ++k) {
     const Vec2 p = n == 0 ? a : a + (b - a) * (static_cast<double>(k) / n);
     const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
     if (x >= c.x0 && y >= c.y0 && x < c.x1 && y < c.y1) blend_w(img.pixel(x, y), color, w);
@@ -85,27 +95,37 @@ void draw_line(Image& img, const Vec2& a, const Vec2& b, Rgb8 color, double alph
 void fill_convex(Image& img, const Vec2* v, int n, Rgb8 color, double alpha, const Box& clip) {
   if (n < 3) return;
   // Row by row: where the row's centre line crosses the edges bounds the span of pixel
-  // centres inside.
+  // centres inside. Edge by edge, each over the rows it crosses (a cone of twenty edges
+  // crosses each row at two), with the crossing computed as the same expression.
   const Box c = clipped(img, clip);
   double top = v[0].y(), bottom = v[0].y();
   for (int i = 1; i < n; ++i) top = std::min(top, v[i].y()), bottom = std::max(bottom, v[i].y());
   const int y0 = std::max(c.y0, static_cast<int>(std::ceil(top - 0.5)));
   const int y1 = std::min(c.y1 - 1, static_cast<int>(std::floor(bottom - 0.5)));
+  if (y1 < y0) return;
   const int w = weight(alpha);
-  for (int y = y0; y <= y1; ++y) {
-    const double yc = y + 0.5;
-    double lo = 1e300, hi = -1e300;
-    for (int e = 0; e < n; ++e) {
-      const Vec2& p = v[e];
-      const Vec2& q = v[(e + 1) % n];
-      if ((p.y() <= yc && q.y() >= yc) || (q.y() <= yc && p.y() >= yc)) {
-        const double x =
-            p.y() == q.y() ? std::min(p.x(), q.x()) : p.x() + (yc - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
-        const double x_other = p.y() == q.y() ? std::max(p.x(), q.x()) : x;
-        lo = std::min(lo, x);
-        hi = std::max(hi, x_other);
-      }
+  thread_local std::vector<std::pair<double, double>> rows;
+  rows.assign(static_cast<std::size_t>(y1 - y0 + 1), {1e300, -1e300});
+  for (int e = 0; e < n; ++e) {
+    const Vec2& p = v[e];
+    const Vec2& q = v[e + 1 == n ? 0 : e + 1];
+    // The rows whose centre y + 0.5 lies in [min(p.y, q.y), max(p.y, q.y)].
+    const double ey0 = std::min(p.y(), q.y()), ey1 = std::max(p.y(), q.y());
+    const int r0 = std::max(y0, static_cast<int>(std::ceil(ey0 - 0.5)) - 1);
+    const int r1 = std::min(y1, static_cast<int>(std::floor(ey1 - 0.5)) + 1);
+    for (int y = r0; y <= r1; ++y) {
+      const double yc = y + 0.5;
+      if (!((p.y() <= yc && q.y() >= yc) || (q.y() <= yc && p.y() >= yc))) continue;
+      const double x =
+          p.y() == q.y() ? std::min(p.x(), q.x()) : p.x() + (yc - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
+      const double x_other = p.y() == q.y() ? std::max(p.x(), q.x()) : x;
+      auto& [lo, hi] = rows[static_cast<std::size_t>(y - y0)];
+      lo = std::min(lo, x);
+      hi = std::max(hi, x_other);
     }
+  }
+  for (int y = y0; y <= y1; ++y) {
+    const auto [lo, hi] = rows[static_cast<std::size_t>(y - y0)];
     const int x0 = std::max(c.x0, static_cast<int>(std::ceil(lo - 0.5)));
     const int x1 = std::min(c.x1 - 1, static_cast<int>(std::floor(hi - 0.5)));
     if (x0 <= x1) span(img, y, x0, x1, color, w);
@@ -153,13 +173,15 @@ Font::~Font() {
   if (impl_->lib) FT_Done_FreeType(impl_->lib);
 }
 
-int Font::draw(Image& img, int x, int y, const std::string& text, int size_px, Rgb8 color) {
+int Font::draw(Image& img, int x, int y, const std::string& text, int size_px, Rgb8 color, int row0, int row1) {
+  row0 = std::max(row0, 0);
+  row1 = std::min(row1, img.height);
   int pen = x;
   for (unsigned char ch : text) {  // ASCII and Latin-1 are enough for labels
     const Impl::Glyph& g = impl_->glyph(size_px, ch);
     // The glyph's box clipped to the image once, then its coverage as weights of 256.
     const int c0 = std::max(0, -(pen + g.left)), c1 = std::min(g.width, img.width - (pen + g.left));
-    const int r0 = std::max(0, -(y - g.top)), r1 = std::min(g.rows, img.height - (y - g.top));
+    const int r0 = std::max(0, row0 - (y - g.top)), r1 = std::min(g.rows, row1 - (y - g.top));
     for (int r = r0; r < r1; ++r) {
       const unsigned char* cov = g.coverage.data() + static_cast<std::size_t>(r * g.width);
       unsigned char* row = img.pixel(0, y - g.top + r);

@@ -89,19 +89,26 @@ thread_local StreamBuffer t_zlib;
 }  // namespace
 
 // A frame as it lies in memory, RGBA (opaque): the runs are read straight off it.
+struct PngFrameMemory::Impl {
+  detail::TailCache tails;
+};
+PngFrameMemory::PngFrameMemory(int from_x)
+    : impl_(std::make_unique<Impl>(Impl{detail::TailCache(4 * static_cast<std::size_t>(std::max(0, from_x)))})) {}
+PngFrameMemory::~PngFrameMemory() = default;
+
 struct PngFrameWriter::Impl {
   const Image& image;
   detail::RunDeflate z;
-  Impl(const Image& img)
+  Impl(const Image& img, detail::TailCache* tails)
       : image(img),
         z(t_zlib.at_least(
               detail::RunDeflate::bound(4 * static_cast<std::size_t>(img.width), static_cast<std::size_t>(img.height))),
-          4 * static_cast<std::size_t>(img.width), 4) {}
+          4 * static_cast<std::size_t>(img.width), 4, tails, static_cast<std::size_t>(img.height)) {}
 };
 
-PngFrameWriter::PngFrameWriter(const Image& image) {
+PngFrameWriter::PngFrameWriter(const Image& image, PngFrameMemory* memory) {
   if (image.width <= 0 || image.height <= 0) throw std::runtime_error("png: empty image");
-  impl_ = std::make_unique<Impl>(image);
+  impl_ = std::make_unique<Impl>(image, memory ? &memory->impl_->tails : nullptr);
 }
 PngFrameWriter::~PngFrameWriter() = default;
 

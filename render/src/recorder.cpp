@@ -63,6 +63,30 @@ Recorder::Recorder(const engine::Level& level, RecorderDef def)
   if (camera_ == Camera::follow) std::tie(inset_, inset_view_) = inset_for(floor_view_, floor_m_);
   engine::ensure_directory(def_.dir);
   engine::ensure_directory((std::filesystem::path(def_.dir) / "frames").string());
+  // The frames of a recording made here before are not this one's. They are moved aside
+  // (a rename is cheap) and removed on a thread of their own: removing two thousand files
+  // waits a third of a second on the journal, and writing a frame over an old one makes
+  // ext4 write the file's data out at once (a rename that replaces a file), in the encoder's
+  // time. Nothing but frame files is touched. Pinned by "cli: --record writes episode.json
+  // and an unwritable directory exits 2" (recording again, shorter).
+  const std::filesystem::path frames = std::filesystem::path(def_.dir) / "frames";
+  const std::filesystem::path aside = std::filesystem::path(def_.dir) / ".frames-replaced";
+  std::error_code ec;
+  std::filesystem::remove_all(aside, ec);  // what a run killed before its sweeper was done left
+  bool moved = false;
+  for (int k = 0;; ++k) {
+    const auto old = frames / frame_file_name(k);
+    if (!std::filesystem::is_regular_file(old, ec)) break;
+    if (!moved) std::filesystem::create_directory(aside, ec);
+    std::filesystem::rename(old, aside / old.filename(), ec);
+    if (ec) throw engine::InputError(old.string(), "", "cannot replace the frame: " + ec.message());
+    moved = true;
+  }
+  if (moved)
+    sweeper_ = std::thread([aside] {
+      std::error_code e;
+      std::filesystem::remove_all(aside, e);
+    });
   // The encoder threads (see kEncoders), each with its own font (FreeType faces are not
   // thread-safe).
   for (int k = 0; k < kEncoders; ++k) hud_fonts_.push_back(std::make_unique<Font>());
@@ -78,10 +102,13 @@ Recorder::~Recorder() {
   cv_.notify_all();
   for (auto& e : encoders_)
     if (e.joinable()) e.join();
+  if (sweeper_.joinable()) sweeper_.join();
 }
 
 void Recorder::encode_loop(Font& font, std::size_t backlog) {
-  Image img(def_.width, def_.height);  // this encoder's frame, reused: no allocation, no page faults
+  Image img(def_.width, def_.height);            // this encoder's frame, reused: no allocation, no page faults
+  PngFrameMemory memory(floor_view_.map_width);  // and its HUD panel's stream, for the next frame
+  HudPainter hud;                                // which draws again only what changed in the panel
   std::unique_lock lock(mutex_);
   while (true) {
     cv_.wait(lock, [&] { return stopping_ || queue_.size() > backlog; });
@@ -93,8 +120,8 @@ void Recorder::encode_loop(Font& font, std::size_t backlog) {
     try {
       // The HUD's panel first, then the map a band of rows at a time, each encoded while it
       // is still in the cache: the frame is megabytes, the band a few hundred kilobytes.
-      draw_hud(img, floor_view_, job.hud, font);
-      PngFrameWriter png(img);
+      hud.draw(img, floor_view_, job.hud, font);
+      PngFrameWriter png(img, &memory);
       constexpr int kBand = 32;
       for (int y = 0; y < img.height; y += kBand) {
         compose(job.frame, img, y, y + kBand);

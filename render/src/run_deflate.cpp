@@ -1,155 +1,25 @@
 #include "run_deflate.hpp"
 
+#include "run_deflate_segment.hpp"
+
 #include <libdeflate.h>
 
-#include <algorithm>
-#include <array>
-#include <bit>
-#include <cstring>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace edi::render::detail {
+
+#if defined(EDI_RUN_DEFLATE_AVX2)
+void encode_segment_avx2(BitWriter& w, const Segment& s);  // run_deflate_avx2.cpp
+#endif
+
 namespace {
-
-// A Huffman code as deflate's bit stream wants it: bit-reversed, least significant bit
-// first, with any extra bits above it.
-struct Code {
-  std::uint32_t bits = 0;
-  int n = 0;
-};
-
-std::uint32_t reversed(std::uint32_t code, int n) {
-  std::uint32_t r = 0;
-  for (int i = 0; i < n; ++i, code >>= 1) r = (r << 1) | (code & 1);
-  return r;
-}
-
-// RFC 1951 §3.2.6: the fixed literal/length code.
-Code fixed_symbol(int s) {
-  if (s < 144) return {reversed(0x30 + s, 8), 8};
-  if (s < 256) return {reversed(0x190 + s - 144, 9), 9};
-  if (s < 280) return {reversed(s - 256, 7), 7};
-  return {reversed(0xc0 + s - 280, 8), 8};
-}
-
-struct Tables {
-  std::array<Code, 256> literal;
-  std::array<Code, 259> length;  // for match lengths 3..258: the symbol and its extra bits
-  Code end;
-  Tables() {
-    for (int s = 0; s < 256; ++s) literal[s] = fixed_symbol(s);
-    end = fixed_symbol(256);
-    static constexpr int base[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                     31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-    static constexpr int extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                      2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-    for (int len = 3; len <= 258; ++len) {
-      int c = 28;
-      while (base[c] > len) --c;
-      const Code s = fixed_symbol(257 + c);
-      length[static_cast<std::size_t>(len)] = {s.bits | (static_cast<std::uint32_t>(len - base[c]) << s.n),
-                                               s.n + extra[c]};
-    }
-  }
-};
-
-// Distances are fixed five-bit codes with extra bits (RFC 1951 §3.2.5). 1 <= d <= 32768.
-Code distance_code(std::size_t d) {
-  static constexpr int base[30] = {1,    2,    3,    4,    5,    7,    9,    13,    17,    25,
-                                   33,   49,   65,   97,   129,  193,  257,  385,   513,   769,
-                                   1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-  int c = 29;
-  while (static_cast<std::size_t>(base[c]) > d) --c;
-  const int extra = c < 4 ? 0 : c / 2 - 1;
-  return {reversed(static_cast<std::uint32_t>(c), 5) | (static_cast<std::uint32_t>(d - base[c]) << 5), 5 + extra};
-}
-
-// How many bytes from `a` equal those from `b`, up to `max`: sixteen at a time with SSE2
-// (every x86-64 has it), eight at a time elsewhere. Most of a frame is runs of flat colour,
-// and this comparing is most of the encoder's time.
-#if defined(__GNUC__)
-__attribute__((always_inline))
+// The segment loop for this processor: chosen once.
+void encode_segment_here(BitWriter& w, const Segment& s) {
+#if defined(EDI_RUN_DEFLATE_AVX2)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return encode_segment_avx2(w, s);
 #endif
-inline std::size_t
-match_length(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
-  std::size_t k = 0;
-#if defined(__SSE2__)
-  for (; k + 16 <= max; k += 16) {
-    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + k));
-    const __m128i y = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + k));
-    const auto same = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(x, y)));
-    if (same != 0xffffu) return k + static_cast<std::size_t>(__builtin_ctz(~same));
-  }
-#endif
-  for (; k + 8 <= max; k += 8) {
-    std::uint64_t x, y;
-    std::memcpy(&x, a + k, 8);
-    std::memcpy(&y, b + k, 8);
-    if (const std::uint64_t d = x ^ y) {
-      // The first differing byte: the lowest on a little-endian machine, the highest on a big one.
-      if constexpr (std::endian::native == std::endian::little)
-        return k + static_cast<std::size_t>(__builtin_ctzll(d) >> 3);
-      else
-        return k + static_cast<std::size_t>(__builtin_clzll(d) >> 3);
-    }
-  }
-  while (k < max && a[k] == b[k]) ++k;
-  return k;
+  encode_segment(w, s);
 }
-
-// match_length where a run shorter than three bytes counts as none (deflate's shortest):
-// three bytes compared inline first, as at a literal both runs fail at once.
-inline std::size_t run_of(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
-  if (max < 4) {
-    if (max < 3 || a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) return 0;
-    return max == 3 || a[3] != b[3] ? 3 : 4;
-  }
-  std::uint32_t x, y;  // four bytes at once; the first three decide
-  std::memcpy(&x, a, 4);
-  std::memcpy(&y, b, 4);
-  const std::uint32_t d = x ^ y;
-  if constexpr (std::endian::native == std::endian::little) {
-    if (d & 0x00ffffffu) return 0;
-  } else {
-    if (d & 0xffffff00u) return 0;
-  }
-  return match_length(a, b, max);
-}
-
-#if defined(__SSE2__)
-// Bit j set where a run of at least three bytes starts at a + j, repeating l + j (the pixel
-// to the left) or u + j (the row above), for j < 16: a, l and u readable 18 bytes on.
-inline unsigned run_starts(const std::uint8_t* a, const std::uint8_t* l, const std::uint8_t* u) {
-  auto eq = [](const std::uint8_t* x, const std::uint8_t* y) {
-    return static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(
-        _mm_loadu_si128(reinterpret_cast<const __m128i*>(x)), _mm_loadu_si128(reinterpret_cast<const __m128i*>(y)))));
-  };
-  const unsigned from_left = eq(a, l) & eq(a + 1, l + 1) & eq(a + 2, l + 2);
-  const unsigned from_above = eq(a, u) & eq(a + 1, u + 1) & eq(a + 2, u + 2);
-  return from_left | from_above;
-}
-#endif
-
 }  // namespace
-
-// The bit writer, at most 32 bits at a time; whole bytes leave four at a time, least
-// significant first. rows() works on a copy in locals, which the compiler keeps in
-// registers, and stores it back once.
-void RunDeflate::Bits::put(std::uint32_t bits, int n) {
-  acc |= static_cast<std::uint64_t>(bits) << used;
-  used += n;
-  if (used >= 32) {
-    std::uint8_t bytes[4];
-    for (int i = 0; i < 4; ++i) bytes[i] = static_cast<std::uint8_t>(acc >> (8 * i));
-    std::memcpy(at, bytes, 4);
-    at += 4;
-    acc >>= 32;
-    used -= 32;
-  }
-}
 
 RunDeflate::RunDeflate(std::uint8_t* out, std::size_t row_bytes, std::size_t pixel_bytes)
     : out_(out), row_bytes_(row_bytes), pixel_bytes_(pixel_bytes) {
@@ -161,51 +31,91 @@ RunDeflate::RunDeflate(std::uint8_t* out, std::size_t row_bytes, std::size_t pix
   bits_.put(0b011, 3);  // the only block, and the last: BFINAL = 1, BTYPE = 01 (fixed Huffman)
 }
 
+RunDeflate::RunDeflate(std::uint8_t* out, std::size_t row_bytes, std::size_t pixel_bytes, TailCache* cache,
+                       std::size_t height)
+    : RunDeflate(out, row_bytes, pixel_bytes) {
+  cache_ = cache;
+  height_ = height;
+  if (cache_) ++cache_->frame_;
+}
+
+std::vector<TailCache::Slot>& TailCache::slots(std::size_t row_bytes, std::size_t pixel_bytes, std::size_t height) {
+  if (row_bytes != row_bytes_ || pixel_bytes != pixel_bytes_ || height != slots_.size()) {
+    row_bytes_ = row_bytes;
+    pixel_bytes_ = pixel_bytes;
+    slots_.assign(height, Slot{});
+  }
+  return slots_;
+}
+
+// The stream's bits from `from_bit` to where `w` is now, into the slot: those before w.at
+// are in memory, the rest in w.acc.
+void RunDeflate::keep(TailCache::Slot& s, const Bits& w, std::size_t from_bit) const {
+  const std::size_t flushed = static_cast<std::size_t>(w.at - out_), to_bit = w.position(out_);
+  auto byte = [&](std::size_t b) {
+    return b < flushed ? out_[b] : static_cast<std::uint8_t>(w.acc >> (8 * (b - flushed)));
+  };
+  s.bits.clear();
+  for (std::size_t pos = from_bit; pos < to_bit; pos += 32) {
+    std::uint64_t v = 0;
+    const std::size_t b0 = pos / 8, b1 = std::min((to_bit + 7) / 8, b0 + 5);
+    for (std::size_t b = b0; b < b1; ++b) v |= static_cast<std::uint64_t>(byte(b)) << (8 * (b - b0));
+    v >>= pos % 8;
+    const std::size_t n = std::min<std::size_t>(32, to_bit - pos);
+    s.bits.push_back(static_cast<std::uint32_t>(n == 32 ? v : v & ((std::uint64_t{1} << n) - 1)));
+  }
+  s.n_bits = to_bit - from_bit;
+}
+
+void RunDeflate::replay(Bits& w, const TailCache::Slot& s) {
+  const std::size_t whole = s.n_bits / 32;
+  for (std::size_t k = 0; k < whole; ++k) w.put(s.bits[k], 32);
+  if (const int rest = static_cast<int>(s.n_bits % 32)) w.put(s.bits[whole], rest);
+}
+
 void RunDeflate::rows(const std::uint8_t* first, std::size_t stride, std::size_t n) {
   static const Tables t;
-  const Code left = left_ok_ ? distance_code(pixel_bytes_) : Code{};
-  const Code up = up_ok_ ? distance_code(row_bytes_ + 1) : Code{};
   const std::uint8_t filter = 0;
   const std::size_t row_bytes = row_bytes_, pb = left_ok_ ? pixel_bytes_ : row_bytes_;
+  const std::size_t cut = cache_ ? std::min(cache_->from_, row_bytes) : row_bytes;
   Bits w = bits_;
-  for (std::size_t y = 0; y < n; ++y) {
+  for (std::size_t y = 0; y < n; ++y, ++y_) {
     const std::uint8_t* row = first + y * stride;
     const std::uint8_t* above = up_ok_ ? previous_ : nullptr;  // `line` back in the stream
     previous_ = row;
     w.put(t.literal[0].bits, t.literal[0].n);
     adler_ = libdeflate_adler32(libdeflate_adler32(adler_, &filter, 1), row, row_bytes);
-    for (std::size_t i = 0; i < row_bytes;) {
-      // Runs stay within the row: the next row's filter byte ends them.
-      const std::size_t max = std::min<std::size_t>(258, row_bytes - i);
-      const std::size_t run_left = i >= pb ? run_of(row + i, row + i - pb, max) : 0;
-      // A run to the left as long as a match goes is taken as it is: the row above could
-      // only tie (most of a frame is flat colour, so this halves the comparing).
-      const std::size_t run_up = above && run_left < max ? run_of(row + i, above + i, max) : 0;
-      if (run_left >= 3 && run_left >= run_up) {
-        w.put(t.length[run_left].bits, t.length[run_left].n);
-        w.put(left.bits, left.n);
-        i += run_left;
-      } else if (run_up >= 3) {
-        w.put(t.length[run_up].bits, t.length[run_up].n);
-        w.put(up.bits, up.n);
-        i += run_up;
-      } else {
-        w.put(t.literal[row[i]].bits, t.literal[row[i]].n);
-        ++i;
-#if defined(__SSE2__)
-        // After a literal, more usually follow (anti-aliased text, blended edges): sixteen
-        // positions at a time, every literal up to the first where a run of three starts,
-        // without a branch per byte. The same decisions as the loop above.
-        while (above && i >= pb && i + 18 <= row_bytes) {
-          const unsigned starts = run_starts(row + i, row + i - pb, above + i);
-          const int k = starts ? __builtin_ctz(starts) : 16;
-          for (int j = 0; j < k; ++j) w.put(t.literal[row[i + j]].bits, t.literal[row[i + j]].n);
-          i += static_cast<std::size_t>(k);
-          if (starts) break;
-        }
-#endif
-      }
+    const std::size_t left_d = left_ok_ ? pixel_bytes_ : 0, up_d = up_ok_ ? row_bytes + 1 : 0;
+    encode_segment_here(w, {row, above, 0, cut, left_d, up_d});
+    if (cut == row_bytes) continue;
+    // The tail (see TailCache): copied where it is as it was, else written and kept.
+    const std::size_t tail = row_bytes - cut;
+    const std::uint8_t* left_px = cut >= pb ? row + cut - pb : nullptr;
+    if (y_ >= height_) {
+      encode_segment_here(w, {row, above, cut, row_bytes, left_d, up_d});
+      continue;
     }
+    auto& slots = cache_->slots(row_bytes, pixel_bytes_, height_);
+    TailCache::Slot& slot = slots[y_];
+    const std::size_t head = left_px ? pb : 0;
+    const bool same = slot.valid && slot.has_above == (above != nullptr) && slot.bytes.size() == head + tail &&
+                      std::memcmp(slot.bytes.data() + head, row + cut, tail) == 0 &&
+                      (!left_px || std::memcmp(slot.bytes.data(), left_px, pb) == 0);
+    const std::uint64_t above_changed = y_ > 0 ? slots[y_ - 1].changed : 0;
+    if (same && (!above || slot.above_changed == above_changed)) {
+      replay(w, slot);
+      continue;
+    }
+    const std::size_t from_bit = w.position(out_);
+    encode_segment_here(w, {row, above, cut, row_bytes, left_d, up_d});
+    if (!same) {
+      slot.bytes.assign(row + cut - head, row + row_bytes);
+      slot.changed = cache_->frame_;
+      slot.has_above = above != nullptr;
+    }
+    slot.above_changed = above_changed;
+    keep(slot, w, from_bit);
+    slot.valid = true;
   }
   bits_ = w;
 }

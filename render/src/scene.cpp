@@ -318,10 +318,14 @@ Frame SceneRenderer::frame(const engine::World& world, const Overlay& overlay) {
            need_y.lo >= b.view.y0_m - eps && need_y.hi <= by1 + eps;
   };
   if (!base_ || !holds(*base_)) {
-    // A new static layer: the view and up to half of it more on every side (at most 1,024
-    // pixels), within the floor, so that a camera that follows Edi draws it again only
-    // after some metres.
-    const double gx = std::min(view_.map_width / 2.0, 1024.0) / ppm, gy = std::min(view_.height / 2.0, 1024.0) / ppm;
+    // A new static layer: the whole floor and its margin where that is at most
+    // kWholeFloorPixels, drawn once; on a larger floor the view and up to half of it more on
+    // every side (at most 1,024 pixels), so that a camera that follows Edi draws it again
+    // only after some metres.
+    const double floor_px = (size.x() + 2 * margin_m) * ppm * (size.y() + 2 * margin_m) * ppm;
+    const bool whole = floor_px <= kWholeFloorPixels;
+    const double gx = whole ? size.x() + 2 * margin_m : std::min(view_.map_width / 2.0, 1024.0) / ppm;
+    const double gy = whole ? size.y() + 2 * margin_m : std::min(view_.height / 2.0, 1024.0) / ppm;
     const Span rx = clip_span(view_.x0_m - gx, view_.x0_m + view_.map_width / ppm + gx, -margin_m, size.x() + margin_m);
     const Span ry = clip_span(view_.y0_m - gy, view_.y0_m + view_.height / ppm + gy, -margin_m, size.y() + margin_m);
     View region;

@@ -29,14 +29,13 @@ Text measure(Font& font, std::string text, int size, int pad = 0) {
 }  // namespace
 
 void Recorder::finish() {
+  // The summary is drawn while the encoders finish the last frames, then waited for.
+  summary();
   drain();
-  // Frames left in the directory by a longer recording before this one are not this
-  // episode's: the player, the video and a reader of frames/ see this one's only.
-  for (int k = frames_;; ++k) {
-    const auto stale = std::filesystem::path(def_.dir) / "frames" / frame_file_name(k);
-    std::error_code ec;
-    if (!std::filesystem::remove(stale, ec)) break;
-  }
+  if (sweeper_.joinable()) sweeper_.join();
+}
+
+void Recorder::summary() {
   if (!have_background_) return;
   summary_labels_.clear();
   const View& v = floor_view_;

@@ -263,9 +263,13 @@ TEST_CASE("cli: --record writes episode.json and an unwritable directory exits 2
   level["pass"]["time_limit_s"] = 3;
   const fs::path short_level = fs::temp_directory_path() / "edi-cli-record-short.json";
   std::ofstream(short_level) << level.dump();
+  std::ofstream(dir / "frames" / "notes.txt") << "a user's file: not a frame";
   const Result again =
       run_edi("run " + short_level.string() + " --quiet --size 640x360 --view follow --record " + dir.string());
-  CHECK(again.code == 1);  // three seconds are too few to arrive
+  CHECK(again.code == 1);                           // three seconds are too few to arrive
+  CHECK(fs::exists(dir / "frames" / "notes.txt"));  // only frames are replaced
+  fs::remove(dir / "frames" / "notes.txt");
+  CHECK_FALSE(fs::exists(dir / ".frames-replaced"));  // the old frames, moved aside, are gone
   const auto frames = std::distance(fs::directory_iterator(dir / "frames"), fs::directory_iterator());
   CHECK(frames == 16);  // 0 to 3 s at 5 a second
   CHECK(frames < first_frames);

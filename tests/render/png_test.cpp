@@ -106,3 +106,46 @@ TEST_CASE("png: both compressions decode (by libpng) to the image, whatever it h
   }
   CHECK(encode_png(flat, PngCompression::small).size() <= encode_png(flat, PngCompression::fast).size());
 }
+
+TEST_CASE("png: frames written with a frame memory are the same files as with nothing kept, as their pixels change",
+          "[png]") {
+  // A frame with a panel from column 96: text-like noise in the panel, flat colour and a
+  // moving box left of it. From frame to frame, changes that each reach the panel's stream
+  // differently: a panel row itself, the row above an unchanged one, the pixel before the
+  // panel, nothing at all, and a frame of another size.
+  auto frame = [](int w, int h, int k) {
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        auto* p = img.pixel(x, y);
+        const bool panel = x >= 96, box = !panel && x >= 10 + 3 * k && x < 40 + 3 * k && y > 20 && y < 50;
+        const auto n = static_cast<std::uint8_t>((x * 73 + y * 151) % 7 == 0 ? (x * y) : 30);
+        p[0] = panel ? n : box ? 200 : 238;
+        p[1] = panel ? static_cast<std::uint8_t>(n / 2) : box ? 90 : 236;
+        p[2] = panel ? 40 : 228;
+        p[3] = 255;
+      }
+    return img;
+  };
+  PngFrameMemory memory(96);
+  for (int k = 0; k < 7; ++k) {
+    CAPTURE(k);
+    Image img = frame(160, 90, k % 3);
+    if (k == 2) img.pixel(120, 30)[0] ^= 0x55;  // one panel row changed
+    if (k == 3) img.pixel(130, 44)[1] ^= 0x0f;  // the row above row 45, which is the same
+    if (k == 4) img.pixel(95, 60)[2] ^= 0x33;   // the pixel before the panel on row 60
+    if (k == 6) img = frame(150, 90, 1);        // another size: nothing kept applies
+    for (int band : {32, 7}) {
+      PngFrameWriter with(img, &memory);
+      for (int y = 0; y < img.height; y += band) with.rows(y, std::min(img.height, y + band));
+      const std::string bytes = with.finish();
+      PngFrameMemory fresh(96);  // the same cut, nothing kept
+      PngFrameWriter without(img, &fresh);
+      without.rows(0, img.height);
+      const bool same = bytes == without.finish();
+      CHECK(same);
+      const bool decodes = decode_png(bytes).rgba == img.rgba;
+      CHECK(decodes);
+    }
+  }
+}

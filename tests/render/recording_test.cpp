@@ -179,6 +179,48 @@ TEST_CASE("HUD: time, phase, rule and coffee stay on the panel with any number o
   }
 }
 
+TEST_CASE("HUD: drawn again only where it changed, the same pixels as drawn whole", "[render]") {
+  Font font;
+  const View v = frame_view({20, 10}, 1280, 720, hud_width_for(1280));
+  Image kept(v.width, v.height), whole(v.width, v.height);
+  HudPainter painter;
+  Hud hud;
+  hud.phase = "going to Bar for the coffee";
+  hud.rule = "IF (delivering AND NOT anchored(Corr-1)) THEN SENSE(Corr-1)";
+  hud.cup = true;
+  for (int i = 0; i < 14; ++i) hud.activations.push_back({"BEHAVIOR-" + std::to_string(i), 0.0});
+  for (int k = 0; k < 12; ++k) {
+    CAPTURE(k);
+    // What changes from one frame to the next: the time always; a bar's length; a behavior
+    // coming into context, which reorders the list; the rule's text and its number of
+    // lines; the coffee's line; the phase going away; and, last, fewer behaviors.
+    hud.t_s = 0.2 * k;
+    hud.activations[static_cast<std::size_t>(k % 14)].degree = 0.1 * (k % 10);
+    if (k == 3) hud.activations[9].degree = 0.8;
+    if (k == 5) hud.rule += " AND a good many more words to wrap onto another line or two of the panel";
+    if (k == 6) hud.coffee_c = 71.5, hud.filled = true, hud.slosh = 0.6;
+    if (k == 8) hud.phase.clear();
+    if (k == 10) hud.activations.resize(6);
+    const HudLayout a = painter.draw(kept, v, hud, font);
+    if (k == 7 || k == 11) {
+      // A frame the same as the last: nothing is drawn again, and nothing changes.
+      const auto before = kept.rgba;
+      painter.draw(kept, v, hud, font);
+      CHECK((kept.rgba == before));
+    }
+    std::fill(whole.rgba.begin(), whole.rgba.end(), 0);
+    const HudLayout b = draw_hud(whole, v, hud, font);
+    const bool same = kept.rgba == whole.rgba;
+    CHECK(same);
+    CHECK(a.shown == b.shown);
+  }
+  // A painter given another image draws all of it.
+  Image other(v.width, v.height);
+  painter.draw(other, v, hud, font);
+  const bool other_same = other.rgba == whole.rgba;
+  CHECK(other_same);
+}
+
 TEST_CASE("labels: placed labels stay inside the picture, overlap nothing, and stay near their points", "[render]") {
   const Box bounds{0, 0, 600, 400};
   std::vector<LabelSpec> labels;

@@ -7,6 +7,7 @@
 #include "edi/render/png.hpp"
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -33,8 +34,10 @@ public:
   ~Font();
   Font(const Font&) = delete;
   Font& operator=(const Font&) = delete;
-  /// Draws `text` with its baseline at y, starting at x; returns the advance in pixels.
-  int draw(Image& img, int x, int y, const std::string& text, int size_px, Rgb8 color);
+  /// Draws `text` with its baseline at y, starting at x, on rows [row0, row1) only; returns
+  /// the advance in pixels.
+  int draw(Image& img, int x, int y, const std::string& text, int size_px, Rgb8 color, int row0 = 0,
+           int row1 = std::numeric_limits<int>::max());
   /// How far `text` reaches from its pen position: the ink left of the pen (<= 0), the
   /// width right of it, and the rows above and below the baseline. Every pixel draw()
   /// touches lies within it.

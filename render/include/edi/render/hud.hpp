@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,24 @@ private:
 /// Draws the HUD into `img` right of `v.map_width`. Pinned by "HUD: time, phase, rule and
 /// coffee stay on the panel with any number of behaviors" (tests/render/hud_test.cpp).
 HudLayout draw_hud(Image& img, const View& v, const Hud& hud, Font& font);
+
+struct HudOp;
+/// draw_hud into the same image frame after frame, drawing again only the rows whose
+/// boxes and lines of text changed since the last call (a HUD's time, a bar or two): the
+/// image must hold what the last call left in the panel. The same pixels as draw_hud, pinned
+/// by "HUD: drawn again only where it changed, the same pixels as drawn whole".
+class HudPainter {
+public:
+  HudPainter();
+  ~HudPainter();
+  HudPainter(const HudPainter&) = delete;
+  HudPainter& operator=(const HudPainter&) = delete;
+  HudLayout draw(Image& img, const View& v, const Hud& hud, Font& font);
+
+private:
+  struct State;
+  std::unique_ptr<State> last_, next_;
+};
 
 /// A colour per behavior index, distinct for the first twenty.
 [[nodiscard]] Rgb8 behavior_color(std::size_t index);

@@ -35,9 +35,15 @@ enum class PngCompression {
 /// encode_png(image, fast) a band of rows at a time, top to bottom, so that each band is
 /// encoded while it is still in the cache from being drawn (a frame is megabytes; a band of
 /// 32 rows, a hundred and sixty kilobytes). The same bytes as encode_png.
+///
+/// Given a PngFrameMemory that outlives it, the writer keeps there the stream of each row's
+/// pixels from its column on, and copies those of the last frame's rows that are unchanged:
+/// a recording's HUD panel differs little from one frame to the next, and its text is the
+/// costliest part of a frame to encode. The bytes are the same with it or without.
+class PngFrameMemory;
 class PngFrameWriter {
 public:
-  explicit PngFrameWriter(const Image& image);
+  explicit PngFrameWriter(const Image& image, PngFrameMemory* memory = nullptr);
   ~PngFrameWriter();
   PngFrameWriter(const PngFrameWriter&) = delete;
   PngFrameWriter& operator=(const PngFrameWriter&) = delete;
@@ -47,6 +53,21 @@ public:
   [[nodiscard]] std::string finish();
 
 private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// What a PngFrameWriter keeps from one frame for the next, for one thread at a time: each
+/// row's pixels from column `from_x` to the right edge.
+class PngFrameMemory {
+public:
+  explicit PngFrameMemory(int from_x);
+  ~PngFrameMemory();
+  PngFrameMemory(const PngFrameMemory&) = delete;
+  PngFrameMemory& operator=(const PngFrameMemory&) = delete;
+
+private:
+  friend class PngFrameWriter;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

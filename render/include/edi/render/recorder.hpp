@@ -111,6 +111,7 @@ private:
   /// encoding is, it takes the core the blocked simulation leaves.
   static constexpr int kEncoders = 2;
   void encode_loop(Font& font, std::size_t backlog);
+  void summary();  ///< draws and writes summary.png
   struct Job {
     std::string path;
     Frame frame;  ///< composed on the encoder's thread, under the HUD
@@ -126,6 +127,9 @@ private:
   std::exception_ptr error_;
   std::vector<std::unique_ptr<Font>> hud_fonts_;
   std::vector<std::thread> encoders_;
+  /// Removes, in the background, the frames of the recording made here before (see the
+  /// constructor); joined by finish() and the destructor.
+  std::thread sweeper_;
 };
 
 }  // namespace edi::render

@@ -33,6 +33,10 @@ struct View {
 /// edge is drawn whole, with room on its outer side.
 inline constexpr double kFloorMargin_m = 0.5;
 
+/// The largest floor, in pixels at a camera's scale, whose static layer is drawn whole, once
+/// (64 MB): a larger one is drawn a region at a time round the view.
+inline constexpr double kWholeFloorPixels = 4096.0 * 4096.0;
+
 /// A view that fits a floor of `size` meters into a `map_width`-wide map area, with a
 /// HUD panel of `hud_width` pixels on the right; the image is as tall as the floor needs.
 [[nodiscard]] View fit_view(const Vec2& size_m, int map_width = 800, int hud_width = 200);
