@@ -88,7 +88,6 @@ struct StreamBuffer {
 thread_local StreamBuffer t_zlib;
 }  // namespace
 
-// A frame as it lies in memory, RGBA (opaque): the runs are read straight off it.
 struct PngFrameMemory::Impl {
   detail::TailCache tails;
 };
@@ -96,6 +95,7 @@ PngFrameMemory::PngFrameMemory(int from_x)
     : impl_(std::make_unique<Impl>(Impl{detail::TailCache(4 * static_cast<std::size_t>(std::max(0, from_x)))})) {}
 PngFrameMemory::~PngFrameMemory() = default;
 
+// A frame as it lies in memory, RGBA (opaque): the runs are read straight off it.
 struct PngFrameWriter::Impl {
   const Image& image;
   detail::RunDeflate z;

@@ -78,6 +78,7 @@ void RunDeflate::rows(const std::uint8_t* first, std::size_t stride, std::size_t
   const std::uint8_t filter = 0;
   const std::size_t row_bytes = row_bytes_, pb = left_ok_ ? pixel_bytes_ : row_bytes_;
   const std::size_t cut = cache_ ? std::min(cache_->from_, row_bytes) : row_bytes;
+  const std::size_t left_d = left_ok_ ? pixel_bytes_ : 0, up_d = up_ok_ ? row_bytes + 1 : 0;
   Bits w = bits_;
   for (std::size_t y = 0; y < n; ++y, ++y_) {
     const std::uint8_t* row = first + y * stride;
@@ -85,7 +86,6 @@ void RunDeflate::rows(const std::uint8_t* first, std::size_t stride, std::size_t
     previous_ = row;
     w.put(t.literal[0].bits, t.literal[0].n);
     adler_ = libdeflate_adler32(libdeflate_adler32(adler_, &filter, 1), row, row_bytes);
-    const std::size_t left_d = left_ok_ ? pixel_bytes_ : 0, up_d = up_ok_ ? row_bytes + 1 : 0;
     encode_segment_here(w, {row, above, 0, cut, left_d, up_d});
     if (cut == row_bytes) continue;
     // The tail (see TailCache): copied where it is as it was, else written and kept.

@@ -49,7 +49,7 @@ struct Segment {
 /// bytes, the same bytes of the row above, and the pixel before it; where all three are as
 /// they were, the bits are copied instead of found again. A HUD changes a few of its lines
 /// from one frame to the next, and its anti-aliased text costs more to encode than the map
-/// beside it. The stream is the same with a cache or without (png_test).
+/// beside it. The stream is the same whether anything was kept or not (png_test).
 class TailCache {
 public:
   explicit TailCache(std::size_t from_byte) : from_(from_byte) {}

@@ -39,7 +39,8 @@ enum class PngCompression {
 /// Given a PngFrameMemory that outlives it, the writer keeps there the stream of each row's
 /// pixels from its column on, and copies those of the last frame's rows that are unchanged:
 /// a recording's HUD panel differs little from one frame to the next, and its text is the
-/// costliest part of a frame to encode. The bytes are the same with it or without.
+/// costliest part of a frame to encode. No run crosses into that column, so the bytes differ
+/// from encode_png's; they are the same whether anything was kept or not.
 class PngFrameMemory;
 class PngFrameWriter {
 public:
