@@ -80,11 +80,11 @@ demo: build
 
 # Medians of 5 repetitions; the last lines print Edi's speed-up over fuzzylite. Then the
 # scaling curves (whole runs), as a table and the README's plot; then Edi and Enki side by
-# side (steps per second, 1, 10 and 100 robots).
+# side (steps per second, 1, 10, 100 and 1000 robots).
 bench: build
 	$(BUILD)/tests/edi_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/tests/edi_scale assets/readme/scale.png
-	$(BUILD)/tests/edi_vs_enki --robots 1,10,100 --seconds 60
+	$(BUILD)/tests/edi_vs_enki --robots 1,10,100,1000 --seconds 600
 	PYTHONPATH=$(BUILD)/python $(PYTHON) tests/bench/env_step_bench.py
 
 # The mind on floors no one tuned it on: generated floors (train seeds 1-300, held out

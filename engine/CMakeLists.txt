@@ -31,6 +31,7 @@ add_library(edi_engine
   src/rng.cpp
   src/scoring.cpp
   src/sonar.cpp
+  src/sonar_scene.cpp
   src/trace.cpp
   src/world.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/level_schema_text.cpp

@@ -3,11 +3,10 @@
 // point toward that speed with a force bounded by the floor's friction under it, and the
 // same bound resists sideways sliding, so on a wet floor the body does not follow the
 // wheels: it slips, and odometry, which counts wheel turns, drifts.
+#include "edi/engine/drive.hpp"
 #include "edi/engine/world.hpp"
 
 #include <box2d/box2d.h>
-
-#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +23,21 @@ double approach(double value, double target, double max_step) {
 
 }  // namespace
 
+// In the body's frame the system splits in two. Along the heading, forces p_l and p_r change
+// both contacts' speed by dt (p_l + p_r) / m and, turning the body, the left one by
+// -dt h^2 (p_r - p_l) / I and the right one by as much the other way: two equations for two
+// unknowns. Along the axle both contacts change by dt (q_l + q_r) / m, one velocity for two
+// wants: their mean, shared equally (the least norm). An orthogonal change of frame keeps
+// both least squares and least norm.
+ContactForces contact_forces(const DriveBody& b, const Vec2& want_left, const Vec2& want_right, double dt_s) {
+  const Vec2 left{-b.forward.y(), b.forward.x()};
+  const double fl = want_left.dot(b.forward), fr = want_right.dot(b.forward);
+  const double sum_p = b.mass_kg * (fl + fr) / (2.0 * dt_s);
+  const double diff_p = b.inertia_kgm2 * (fr - fl) / (2.0 * b.half_track_m * b.half_track_m * dt_s);
+  const double q = b.mass_kg * (want_left.dot(left) + want_right.dot(left)) / (4.0 * dt_s);
+  return {0.5 * (sum_p - diff_p) * b.forward + q * left, 0.5 * (sum_p + diff_p) * b.forward + q * left};
+}
+
 void drive_system(World& w) {
   for (std::size_t i = 0; i < w.drives.size(); ++i) {
     DriveComp& d = w.drives.at(i);
@@ -38,8 +52,9 @@ void drive_system(World& w) {
 
     const double mass = body->GetMass(), inertia = body->GetInertia();
     const double normal_N = mass * kGravity_mps2 / 2.0;  // two drive wheels carry the robot
-    const double heading = body->GetAngle();
-    const Vec2 forward{std::cos(heading), std::sin(heading)};
+    // (Box2D's own sine and cosine of the body's angle, which is a float itself.)
+    const b2Rot& heading = body->GetTransform().q;
+    const Vec2 forward{heading.c, heading.s};
     const Vec2 left{-forward.y(), forward.x()};
     const Vec2 center{body->GetWorldCenter().x, body->GetWorldCenter().y};
     const Vec2 v{body->GetLinearVelocity().x, body->GetLinearVelocity().y};
@@ -53,7 +68,11 @@ void drive_system(World& w) {
           -std::copysign(std::min(kRollingResistance * mass * kGravity_mps2, mass * std::abs(v_fwd) / kPhysicsDt_s),
                          v_fwd) *
           forward;
-    body->ApplyForceToCenter({static_cast<float>(rolling_N.x()), static_cast<float>(rolling_N.y())}, true);
+    // A force of zero wakes nothing: a robot at rest with nothing asked of it may sleep (Box2D
+    // then skips it until a command or a touch wakes it). Pinned by "drive: a robot at rest
+    // with nothing to do sleeps, and wakes to a command".
+    body->ApplyForceToCenter({static_cast<float>(rolling_N.x()), static_cast<float>(rolling_N.y())},
+                             rolling_N.squaredNorm() > 0);
     const Vec2 rolling_dv = rolling_N * (kPhysicsDt_s / mass);
 
     // The two contacts, left then right, and what each wheel wants of the floor.
@@ -63,34 +82,19 @@ void drive_system(World& w) {
     for (int k = 0; k < 2; ++k) slip[k] = wheel[k] * forward - (v + omega * Vec2(-arm[k].y(), arm[k].x()));
 
     // The contact forces that would cancel both slips in one step, solved together since
-    // each wheel's force moves the other's contact too. A rigid body has three degrees of
-    // freedom and the two contacts four constraints (their velocities along the axle are
-    // always equal), so the system is rank 3: take its minimum-norm solution.
-    Eigen::Matrix4d A;
-    for (int row = 0; row < 2; ++row)
-      for (int col = 0; col < 2; ++col) {
-        // d(v_contact[row]) / d(F[col]) * dt: linear part plus the rotation it causes.
-        const Vec2 r = arm[row], a = arm[col];
-        Eigen::Matrix2d block = Eigen::Matrix2d::Identity() / mass;
-        // omega gain from F: (a x F) / I; contact velocity from omega: omega * perp(r).
-        block(0, 0) += (-r.y()) * (-a.y()) / inertia;
-        block(0, 1) += (-r.y()) * (a.x()) / inertia;
-        block(1, 0) += (r.x()) * (-a.y()) / inertia;
-        block(1, 1) += (r.x()) * (a.x()) / inertia;
-        A.block<2, 2>(2 * row, 2 * col) = block * kPhysicsDt_s;
-      }
-    const Eigen::Vector4d b(slip[0].x() - rolling_dv.x(), slip[0].y() - rolling_dv.y(), slip[1].x() - rolling_dv.x(),
-                            slip[1].y() - rolling_dv.y());
-    const Eigen::Vector4d cancel = A.completeOrthogonalDecomposition().solve(b);
+    // each wheel's force moves the other's contact too.
+    const ContactForces cancel = contact_forces({mass, inertia, forward, d.half_track_m}, slip[0] - rolling_dv,
+                                                slip[1] - rolling_dv, kPhysicsDt_s);
+    const Vec2 cancel_at[2] = {cancel.left, cancel.right};
 
     for (int k = 0; k < 2; ++k) {
-      Vec2 f(cancel(2 * k), cancel(2 * k + 1));
+      Vec2 f = cancel_at[k];
       // Bounded by the grip the floor gives at this slip: a smooth friction curve.
       const Vec2 contact = center + arm[k];
       const double grip_N = w.friction_at(contact) * normal_N * std::tanh(slip[k].norm() / kSlipScale_mps);
       if (f.norm() > grip_N) f *= grip_N / f.norm();
       body->ApplyForce({static_cast<float>(f.x()), static_cast<float>(f.y())},
-                       {static_cast<float>(contact.x()), static_cast<float>(contact.y())}, true);
+                       {static_cast<float>(contact.x()), static_cast<float>(contact.y())}, f.squaredNorm() > 0);
     }
   }
 }

@@ -106,7 +106,7 @@ Vec2 sway(const World& w, const WalkerComp& p, const Vec2& pos) {
   // of the floor".
   const double ph = 2.0 * std::numbers::pi * p.sway_freq_hz * w.time_s() + p.sway_phase_rad;
   const Vec2 local{std::sin(ph), 0.6 * std::sin(1.7 * ph + 1.0)};
-  const double c = std::cos(p.sway_axis_rad), s = std::sin(p.sway_axis_rad);
+  const double c = p.sway_axis.x(), s = p.sway_axis.y();
   const Vec2 target = p.def.at + p.def.sway_m * Vec2(c * local.x() - s * local.y(), s * local.x() + c * local.y());
   return (target - pos) / kVelocityTau_s;
 }
@@ -114,16 +114,17 @@ Vec2 sway(const World& w, const WalkerComp& p, const Vec2& pos) {
 }  // namespace
 
 void people_system(World& w) {
-  const Pose2 robot = w.robot_pose();
+  if (w.walkers.size() == 0) return;
+  const Vec2 robot = w.robot_position();
   const double robot_r = w.level().robot.radius_m;
   for (std::size_t i = 0; i < w.walkers.size(); ++i) {
     WalkerComp& p = w.walkers.at(i);
     b2Body* body = w.bodies.get(w.walkers.owner(i)).body;
     const Vec2 pos{body->GetPosition().x, body->GetPosition().y};
     const Vec2 v{body->GetLinearVelocity().x, body->GetLinearVelocity().y};
-    const double clearance = (robot.position() - pos).norm() - robot_r - p.def.radius_m;
-    const Vec2 want = (p.def.path.empty() ? sway(w, p, pos) : walk(w, p, pos, v, robot.position(), clearance)) +
-                      keep_clear(pos, robot.position(), clearance);
+    const double clearance = (robot - pos).norm() - robot_r - p.def.radius_m;
+    const Vec2 want = (p.def.path.empty() ? sway(w, p, pos) : walk(w, p, pos, v, robot, clearance)) +
+                      keep_clear(pos, robot, clearance);
     Vec2 f = body->GetMass() * (want - v) / kVelocityTau_s;
     if (f.norm() > kMaxForce_N) f *= kMaxForce_N / f.norm();
     body->ApplyForceToCenter({static_cast<float>(f.x()), static_cast<float>(f.y())}, true);

@@ -10,14 +10,13 @@ namespace edi::engine {
 
 void scoring_system(World& w) {
   Scoring& s = w.scoring();
-  const Pose2 pose = w.robot_pose();
-  s.path_length_m += (pose.position() - s.last_position).norm();
-  s.last_position = pose.position();
+  const Vec2 at = w.robot_position();
+  s.path_length_m += (at - s.last_position).norm();
+  s.last_position = at;
   const double r = w.level().robot.radius_m;
   for (std::size_t i = 0; i < w.walkers.size(); ++i) {
     const b2Body* b = w.bodies.get(w.walkers.owner(i)).body;
-    const double d =
-        (Vec2(b->GetPosition().x, b->GetPosition().y) - pose.position()).norm() - r - w.walkers.at(i).def.radius_m;
+    const double d = (Vec2(b->GetPosition().x, b->GetPosition().y) - at).norm() - r - w.walkers.at(i).def.radius_m;
     if (d < s.min_clearance_people_m) {
       s.min_clearance_people_m = d;
       s.closest_person = w.walkers.at(i).def.id;

@@ -1,9 +1,14 @@
 #include "edi/engine/sonar.hpp"
 
+#include "sonar_scene.hpp"
+
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace edi::engine {
@@ -52,88 +57,53 @@ RayEcho cast_sonar_ray(const b2World& physics, const Vec2& origin, double angle_
   return echo_of(dir, range_m, specular_rad, cb.fraction, cb.normal);
 }
 
-namespace {
-
-// The fixtures whose boxes overlap a query box, in the order the broad phase gives them
-// (deterministic), each once; the robot itself and sensors (zones) left out.
-class Candidates final : public b2QueryCallback {
-public:
-  explicit Candidates(const b2Body* self) : self_(self) {}
-  bool ReportFixture(b2Fixture* fixture) override {
-    if (fixture->GetBody() != self_ && !fixture->IsSensor() &&
-        std::find(found.begin(), found.end(), fixture) == found.end())
-      found.push_back(fixture);
-    return true;
-  }
-  std::vector<b2Fixture*> found;
-  std::vector<b2Vec2> ends;  // (the rays' ends and directions, kept for the next cone)
-  std::vector<Vec2> dirs;
-
-private:
-  const b2Body* self_;
-};
-
-// The rays of one cone, from `origin` at `angles`: the box round them is asked of the broad
-// phase once, and each ray is cast against what is in it, as b2World::RayCast would cast it
-// against what its tree walk meets: each shape with the ray clipped at the nearest hit so
-// far. Every shape a ray can meet overlaps the box, so the nearest hit is the one
-// b2World::RayCast finds (two shapes hit at the very same fraction may give the other's
-// normal).
-void cast_cone(const b2World& physics, const Vec2& origin, const double* angles, int n, double range_m,
-               double specular_rad, RayEcho* out, Candidates& near) {
-  const b2Vec2 p1{static_cast<float>(origin.x()), static_cast<float>(origin.y())};
-  std::vector<b2Vec2>& ends = near.ends;
-  std::vector<Vec2>& dirs = near.dirs;
-  ends.resize(static_cast<std::size_t>(n)), dirs.resize(static_cast<std::size_t>(n));
-  b2AABB box{p1, p1};
-  for (int k = 0; k < n; ++k) {
-    dirs[k] = {std::cos(angles[k]), std::sin(angles[k])};
-    const Vec2 end = origin + range_m * dirs[k];
-    ends[k] = {static_cast<float>(end.x()), static_cast<float>(end.y())};
-    box.lowerBound = b2Min(box.lowerBound, ends[k]);
-    box.upperBound = b2Max(box.upperBound, ends[k]);
-  }
-  near.found.clear();
-  physics.QueryAABB(&near, box);
-  for (int k = 0; k < n; ++k) {
-    b2RayCastInput input{p1, ends[k], 1.0f};
-    bool hit = false;
-    b2Vec2 normal{0, 0};
-    for (b2Fixture* f : near.found)
-      for (int child = 0; child < f->GetShape()->GetChildCount(); ++child)
-        if (b2RayCastOutput o; f->RayCast(&o, input, child)) {
-          hit = true;
-          input.maxFraction = o.fraction;
-          normal = o.normal;
-        }
-    out[k] = hit ? echo_of(dirs[k], range_m, specular_rad, input.maxFraction, normal) : RayEcho{};
-  }
-}
-
-}  // namespace
-
-std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m) {
+void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m,
+                     std::vector<behaviors::SonarReading>& out) {
   const SonarDef& def = sonar.def;
-  const Pose2 pose{robot_body->GetPosition().x, robot_body->GetPosition().y, robot_body->GetAngle()};
-  std::vector<behaviors::SonarReading> out;
-  out.reserve(def.transducers.size());
   const int n = sonar.rays_per_cone;
-  std::vector<double> angles(static_cast<std::size_t>(n));
-  std::vector<RayEcho> echoes(static_cast<std::size_t>(n));
-  Candidates near(robot_body);
-  for (const auto& t : def.transducers) {
-    const Vec2 mount_local = radius_m * Vec2(std::cos(t.mount_rad), std::sin(t.mount_rad));
-    const Vec2 origin = pose.position() + rotate(mount_local, pose.theta_rad);
+  const std::size_t count = def.transducers.size();
+  // Each transducer's mount and its rays' directions in the robot's frame, worked out once:
+  // a ring then only turns them by the robot's heading.
+  if (sonar.ray_dirs.size() != count * static_cast<std::size_t>(n)) {
+    sonar.mounts.clear(), sonar.ray_dirs.clear();
+    for (const auto& t : def.transducers) {
+      sonar.mounts.push_back(radius_m * Vec2(std::cos(t.mount_rad), std::sin(t.mount_rad)));
+      for (int k = 0; k < n; ++k) {
+        const double a = t.beam_rad + def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
+        sonar.ray_dirs.emplace_back(std::cos(a), std::sin(a));
+      }
+    }
+    sonar.cos_specular = std::cos(def.specular_rad);
+  }
+  SonarScene& scene = w.sonar_scene();
+  scene.refresh(w.physics(), w.steps());
+  const Vec2 at{robot_body->GetPosition().x, robot_body->GetPosition().y};
+  // (Box2D's own sine and cosine of the body's angle, which is a float itself.)
+  const double c = robot_body->GetTransform().q.c, s = robot_body->GetTransform().q.s;
+  const auto turn = [c, s](const Vec2& v) { return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y()); };
+  out.clear();
+  // (The schema's widest cone, 120 deg, has 25 rays.)
+  constexpr int kMaxRays = 64;
+  if (n < 2 || n > kMaxRays) throw std::logic_error("fire_sonar_ring: " + std::to_string(n) + " rays per cone");
+  std::array<Vec2, kMaxRays> dirs;
+  std::array<ConeRayHit, kMaxRays> hits;
+  const double reach = radius_m + def.range_m;
+  const double ring_box[4] = {at.x() - reach, at.y() - reach, at.x() + reach, at.y() + reach};
+  scene.begin_ring(ring_box, robot_body);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vec2& mount = sonar.mounts[i];
+    const Vec2 origin = at + turn(mount);
+    for (int k = 0; k < n; ++k) dirs[static_cast<std::size_t>(k)] = turn(sonar.ray_dirs[i * n + k]);
+    scene.cast_cone(origin, dirs.data(), n, def.range_m, robot_body, hits.data());
+    // The nearest echo: a ray's nearest surface, if it is not too oblique to send one back.
     double nearest = INFINITY;
     for (int k = 0; k < n; ++k)
-      angles[k] = pose.theta_rad + t.beam_rad + def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
-    cast_cone(w.physics(), origin, angles.data(), n, def.range_m, def.specular_rad, echoes.data(), near);
-    for (int k = 0; k < n; ++k)
-      if (echoes[k].echo) nearest = std::min(nearest, echoes[k].range_m);
+      if (const ConeRayHit& h = hits[static_cast<std::size_t>(k)]; h.hit && h.cos_incidence >= sonar.cos_specular)
+        nearest = std::min(nearest, h.range_m);
     behaviors::SonarReading r;
-    r.mount_x_m = mount_local.x();
-    r.mount_y_m = mount_local.y();
-    r.angle_rad = t.beam_rad;
+    r.mount_x_m = mount.x();
+    r.mount_y_m = mount.y();
+    r.angle_rad = def.transducers[i].beam_rad;
     r.max_range_m = def.range_m;
     r.time_s = w.time_s();
     if (std::isfinite(nearest)) {
@@ -145,6 +115,12 @@ std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar,
     }
     out.push_back(r);
   }
+  scene.end_ring();
+}
+
+std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m) {
+  std::vector<behaviors::SonarReading> out;
+  fire_sonar_ring(w, sonar, robot_body, radius_m, out);
   return out;
 }
 
@@ -154,11 +130,12 @@ void sonar_system(World& w) {
     if (w.time_s() + 1e-9 < s.next_fire_s) continue;
     s.next_fire_s += 1.0 / s.def.rate_hz;
     const Entity e = w.sonars.owner(i);
-    s.latest = fire_sonar_ring(w, s, w.bodies.get(e).body, w.level().robot.radius_m);
+    fire_sonar_ring(w, s, w.bodies.get(e).body, w.level().robot.radius_m, s.latest);
     s.pending.insert(s.pending.end(), s.latest.begin(), s.latest.end());
-    // Without a mind to read them (tools, tests) keep only the last few rings.
-    const std::size_t cap = 8 * s.def.transducers.size();
-    if (s.pending.size() > cap) s.pending.erase(s.pending.begin(), s.pending.end() - static_cast<long>(cap));
+    // Without a mind to read them (tools, tests) keep only the last few rings: past eight,
+    // the last four (dropped four at a time, not one ring's worth moved down every ring).
+    const std::size_t ring = s.def.transducers.size();
+    if (s.pending.size() > 8 * ring) s.pending.erase(s.pending.begin(), s.pending.end() - static_cast<long>(4 * ring));
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include "edi/engine/level_geometry.hpp"
 #include "edi/engine/prior_map.hpp"
+#include "sonar_scene.hpp"
 
 #include <box2d/box2d.h>
 
@@ -63,6 +64,9 @@ World::World(const Level& level, WorldDef def) : level_(disturbed(level, def.see
   contacts_ = std::make_unique<ContactListener>(*this);
   physics_->SetContactListener(contacts_.get());
   build();
+  // Cells about half the sonar's range (within 0.25..1 m): a cone's box covers a few.
+  const double cell_m = std::clamp(level_.robot.sonar.range_m / 2, 0.25, 1.0);
+  sonar_scene_ = std::make_unique<SonarScene>(*physics_, Vec2(0, 0), level_.size, cell_m);
 }
 
 World::~World() = default;
@@ -90,14 +94,20 @@ void add_fixture(b2Body* body, const b2Shape& shape, double mass_kg, double area
 }
 }  // namespace
 
-Entity World::add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id) {
-  const Entity e = entities.create();
-  b2Body* body = create_body(e, false, {0, 0}, 0.0, kind, id);
+namespace {
+// A straight piece of wall or a door's leaf from a to b: a box on a static body.
+void add_piece(b2Body* body, const Vec2& a, const Vec2& b, double thickness) {
   b2PolygonShape shape;
   const Vec2 c = (a + b) / 2, d = b - a;
   shape.SetAsBox(static_cast<float>(d.norm() / 2), static_cast<float>(thickness / 2), b2(c),
                  static_cast<float>(std::atan2(d.y(), d.x())));
   add_fixture(body, shape, 0, 0, 0.3f);
+}
+}  // namespace
+
+Entity World::add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id) {
+  const Entity e = entities.create();
+  add_piece(create_body(e, false, {0, 0}, 0.0, kind, id), a, b, thickness);
   return e;
 }
 
@@ -105,8 +115,12 @@ void World::build() {
   b2BodyDef gd;
   ground_ = physics_->CreateBody(&gd);
 
+  // Every piece of wall is a fixture of one static body: Box2D walks its list of bodies
+  // several times a step (flags, islands, forces), and an office has dozens of pieces.
+  // Doors keep a body each, to be switched on and off; furniture, for its id.
+  b2Body* walls = create_body(entities.create(), false, {0, 0}, 0.0, BodyKind::wall, "");
   for (const auto& piece : cut_walls(level_, [](const DoorDef&) { return true; }))
-    add_static_piece(piece.a, piece.b, piece.thickness_m, BodyKind::wall, "");
+    add_piece(walls, piece.a, piece.b, piece.thickness_m);
 
   for (const auto& d : level_.doors) {
     const WallPiece leaf = door_leaf(d);
@@ -166,6 +180,7 @@ void World::build() {
           w.sway_axis_rad = std::atan2(ab.y(), ab.x());
         }
       }
+    w.sway_axis = {std::cos(w.sway_axis_rad), std::sin(w.sway_axis_rad)};
     w.pause_until_s = p.start_s;
     walkers.add(e, std::move(w));
   }
@@ -196,12 +211,11 @@ Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<be
   const RobotDef& R = level_.robot;
   const Entity e = entities.create();
   b2Body* body = create_body(e, true, at, heading_rad, BodyKind::robot, streams.empty() ? "edi" : "edi" + streams);
-  body->SetBullet(true);
   b2CircleShape shape;
   shape.m_radius = static_cast<float>(R.radius_m);
   add_fixture(body, shape, kRobotMass_kg, std::numbers::pi * R.radius_m * R.radius_m, 0.3f);
 
-  SonarComp sonar{R.sonar, Rng(seed_, "sonar" + streams), 0.0, {}, {}, 6};
+  SonarComp sonar{R.sonar, Rng(seed_, "sonar" + streams), 0.0, {}, {}, 6, {}, {}, 0.0};
   sonar.rays_per_cone = std::max(3, static_cast<int>(std::ceil(rad_to_deg(R.sonar.cone_rad) / 5.0)) + 1);
   sonars.add(e, std::move(sonar));
 
@@ -231,9 +245,69 @@ void World::step() {
   step_act();
 }
 
+namespace {
+
+// A shape's thinnest extent: a circle's diameter, a convex polygon's least width (over its
+// edges, the farthest corner from the edge's line).
+double thinnest(const b2Fixture& f) {
+  if (f.GetType() == b2Shape::e_circle) return 2.0 * f.GetShape()->m_radius;
+  if (f.GetType() != b2Shape::e_polygon) return INFINITY;
+  const auto* p = static_cast<const b2PolygonShape*>(f.GetShape());
+  double least = INFINITY;
+  for (int i = 0; i < p->m_count; ++i) {
+    double width = 0;
+    for (int j = 0; j < p->m_count; ++j)
+      width = std::max(width, static_cast<double>(b2Dot(p->m_normals[i], p->m_vertices[i] - p->m_vertices[j])));
+    least = std::min(least, width);
+  }
+  return least;
+}
+
+// How fast any point of the body moves: its centre's speed plus, for a polygon (a cart),
+// the turn of its farthest corner.
+double surface_speed(const b2Body& b) {
+  double reach = 0;
+  for (const b2Fixture* f = b.GetFixtureList(); f; f = f->GetNext())
+    if (f->GetType() == b2Shape::e_polygon) {
+      const auto* p = static_cast<const b2PolygonShape*>(f->GetShape());
+      for (int i = 0; i < p->m_count; ++i) reach = std::max(reach, static_cast<double>(p->m_vertices[i].Length()));
+    }
+  return b.GetLinearVelocity().Length() + std::abs(b.GetAngularVelocity()) * reach;
+}
+
+}  // namespace
+
+// Continuous collision (Box2D's time of impact against static shapes, and for bullets
+// against moving ones too) is what keeps a fast body from passing through a thin one in a
+// step; it costs a time-of-impact search for every touching pair, every step. A body that
+// moves less than a quarter of the thinnest shape it could meet in a step cannot pass
+// through it (nor sink past its middle), so continuous collision is on only in the steps
+// where some body is faster than that, and a body is a bullet only while it is. Pinned by
+// "world: continuous collision is on only while a body could cross the thinnest shape in a
+// step" (tests/engine/world_test.cpp).
+void World::choose_continuous() {
+  if (!std::isfinite(thinnest_m_)) {
+    for (const b2Body* b = physics_->GetBodyList(); b; b = b->GetNext())
+      for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext())
+        if (!f->IsSensor()) thinnest_m_ = std::min(thinnest_m_, thinnest(*f));
+    thinnest_bodies_ = physics_->GetBodyCount();
+  }
+  const double safe_mps = 0.25 * thinnest_m_ / kPhysicsDt_s;
+  bool any = false;
+  for (b2Body* b = physics_->GetBodyList(); b; b = b->GetNext()) {
+    if (b->GetType() != b2_dynamicBody) continue;
+    const bool fast = surface_speed(*b) > safe_mps;
+    b->SetBullet(fast);
+    any = any || fast;
+  }
+  physics_->SetContinuousPhysics(any);
+}
+
 bool World::step_sense() {
   door_system(*this);
   people_system(*this);
+  if (thinnest_bodies_ != physics_->GetBodyCount()) thinnest_m_ = INFINITY;  // (a robot added)
+  choose_continuous();
   physics_->Step(static_cast<float>(kPhysicsDt_s), 8, 3);
   ++steps_;
   sonar_system(*this);
@@ -250,6 +324,11 @@ void World::step_act() {
 Pose2 World::robot_pose() const {
   const b2Body* b = bodies.get(robot_).body;
   return {b->GetPosition().x, b->GetPosition().y, wrap_angle(b->GetAngle())};
+}
+
+Vec2 World::robot_position() const {
+  const b2Vec2 p = bodies.get(robot_).body->GetPosition();
+  return {p.x, p.y};
 }
 
 Vec2 World::robot_velocity() const {

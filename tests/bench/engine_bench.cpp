@@ -25,14 +25,25 @@ auto keeping(const behaviors::FuzzyMind*& kept) {
 }
 }  // namespace
 
-static void BM_WorldStep_CoffeeRun(benchmark::State& state) {
+namespace {
+// Physics steps of the coffee run, as many as the benchmark asks, and their real-time factor.
+void coffee_run_steps(benchmark::State& state, bool with_mind) {
   const Level L = load_level(test::source_path("levels/coffee_run.json")).level;
-  World w(L, {1, true});
+  World w(L, {1, with_mind});
   for (auto _ : state) w.step();
   state.counters["real_time_factor"] =
       benchmark::Counter(kPhysicsDt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+}  // namespace
+
+static void BM_WorldStep_CoffeeRun(benchmark::State& state) { coffee_run_steps(state, true); }
 BENCHMARK(BM_WorldStep_CoffeeRun);
+
+// The coffee office's world alone (issue 26): no mind, so the robot stands where the level
+// puts it while the people walk, the doors keep their times and the 16 sonars fire at the
+// level's rate. What every episode pays before its mind thinks.
+static void BM_WorldOnly_CoffeeRun(benchmark::State& state) { coffee_run_steps(state, false); }
+BENCHMARK(BM_WorldOnly_CoffeeRun);
 
 static void BM_SonarRing16(benchmark::State& state) {
   const Level L = load_level(test::source_path("levels/coffee_run.json")).level;

@@ -10,7 +10,9 @@
 // compared is the simulators'. Each line also gives the distance the robots drove, to show
 // that both did move (a simulator whose robots sit against a wall steps cheaply).
 //
-// Usage: edi_vs_enki [--robots 1,10,100] [--seconds 60] [--check]
+// Usage: edi_vs_enki [--robots 1,10,100,1000] [--seconds 60] [--repeat 3] [--check]
+// --seconds: simulated time of each run; beyond 100 robots, shortened to as many robot-steps.
+// --repeat: runs of each simulator, in turns, of which the fastest counts.
 // --check (the ctest): exits 1 unless every robot of both simulators moved.
 #include "edi/behaviors/mind.hpp"
 #include "edi/engine/level_loader.hpp"
@@ -41,7 +43,9 @@ using namespace edi;
 
 namespace {
 
-constexpr double kArena_m = 2.0;
+constexpr double kArena_m = 2.0;  // the side of the square arena up to 100 robots
+// Beyond 100 robots the arena grows to keep their density, 100 robots in 4 m^2.
+double arena_m(int robots) { return kArena_m * std::max(1.0, std::sqrt(robots / 100.0)); }
 constexpr double kRadius_m = 0.037, kRange_m = 0.12, kMaxSpeed_mps = 0.128, kWheelBase_m = 0.051;
 // The e-puck's infrared sensors (Enki's EPuck.cpp), counter-clockwise from the front right.
 constexpr std::array<double, 8> kSensorDeg = {-17, -50, -90, -150, 150, 90, 50, 17};
@@ -66,14 +70,12 @@ Twist braitenberg(const std::array<double, 8>& prox) {
 class BraitenbergMind final : public behaviors::Mind {
 public:
   behaviors::Command step(const behaviors::Perception& p) override {
-    // The latest reading of each transducer since the last cycle.
-    for (const auto& r : p.sonar) {
-      int best = 0;
-      for (int i = 1; i < 8; ++i)
-        if (std::abs(std::remainder(r.angle_rad - kSensorDeg[i] * std::numbers::pi / 180, 2 * std::numbers::pi)) <
-            std::abs(std::remainder(r.angle_rad - kSensorDeg[best] * std::numbers::pi / 180, 2 * std::numbers::pi)))
-          best = i;
-      prox_[static_cast<std::size_t>(best)] = std::clamp(1.0 - r.range_m / r.max_range_m, 0.0, 1.0);
+    // The latest reading of each transducer since the last cycle. A ring's readings come in
+    // the layout's order (fire_sonar_ring), so reading k is transducer k % 8: as cheap as
+    // Enki's controller reading its eight sensors, so that what is compared is the worlds.
+    for (std::size_t k = 0; k < p.sonar.size(); ++k) {
+      const auto& r = p.sonar[k];
+      prox_[k % 8] = std::clamp(1.0 - r.range_m / r.max_range_m, 0.0, 1.0);
     }
     const Twist t = braitenberg(prox_);
     return {t.v_mps, t.w_rps};
@@ -88,7 +90,7 @@ private:
 
 std::vector<std::array<double, 3>> placements(int n) {
   const int g = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const double s = kArena_m / g;
+  const double s = arena_m(n) / g;
   std::uint64_t seed = 7;
   std::vector<std::array<double, 3>> out;
   for (int k = 0; k < n; ++k) {
@@ -99,14 +101,13 @@ std::vector<std::array<double, 3>> placements(int n) {
   return out;
 }
 
-engine::Level arena_level(const std::array<double, 3>& first) {
+engine::Level arena_level(double side_m, const std::array<double, 3>& first) {
   nlohmann::json j;
   j["format"] = "edi-level/1";
   j["name"] = "arena";
-  j["size"] = {kArena_m, kArena_m};
-  j["walls"] = nlohmann::json::array({{{"points", {{0, 0}, {kArena_m, 0}, {kArena_m, kArena_m}, {0, kArena_m}}},
-                                       {"closed", true},
-                                       {"thickness", 0.02}}});
+  j["size"] = {side_m, side_m};
+  j["walls"] = nlohmann::json::array(
+      {{{"points", {{0, 0}, {side_m, 0}, {side_m, side_m}, {0, side_m}}}, {"closed", true}, {"thickness", 0.02}}});
   nlohmann::json layout = nlohmann::json::array();
   for (double a : kSensorDeg) layout.push_back({{"angle_deg", a}});
   j["robot"] = {
@@ -130,7 +131,7 @@ struct Result {
 
 Result run_edi(int n, int steps) {
   const auto at = placements(n);
-  const engine::Level L = arena_level(at[0]);
+  const engine::Level L = arena_level(arena_m(n), at[0]);
   engine::WorldDef def;
   def.mind_factory = [](const behaviors::MindSetup&) { return std::make_unique<BraitenbergMind>(); };
   engine::World w(L, def);
@@ -160,7 +161,7 @@ Result run_edi(int n, int steps) {
 
 Result run_enki(int n, int steps) {
   const auto at = placements(n);
-  Enki::World world(kArena_m * 100, kArena_m * 100);
+  Enki::World world(arena_m(n) * 100, arena_m(n) * 100);
   std::vector<Enki::EPuck*> pucks;
   for (const auto& a : at) {
     // The e-puck's own eight infrared sensors and nothing else. (EPuck's "basic sensors"
@@ -206,7 +207,7 @@ Result run_enki(int n, int steps) {
 }
 
 [[noreturn]] void usage(const std::string& what) {
-  std::fprintf(stderr, "edi_vs_enki: %s; usage: edi_vs_enki [--robots N,N,...] [--seconds S] [--check]\n",
+  std::fprintf(stderr, "edi_vs_enki: %s; usage: edi_vs_enki [--robots N,N,...] [--seconds S] [--repeat R] [--check]\n",
                what.c_str());
   std::exit(2);
 }
@@ -214,13 +215,23 @@ Result run_enki(int n, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> counts = {1, 10, 100};
+  std::vector<int> counts = {1, 10, 100, 1000};
   double seconds = 60;
+  int repeat = 3;
   bool check = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--check") {
       check = true;
+    } else if (a == "--repeat" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      std::size_t used = 0;
+      try {
+        repeat = std::stoi(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || repeat < 1 || repeat > 100) usage("--repeat " + v + ": expected a count from 1 to 100");
     } else if ((a == "--robots" || a == "--seconds") && i + 1 < argc) {
       const std::string v = argv[++i];
       try {
@@ -237,7 +248,7 @@ int main(int argc, char** argv) {
             std::size_t used = 0;
             const int c = std::stoi(item, &used);
             if (used != item.size()) throw std::invalid_argument(item);
-            if (c < 1 || c > 400) usage("--robots " + v + ": expected counts from 1 to 400");
+            if (c < 1 || c > 1000) usage("--robots " + v + ": expected counts from 1 to 1000");
             counts.push_back(c);
           }
         }
@@ -248,20 +259,31 @@ int main(int argc, char** argv) {
       usage("unknown argument " + a);
     }
   }
-  const int steps = static_cast<int>(std::lround(seconds * 60));
-  std::printf("arena %.0f x %.0f m, e-puck-sized robots with 8 range sensors, %d steps at 60 Hz (%.0f s)\n", kArena_m,
-              kArena_m, steps, seconds);
   std::printf(
-      "| robots | Edi steps/s | Enki steps/s | Edi / Enki | Edi m per robot | Enki m per robot "
-      "|\n|---|---|---|---|---|---|\n");
+      "e-puck-sized robots with 8 range sensors in a square arena (%.0f m a side, grown beyond 100 robots to keep "
+      "their density), stepped at 60 Hz for %.0f s (beyond 100 robots, as many robot-steps as 100 robots), each "
+      "simulator's best of %d runs\n",
+      kArena_m, seconds, repeat);
+  std::printf(
+      "| robots | arena m | simulated s | Edi steps/s | Enki steps/s | Edi / Enki | Edi m per robot | Enki m per robot "
+      "|\n|---|---|---|---|---|---|---|---|\n");
   bool moved = true;
   for (int n : counts) {
-    const Result e = run_edi(n, steps), k = run_enki(n, steps);
-    std::printf("| %d | %.0f | %.0f | %.2f | %.2f | %.2f |\n", n, e.steps_per_s, k.steps_per_s,
-                e.steps_per_s / k.steps_per_s, e.mean_m, k.mean_m);
+    const double s = seconds * std::min(1.0, 100.0 / n);
+    const int steps = std::max(1, static_cast<int>(std::lround(s * 60)));
+    // Each simulator's best of `repeat` runs, taken in turns: a run slowed by the machine
+    // (another process, a clock change) does not stand for either.
+    Result e, k;
+    for (int r = 0; r < repeat; ++r) {
+      const Result er = run_edi(n, steps), kr = run_enki(n, steps);
+      if (er.steps_per_s > e.steps_per_s) e = er;
+      if (kr.steps_per_s > k.steps_per_s) k = kr;
+    }
+    std::printf("| %d | %.2f | %.1f | %.0f | %.0f | %.2f | %.2f | %.2f |\n", n, arena_m(n), s, e.steps_per_s,
+                k.steps_per_s, e.steps_per_s / k.steps_per_s, e.mean_m, k.mean_m);
     std::fflush(stdout);
     // Each robot of both drove at least a tenth of what it could have, wall-following aside.
-    const double could = kMaxSpeed_mps * seconds;
+    const double could = kMaxSpeed_mps * s;
     if (e.least_m < 0.1 * could || k.least_m < 0.1 * could) {
       std::printf("robots stuck: least driven %.2f m (Edi), %.2f m (Enki) of %.2f m possible\n", e.least_m, k.least_m,
                   could);

@@ -35,5 +35,5 @@ TEST_CASE("determinism: golden hash of the world after 20 s of empty_room, seed 
   for (int i = 0; i < 20 * 60; ++i) w.step();
   char hash[20];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(w.state_hash()));
-  CHECK(std::string(hash) == "995561f918ac0c0a");
+  CHECK(std::string(hash) == "8781dde6ac5d2c37");
 }

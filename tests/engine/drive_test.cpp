@@ -1,9 +1,13 @@
 // Wheels, slip and odometry: the same commands on a dry and on a wet floor.
+#include "edi/engine/drive.hpp"
 #include "support/test_world.hpp"
 
+#include <box2d/box2d.h>
+#include <Eigen/QR>
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 using namespace edi;
 using namespace edi::engine;
@@ -33,6 +37,41 @@ PoseError slip_error(bool wet) {
 }
 
 }  // namespace
+
+TEST_CASE("drive: the wheel forces are the least-squares, least-norm solution of the contacts' equations", "[drive]") {
+  // The reference: the 4 x 4 system of both contacts' velocity changes under both forces
+  // (linear part plus the turn each force causes), solved by a complete orthogonal
+  // decomposition, which gives the least-squares solution of least norm of any system.
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dt = 1.0 / 60;
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    const double heading = 3.2 * u(gen), mass = 12 + 10 * u(gen), inertia = mass * (0.1 + 0.05 * u(gen));
+    const double h = 0.15 + 0.1 * u(gen);
+    const Vec2 forward{std::cos(heading), std::sin(heading)}, left{-forward.y(), forward.x()};
+    // Wants that a rigid body cannot meet exactly (different along the axle) as well.
+    const Vec2 want_l{u(gen), u(gen)}, want_r{u(gen), u(gen)};
+    const Vec2 arm[2] = {h * left, -h * left};
+    Eigen::Matrix4d A;
+    for (int row = 0; row < 2; ++row)
+      for (int col = 0; col < 2; ++col) {
+        const Vec2 r = arm[row], a = arm[col];
+        Eigen::Matrix2d block = Eigen::Matrix2d::Identity() / mass;
+        block(0, 0) += r.y() * a.y() / inertia;
+        block(0, 1) -= r.y() * a.x() / inertia;
+        block(1, 0) -= r.x() * a.y() / inertia;
+        block(1, 1) += r.x() * a.x() / inertia;
+        A.block<2, 2>(2 * row, 2 * col) = block * dt;
+      }
+    const Eigen::Vector4d b(want_l.x(), want_l.y(), want_r.x(), want_r.y());
+    const Eigen::Vector4d ref = A.completeOrthogonalDecomposition().solve(b);
+    const ContactForces got = contact_forces({mass, inertia, forward, h}, want_l, want_r, dt);
+    const Eigen::Vector4d ours(got.left.x(), got.left.y(), got.right.x(), got.right.y());
+    worst = std::max(worst, (ours - ref).norm() / std::max(1.0, ref.norm()));
+  }
+  CHECK(worst < 1e-9);
+}
 
 TEST_CASE("drive: on a dry floor the robot moves as commanded", "[drive]") {
   World w(test::level_from_json(test::room_json(20, 20, 4, 10, 0, kExactEncoders)), {1, false});
@@ -91,4 +130,16 @@ TEST_CASE("odometry: drift accumulates with the noise and the distance", "[odome
   CHECK(exact < 0.1);  // rolling resistance needs a little slip even on a dry floor
   CHECK(long_run > 5 * exact);
   CHECK(long_run > 2 * short_run);
+}
+
+TEST_CASE("drive: a robot at rest with nothing to do sleeps, and wakes to a command", "[drive]") {
+  // A sleeping body is one Box2D skips each step; the wheels' forces of zero must not keep
+  // waking it, and a command must.
+  World w(test::level_from_json(test::room_json(20, 20, 4, 10, 0, kExactEncoders)), {1, false});
+  const b2Body* body = w.bodies.get(w.robot()).body;
+  test::drive_for(w, 2, 0.0, 0.0);
+  CHECK_FALSE(body->IsAwake());
+  test::drive_for(w, 2, 0.4, 0.0);
+  CHECK(body->IsAwake());
+  CHECK(w.robot_pose().x_m > 4.5);
 }

@@ -139,13 +139,16 @@ TEST_CASE("sonar: the ring fires at rate_hz after the bodies have moved", "[sona
   CHECK(s.pending.front().time_s == Approx(1.0 / 60).margin(1e-9));
 }
 
-TEST_CASE("sonar: each cone's rays, cast against what the box round the cone holds, read what b2World::RayCast reads",
-          "[sonar]") {
+TEST_CASE("sonar: each cone's rays, cast against the flat segment index, read what b2World::RayCast reads", "[sonar]") {
   // The coffee run (walls, doors, furniture, people, carts), the robot put at 400 poses
   // over the floor: every transducer reads the nearest echo of its rays as casting each ray
-  // through the broad phase alone gives it.
+  // through Box2D's broad phase gives it, to within Box2D's float precision. Twice: the
+  // level's robot (5 m sonar: each cone looks up its own cells) and a small one with a short
+  // range (each ring gathers its shapes once for all its cones).
+  const bool small = GENERATE(false, true);
   Level L = load_level(test::source_path("levels/coffee_run.json")).level;
   L.robot.sonar.noise_m = L.robot.sonar.noise_rel = 0;
+  if (small) L.robot.radius_m = 0.05, L.robot.sonar.range_m = 0.2, L.robot.sonar.min_range_m = 0;
   World w(L, {1, false});
   for (int i = 0; i < 120; ++i) w.step();  // (people and carts under way)
   auto& sonar = w.sonars.get(w.robot());
@@ -155,6 +158,7 @@ TEST_CASE("sonar: each cone's rays, cast against what the box round the cone hol
   std::mt19937 poses(7);
   const auto unit = [&] { return static_cast<double>(poses()) / static_cast<double>(std::mt19937::max()); };
   int echoes = 0;
+  double worst = 0;
   for (int k = 0; k < 400; ++k) {
     body->SetTransform(b2Vec2(static_cast<float>(30 * unit()), static_cast<float>(16 * unit())),
                        static_cast<float>(6.283 * unit()));
@@ -172,10 +176,14 @@ TEST_CASE("sonar: each cone's rays, cast against what the box round the cone hol
       }
       const double want =
           std::isfinite(nearest) ? std::clamp(nearest, def.min_range_m, std::nextafter(def.range_m, 0.0)) : def.range_m;
-      CAPTURE(k, t);
-      REQUIRE(got[t].range_m == want);
+      CAPTURE(k, t, got[t].range_m, want);
+      worst = std::max(worst, std::abs(got[t].range_m - want));
       echoes += got[t].has_echo();
     }
   }
-  CHECK(echoes > 400 * 8);  // (most transducers see something, indoors)
+  // (Box2D casts in float, here 30 m from the origin: its ranges are good to about 1e-5 m,
+  // a thousandth of the sonar's noise.)
+  CHECK(worst < 1e-4);
+  CAPTURE(small);
+  CHECK(echoes > (small ? 100 : 400 * 8));  // (most transducers see something indoors; at 0.2 m, a few)
 }

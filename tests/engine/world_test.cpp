@@ -103,3 +103,28 @@ TEST_CASE("world: stepping in halves is the same episode as step()", "[world][de
   CHECK(whole.state_hash() == halves.state_hash());
   CHECK(whole.robot_pose().x_m == halves.robot_pose().x_m);
 }
+
+TEST_CASE("world: continuous collision is on only while a body could cross the thinnest shape in a step",
+          "[world][physics]") {
+  // A room split by a wall 2 cm thin, the robot (0.5 m across) 3 m before it.
+  std::string j = test::room_json(12, 6, 3, 3, 0);
+  j.insert(j.find("\"closed\": true}") + 15, R"(, {"points": [[6, 0.5], [6, 5.5]], "thickness": 0.02})");
+  World w(test::level_from_json(j), {1, false});
+  b2Body* robot = w.bodies.get(w.robot()).body;
+  for (int i = 0; i < 30; ++i) w.step();
+  // At rest nothing needs it: no time-of-impact searches.
+  CHECK_FALSE(w.physics().GetContinuousPhysics());
+  CHECK_FALSE(robot->IsBullet());
+  // Thrown at the wall at 40 m/s (0.67 m a step, more than the robot and the wall together):
+  // stepped without continuous collision it would pass through the wall between two steps.
+  bool continuous = true, bullet = true;
+  for (int i = 0; i < 20; ++i) {
+    if (robot->GetPosition().x < 5.0) robot->SetLinearVelocity({40.0f, 0.0f});
+    w.step();
+    if (i == 0) continuous = w.physics().GetContinuousPhysics(), bullet = robot->IsBullet();
+  }
+  CHECK(continuous);
+  CHECK(bullet);
+  CHECK(robot->GetPosition().x < 6.0 - 0.25 + 0.02);  // stopped by the wall's near face
+  CHECK(w.scoring().collisions >= 1);
+}

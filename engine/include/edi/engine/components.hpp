@@ -52,6 +52,10 @@ struct SonarComp {
   std::vector<behaviors::SonarReading> pending;  ///< fired since the mind last read them
   std::vector<behaviors::SonarReading> latest;   ///< the last full ring, for rendering
   int rays_per_cone = 6;
+  /// Worked out at the first firing (fire_sonar_ring): each transducer's mount, and its
+  /// rays' directions (rays_per_cone each, transducer after transducer), robot frame.
+  std::vector<Vec2> mounts, ray_dirs;
+  double cos_specular = 0.0;
 };
 
 /// Differential drive: the velocity layer between the mind's command and the wheels.
@@ -96,6 +100,7 @@ struct WalkerComp {
   double sway_phase_rad = 0.0;
   double sway_freq_hz = 0.2;
   double sway_axis_rad = 0.0;  ///< the direction of the sway's long axis (seeded: no direction of the floor preferred)
+  Vec2 sway_axis{1, 0};        ///< ... as a unit vector (set with it: the sway's every step uses it)
   double yield_factor = 1.0;   ///< 1 walking freely, 0 waiting for the robot
   double waiting_since_s = -1.0;  ///< when it began to wait for the robot (-1: not waiting)
   bool turned_back = false;       ///< walking back to the waypoint it came from, its way blocked

@@ -19,8 +19,12 @@ struct RayEcho {
                                      double specular_rad, const b2Body* self);
 
 /// Fires every transducer once at the robot's current pose and returns the readings
-/// (robot frame), noise included.
+/// (robot frame), noise included. The rays are cast against the world's SonarScene, not
+/// through Box2D (cast_sonar_ray is that reference): to well under the noise the same.
 [[nodiscard]] std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body,
                                                                    double radius_m);
+/// The same into `out` (cleared first), so that a ring reuses the last one's storage.
+void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m,
+                     std::vector<behaviors::SonarReading>& out);
 
 }  // namespace edi::engine

@@ -19,6 +19,8 @@ class b2Body;
 
 namespace edi::engine {
 
+class SonarScene;
+
 inline constexpr double kPhysicsDt_s = 1.0 / 60.0;                 ///< fixed physics step, s
 inline constexpr int kStepsPerControl = 6;                         ///< control cycle every 6 steps: 10 Hz
 inline constexpr double kGravity_mps2 = 9.81;                      ///< for wheel normal forces, m/s^2
@@ -77,6 +79,7 @@ public:
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
   [[nodiscard]] Entity robot() const { return robot_; }
   [[nodiscard]] Pose2 robot_pose() const;
+  [[nodiscard]] Vec2 robot_position() const;
   [[nodiscard]] Vec2 robot_velocity() const;
   [[nodiscard]] double robot_turn_rate() const;
   /// Floor friction at a point (zones override the default, last zone wins).
@@ -99,6 +102,8 @@ public:
   Scoring& scoring() { return scoring_; }
   [[nodiscard]] b2World& physics() { return *physics_; }
   [[nodiscard]] const b2World& physics() const { return *physics_; }
+  /// What the sonar casts against (engine/src/sonar_scene.hpp): built with the world.
+  [[nodiscard]] SonarScene& sonar_scene() { return *sonar_scene_; }
 
   /// A hash of every body's exact state, for determinism tests.
   [[nodiscard]] std::uint64_t state_hash() const;
@@ -121,6 +126,7 @@ public:
 private:
   class ContactListener;
   void build();
+  void choose_continuous();
   b2Body* create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind, const std::string& id);
   Entity add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id);
   Entity spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind,
@@ -131,10 +137,13 @@ private:
   WorldDef def_;
   std::unique_ptr<b2World> physics_;
   std::unique_ptr<ContactListener> contacts_;
+  std::unique_ptr<SonarScene> sonar_scene_;
   b2Body* ground_ = nullptr;
   Entity robot_;
   int extra_robots_ = 0;
   std::int64_t steps_ = 0;
+  double thinnest_m_ = INFINITY;  ///< the thinnest shape in the world (choose_continuous)
+  int thinnest_bodies_ = 0;       ///< ... when it held this many bodies
   std::vector<Event> events_;
   Scoring scoring_;
 };
