@@ -64,8 +64,9 @@ void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radi
   const std::size_t count = def.transducers.size();
   // Each transducer's mount and its rays' directions in the robot's frame, worked out once:
   // a ring then only turns them by the robot's heading.
-  if (sonar.ray_dirs.size() != count * static_cast<std::size_t>(n)) {
+  if (sonar.ray_dirs.size() != count * static_cast<std::size_t>(n) || sonar.mounts_radius_m != radius_m) {
     sonar.mounts.clear(), sonar.ray_dirs.clear();
+    sonar.mounts_radius_m = radius_m;
     for (const auto& t : def.transducers) {
       sonar.mounts.push_back(radius_m * Vec2(std::cos(t.mount_rad), std::sin(t.mount_rad)));
       for (int k = 0; k < n; ++k) {

@@ -215,7 +215,7 @@ Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<be
   shape.m_radius = static_cast<float>(R.radius_m);
   add_fixture(body, shape, kRobotMass_kg, std::numbers::pi * R.radius_m * R.radius_m, 0.3f);
 
-  SonarComp sonar{R.sonar, Rng(seed_, "sonar" + streams), 0.0, {}, {}, 6, {}, {}, 0.0};
+  SonarComp sonar{R.sonar, Rng(seed_, "sonar" + streams), 0.0, {}, {}, 6, {}, {}, 0.0, 0.0};
   sonar.rays_per_cone = std::max(3, static_cast<int>(std::ceil(rad_to_deg(R.sonar.cone_rad) / 5.0)) + 1);
   sonars.add(e, std::move(sonar));
 

@@ -55,6 +55,7 @@ struct SonarComp {
   /// Worked out at the first firing (fire_sonar_ring): each transducer's mount, and its
   /// rays' directions (rays_per_cone each, transducer after transducer), robot frame.
   std::vector<Vec2> mounts, ray_dirs;
+  double mounts_radius_m = 0.0;  ///< the robot's radius the mounts were placed at
   double cos_specular = 0.0;
 };
 
