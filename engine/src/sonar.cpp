@@ -86,14 +86,16 @@ void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radi
   // (The schema's widest cone, 120 deg, has 25 rays.)
   constexpr int kMaxRays = 64;
   if (n < 2 || n > kMaxRays) throw std::logic_error("fire_sonar_ring: " + std::to_string(n) + " rays per cone");
-  std::array<Vec2, kMaxRays> dirs;
-  std::array<ConeRayHit, kMaxRays> hits;
+  std::array<Vec2, kMaxRays> dirs;        // (Eigen's vectors: not zeroed)
+  std::array<ConeRayHit, kMaxRays> hits;  // (set by cast_cone)
   const double reach = radius_m + def.range_m;
   const double ring_box[4] = {at.x() - reach, at.y() - reach, at.x() + reach, at.y() + reach};
   scene.begin_ring(ring_box, robot_body);
   for (std::size_t i = 0; i < count; ++i) {
     const Vec2& mount = sonar.mounts[i];
-    const Vec2 origin = at + turn(mount);
+    // (Worked out coordinate by coordinate: summing two Eigen temporaries here stored the
+    // halves of one and read them back whole, a store-forwarding stall each transducer.)
+    const Vec2 origin(at.x() + (c * mount.x() - s * mount.y()), at.y() + (s * mount.x() + c * mount.y()));
     for (int k = 0; k < n; ++k) dirs[static_cast<std::size_t>(k)] = turn(sonar.ray_dirs[i * n + k]);
     scene.cast_cone(origin, dirs.data(), n, def.range_m, robot_body, hits.data());
     // The nearest echo: a ray's nearest surface, if it is not too oblique to send one back.

@@ -26,11 +26,12 @@ class b2World;
 namespace edi::engine {
 
 /// The nearest surface along one ray: distance and the cosine of the incidence angle (1
-/// head-on), or none.
+/// head-on), or none. (No initializers: a ring's scratch array of them is not zeroed for
+/// nothing; cast_cone sets every one it is given.)
 struct ConeRayHit {
-  bool hit = false;
-  double range_m = 0.0;
-  double cos_incidence = 0.0;
+  bool hit;
+  double range_m;
+  double cos_incidence;
 };
 
 class SonarScene {
