@@ -78,7 +78,6 @@ void SonarScene::cells_of(double x0, double y0, double x1, double y1, int& cx0, 
 void SonarScene::bin(Layer& layer) {
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   layer.start.assign(cells + 1, 0);
-  layer.cell_of.clear();
   const auto each = [&](auto&& visit) {
     int cx0, cy0, cx1, cy1;
     for (std::size_t i = 0; i < layer.segments.size(); ++i) {
@@ -98,10 +97,8 @@ void SonarScene::bin(Layer& layer) {
   each([&](int cell, std::int32_t) { ++layer.start[static_cast<std::size_t>(cell) + 1]; });
   for (std::size_t c = 0; c < cells; ++c) layer.start[c + 1] += layer.start[c];
   layer.items.resize(layer.start[cells]);
-  layer.cell_of.assign(layer.start.begin(), layer.start.end() - 1);  // next free slot per cell
-  each([&](int cell, std::int32_t item) {
-    layer.items[static_cast<std::size_t>(layer.cell_of[static_cast<std::size_t>(cell)]++)] = item;
-  });
+  layer.next_slot.assign(layer.start.begin(), layer.start.end() - 1);
+  each([&](int cell, std::int32_t item) { layer.items[layer.next_slot[static_cast<std::size_t>(cell)]++] = item; });
   // (Marks of the casts before still differ from every later cast's stamp.)
   layer.seen_segment.resize(layer.segments.size(), 0);
   layer.seen_circle.resize(layer.circles.size(), 0);

@@ -71,7 +71,7 @@ private:
     std::vector<std::uint32_t> start;
     std::vector<std::int32_t> items;
     std::vector<std::uint32_t> seen_segment, seen_circle;  // the cast that last tested each
-    std::vector<std::int32_t> cell_of;                     // (scratch while binning)
+    std::vector<std::uint32_t> next_slot;                  // (binning: each cell's next free place)
     bool check_enabled = false;                            // static: door leaves come and go
     bool flat = false;                                     // not binned: every cast tests all
   };

@@ -286,7 +286,8 @@ double surface_speed(const b2Body& b) {
 // "world: continuous collision is on only while a body could cross the thinnest shape in a
 // step" (tests/engine/world_test.cpp).
 void World::choose_continuous() {
-  if (!std::isfinite(thinnest_m_)) {
+  if (thinnest_bodies_ != physics_->GetBodyCount()) {  // (built, or a robot added)
+    thinnest_m_ = INFINITY;
     for (const b2Body* b = physics_->GetBodyList(); b; b = b->GetNext())
       for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext())
         if (!f->IsSensor()) thinnest_m_ = std::min(thinnest_m_, thinnest(*f));
@@ -306,7 +307,6 @@ void World::choose_continuous() {
 bool World::step_sense() {
   door_system(*this);
   people_system(*this);
-  if (thinnest_bodies_ != physics_->GetBodyCount()) thinnest_m_ = INFINITY;  // (a robot added)
   choose_continuous();
   physics_->Step(static_cast<float>(kPhysicsDt_s), 8, 3);
   ++steps_;

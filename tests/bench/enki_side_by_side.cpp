@@ -223,19 +223,15 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--check") {
       check = true;
-    } else if (a == "--repeat" && i + 1 < argc) {
-      const std::string v = argv[++i];
-      std::size_t used = 0;
-      try {
-        repeat = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || repeat < 1 || repeat > 100) usage("--repeat " + v + ": expected a count from 1 to 100");
-    } else if ((a == "--robots" || a == "--seconds") && i + 1 < argc) {
+    } else if ((a == "--robots" || a == "--seconds" || a == "--repeat") && i + 1 < argc) {
       const std::string v = argv[++i];
       try {
-        if (a == "--seconds") {
+        if (a == "--repeat") {
+          std::size_t used = 0;
+          repeat = std::stoi(v, &used);
+          if (used != v.size()) throw std::invalid_argument(v);
+          if (repeat < 1 || repeat > 100) usage("--repeat " + v + ": expected a count from 1 to 100");
+        } else if (a == "--seconds") {
           std::size_t used = 0;
           seconds = std::stod(v, &used);
           if (used != v.size()) throw std::invalid_argument(v);

@@ -143,7 +143,7 @@ private:
   int extra_robots_ = 0;
   std::int64_t steps_ = 0;
   double thinnest_m_ = INFINITY;  ///< the thinnest shape in the world (choose_continuous)
-  int thinnest_bodies_ = 0;       ///< ... when it held this many bodies
+  int thinnest_bodies_ = -1;      ///< ... when it held this many bodies (-1: not worked out)
   std::vector<Event> events_;
   Scoring scoring_;
 };
