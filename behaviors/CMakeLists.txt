@@ -8,6 +8,7 @@ add_library(edi_behaviors
   src/fuzzy_behaviors.cpp
   src/fuzzy_mind.cpp
   src/fuzzy_mind_executive.cpp
+  src/fuzzy_mind_escape.cpp
   src/localization.cpp
   src/localization_motion.cpp
   src/localization_triangular.cpp

@@ -11,6 +11,7 @@ add_executable(edi_tests
   behaviors/features_test.cpp
   behaviors/fuzzy_behaviors_test.cpp
   behaviors/cross_test.cpp
+  behaviors/doorway_situations_test.cpp
   behaviors/fuzzy_mind_test.cpp
   behaviors/defuzzify_test.cpp
   behaviors/formula_test.cpp

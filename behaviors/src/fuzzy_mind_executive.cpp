@@ -36,9 +36,13 @@ Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
   if (const auto c = descriptors_.door_center(s.target)) return *c;
   // A crossing leads into its area just beyond the door: CROSS takes its side of the door
   // from this point. Pinned by "CROSS: told it leads into a long corridor, goes through
-  // into it, with the door's line seen a few degrees off".
+  // into it, with the door's line seen a few degrees off". A metre in from the area's edge
+  // (or its middle, if nearer): the map may have the door and the room's walls each off by
+  // a few tenths, and half a metre in fell short of a door anchored 0.55 m inside the
+  // room's edge, so that CROSS led back out, circling in front of the door. Pinned by
+  // "mind: a crossing's target is beyond a door the map has a little inside its room".
   if (const auto* area = descriptors_.place(s.target); area && !s.door.empty())
-    if (const DoorDescriptor* d = descriptors_.door(s.door)) return just_inside(area->rect, d->center);
+    if (const DoorDescriptor* d = descriptors_.door(s.door)) return just_inside(area->rect, d->center, 1.0);
   return target_point(descriptors_, s.target, fallback);
 }
 

@@ -149,6 +149,24 @@ private:
     double step(double target, double max_rate, double max_jerk, double dt);
   };
   SmoothRamp speed_ramp_, turn_ramp_;
+  // The way out of a stall (fuzzy_mind_escape.cpp): where the robot has been lately, and
+  // the escape under way, if any.
+  struct Escape {
+    Vec2 aim{0, 0};   ///< the first corner of the free way to what the step heads for
+    Vec2 from{0, 0};  ///< where the robot was when it set off along it
+    double started_s = 0.0;
+    bool driving = false;  ///< turned to the way, and now going along it
+  };
+  struct Track {
+    Vec2 position;
+    double turned_rad;  ///< the heading's change since the start, unwrapped
+  };
+  std::vector<Track> recent_track_;  ///< one a cycle, the last kStall cycles (a ring)
+  std::size_t recent_next_ = 0;
+  double turned_rad_ = 0.0;
+  std::optional<Escape> escape_;
+  /// A stall seen, or an escape under way: the command that takes the robot out of it.
+  [[nodiscard]] std::optional<Command> escape(const Perception& p);
   // The fetch sequence: to the pickup, wait for the pour, to the delivery.
   enum class Phase { fetching, waiting, delivering } phase_ = Phase::fetching;
   double wait_started_s_ = 0.0;
