@@ -17,6 +17,7 @@ add_executable(edi_tests
   behaviors/formula_test.cpp
   behaviors/fuzzy_set_test.cpp
   behaviors/fuzzylite_oracle_test.cpp
+  behaviors/jump_gate_test.cpp
   behaviors/reactive_wanderer_test.cpp
   behaviors/localization_test.cpp
   behaviors/localization_levels_test.cpp

@@ -290,6 +290,8 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   location_->observe(percepts_);
   const LocationEstimate e = location_->estimate();
   view_.location = {true, e.pose, e.half_x_m, e.half_y_m, e.half_theta_rad, e.reliability, e.vacuous};
+  jump_gate_.ran(std::hypot(inc.dx_m, inc.dy_m));
+  jump_gate_.start(e.vacuous ? 1e9 : std::max(e.half_x_m, e.half_y_m), e.vacuous ? 1e9 : e.half_theta_rad);
   if (e.vacuous) {  // H started again from ignorance
     settled_ = false;
     settled_cycles_ = 0;
@@ -321,6 +323,14 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   constexpr double k = 0.2;
   Pose2 pose = odometry_.pose();
   const Vec2 edge = location_->nearest_core(pose.position());
+  // A jump of H is not followed (jump_gate.hpp).
+  const auto verdict = jump_gate_.judge(pose.position(), pose.theta_rad, edge, e.pose.theta_rad, e.half_theta_rad,
+                                        std::max(e.half_x_m, e.half_y_m));
+  if (verdict == JumpGate::Verdict::hold) return;
+  if (verdict == JumpGate::Verdict::reset) {
+    odometry_.reset(e.pose);
+    return;
+  }
   const double sx = std::clamp(1.0 - 2 * e.half_x_m, 0.0, 1.0), sy = std::clamp(1.0 - 2 * e.half_y_m, 0.0, 1.0);
   const Vec2 target{edge.x() + sx * (e.pose.x_m - edge.x()), edge.y() + sy * (e.pose.y_m - edge.y())};
   pose.x_m += k * (target.x() - pose.x_m);

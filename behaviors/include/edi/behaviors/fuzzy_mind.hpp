@@ -8,6 +8,7 @@
 #include "edi/behaviors/dead_reckoning.hpp"
 #include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
+#include "edi/behaviors/jump_gate.hpp"
 #include "edi/behaviors/localization.hpp"
 #include "edi/behaviors/mind.hpp"
 #include "edi/behaviors/planner.hpp"
@@ -114,6 +115,7 @@ private:
   bool localized_ = false;                       ///< H has been reliable at least once (from ignorance: not yet)
   int settled_cycles_ = 0;                       ///< from ignorance: cycles H has been one narrow place
   std::optional<Descriptors::PoseKnown> known_;  ///< how well H knows the pose, once settled
+  JumpGate jump_gate_;                           ///< whether H is followed, or has jumped
   bool settled_ = true;                          ///< H may be used (false from ignorance until it settles)
   void localize(const OdometryIncrement& inc);
   SensingMemory recent_, trail_;

@@ -1,0 +1,57 @@
+#pragma once
+// Whether the mind follows its fuzzy location H (FuzzyMind::localize). A jump is not drift:
+// since H last agreed with dead reckoning, the pose may be off by as much as H was wide
+// then, half a metre, and a tenth of the way run since (in heading: H's width then, 20 deg
+// and 2 deg a metre), no more. An H whose core lies further off has jumped (a door percept
+// took an H spread along a corridor with both its headings to the corridor's far end,
+// turned round), and is not followed; only when it stays there for kAccepted cycles is it
+// believed (the robot was carried), and then at once. Pinned by "mind: a settled robot
+// does not follow H's jump to the far end of the corridor, turned round"
+// (tests/behaviors/jump_gate_test.cpp).
+
+#include "edi/behaviors/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace edi::behaviors {
+
+class JumpGate {
+public:
+  static constexpr int kAccepted = 150;  ///< cycles (15 s) of a jumped H in a row: believed
+  enum class Verdict { follow, hold, reset };
+
+  /// The first estimate: as wide as the belief (from ignorance, any H is followed until it
+  /// first agrees). Not widened again when H starts again from ignorance: dead reckoning
+  /// has not been shown wrong by that, H has.
+  void start(double spread_m, double half_theta_rad) {
+    if (started_) return;
+    started_ = true;
+    spread_m_ = spread_m;
+    half_theta_rad_ = half_theta_rad;
+  }
+  void ran(double metres) { run_m_ += metres; }
+  /// H's core point nearest the dead-reckoned pose `at` (heading `theta`), and H's estimate:
+  /// follow it (it agrees), hold (it jumped), or reset to it (it has stayed jumped long).
+  Verdict judge(const Vec2& at, double theta, const Vec2& core, double h_theta, double h_half_theta,
+                double h_spread_m) {
+    const double bound_m = spread_m_ + 0.5 + 0.1 * run_m_;
+    const double bound_rad = half_theta_rad_ + deg_to_rad(20.0 + 2.0 * run_m_);
+    const double turn_off = std::abs(wrap_angle(h_theta - theta)) - h_half_theta;
+    const bool jumped = (core - at).norm() > bound_m || turn_off > bound_rad;
+    if (jumped && ++disagreed_ < kAccepted) return Verdict::hold;
+    disagreed_ = 0;
+    run_m_ = 0.0;
+    spread_m_ = h_spread_m;
+    half_theta_rad_ = h_half_theta;
+    return jumped ? Verdict::reset : Verdict::follow;
+  }
+
+private:
+  bool started_ = false;
+  double spread_m_ = 0.0, half_theta_rad_ = 0.0;  ///< how wide H was when it last agreed
+  double run_m_ = 0.0;                            ///< how far the robot has run since
+  int disagreed_ = 0;                             ///< cycles in a row H has been jumped
+};
+
+}  // namespace edi::behaviors
