@@ -2,7 +2,7 @@
 // a doorway, or a wall's corner at a junction, the step in charge turns the robot toward
 // its way, KEEP-OFF (in context as soon as the wall is ahead) turns it back, and the robot
 // stands turning to and fro until the executive's patience runs out a minute later. A round
-// robot can always turn on the spot. Stalled (hardly moved for kStall_s) short of its goal,
+// robot can always turn on the spot. Stalled (hardly moved or turned for 5 s) short of its goal,
 // the robot turns in place to the first corner of the shortest free way on the map to what
 // the step in charge heads for, goes on a little along it, and hands back to the plan.
 // Pinned by "mind: stalled facing a jamb, the robot turns on the spot to the free way and
@@ -37,29 +37,17 @@ std::optional<Command> FuzzyMind::escape(const Perception& p) {
     return std::nullopt;
   }
   if (!escape_) {
-    const Track now{here, turned_rad_};
-    if (recent_track_.size() < kStall) {
-      recent_track_.push_back(now);
-      recent_next_ = recent_track_.size() % kStall;
-      if (recent_track_.size() < kStall) return std::nullopt;
-    } else {
-      recent_track_[recent_next_] = now;
-      recent_next_ = (recent_next_ + 1) % kStall;
-    }
-    // (The oldest is the next to be overwritten.) Turning round on the spot is going somewhere.
-    if (std::abs(turned_rad_ - recent_track_[recent_next_].turned_rad) > kStallTurn_rad) return std::nullopt;
+    recent_track_.push_back({here, turned_rad_});
+    if (recent_track_.size() > kStall) recent_track_.pop_front();
+    if (recent_track_.size() < kStall) return std::nullopt;
+    // Turning round on the spot is going somewhere.
+    if (std::abs(turned_rad_ - recent_track_.front().turned_rad) > kStallTurn_rad) return std::nullopt;
     for (const Track& q : recent_track_)
       if ((q.position - here).norm() > kStallBox_m) return std::nullopt;
-    // The step in charge, of those that take the robot somewhere (KEEP-OFF alone in
-    // context: the furthest step reached).
-    const PlanStep* step = &leg->steps[std::min(step_reached_, leg->steps.size() - 1)];
-    double top = 0.1;
-    for (std::size_t i = 0; i < behaviors_.size(); ++i)
-      for (const auto& s : leg->steps)
-        if (s.behavior == behaviors_[i]->name() && s.behavior != "STILL" && plan_->activations()[i].context > top) {
-          top = plan_->activations()[i].context;
-          step = &s;
-        }
+    // The step in charge (with KEEP-OFF alone in context, the furthest step reached); at
+    // the goal's STILL, no escape.
+    const PlanStep* step = step_in_charge(*leg, 0.1);
+    if (!step) step = &leg->steps[std::min(step_reached_, leg->steps.size() - 1)];
     if (step->behavior == "STILL") return std::nullopt;
     const Vec2 target = step_target(*step, here);
     Vec2 aim = target;

@@ -46,6 +46,17 @@ Vec2 FuzzyMind::step_target(const PlanStep& s, const Vec2& fallback) const {
   return target_point(descriptors_, s.target, fallback);
 }
 
+const PlanStep* FuzzyMind::step_in_charge(const Plan& leg, double above) const {
+  const PlanStep* best = nullptr;
+  for (const auto& s : leg.steps)
+    for (std::size_t i = 0; i < behaviors_.size(); ++i)
+      if (behaviors_[i]->name() == s.behavior && plan_->activations()[i].context > above) {
+        above = plan_->activations()[i].context;
+        best = &s;
+      }
+  return best;
+}
+
 void FuzzyMind::replan(double t) {
   Vec2 here = odometry_.pose().position();
   // From inside the area the robot was last surely in, when the estimate is near its edge
@@ -199,14 +210,8 @@ void FuzzyMind::monitor(double t) {
   if (t - progress_since_s_ > kNoProgress_s) {
     // Blame the door the step in charge heads for or crosses, if any.
     std::string door;
-    double top = 0.0;
-    for (const auto& s : leg->steps) {
-      for (std::size_t i = 0; i < behaviors_.size(); ++i)
-        if (behaviors_[i]->name() == s.behavior && plan_->activations()[i].context > top) {
-          top = plan_->activations()[i].context;
-          door = !s.door.empty() ? s.door : (descriptors_.door(s.target) ? s.target : "");
-        }
-    }
+    if (const PlanStep* s = step_in_charge(*leg, 0.0))
+      door = !s->door.empty() ? s->door : (descriptors_.door(s->target) ? s->target : "");
     // ... but only when stuck at it: a robot stuck elsewhere has learned nothing of doors.
     const auto at = door.empty() ? std::nullopt : descriptors_.door_center(door);
     if (!at || (*at - here).norm() > 2.0) door.clear();

@@ -13,6 +13,7 @@
 #include "edi/behaviors/mind.hpp"
 #include "edi/behaviors/planner.hpp"
 
+#include <deque>
 #include <memory>
 #include <optional>
 
@@ -105,6 +106,8 @@ private:
   /// Where a FOLLOW step heads: its door (or, while a door is searched for, the end of the
   /// sweep), its area or its spot.
   [[nodiscard]] Vec2 step_target(const PlanStep& s, const Vec2& fallback) const;
+  /// The step of `leg` most in context this cycle, above `above`; nothing if none is.
+  [[nodiscard]] const PlanStep* step_in_charge(const Plan& leg, double above) const;
 
   MindSetup setup_;
   FuzzyMindDef def_;
@@ -163,8 +166,7 @@ private:
     Vec2 position;
     double turned_rad;  ///< the heading's change since the start, unwrapped
   };
-  std::vector<Track> recent_track_;  ///< one a cycle, the last kStall cycles (a ring)
-  std::size_t recent_next_ = 0;
+  std::deque<Track> recent_track_;  ///< one a cycle, the last 5 s (fuzzy_mind_escape.cpp)
   double turned_rad_ = 0.0;
   std::optional<Escape> escape_;
   /// A stall seen, or an escape under way: the command that takes the robot out of it.
