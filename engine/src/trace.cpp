@@ -15,6 +15,8 @@ void Trace::observe(const World& w) {
   r.truth = w.robot_pose();
   r.estimate = view.estimate;
   r.location = view.location;
+  // Ground truth against H, for whoever debugs localization; the mind never sees it.
+  if (const auto possibility = host->mind->location_possibility(r.truth)) r.truth_possibility = *possibility;
   if (const auto* d = w.drives.find(w.robot())) {
     r.speed_mps = d->command.speed_mps;
     r.turn_rps = d->command.turn_rps;
@@ -37,7 +39,7 @@ std::vector<double> Trace::series(const std::string& behavior) const {
 std::string Trace::csv() const {
   std::string out =
       "t_s,x_m,y_m,theta_deg,est_x_m,est_y_m,est_theta_deg,speed_mps,turn_dps,h_x_m,h_y_m,h_theta_deg,h_half_x_m,h_"
-      "half_y_m,h_half_theta_deg,h_reliability";
+      "half_y_m,h_half_theta_deg,h_reliability,h_truth";
   for (const auto& b : behaviors_) out += "," + b;
   out += "\n";
   char buf[64];
@@ -45,10 +47,10 @@ std::string Trace::csv() const {
     std::snprintf(buf, sizeof buf, "%.1f", r.t_s);
     out += buf;
     const auto& h = r.location;
-    for (const double v :
-         {r.truth.x_m, r.truth.y_m, rad_to_deg(r.truth.theta_rad), r.estimate.x_m, r.estimate.y_m,
-          rad_to_deg(r.estimate.theta_rad), r.speed_mps, rad_to_deg(r.turn_rps), h.pose.x_m, h.pose.y_m,
-          rad_to_deg(h.pose.theta_rad), h.half_x_m, h.half_y_m, rad_to_deg(h.half_theta_rad), h.reliability}) {
+    for (const double v : {r.truth.x_m, r.truth.y_m, rad_to_deg(r.truth.theta_rad), r.estimate.x_m, r.estimate.y_m,
+                           rad_to_deg(r.estimate.theta_rad), r.speed_mps, rad_to_deg(r.turn_rps), h.pose.x_m,
+                           h.pose.y_m, rad_to_deg(h.pose.theta_rad), h.half_x_m, h.half_y_m,
+                           rad_to_deg(h.half_theta_rad), h.reliability, r.truth_possibility}) {
       std::snprintf(buf, sizeof buf, ",%.4f", v);
       out += buf;
     }

@@ -36,6 +36,9 @@ TEST_CASE("levels: localize_door (Fig. 13): a side door narrows X, seeds 1-10", 
     REQUIRE(before > 0);
     REQUIRE(after > 0);
     CHECK(after < 0.6 * before);
+    // The trace's h_truth: the true pose is in H's core at the end, and the column is written.
+    CHECK(trace.rows().back().truth_possibility >= 0.5);
+    CHECK(trace.csv().find(",h_reliability,h_truth,") != std::string::npos);
   }
 }
 

@@ -15,7 +15,8 @@ using namespace edi::engine;
 TEST_CASE("generate: 2,000 seeds, every level valid, the same seed the same file", "[generate]") {
   std::map<std::string, int> tasks, shapes;
   std::set<std::string> sizes;
-  int closed = 0, misplaced = 0, unknown_furniture = 0, walkers = 0, carts = 0, wet = 0, branch_doors = 0;
+  int closed = 0, misplaced = 0, unknown_furniture = 0, known_furniture = 0, misplaced_furniture = 0, walkers = 0,
+      carts = 0, wet = 0, branch_doors = 0;
   int crossers = 0, by_doors = 0;
   for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
     INFO("seed " << seed);
@@ -33,7 +34,10 @@ TEST_CASE("generate: 2,000 seeds, every level valid, the same seed the same file
       if (d.state == DoorState::closed) ++closed;
       if (d.map.offset.norm() > 0) ++misplaced;
     }
-    for (const auto& f : L.furniture) unknown_furniture += f.map.known ? 0 : 1;
+    for (const auto& f : L.furniture) {
+      (f.map.known ? known_furniture : unknown_furniture) += 1;
+      misplaced_furniture += f.map.known && f.map.offset.norm() > 0 ? 1 : 0;
+    }
     for (const auto& p : L.people) {
       walkers += p.path.empty() ? 0 : 1;
       crossers += p.id == "crosser" ? 1 : 0;
@@ -54,6 +58,8 @@ TEST_CASE("generate: 2,000 seeds, every level valid, the same seed the same file
   CHECK(closed > 100);
   CHECK(misplaced > 1000);
   CHECK(unknown_furniture > 500);
+  CHECK(known_furniture > 1000);  // most desks are on the map, some of them out of place
+  CHECK(misplaced_furniture > 300);
   CHECK(walkers > 300);
   CHECK(crossers > 200);  // across the corridor, room to room
   CHECK(by_doors > 200);  // standing beside a doorway
