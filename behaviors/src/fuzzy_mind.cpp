@@ -74,6 +74,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
   ld.cell_m = setup.localization.cell_m;
   ld.map_uncertainty_m = setup.localization.map_uncertainty_m;
   ld.sonar_cone_rad = setup.body.sonar_cone_rad;
+  location_def_ = ld;
   location_ = make_location(ApproximateMap::from(setup.map, ld.map_uncertainty_m), setup.belief, ld);
   if (!setup.task.plan_file.empty() || !setup.task.plan_text.empty()) {  // a hand-written plan, even an empty one
     install_plan(setup.task.plan_text);
@@ -291,7 +292,8 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   const LocationEstimate e = location_->estimate();
   view_.location = {true, e.pose, e.half_x_m, e.half_y_m, e.half_theta_rad, e.reliability, e.vacuous};
   jump_gate_.ran(std::hypot(inc.dx_m, inc.dy_m));
-  jump_gate_.start(e.vacuous ? 1e9 : std::max(e.half_x_m, e.half_y_m), e.vacuous ? 1e9 : e.half_theta_rad);
+  jump_gate_.start(e.vacuous ? JumpGate::kIgnorance_m : std::max(e.half_x_m, e.half_y_m),
+                   e.vacuous ? JumpGate::kIgnorance_m : e.half_theta_rad);
   if (e.vacuous) {  // H started again from ignorance
     settled_ = false;
     settled_cycles_ = 0;
@@ -329,6 +331,12 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   if (verdict == JumpGate::Verdict::hold) return;
   if (verdict == JumpGate::Verdict::reset) {
     odometry_.reset(e.pose);
+    return;
+  }
+  if (verdict == JumpGate::Verdict::remake) {
+    const Belief round{Belief::Kind::uncertain, pose, jump_gate_.last_bound_m(), jump_gate_.last_bound_m(),
+                       jump_gate_.last_bound_rad()};
+    location_ = make_location(ApproximateMap::from(setup_.map, location_def_.map_uncertainty_m), round, location_def_);
     return;
   }
   const double sx = std::clamp(1.0 - 2 * e.half_x_m, 0.0, 1.0), sy = std::clamp(1.0 - 2 * e.half_y_m, 0.0, 1.0);

@@ -114,6 +114,7 @@ private:
   ControlSpace space_;
   DeadReckoning odometry_;  ///< the pose the mind acts on: dead reckoning, corrected by H
   std::unique_ptr<FuzzyLocation> location_;
+  LocalizationDef location_def_;                 ///< how H was made, to make it again round dead reckoning
   PathGrid paths_;                               ///< the prior map's free space
   bool localized_ = false;                       ///< H has been reliable at least once (from ignorance: not yet)
   int settled_cycles_ = 0;                       ///< from ignorance: cycles H has been one narrow place
