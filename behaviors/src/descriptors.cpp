@@ -60,6 +60,13 @@ double depth_in(const Rect& r, const Vec2& p) {
   return d > 0 ? -d : std::min({p.x() - r.x0, r.x1 - p.x(), p.y() - r.y0, r.y1 - p.y()});
 }
 
+Vec2 door_normal_into(const DoorDescriptor& d, const MapDoor& md, const Rect& place) {
+  const Vec2 n{-std::sin(d.wall_angle_rad), std::cos(d.wall_angle_rad)};
+  const Vec2 mapped{-std::sin(md.wall_angle_rad), std::cos(md.wall_angle_rad)};
+  const Vec2 side = mapped.dot(place.center() - md.at) >= 0 ? mapped : Vec2(-mapped);
+  return n.dot(side) >= 0 ? n : Vec2(-n);
+}
+
 double corridor_depth(const CorridorDescriptor& c, const Vec2& p) {
   const Rect& r = c.area;
   const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};

@@ -168,14 +168,7 @@ std::optional<Vec2> FuzzyMind::into(const std::string& door, const std::string& 
   for (const auto& m : setup_.map.doors)
     if (m.id == door) md = &m;
   if (!dd || !p || !md) return std::nullopt;
-  // Of the two sides of the door (as anchored), the one the place's middle (as mapped) is
-  // on. Not the side nearer to its edge: the map may have a room's wall off by a few tenths,
-  // and with the room reaching past the door's line both sides were as near, and the tie
-  // went to the side the door's angle happened to point (a mirrored floor failed where the
-  // drawn one passed). Pinned by "mind: a crossing's target is beyond a door the map has a
-  // little inside its room".
-  const Vec2 n{-std::sin(dd->wall_angle_rad), std::cos(dd->wall_angle_rad)};
-  return n.dot(p->rect.center() - md->at) >= 0 ? n : Vec2(-n);
+  return door_normal_into(*dd, *md, p->rect);
 }
 
 bool FuzzyMind::inside_other(const std::string& id) const {

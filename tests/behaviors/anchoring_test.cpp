@@ -297,3 +297,23 @@ TEST_CASE("anchoring: inside a corridor across from its walls as anchored, along
   CHECK(corridor_depth(c, {0.4, 3.0}) == Approx(0.4));  // along: the map's end at x = 0
   CHECK(corridor_depth(c, {-0.5, 3.0}) < 0);
 }
+
+TEST_CASE("anchoring: a door's way into a long corridor, from near its end, askew as anchored", "[anchoring]") {
+  // A corridor 30 m long (y 7..9.4) and an office below it, through a door at x = 3 on the
+  // corridor's wall y = 7. The corridor's middle is 12 m along the wall and 1.2 m across
+  // it. The door anchored 6 deg askew either way: its normal into the corridor still points
+  // up (into the office, down), as it does with the door as mapped.
+  const MapDoor md{"D", {3, 7}, 1.0, 0.0, DoorState::open, true, {3, 7}, {3, 7}, {}};
+  const Rect corridor{0, 7, 30, 9.4}, office{0, 0, 6, 7};
+  for (const double askew : {-6.0, 0.0, 6.0}) {
+    INFO("anchored " << askew << " deg off the map's wall");
+    DoorDescriptor d;
+    d.center = md.at;
+    d.wall_angle_rad = deg_to_rad(askew);
+    CHECK(door_normal_into(d, md, corridor).y() > 0.99);
+    CHECK(door_normal_into(d, md, office).y() < -0.99);
+    // And the way a wall's direction is written (a wall drawn the other way round): the same.
+    d.wall_angle_rad = deg_to_rad(askew + 180.0);
+    CHECK(door_normal_into(d, md, corridor).y() > 0.99);
+  }
+}

@@ -104,6 +104,17 @@ struct PlaceDescriptor {
 /// not fall there (FOLLOW would drop out of context). Pinned by "anchoring: inside a
 /// corridor across from its walls as anchored, along from the map's ends".
 [[nodiscard]] double corridor_depth(const CorridorDescriptor& c, const Vec2& p);
+/// The normal of door `d` (as anchored) that points into `place` (as mapped) from the map's
+/// door `md`: the side of the door's wall, as the map has it, that the place's middle is on.
+/// Not the side nearer its edge: the map may have a room's wall off by a few tenths, and with
+/// the room reaching past the door's line both sides were as near, and the tie went to the
+/// side the door's angle happened to point (a mirrored floor failed where the drawn one
+/// passed). Nor across the wall as anchored: the middle of a long corridor is far along the
+/// wall from a door near its end, and a door anchored 5 deg askew had it on the other side
+/// (the robot, through the door, was never in the corridor). Pinned by "anchoring: a door's
+/// way into a long corridor, from near its end, askew as anchored" and "mind: a crossing's
+/// target is beyond a door the map has a little inside its room".
+[[nodiscard]] Vec2 door_normal_into(const DoorDescriptor& d, const MapDoor& md, const Rect& place);
 
 class Descriptors {
 public:
