@@ -25,6 +25,20 @@ TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[b
   CHECK(on_axis.speed_mps > 0.1);
 }
 
+TEST_CASE("CROSS: across a corridor to a door in its far wall at medium speed, slow near the door", "[behaviors]") {
+  // On the door's axis, facing it: 2.5 m off (the far side of a corridor) nothing needs a
+  // doorway's care, and crawling there at the doorway's speed cost the time a route allows;
+  // within a metre, slow (the jambs, a person in the opening).
+  Descriptors desc(door_at_5());
+  const SensingMemory none = memory_with({});
+  Cross far(kDir, kSpace, "D"), near(kDir, kSpace, "D");
+  const Out o_far = recommend(far, {{2.5, 0, 0}, &none, &desc, 0.25});
+  const Out o_near = recommend(near, {{4.1, 0, 0}, &none, &desc, 0.25});
+  CHECK(o_far.speed_mps > 0.25);
+  CHECK(o_near.speed_mps > 0.1);
+  CHECK(o_near.speed_mps < 0.2);
+}
+
 TEST_CASE("CROSS: close before the door and a little off its axis, aims on ahead, not back", "[behaviors]") {
   // 0.37 m before the door, 0.15 m to its side, facing through. The point on the axis it
   // lines up on is ahead of it, not 0.3 m before the door (beside the robot, 65 deg to its

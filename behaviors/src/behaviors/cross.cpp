@@ -22,6 +22,7 @@ void Cross::update(const BehaviorInputs& in) {
   const DoorDescriptor* d = in.descriptors->door(door_);
   if (!d) {
     set("aim_bearing_deg", 0.0);
+    set("door_m", 0.0);
     rules_mut().update_predicates();
     return;
   }
@@ -99,6 +100,7 @@ void Cross::update(const BehaviorInputs& in) {
   Vec2 aim = center + 1.0 * n;
   if (along < -0.3 && std::abs(lateral) > 0.12) aim = center + (along + std::max(0.35, 0.5 * -along)) * n;
   set("aim_bearing_deg", bearing_deg(in.pose, aim));
+  set("door_m", (in.pose.position() - center).norm());
   rules_mut().update_predicates();
 }
 
