@@ -8,6 +8,8 @@
 
 namespace edi::behaviors {
 namespace {
+
+constexpr double kLeafGap_m = 0.2;  // a shut leaf's echoes, along it, leave no wider gap than this
 // Difference of two undirected line angles, in [0, pi/2].
 double line_angle_diff(double a, double b) {
   const double d = std::abs(std::remainder(a - b, std::numbers::pi));
@@ -225,7 +227,20 @@ bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts,
       if (a > t - half && a < t - 0.05) ++before;
       if (a < t + half && a > t + 0.05) ++after;
     }
-    if (before >= 3 && after >= 3) return true;
+    if (before < 3 || after < 3) continue;
+    // And across the whole of it, with no gap wider than a leaf's echoes leave: a person in
+    // one side of the doorway gives echoes on both sides of its middle (theirs, and a
+    // jamb's smeared in), and leaves a stretch of the opening bare, where a leaf leaves none.
+    // (`along` is sorted.) Pinned by "anchoring: a person in one side of an open doorway is
+    // not its door seen closed".
+    double last = t - half, gap = 0.0;
+    for (double a : w.along) {
+      if (a <= t - half || a >= t + half) continue;
+      gap = std::max(gap, a - last);
+      last = a;
+    }
+    gap = std::max(gap, t + half - last);
+    if (gap <= kLeafGap_m) return true;
   }
   return false;
 }

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace edi;
@@ -182,6 +183,26 @@ TEST_CASE("anchoring: wall where the map has a door is a door seen closed", "[an
   p.walls[0] = w;
   open.anchor(p, {10, 3.5, 0});
   CHECK(open.closed("D") == 0.0);
+}
+
+TEST_CASE("anchoring: a person in one side of an open doorway is not its door seen closed", "[anchoring]") {
+  // The door D (0.9 m, at x = 10) 1 m to the robot's left. Echoes of the wall either side,
+  // of a person standing in the left part of the opening (to 0.1 m short of its middle), and
+  // of the right jamb's corner smeared 0.3 m in: there are echoes on both sides of the
+  // opening's middle, as a leaf's would be, but a quarter of a metre of it is bare, where
+  // the person is not. A leaf leaves no such gap.
+  Percepts p;
+  WallPercept w = wall_on_left(1.0);
+  w.along.clear();
+  for (double a = -2; a <= 2; a += 0.05)
+    if (std::abs(a) > 0.45) w.along.push_back(a);
+  for (double a : {-0.4, -0.34, -0.28, -0.22, -0.19, -0.16, -0.13, -0.10, 0.16, 0.18, 0.20, 0.22, 0.3, 0.4})
+    w.along.push_back(a);
+  std::sort(w.along.begin(), w.along.end());
+  p.walls.push_back(w);
+  Descriptors d(corridor_map());
+  d.anchor(p, {10, 3.5, 0});
+  CHECK(d.closed("D") == 0.0);
 }
 
 TEST_CASE("anchoring: an open door seen from across the room is not seen closed", "[anchoring]") {
