@@ -285,8 +285,8 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
   const LocationEstimate e = location_->estimate();
   view_.location = {true, e.pose, e.half_x_m, e.half_y_m, e.half_theta_rad, e.reliability, e.vacuous};
   jump_gate_.ran(std::hypot(inc.dx_m, inc.dy_m));
-  jump_gate_.start(e.vacuous ? JumpGate::kIgnorance_m : std::max(e.half_x_m, e.half_y_m),
-                   e.vacuous ? JumpGate::kIgnorance_m : e.half_theta_rad);
+  jump_gate_.start(e.vacuous ? JumpGate::kUnbounded : std::max(e.half_x_m, e.half_y_m),
+                   e.vacuous ? JumpGate::kUnbounded : e.half_theta_rad);
   if (e.vacuous) {  // H started again from ignorance
     settled_ = false;
     settled_cycles_ = 0;
@@ -327,6 +327,7 @@ void FuzzyMind::localize(const OdometryIncrement& inc) {
     return;
   }
   if (verdict == JumpGate::Verdict::remake) {
+    // H settled on a look-alike and stayed; the pose from a known start stands (jump_gate.hpp).
     const Belief round{Belief::Kind::uncertain, pose, jump_gate_.last_bound_m(), jump_gate_.last_bound_m(),
                        jump_gate_.last_bound_rad()};
     location_ = make_location(ApproximateMap::from(setup_.map, location_def_.map_uncertainty_m), round, location_def_);

@@ -22,8 +22,8 @@ namespace edi::behaviors {
 
 class JumpGate {
 public:
-  static constexpr int kAccepted = 150;        ///< cycles (15 s) of a jumped H in a row: believed
-  static constexpr double kIgnorance_m = 1e8;  ///< a start at least this wide is no start at all
+  static constexpr int kAccepted = 150;      ///< cycles (15 s) of a jumped H in a row: believed
+  static constexpr double kUnbounded = 1e8;  ///< a start this wide (metres or radians) is no start at all
   enum class Verdict {
     follow,  ///< H agrees: correct dead reckoning by it
     hold,    ///< H has jumped: go on by dead reckoning
@@ -37,7 +37,7 @@ public:
   void start(double spread_m, double half_theta_rad) {
     if (started_) return;
     started_ = true;
-    from_ignorance_ = spread_m >= kIgnorance_m;
+    from_ignorance_ = spread_m >= kUnbounded;
     spread_m_ = spread_m;
     half_theta_rad_ = half_theta_rad;
   }
