@@ -78,30 +78,34 @@ TEST_CASE("oracle: KEEP-OFF blended with CROSS equals the flattened fuzzylite en
       for (double fr_m : fronts)
         for (double l_m : sides)
           for (double r_m : sides)
-            for (double aim : aims) {
-              const double balance = fl_m + l_m - fr_m - r_m;
-              const std::pair<const char*, double> in[] = {{"front_left_m", fl_m}, {"front_right_m", fr_m},
-                                                           {"left_m", l_m},        {"right_m", r_m},
-                                                           {"balance_m", balance}, {"side_balance_m", l_m - r_m}};
-              for (const auto& [name, value] : in) {
-                keep_off.set_input(keep_off.input(name), value);
-                fl.inputs.at(name)->setValue(value);
+            for (double aim : aims)
+              for (double door_m : {0.8, 2.5}) {  // near the door (slow), across a corridor (medium)
+                const double balance = fl_m + l_m - fr_m - r_m;
+                const std::pair<const char*, double> in[] = {{"front_left_m", fl_m}, {"front_right_m", fr_m},
+                                                             {"left_m", l_m},        {"right_m", r_m},
+                                                             {"balance_m", balance}, {"side_balance_m", l_m - r_m}};
+                for (const auto& [name, value] : in) {
+                  keep_off.set_input(keep_off.input(name), value);
+                  fl.inputs.at(name)->setValue(value);
+                }
+                cross.set_input(cross.input("aim_bearing_deg"), aim);
+                fl.inputs.at("aim_bearing_deg")->setValue(aim);
+                cross.set_input(cross.input("door_m"), door_m);
+                fl.inputs.at("door_m")->setValue(door_m);
+                top.context().set_input(top.context().input("front_min_m"), front_min);
+                fl.inputs.at("front_min_m")->setValue(front_min);
+                keep_off.update_predicates();
+                cross.update_predicates();
+                top.context().update_predicates();
+                Desirability d(space);
+                top.desirability(d);
+                fl.engine->process();
+                INFO("fl " << fl_m << " fr " << fr_m << " l " << l_m << " r " << r_m << " aim " << aim << " door "
+                           << door_m);
+                for (int v = 0; v < space.size(); ++v)
+                  expect_same(defuzzify(space.var(v), d, static_cast<std::size_t>(v), Defuzzifier::centroid),
+                              fl.outputs[static_cast<std::size_t>(v)]->getValue(), agreed, no_rule);
               }
-              cross.set_input(cross.input("aim_bearing_deg"), aim);
-              fl.inputs.at("aim_bearing_deg")->setValue(aim);
-              top.context().set_input(top.context().input("front_min_m"), front_min);
-              fl.inputs.at("front_min_m")->setValue(front_min);
-              keep_off.update_predicates();
-              cross.update_predicates();
-              top.context().update_predicates();
-              Desirability d(space);
-              top.desirability(d);
-              fl.engine->process();
-              INFO("fl " << fl_m << " fr " << fr_m << " l " << l_m << " r " << r_m << " aim " << aim);
-              for (int v = 0; v < space.size(); ++v)
-                expect_same(defuzzify(space.var(v), d, static_cast<std::size_t>(v), Defuzzifier::centroid),
-                            fl.outputs[static_cast<std::size_t>(v)]->getValue(), agreed, no_rule);
-            }
   CHECK(agreed > 500);
   CHECK(no_rule > 0);  // the grid includes inputs where no rule fires
 }
