@@ -196,8 +196,8 @@ private:
       const double cy = r.corridor_above ? r.y0 + 0.2 + dh / 2 : r.y1 - 0.2 - dh / 2;
       Json f{{"id", "desk-" + r.id}, {"shape", "box"}, {"center", pt(cx, cy)}, {"size", Json::array({dw, dh})}};
       // Furniture is absent from a map unless it says it is known (level-format.md), so a
-      // desk the map has says so. Pinned by "generate: 2,000 seeds,
-      // every level valid, the same seed the same file".
+      // desk the map has says so. Pinned by "generate: 2,000 seeds, every level valid, the
+      // same seed the same file".
       if (!chance(0.7)) {
         f["map"] = {{"known", false}};
       } else if (chance(0.3)) {

@@ -31,6 +31,19 @@ TEST_CASE("mind: a settled robot does not follow H's jump to the far end of the 
     CHECK(gate.last_bound_rad() == Approx(deg_to_rad(25)));
     // And from there on H, made round dead reckoning, agrees again.
     CHECK(gate.judge(at, kNorth, at, kNorth, deg_to_rad(25), 0.8) == JumpGate::Verdict::follow);
+    SECTION("the robot was carried: H finds the same place again, and is believed") {
+      // The walls fit nowhere round dead reckoning; H, from ignorance again, settles where
+      // it had jumped to before. Held as long, then believed rather than made again.
+      for (int k = 1; k < JumpGate::kAccepted; ++k)
+        REQUIRE(gate.judge(at, kNorth, core, theta, deg_to_rad(5), 0.3) == JumpGate::Verdict::hold);
+      CHECK(gate.judge(at, kNorth, core, theta, deg_to_rad(5), 0.3) == JumpGate::Verdict::reset);
+    }
+    SECTION("a jump elsewhere after H was made again is another look-alike: made again") {
+      const Vec2 elsewhere = core + Vec2(5.0, 0.0);
+      for (int k = 1; k < JumpGate::kAccepted; ++k)
+        REQUIRE(gate.judge(at, kNorth, elsewhere, theta, deg_to_rad(5), 0.3) == JumpGate::Verdict::hold);
+      CHECK(gate.judge(at, kNorth, elsewhere, theta, deg_to_rad(5), 0.3) == JumpGate::Verdict::remake);
+    }
   }
   SECTION("a robot that has run far since H last agreed may have drifted further") {
     gate.ran(30.0);  // 0.5 + 0.3 + 3 m and 20 + 5 + 60 deg
@@ -39,7 +52,7 @@ TEST_CASE("mind: a settled robot does not follow H's jump to the far end of the 
   }
   SECTION("from ignorance, the first H is followed wherever it is") {
     JumpGate fresh;
-    fresh.start(1e9, 1e9);
+    fresh.start(JumpGate::kUnbounded, JumpGate::kUnbounded);
     CHECK(fresh.judge(at, kNorth, Vec2(1, 1), -kNorth, deg_to_rad(5), 0.3) == JumpGate::Verdict::follow);
     // ... and from then on, its jumps are not; but the pose is only H's own pick, so an H
     // that stays jumped is believed, at once.

@@ -8,10 +8,12 @@
 // two is wrong. A pose that H itself picked out of ignorance is no better than H now: H is
 // believed, at once. A pose carried from a known start by dead reckoning is H's word
 // against the odometer's, and H that settles on a look-alike room stays there as surely as
-// on the right one: H is made again round dead reckoning, as wide as it may have drifted
-// (if the robot was carried, percepts fit nowhere there and H starts again from
-// ignorance). Pinned by "mind: a settled robot does not follow H's jump to the far end of
-// the corridor, turned round" (tests/behaviors/jump_gate_test.cpp).
+// on the right one: H is made again round dead reckoning, as wide as it may have drifted.
+// If the robot was carried, percepts fit nowhere there, H starts again from ignorance and
+// settles where the robot is, the same place as before: an H that stays jumped to where it
+// was when it was made again has found that place twice, and is believed. Pinned by "mind:
+// a settled robot does not follow H's jump to the far end of the corridor, turned round"
+// (tests/behaviors/jump_gate_test.cpp).
 
 #include "edi/behaviors/geometry.hpp"
 
@@ -62,7 +64,13 @@ public:
     spread_m_ = h_spread_m;
     half_theta_rad_ = h_half_theta;
     if (!jumped) return Verdict::follow;
-    return from_ignorance_ ? Verdict::reset : Verdict::remake;
+    if (from_ignorance_ || (remade_ && (core - remade_from_).norm() < bound_m)) {
+      remade_ = false;
+      return Verdict::reset;
+    }
+    remade_ = true;
+    remade_from_ = core;
+    return Verdict::remake;
   }
 
 private:
@@ -71,6 +79,8 @@ private:
   double spread_m_ = 0.0, half_theta_rad_ = 0.0;      ///< how wide H was when it last agreed
   double run_m_ = 0.0;                                ///< how far the robot has run since
   double last_bound_m_ = 0.0, last_bound_rad_ = 0.0;  ///< the last judgement's bounds
+  bool remade_ = false;                               ///< H has been made again round dead reckoning ...
+  Vec2 remade_from_{0.0, 0.0};                        ///< ... when it had jumped to here
   int disagreed_ = 0;                                 ///< cycles in a row H has been jumped
 };
 
