@@ -5,6 +5,7 @@
 #include "behaviors/follow.hpp"
 #include "behaviors/keep_off.hpp"
 #include "behaviors/reach.hpp"
+#include "behaviors/sense.hpp"
 #include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/path_grid.hpp"
 #include "support/test_world.hpp"
@@ -150,6 +151,33 @@ OccupancyGrid grid_seeing(const Pose2& from, const std::vector<SonarReading>& ec
   return grid;
 }
 }  // namespace
+
+TEST_CASE("SENSE: slows along its corridor, crawls turning into it, and only slows crossing it", "[behaviors]") {
+  // In corridor C (along x): along its axis, slow, so that the side sonars gather both
+  // walls; turning into it (30 deg off), slower still. Across it (a door's crossing, 90
+  // deg off) the side sonars look along the corridor and fit nothing at any speed: no
+  // slower than along it. At half the doorway's speed, crossings from a corridor into
+  // rooms took a tenth of every route's time.
+  const PriorMap map = corridor_c(2.4);
+  Descriptors desc(map);
+  const SensingMemory none = memory_with({});
+  auto at = [&](double heading_deg) {
+    Sense s(kDir, kSpace, "C");
+    return recommend(s, {{5, 1.2, deg_to_rad(heading_deg)}, &none, &desc, 0.25}).speed_mps;
+  };
+  const double along = at(0), turning = at(30), across = at(90), across_back = at(-90);
+  CHECK(along > 0.12);
+  CHECK(along < 0.2);
+  CHECK(turning < along - 0.04);
+  CHECK(across == Approx(along).margin(0.01));
+  CHECK(across_back == Approx(across).margin(1e-9));
+  // Outside it, no preference at all.
+  Sense out(kDir, kSpace, "C");
+  Desirability d(kSpace);
+  out.update({{5, 5, 0}, &none, &desc, 0.25});
+  out.desirability(d);
+  CHECK(!defuzzify(kSpace.var(1), d, 1, Defuzzifier::centroid).has_value());
+}
 
 TEST_CASE("FOLLOW: steers back toward the centerline and along the axis", "[behaviors]") {
   const PriorMap map = corridor_c(2);
