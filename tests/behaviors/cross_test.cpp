@@ -25,6 +25,25 @@ TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[b
   CHECK(on_axis.speed_mps > 0.1);
 }
 
+TEST_CASE("CROSS: a door well to one side is neared at the wall's distance, not slanting in to the wall", "[behaviors]") {
+  // Down a corridor's middle, a metre before the door's wall and 1.2 m short of the door,
+  // heading along the wall toward it. Slanting in to the axis half-way to the door put the
+  // robot 0.25 m off the wall before it was abreast: the side sonars then saw the door
+  // (the map had it 0.3 m off), CROSS turned in, and KEEP-OFF, the wall beside it, turned
+  // it back along the wall, past the door and back for a minute. Kept at the wall's
+  // distance until nearly abreast, it turns in with the wall a metre away. Both sides alike.
+  Descriptors desc(door_at_5());
+  const SensingMemory none = memory_with({});
+  Cross from_left(kDir, kSpace, "D"), from_right(kDir, kSpace, "D");
+  const Out l = recommend(from_left, {{4.0, 1.2, deg_to_rad(-90)}, &none, &desc, 0.25});
+  const Out r = recommend(from_right, {{4.0, -1.2, deg_to_rad(90)}, &none, &desc, 0.25});
+  CHECK(l.turn_dps > 1);   // easing toward the door's side ...
+  CHECK(l.turn_dps < 12);  // ... not slanting in to the wall
+  CHECK(l.speed_mps > 0.1);
+  CHECK(r.turn_dps == Approx(-l.turn_dps).margin(0.5));
+  CHECK(r.speed_mps == Approx(l.speed_mps).margin(0.01));
+}
+
 TEST_CASE("CROSS: across a corridor to a door in its far wall at medium speed, slow near the door", "[behaviors]") {
   // On the door's axis, facing it: 2.5 m off (the far side of a corridor) nothing needs a
   // doorway's care, and crawling there at the doorway's speed cost the time a route allows;

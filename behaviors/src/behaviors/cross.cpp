@@ -97,8 +97,14 @@ void Cross::update(const BehaviorInputs& in) {
   // to the door and at least 0.35 m on (so that close in it is never beside or behind the
   // robot, which would turn it round); on the axis, aim through the opening. Pinned by
   // "CROSS: close before the door and a little off its axis, aims on ahead, not back".
+  // Far to the side (a door down the corridor), the point is nearer, a quarter of the way
+  // to the door per metre off the axis: the robot nears the door at the wall's distance
+  // and turns in when nearly abreast, where its side sonars have found the door and the
+  // wall is not beside it for KEEP-OFF to turn it away. Pinned by "CROSS: a door well to
+  // one side is neared at the wall's distance, not slanting in to the wall".
   Vec2 aim = center + 1.0 * n;
-  if (along < -0.3 && std::abs(lateral) > 0.12) aim = center + (along + std::max(0.35, 0.5 * -along)) * n;
+  if (along < -0.3 && std::abs(lateral) > 0.12)
+    aim = center + (along + std::min(std::max(0.35, 0.5 * -along), 0.25 * -along / std::abs(lateral))) * n;
   set("aim_bearing_deg", bearing_deg(in.pose, aim));
   set("door_m", (in.pose.position() - center).norm());
   rules_mut().update_predicates();
