@@ -148,8 +148,11 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       break;
     }
     if (!hit) d.anchor.unmatched(def_.door_grace_cycles, def_.door_decay);
+    // Believed closed on evidence that lasts a second: a person walking through the opening
+    // looks like a leaf for a cycle or two. Pinned by "anchoring: wall where the map has a
+    // door is a door seen closed, when it lasts".
     if (def_.enabled && d.position_known && seen_closed(d, percepts, pose))
-      d.closed.matched();
+      d.closed.seen(def_.closed_rise);
     else
       d.closed.unmatched(def_);
   }

@@ -167,21 +167,36 @@ WallPercept wall_on_left(double left) {
 }
 }  // namespace
 
-TEST_CASE("anchoring: wall where the map has a door is a door seen closed", "[anchoring]") {
-  Descriptors d(corridor_map());
+namespace {
+// Anchors the same percepts `cycles` times from the same pose: what a robot standing there
+// sees for as many control cycles.
+void anchor_for(Descriptors& d, const Percepts& p, const Pose2& at, int cycles) {
+  for (int k = 0; k < cycles; ++k) d.anchor(p, at);
+}
+}  // namespace
+
+TEST_CASE("anchoring: wall where the map has a door is a door seen closed, when it lasts", "[anchoring]") {
   // The robot at (10, 3.5) facing +x: the door's wall is 1 m to the left, along x.
   Percepts p;
   WallPercept w = wall_on_left(1.0);
   p.walls.push_back(w);
-  d.anchor(p, {10, 3.5, 0});
-  CHECK(d.closed("D") == 1.0);
+  // Wall across the opening for half a second is a person walking through it (a crosser
+  // takes about that), not a leaf: the door is believed closed past one half only after a
+  // second of it. A single cycle's evidence had sent robots round open doors.
+  Descriptors brief(corridor_map()), lasting(corridor_map());
+  anchor_for(brief, p, {10, 3.5, 0}, 5);
+  CHECK(brief.closed("D") < 0.5);
+  anchor_for(lasting, p, {10, 3.5, 0}, 11);
+  CHECK(lasting.closed("D") > 0.5);
+  anchor_for(lasting, p, {10, 3.5, 0}, 20);
+  CHECK(lasting.closed("D") == 1.0);
   // An opening there instead: not closed.
   Descriptors open(corridor_map());
   w.along.clear();
   for (double a = -2; a <= 2; a += 0.05)
     if (std::abs(a) > 0.45) w.along.push_back(a);
   p.walls[0] = w;
-  open.anchor(p, {10, 3.5, 0});
+  anchor_for(open, p, {10, 3.5, 0}, 30);
   CHECK(open.closed("D") == 0.0);
 }
 
@@ -201,7 +216,7 @@ TEST_CASE("anchoring: a person in one side of an open doorway is not its door se
   std::sort(w.along.begin(), w.along.end());
   p.walls.push_back(w);
   Descriptors d(corridor_map());
-  d.anchor(p, {10, 3.5, 0});
+  anchor_for(d, p, {10, 3.5, 0}, 20);
   CHECK(d.closed("D") == 0.0);
 }
 
@@ -213,11 +228,11 @@ TEST_CASE("anchoring: an open door seen from across the room is not seen closed"
   WallPercept w = wall_on_left(2.5);
   p.walls.push_back(w);
   Descriptors far(corridor_map());
-  far.anchor(p, {10, 2.0, 0});
+  anchor_for(far, p, {10, 2.0, 0}, 20);
   CHECK(far.closed("D") == 0.0);
   p.walls[0] = wall_on_left(1.0);
   Descriptors near(corridor_map());
-  near.anchor(p, {10, 3.5, 0});
+  anchor_for(near, p, {10, 3.5, 0}, 20);
   CHECK(near.closed("D") == 1.0);
 }
 
@@ -228,18 +243,18 @@ TEST_CASE("anchoring: a closed door's leaf is sought as far off the map's wall a
   p.walls.push_back(wall_on_left(1.4));
   // With the default tolerance, it is another wall.
   Descriptors strict(corridor_map());
-  strict.anchor(p, {10, 3.5, 0});
+  anchor_for(strict, p, {10, 3.5, 0}, 20);
   CHECK(strict.closed("D") == 0.0);
   // With the map declared 0.3 m uncertain, the leaf is there.
   AnchoringDef def;
   def.leaf_offset_m += 0.3;
   Descriptors loose(corridor_map(), def);
-  loose.anchor(p, {10, 3.5, 0});
+  anchor_for(loose, p, {10, 3.5, 0}, 20);
   CHECK(loose.closed("D") == 1.0);
   // A wall 1 m beyond the map's (the corridor's other side, say) is still not the door's.
   p.walls[0] = wall_on_left(2.0);
   Descriptors far(corridor_map(), def);
-  far.anchor(p, {10, 3.5, 0});
+  anchor_for(far, p, {10, 3.5, 0}, 20);
   CHECK(far.closed("D") == 0.0);
 }
 

@@ -41,12 +41,17 @@ struct AnchoringDef {
   /// percept matches. Its anchoring lasts longer, so the crossing can finish.
   int door_grace_cycles = 20;
   double door_decay = 0.01;
+  /// A closed door is believed on evidence that lasts: its degree grows by this a cycle
+  /// seen closed (past one half after a second), so a person walking through the opening
+  /// is not a leaf.
+  double closed_rise = 0.05;
 };
 
 struct Anchor {
   double degree = 0.0;
   int missed = 0;
   void matched() { degree = 1.0, missed = 0; }
+  void seen(double rise) { degree = std::min(1.0, degree + rise), missed = 0; }
   void unmatched(int grace_cycles, double decay) {
     if (++missed > grace_cycles) degree = std::max(0.0, degree - decay);
   }
