@@ -198,18 +198,46 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
     if (std::find(perceived.begin(), perceived.end(), a.args.front()) == perceived.end())
       perceived.push_back(a.args.front());
   };
+  // The regression chains each step through one need (its place need: near(X) for REACH
+  // across a junction), so a step with a second place need, in(A), was bound to whichever
+  // area came first: at a crossing, REACH(Corr-main) from the south branch required
+  // in(Corr-north), no rule held at the junction and the robot circled there. Forwards,
+  // such a step is bound to the area the robot is in on the way there, the previous
+  // step's. Pinned by "planner: across a crossing from either branch, REACH into the main
+  // corridor from the branch the robot is in".
+  std::string area_in;  // the previous step's in(...) need: where the robot is on its way
+  auto needs_has = [](const Instance& i, const std::string& a) {
+    return std::any_of(i.needs.begin(), i.needs.end(), [&](const Atom& n) { return n.str() == a; });
+  };
   for (std::string key = reached_start; key != plan.goal;) {
     const Via& v = best.at(key);
+    const Instance* inst = &v.step;
+    std::vector<Instance> alternatives;
+    const Atom* chained = v.step.place_need();
+    const bool elsewhere = !area_in.empty() && std::any_of(v.step.needs.begin(), v.step.needs.end(), [&](const Atom& n) {
+      return n.pred == "in" && &n != chained && n.str() != area_in;
+    });
+    if (elsewhere && chained) {
+      alternatives = achievers(schemas_, facts, v.step.effect);
+      for (const auto& alt : alternatives)
+        if (alt.schema == v.step.schema && alt.place_need() && alt.place_need()->str() == chained->str() &&
+            needs_has(alt, area_in)) {
+          inst = &alt;
+          break;
+        }
+    }
     std::string cxt;
-    for (const auto& n : v.step.needs) cxt += (cxt.empty() ? "" : " AND ") + n.str();
-    cxt += " AND NOT " + v.step.effect.str();
-    PlanStep step{cxt, call(*v.step.schema, v.step.binding),
-                  v.step.effect.args.empty() ? "" : v.step.effect.args.front(), ""};
-    for (const auto& n : v.step.needs)
+    for (const auto& n : inst->needs) cxt += (cxt.empty() ? "" : " AND ") + n.str();
+    cxt += " AND NOT " + inst->effect.str();
+    PlanStep step{cxt, call(*inst->schema, inst->binding), inst->effect.args.empty() ? "" : inst->effect.args.front(),
+                  ""};
+    for (const auto& n : inst->needs)
       if (n.pred == "anchored") perceive(n);
-    for (const auto& p : v.step.perceives) perceive(p);
-    for (const auto& [var, id] : v.step.binding)
-      if (v.step.effect.pred == "in" && facts.holds({"door", {id}})) step.door = id;
+    for (const auto& p : inst->perceives) perceive(p);
+    for (const auto& [var, id] : inst->binding)
+      if (inst->effect.pred == "in" && facts.holds({"door", {id}})) step.door = id;
+    for (const auto& n : inst->needs)
+      if (n.pred == "in") area_in = n.str();
     plan.steps.push_back(std::move(step));
     key = v.next;
   }

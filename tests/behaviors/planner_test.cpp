@@ -95,6 +95,30 @@ TEST_CASE("planner: from a corridor into one that abuts it, FOLLOW to the juncti
   CHECK(p.steps[1].context == "near(Corr-1) AND in(Corr-2) AND NOT in(Corr-1)");
 }
 
+TEST_CASE("planner: across a crossing from either branch, REACH into the main corridor from the branch the robot is in",
+          "[planner]") {
+  // A crossing: Main (0..20, 4..6), and North (9..11, 6..10) and South (9..11, 0..4), each
+  // drawn edge to edge with Main. Room R opens off Main at x = 18. From either branch the
+  // way is the branch, REACH(Main) across the junction, Main, the door. REACH's second need
+  // (the area it leaves) was bound to whichever branch came first, from the other branch
+  // one rule in the chain never held.
+  PriorMap m;
+  m.places.push_back({"Main", PlaceKind::corridor, {0, 4, 20, 6}, 0});
+  m.places.push_back({"North", PlaceKind::corridor, {9, 6, 11, 10}, 0});
+  m.places.push_back({"South", PlaceKind::corridor, {9, 0, 11, 4}, 0});
+  m.places.push_back({"R", PlaceKind::room, {16, 6, 20, 10}, 0});
+  m.walls.push_back({{16, 6}, {20, 6}, 0.15});
+  m.doors.push_back(door("D", {18, 6}, {"Main", "R"}));
+  for (const auto& [from, at] : {std::pair<std::string, Vec2>{"South", {10, 1}}, {"North", {10, 9}}}) {
+    INFO("from " << from);
+    const Plan p = planner().plan(m, TopologicalMap(m), at, goal_of("R"));
+    REQUIRE(p.steps.size() >= 3);
+    CHECK(p.steps[0].behavior == "FOLLOW(" + from + ")");
+    CHECK(p.steps[1].behavior == "REACH(Main)");
+    CHECK(p.steps[1].context == "near(Main) AND in(" + from + ") AND NOT in(Main)");
+  }
+}
+
 TEST_CASE("planner: a door the map places needs no FIND, and a goto ends reaching the place", "[planner]") {
   PriorMap m = fig9();
   m.doors[0].position_known = true;
