@@ -89,7 +89,7 @@ bench: build
 
 # The mind on floors no one tuned it on: generated floors (train seeds 1-300, held out
 # 10001-10300) and every shipped level mirrored and turned; build/suite/report.md. About
-# ten minutes on 2 cores; resumes where it stopped.
+# four minutes on 2 cores; resumes where it stopped.
 suite: build
 	$(PYTHON) tests/suite/suite.py --edi $(EDI) --out $(BUILD)/suite --jobs $(JOBS)
 

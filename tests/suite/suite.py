@@ -2,14 +2,14 @@
 """The suite (make suite): the mind on floors no one tuned it on.
 
     python3 tests/suite/suite.py [--edi build/edi] [--out build/suite] [--jobs N]
-                                 [--train 1..300] [--heldout 10001..10300] [--seeds 1..20]
+                                 [--train 1..300] [--heldout 10001..10300] [--seeds 1..40]
 
 Three parts, each an `edi batch` whose JSON lines are kept (and resumed) in OUT:
   train      generated floors, generator seeds 1-300 (level seed 1): develop against these;
   heldout    generator seeds 10001-10300: never looked at while changing the mind, only
              reported with each change;
   invariance every shipped level as drawn, mirrored in x and y, and turned 90 and 180
-             degrees, level seeds 1-20: a mind with no preferred direction passes each as
+             degrees, level seeds 1-40: a mind with no preferred direction passes each as
              often as the drawn one.
 Writes OUT/report.md: a table per category (corridor shape x task) and per failing check
 for the generated splits, the counted events that mean the mind was wrong (a door seen
@@ -126,7 +126,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--train", default="1..300")
     ap.add_argument("--heldout", default="10001..10300")
-    ap.add_argument("--seeds", default="1..20", help="level seeds of the invariance part")
+    ap.add_argument("--seeds", default="1..40", help="level seeds of the invariance part")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     report = ["# Edi suite", "",
