@@ -214,10 +214,11 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
     const Instance* inst = &v.step;
     std::vector<Instance> alternatives;
     const Atom* chained = v.step.place_need();
-    const bool elsewhere = !area_in.empty() && std::any_of(v.step.needs.begin(), v.step.needs.end(), [&](const Atom& n) {
-      return n.pred == "in" && &n != chained && n.str() != area_in;
-    });
-    if (elsewhere && chained) {
+    const bool elsewhere =
+        chained && !area_in.empty() && std::any_of(v.step.needs.begin(), v.step.needs.end(), [&](const Atom& n) {
+          return n.pred == "in" && &n != chained && n.str() != area_in;
+        });
+    if (elsewhere) {
       alternatives = achievers(schemas_, facts, v.step.effect);
       for (const auto& alt : alternatives)
         if (alt.schema == v.step.schema && alt.place_need() && alt.place_need()->str() == chained->str() &&

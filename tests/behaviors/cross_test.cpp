@@ -25,7 +25,8 @@ TEST_CASE("CROSS: lines up in front of an off-axis door, then goes through", "[b
   CHECK(on_axis.speed_mps > 0.1);
 }
 
-TEST_CASE("CROSS: a door well to one side is neared at the wall's distance, not slanting in to the wall", "[behaviors]") {
+TEST_CASE("CROSS: a door well to one side is neared at the wall's distance, not slanting in to the wall",
+          "[behaviors]") {
   // Down a corridor's middle, a metre before the door's wall and 1.2 m short of the door,
   // heading along the wall toward it. Slanting in to the axis half-way to the door put the
   // robot 0.25 m off the wall before it was abreast: the side sonars then saw the door
