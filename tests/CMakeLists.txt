@@ -129,3 +129,10 @@ add_test(NAME "suite: tests/suite/suite.py writes its report (two floors a split
                  --out ${CMAKE_CURRENT_BINARY_DIR}/suite-smoke --jobs 2 --train 1..2 --heldout 10001..10002 --seeds 1..1)
 set_tests_properties("suite: tests/suite/suite.py writes its report (two floors a split, one seed)" PROPERTIES
   TIMEOUT 600 PASS_REGULAR_EXPRESSION "### invariance")
+# A bad seed range is one line (argparse: exit 2) before any episode runs (it had run both
+# generated splits, then failed in the invariance part with edi's whole command line).
+add_test(NAME "suite: a bad seed range is one line naming the argument, exit 2"
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/suite/suite.py --edi $<TARGET_FILE:edi>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/suite-bad --seeds 5..2)
+set_tests_properties("suite: a bad seed range is one line naming the argument, exit 2" PROPERTIES
+  PASS_REGULAR_EXPRESSION "argument --seeds: found '5..2', expected whole seeds")

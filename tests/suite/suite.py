@@ -36,6 +36,14 @@ def span(text):
     return range(int(a), int(b or a) + 1)
 
 
+def seed_span(text):
+    """An argument A..B or A of whole seeds, A <= B: checked before any episode runs."""
+    a, _, b = text.partition("..")
+    if not (a.isdigit() and (b.isdigit() or not b)) or int(b or a) < int(a):
+        raise argparse.ArgumentTypeError(f"found '{text}', expected whole seeds A..B (A <= B) or one seed A")
+    return text
+
+
 def run(cmd):
     r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     if r.returncode > 1:
@@ -124,9 +132,9 @@ def main():
     ap.add_argument("--edi", default=os.path.join(ROOT, "build", "edi"))
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "suite"))
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    ap.add_argument("--train", default="1..300")
-    ap.add_argument("--heldout", default="10001..10300")
-    ap.add_argument("--seeds", default="1..40", help="level seeds of the invariance part")
+    ap.add_argument("--train", type=seed_span, default="1..300")
+    ap.add_argument("--heldout", type=seed_span, default="10001..10300")
+    ap.add_argument("--seeds", type=seed_span, default="1..40", help="level seeds of the invariance part")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     report = ["# Edi suite", "",
