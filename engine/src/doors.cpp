@@ -14,6 +14,7 @@ void door_system(World& w) {
       if (s == d.state) continue;
       d.state = s;
       w.bodies.get(w.doors.owner(i)).body->SetEnabled(s == DoorState::closed);
+      w.static_changed();
       w.log("door " + d.def.id + (s == DoorState::closed ? " closed" : " opened"));
     }
   }

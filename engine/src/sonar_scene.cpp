@@ -33,7 +33,7 @@ void SonarScene::refresh(const b2World& physics, std::int64_t step) {
   dynamic_.segments.clear();
   dynamic_.circles.clear();
   for (const b2Body* b = physics.GetBodyList(); b; b = b->GetNext())
-    if (b->GetType() != b2_staticBody && b->IsEnabled()) add_body(dynamic_, *b);
+    if (b->GetType() != b2_staticBody) add_body(dynamic_, *b);  // (a person off the solver too)
   // A few moving shapes (an office's people and carts) are cheaper to test all, each with
   // its box against the cone's, than to bin every step and look up.
   dynamic_.flat = dynamic_.segments.size() + dynamic_.circles.size() <= kFlatShapes;

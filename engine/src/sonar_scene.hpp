@@ -4,8 +4,9 @@
 //
 // - The static layer (walls, furniture, door leaves) is built once; a door's leaf is kept
 //   and skipped while its body is disabled (the door open).
-// - The dynamic layer (robots, people, carts) is rebuilt from the bodies once per world
-//   step, the first time a sonar fires in it: positions are those after the step's physics.
+// - The dynamic layer (robots, people, carts) is rebuilt from the moving bodies, in Box2D's
+//   solver or (a person off it) not, once per world step, the first time a sonar fires in
+//   it: positions are those after the step's physics.
 //   A few shapes are kept in a flat list that each cast tests whole; many (a swarm) binned.
 // - A convex polygon is kept as its edges, each with its outward normal. A ray from outside
 //   first meets the polygon on an edge that faces the ray's origin, so the edges facing

@@ -159,6 +159,7 @@ void World::build() {
     const Entity e = entities.create();
     b2Body* body = create_body(e, true, p.at, 0.0, BodyKind::person, p.id);
     body->SetFixedRotation(true);
+    body->SetSleepingAllowed(false);  // (pushed toward where they want to be each step: never at rest for long)
     b2CircleShape shape;
     shape.m_radius = static_cast<float>(p.radius_m);
     add_fixture(body, shape, kPersonMass_kg, std::numbers::pi * p.radius_m * p.radius_m, 0.2f);
@@ -263,16 +264,16 @@ double thinnest(const b2Fixture& f) {
   return least;
 }
 
-// How fast any point of the body moves: its centre's speed plus, for a polygon (a cart),
-// the turn of its farthest corner.
-double surface_speed(const b2Body& b) {
+// How far a polygon's (a cart's) corners lie from the body's origin, the farthest: what
+// the body's turn moves its surface by.
+double corner_reach(const b2Body& b) {
   double reach = 0;
   for (const b2Fixture* f = b.GetFixtureList(); f; f = f->GetNext())
     if (f->GetType() == b2Shape::e_polygon) {
       const auto* p = static_cast<const b2PolygonShape*>(f->GetShape());
       for (int i = 0; i < p->m_count; ++i) reach = std::max(reach, static_cast<double>(p->m_vertices[i].Length()));
     }
-  return b.GetLinearVelocity().Length() + std::abs(b.GetAngularVelocity()) * reach;
+  return reach;
 }
 
 }  // namespace
@@ -295,9 +296,13 @@ void World::choose_continuous() {
   }
   const double safe_mps = 0.25 * thinnest_m_ / kPhysicsDt_s;
   bool any = false;
-  for (b2Body* b = physics_->GetBodyList(); b; b = b->GetNext()) {
-    if (b->GetType() != b2_dynamicBody) continue;
-    const bool fast = surface_speed(*b) > safe_mps;
+  for (BodyComp& c : bodies) {  // (the moving ones, without a look at the static)
+    if (c.kind != BodyKind::robot && c.kind != BodyKind::cart && c.kind != BodyKind::person) continue;
+    b2Body* b = c.body;
+    if (c.corner_reach_m < 0) c.corner_reach_m = corner_reach(*b);  // (its shapes never change)
+    // How fast any point of the body moves: its centre's speed plus its corners' turn.
+    const double surface_mps = b->GetLinearVelocity().Length() + std::abs(b->GetAngularVelocity()) * c.corner_reach_m;
+    const bool fast = surface_mps > safe_mps;
     b->SetBullet(fast);
     any = any || fast;
   }

@@ -183,3 +183,61 @@ TEST_CASE("people: a walker keeps clear of a robot closing in on it from the sid
     CHECK(w.scoring().collisions == 0);
   }
 }
+
+TEST_CASE(
+    "people: a person touching nothing steps off the solver exactly as Box2D steps it, and is back in it "
+    "before it touches",
+    "[people]") {
+  // A room with all that a person meets: a wall one stands by and sways along, a wall
+  // another walks into at its path's end, a person walked into, and Edi driven into a cart
+  // and across a walker's way. Stepped with people off the solver while they touch nothing,
+  // and with every person in Box2D's solver throughout: the same state, bit for bit, at
+  // every step, and the same collisions; and the people were off the solver for most of the
+  // steps and back in it, touching, for some.
+  const std::string people = R"("people": [
+      {"id": "by-wall", "at": [0.5, 3], "sway_m": 0.15},
+      {"id": "into-wall", "at": [3, 5], "path": [[3, 5], [3, 5.95]], "speed_mps": 0.8, "start_s": 1},
+      {"id": "crosser", "at": [6, 1], "path": [[6, 1], [6, 5]], "speed_mps": 1.2, "loop": true},
+      {"id": "standing", "at": [8.5, 3], "sway_m": 0.05},
+      {"id": "into-person", "at": [8.5, 0.6], "path": [[8.5, 0.6], [8.5, 3]], "speed_mps": 0.7, "start_s": 2}],
+    "carts": [{"id": "cart", "center": [4.5, 3.2], "size": [0.9, 0.5], "mass_kg": 40}])";
+  const Level L = test::level_from_json(test::room_json(10, 6, 2, 3.2, 0, "", people));
+  World off(L, {1, false}), on(L, {1, false, {}, false});
+  int steps_off = 0, steps_touching = 0;
+  const auto walkers = off.walkers.size();
+  for (int i = 0; i < 20 * 60; ++i) {
+    // Edi drives east, pushing the cart, across the crosser's way.
+    for (World* w : {&off, &on}) w->command_robot({i < 12 * 60 ? 0.4 : 0.0, 0.0});
+    off.step();
+    on.step();
+    REQUIRE(off.state_hash() == on.state_hash());
+    for (std::size_t k = 0; k < walkers; ++k) {
+      const b2Body* b = off.bodies.get(off.walkers.owner(k)).body;
+      steps_off += !b->IsEnabled();
+      for (const b2ContactEdge* c = b->IsEnabled() ? b->GetContactList() : nullptr; c; c = c->next)
+        if (c->contact->IsTouching()) {
+          ++steps_touching;
+          break;
+        }
+    }
+  }
+  CHECK(off.scoring().collisions == on.scoring().collisions);
+  CHECK(off.scoring().collisions > 0);  // (Edi pushed the cart)
+  CHECK(steps_off > 20 * 60 * static_cast<int>(walkers) / 4);
+  CHECK(steps_touching > 60);
+}
+
+TEST_CASE("people: a standing person's sway turns its phase on as the sine of the time would", "[people]") {
+  // The sway's phase is turned on by one step's angle each step rather than worked out from
+  // the time by two sines; an hour on, it is where the sines put it.
+  World w(test::level_from_json(test::room_json(10, 6, 2, 1, 0, "", R"("people": [{"at": [5, 3], "sway_m": 0.1}])")),
+          {1, false});
+  for (int i = 0; i < 3600 * 60; ++i) w.step();
+  const WalkerComp& p = w.walkers.at(0);
+  // (The phase the sway last used: that of the step before the last.)
+  const double ph = 2.0 * M_PI * p.sway_freq_hz * (w.time_s() - kPhysicsDt_s) + p.sway_phase_rad;
+  CHECK(p.sway_phase.x() == Approx(std::cos(ph)).margin(1e-9));
+  CHECK(p.sway_phase.y() == Approx(std::sin(ph)).margin(1e-9));
+  CHECK(p.sway_phase2.y() == Approx(std::sin(1.7 * ph + 1.0)).margin(1e-9));
+  CHECK(p.sway_phase.norm() == Approx(1.0).margin(1e-12));
+}

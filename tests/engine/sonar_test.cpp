@@ -151,6 +151,10 @@ TEST_CASE("sonar: each cone's rays, cast against the flat segment index, read wh
   if (small) L.robot.radius_m = 0.05, L.robot.sonar.range_m = 0.2, L.robot.sonar.min_range_m = 0;
   World w(L, {1, false});
   for (int i = 0; i < 120; ++i) w.step();  // (people and carts under way)
+  // (People touching nothing are out of Box2D's solver and broad phase, which b2World::RayCast
+  // looks in; the sonar's scene has them all the same.)
+  for (const BodyComp& b : w.bodies)
+    if (b.kind == BodyKind::person) b.body->SetEnabled(true);
   auto& sonar = w.sonars.get(w.robot());
   b2Body* body = w.bodies.get(w.robot()).body;
   const SonarDef& def = sonar.def;

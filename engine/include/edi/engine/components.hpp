@@ -6,6 +6,7 @@
 #include "edi/engine/rng.hpp"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,9 @@ struct BodyComp {
   b2Body* body = nullptr;
   BodyKind kind = BodyKind::wall;
   std::string id;  ///< the level's id, or "" for walls
+  // Worked out the first time they are needed (-1: not yet), as its shapes never change:
+  double reach_m = -1.0;         ///< the radius round its origin that holds all its shapes
+  double corner_reach_m = -1.0;  ///< how far its polygons' corners lie from its origin, the farthest
 };
 
 /// One of a body's shapes as it lies in the world now, in the engine's own types (what
@@ -102,10 +106,19 @@ struct WalkerComp {
   double sway_freq_hz = 0.2;
   double sway_axis_rad = 0.0;  ///< the direction of the sway's long axis (seeded: no direction of the floor preferred)
   Vec2 sway_axis{1, 0};        ///< ... as a unit vector (set with it: the sway's every step uses it)
-  double yield_factor = 1.0;   ///< 1 walking freely, 0 waiting for the robot
+  // The sway's two phases at step sway_step, as unit vectors turned by one step's angle a
+  // step (people.cpp, advance_sway), and those turns.
+  Vec2 sway_phase{1, 0}, sway_phase2{1, 0}, sway_turn{1, 0}, sway_turn2{1, 0};
+  std::int64_t sway_step = -1;
+  double yield_factor = 1.0;      ///< 1 walking freely, 0 waiting for the robot
   double waiting_since_s = -1.0;  ///< when it began to wait for the robot (-1: not waiting)
   bool turned_back = false;       ///< walking back to the waypoint it came from, its way blocked
   bool finished = false;
+  // Off Box2D's solver while nothing solid is within reach (people_system).
+  double static_gap_m = -1.0;          ///< the gap to the nearest static shape, measured at gap_at (-1: to measure)
+  Vec2 gap_at{0, 0};                   ///< ... where it was measured
+  std::uint64_t gap_epoch = 0;         ///< ... and in which arrangement of the static shapes
+  std::int64_t measure_from_step = 0;  ///< a gap too small to leave the solver is measured again from this step
 };
 
 struct DoorComp {

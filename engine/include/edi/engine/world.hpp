@@ -50,6 +50,9 @@ struct WorldDef {
   bool with_mind = true;
   /// Builds the mind; empty means behaviors::make_mind. Tests and comparisons plug in others.
   std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
+  /// Step a person touching nothing outside Box2D's solver, as Box2D would (people.cpp). The
+  /// same episode either way; a test turns it off to show that.
+  bool people_off_solver = true;
 };
 
 class World {
@@ -77,6 +80,7 @@ public:
   [[nodiscard]] std::int64_t steps() const { return steps_; }
   [[nodiscard]] const Level& level() const { return level_; }
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
+  [[nodiscard]] const WorldDef& def() const { return def_; }
   [[nodiscard]] Entity robot() const { return robot_; }
   [[nodiscard]] Pose2 robot_pose() const;
   [[nodiscard]] Vec2 robot_position() const;
@@ -104,6 +108,11 @@ public:
   [[nodiscard]] const b2World& physics() const { return *physics_; }
   /// What the sonar casts against (engine/src/sonar_scene.hpp): built with the world.
   [[nodiscard]] SonarScene& sonar_scene() { return *sonar_scene_; }
+
+  /// Counts the changes of the static shapes (a door's leaf coming or going): what was
+  /// measured against them in an older arrangement is measured again.
+  [[nodiscard]] std::uint64_t static_epoch() const { return static_epoch_; }
+  void static_changed() { ++static_epoch_; }
 
   /// A hash of every body's exact state, for determinism tests.
   [[nodiscard]] std::uint64_t state_hash() const;
@@ -142,6 +151,7 @@ private:
   Entity robot_;
   int extra_robots_ = 0;
   std::int64_t steps_ = 0;
+  std::uint64_t static_epoch_ = 0;
   double thinnest_m_ = INFINITY;  ///< the thinnest shape in the world (choose_continuous)
   int thinnest_bodies_ = -1;      ///< ... when it held this many bodies (-1: not worked out)
   std::vector<Event> events_;
