@@ -157,7 +157,9 @@ Vec2 sway(const World& w, WalkerComp& p, const Vec2& pos) {
 // keeps every moving body), drawn, scored and hashed as before. People never sleep (their
 // force wakes them each step anyway), so the free step has no sleep timer to keep. Pinned by
 // "people: a person touching nothing steps off the solver exactly as Box2D steps it, and is
-// back in it before it touches" (tests/engine/people_test.cpp).
+// back in it before it touches", "people: a door closing on a person off the solver puts
+// them back in it" and "people: in a crowd of more than 64 moving bodies people stay in
+// Box2D's solver" (tests/engine/people_test.cpp).
 constexpr double kReachSlack_m = 0.01;  // two of Box2D's linear slops: float fuzz, a mover's step's change
 constexpr double kLook_m = 1.0;         // how far round a person its static gap is measured
 constexpr int kRemeasure_steps = 6;     // a person held on the solver by a wall measures again after this

@@ -241,3 +241,52 @@ TEST_CASE("people: a standing person's sway turns its phase on as the sine of th
   CHECK(p.sway_phase2.y() == Approx(std::sin(1.7 * ph + 1.0)).margin(1e-9));
   CHECK(p.sway_phase.norm() == Approx(1.0).margin(1e-12));
 }
+
+TEST_CASE("people: a door closing on a person off the solver puts them back in it", "[people]") {
+  // A room split at x = 5 by a wall with a door that closes at 2 s, as a walker steps
+  // through it: the leaf comes down on a person off the solver, whose gap to the static
+  // shapes was measured with the door open. The same state, bit for bit, as with everyone in
+  // Box2D's solver throughout, and the walker is pushed off the leaf as Box2D pushes.
+  std::string j = test::room_json(10, 6, 2, 1, 0, "",
+                                  R"("places": [{"id": "West", "kind": "room", "rect": [0, 0, 5, 6]},
+                                                {"id": "East", "kind": "room", "rect": [5, 0, 10, 6]}],
+                                     "doors": [{"id": "D", "at": [5, 3], "width": 1.2,
+                                                "events": [{"at_s": 2, "state": "closed"}]}],
+                                     "people": [{"id": "through", "at": [3.6, 3], "path": [[3.6, 3], [8, 3]],
+                                                 "speed_mps": 0.7, "loop": false}])");
+  j.insert(j.find("\"closed\": true}") + 15, R"(, {"points": [[5, 0], [5, 6]]})");
+  const Level L = test::level_from_json(j);
+  World off(L, {1, false}), on(L, {1, false, {}, false});
+  const b2Body* walker = off.bodies.get(off.walkers.owner(0)).body;
+  bool off_before = false, on_after = false;
+  for (int i = 0; i < 4 * 60; ++i) {
+    off.step();
+    on.step();
+    REQUIRE(off.state_hash() == on.state_hash());
+    if (off.time_s() < 1.9) off_before = off_before || !walker->IsEnabled();
+    if (off.time_s() > 2.0 && off.time_s() < 2.2) on_after = on_after || walker->IsEnabled();
+  }
+  CHECK(off_before);
+  CHECK(on_after);
+}
+
+TEST_CASE("people: in a crowd of more than 64 moving bodies people stay in Box2D's solver", "[people]") {
+  // Each person off the solver is looked at against every moving body each step, which in
+  // a crowd costs more than the solver it saves: beyond 64 moving bodies, nobody leaves it.
+  const auto crowd = [](int n) {
+    std::string people = R"("people": [)";
+    for (int k = 0; k < n; ++k)
+      people += (k ? ", " : "") + std::string(R"({"at": [)") + std::to_string(2 + 1.5 * (k % 10)) + ", " +
+                std::to_string(4 + 1.5 * (k / 10)) + R"(], "sway_m": 0.05})";
+    return test::level_from_json(test::room_json(20, 16, 1, 1, 0, "", people + "]"));
+  };
+  const auto off_solver = [](const Level& L) {
+    World w(L, {1, false});
+    for (int i = 0; i < 10; ++i) w.step();
+    int off = 0;
+    for (std::size_t k = 0; k < w.walkers.size(); ++k) off += !w.bodies.get(w.walkers.owner(k)).body->IsEnabled();
+    return off;
+  };
+  CHECK(off_solver(crowd(60)) == 60);  // (61 moving bodies with the robot)
+  CHECK(off_solver(crowd(70)) == 0);
+}
