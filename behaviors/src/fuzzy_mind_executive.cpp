@@ -12,6 +12,7 @@ namespace edi::behaviors {
 namespace {
 
 constexpr double kHandoffMargin_s = 1.0;  // wait this much past handoff_s before leaving, or trying elsewhere
+constexpr double kTakeWait_s = 2.0;       // stopped at the delivery this long with the coffee on: not there
 constexpr double kNoProgress_s = 60.0;    // this long without progress, short of the goal: replan
 constexpr double kNoPlanRetry_s = 20.0;   // this long without a way to the goal: look again
 constexpr double kUncovered_s = 3.0;      // this long with no rule of the plan holding: plan again
@@ -232,13 +233,34 @@ void FuzzyMind::update_task_phase(const Perception& p) {
   if (phase_ == Phase::fetching && predicate("reached(" + pickup + ")") > 0.5 && still_cycles_ >= 3) {
     phase_ = Phase::waiting;
     wait_started_s_ = p.time_s;
-    if (serve_tries_ == 0 && descriptors_.place(pickup)) {
-      serve_base_ = descriptors_.place(pickup)->rect.center();
-      // REACH stops short of the centre, on the side it came from: that way, further on.
-      const Vec2 d = serve_base_ - odometry_.pose().position();
-      serve_dir_ = d.norm() > 0.03 ? Vec2(d.normalized())
-                                   : Vec2(std::cos(odometry_.pose().theta_rad), std::sin(odometry_.pose().theta_rad));
+    if (pickup_search_.tries == 0) begin_search(pickup_search_, pickup);
+    return;
+  }
+  if (phase_ == Phase::delivering) {
+    // At the delivery, stopped, the coffee is taken: the load cell goes light. Still heavy a
+    // while on, the robot is not where it believes: the map's spot may be out by the map's
+    // uncertainty, and the estimate too, as at the pickup. Without a load cell nothing says,
+    // and it stays. Pinned by "mind: at the delivery, the load cell says whether the coffee
+    // was taken, and not taken the robot stands elsewhere".
+    const std::string& deliver = setup_.task.deliver;
+    if (!p.cup_full || !*p.cup_full || predicate("reached(" + deliver + ")") <= 0.5 || still_cycles_ < 3) {
+      handing_since_s_ = -1.0;
+      return;
     }
+    if (handing_since_s_ < 0) {
+      handing_since_s_ = p.time_s;
+      if (deliver_search_.tries == 0) begin_search(deliver_search_, deliver);
+    }
+    if (p.time_s - handing_since_s_ < kTakeWait_s) return;
+    handing_since_s_ = -1.0;
+    const auto next = next_spot(deliver_search_);
+    if (!next) return;  // every spot about it tried: stay, it may yet be taken
+    descriptors_.recenter_spot(deliver, *next);
+    note("not taken at " + deliver + ": trying " +
+         std::to_string(static_cast<int>(std::lround(100 * (*next - deliver_search_.base).norm()))) +
+         " cm from where it was believed");
+    progress_best_m_ = 1e9;
+    progress_since_s_ = p.time_s;
     return;
   }
   if (phase_ != Phase::waiting) return;
@@ -250,11 +272,11 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     // map's uncertainty, and the estimate too; stand elsewhere about it and wait again.
     // Pinned by "mind: at the pickup, the load cell says whether the pour came, and not
     // served the robot stands elsewhere".
-    const auto next = next_serve_point();
+    const auto next = next_spot(pickup_search_);
     if (!next) return;  // every spot about it tried: wait on here, the pour may yet come
     descriptors_.recenter_spot(pickup, *next);
     note("not served at " + pickup + ": trying " +
-         std::to_string(static_cast<int>(std::lround(100 * (*next - serve_base_).norm()))) +
+         std::to_string(static_cast<int>(std::lround(100 * (*next - pickup_search_.base).norm()))) +
          " cm from where it was believed");
     phase_ = Phase::fetching;
     progress_best_m_ = 1e9;
@@ -269,17 +291,27 @@ void FuzzyMind::update_task_phase(const Perception& p) {
   }
 }
 
-std::optional<Vec2> FuzzyMind::next_serve_point() {
+void FuzzyMind::begin_search(SpotSearch& search, const std::string& place) {
+  const auto* spot = descriptors_.place(place);
+  if (!spot) return;
+  search.base = spot->rect.center();
+  // REACH stops short of the centre, on the side it came from: that way, further on.
+  const Vec2 d = search.base - odometry_.pose().position();
+  search.dir = d.norm() > 0.03 ? Vec2(d.normalized())
+                               : Vec2(std::cos(odometry_.pose().theta_rad), std::sin(odometry_.pose().theta_rad));
+}
+
+std::optional<Vec2> FuzzyMind::next_spot(SpotSearch& search) {
   // Two rings about the spot as believed, a third of a metre and twice that out (the map's
   // error, and the estimate's), each from the way it was approached and then alternately
   // to either side of it. Points the map fills (the bar's counter) are skipped.
   constexpr int kPerRing = 8;
   constexpr double kRings[] = {0.35, 0.7};
-  while (serve_tries_ < kPerRing * 2) {
-    const int k = serve_tries_++;
+  while (search.tries < kPerRing * 2) {
+    const int k = search.tries++;
     const int i = k % kPerRing;
     const double side = (i + 1) / 2 * (i % 2 ? 1.0 : -1.0);  // 0, +1, -1, +2, -2, ...
-    const Vec2 q = serve_base_ + rotate(serve_dir_ * kRings[k / kPerRing], side * std::numbers::pi / 4);
+    const Vec2 q = search.base + rotate(search.dir * kRings[k / kPerRing], side * std::numbers::pi / 4);
     if (paths_.free(q)) return q;
   }
   return std::nullopt;

@@ -103,6 +103,9 @@ struct TaskMonitor {
           phase = Phase::done;
           done_at_s = t;
           coffee_at_delivery_c = cup->temperature_c;
+          // Taken: the load cell goes light, as it went heavy at the pour.
+          cup->filled = false;
+          cup->taken = true;
           w.log("delivered to " + task.deliver);
         }
         break;
@@ -403,7 +406,7 @@ EpisodeResult Episode::result(bool with_metrics) const {
   }
   if (s.path_length_m > 0.01) m["path_irregularity_rad_per_m"] = metrics.turned_rad / s.path_length_m;
   if (cup) {
-    m["coffee_loaded"] = cup->filled;
+    m["coffee_loaded"] = cup->filled || cup->taken;
     m["coffee_temperature_c"] = cup->temperature_c;
     m["max_wave_m"] = cup->max_wave_m;
     m["max_slosh_fraction"] =

@@ -133,6 +133,52 @@ TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and no
   }
 }
 
+TEST_CASE(
+    "mind: at the delivery, the load cell says whether the coffee was taken, and not taken the robot stands "
+    "elsewhere",
+    "[mind]") {
+  // The Desk lies over the Bar, so that the robot, standing still, is served and then at
+  // the delivery. Taken, the cup goes light; still heavy two seconds on, the robot is not
+  // where it believes, and tries a spot a third of a metre further on.
+  MindSetup s;
+  s.map.size = {8, 8};
+  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});
+  s.map.places.push_back({"Bar", PlaceKind::spot, {4, 4, 5, 5}, 0});
+  s.map.places.push_back({"Desk", PlaceKind::spot, {4, 4, 5, 5}, 0});
+  s.task.kind = TaskSpec::Kind::fetch;
+  s.task.pickup = "Bar";
+  s.task.deliver = "Desk";
+  s.task.handoff_s = 1;
+  start_at(s, {4.4, 4.5, 0});  // on both, short of their centre coming from the west
+  // The load cell: heavy from the pour (at 1 s) until `taken_at_s`; none at all if unset.
+  auto run_for = [&](FuzzyMind& m, bool cell, double taken_at_s, double seconds) {
+    for (int k = 0; k < static_cast<int>(seconds * 10); ++k) {
+      Perception p;
+      p.time_s = 0.1 * (k + 1);
+      if (cell) p.cup_full = p.time_s >= 1.0 && p.time_s < taken_at_s;
+      m.step(p);
+    }
+  };
+  auto tried_elsewhere = [](const FuzzyMind& m) {
+    return std::any_of(m.view().events.begin(), m.view().events.end(),
+                       [](const std::string& e) { return e.rfind("not taken at Desk", 0) == 0; });
+  };
+  {
+    FuzzyMind m(s);
+    run_for(m, true, INFINITY, 5.0);  // served, and never taken
+    CHECK(tried_elsewhere(m));
+    const Vec2 next = m.descriptors()->place("Desk")->rect.center();
+    CHECK((next - Vec2(4.5, 4.5)).norm() == Approx(0.35));
+    CHECK(next.x() > 4.8);  // first further on, the way it came
+  }
+  for (const bool cell : {true, false}) {
+    FuzzyMind m(s);  // taken at 2 s (or no load cell: nothing says otherwise)
+    run_for(m, cell, 2.0, 5.0);
+    CHECK_FALSE(tried_elsewhere(m));
+    CHECK(m.descriptors()->place("Desk")->rect.center().x() == Approx(4.5));
+  }
+}
+
 TEST_CASE("mind: with no way to the goal, the robot waits and then plans again", "[mind]") {
   MindSetup s;
   s.map.size = {10, 5};

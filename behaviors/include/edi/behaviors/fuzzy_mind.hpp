@@ -176,12 +176,19 @@ private:
   enum class Phase { fetching, waiting, delivering } phase_ = Phase::fetching;
   double wait_started_s_ = 0.0;
   int still_cycles_ = 0;
-  // Not served where the map puts the pickup (the cup's load cell stayed light): stand a
-  // little further on, then round about, until the pour comes.
-  int serve_tries_ = 0;
-  Vec2 serve_base_{0, 0}, serve_dir_{1, 0};  ///< the spot as first believed, and the way it was approached
+  // Not served where the map puts the pickup (the cup's load cell stayed light), or the
+  // coffee not taken where it puts the delivery (the cell stayed heavy): stand a little
+  // further on, then round about, until it is.
+  struct SpotSearch {
+    int tries = 0;
+    Vec2 base{0, 0}, dir{1, 0};  ///< the spot as first believed, and the way it was approached
+  };
+  SpotSearch pickup_search_, deliver_search_;
+  double handing_since_s_ = -1.0;  ///< stood at the delivery since (-1: not standing there)
+  /// Starts a search about `place` as now believed, approached from where the robot is.
+  void begin_search(SpotSearch& search, const std::string& place);
   /// The spot the robot tries next, about the one first believed; nothing once all are tried.
-  [[nodiscard]] std::optional<Vec2> next_serve_point();
+  [[nodiscard]] std::optional<Vec2> next_spot(SpotSearch& search);
 };
 
 }  // namespace edi::behaviors

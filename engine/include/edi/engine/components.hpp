@@ -139,7 +139,8 @@ struct ZoneComp {
 /// The coffee cup on Edi's head: Newton cooling and a first-mode slosh oscillator.
 struct CupComp {
   CoffeeDef def;
-  bool filled = false;
+  bool filled = false;  ///< what the load cell reads: the coffee on board
+  bool taken = false;   ///< delivered, and taken off
   double filled_at_s = 0.0;
   double temperature_c = 0.0;
   Vec2 slosh_m{0, 0};  ///< pendulum displacement (equivalent), meters
