@@ -408,12 +408,18 @@ Command FuzzyMind::step(const Perception& p) {
   return cmd;
 }
 
-double FuzzyMind::SmoothRamp::step(double target, double max_rate, double max_jerk, double dt) {
+double SmoothRamp::step(double target, double max_rate, double max_jerk, double dt) {
   // Aim to close the gap in ~0.4 s, within the rate bound, changing the rate smoothly.
   const double want = std::clamp((target - value) / 0.4, -max_rate, max_rate);
   rate += std::clamp(want - rate, -max_jerk * dt, max_jerk * dt);
+  // Arrived when this step crosses the target: then at it, and at rest. (A rate still of
+  // the other sign, the value turning back toward a target that has jumped past it, is
+  // no arrival: snapped to the target, a speed still falling had leapt up to a new one in
+  // a cycle, and a full cup spilt. Pinned by "mind: the velocity layer's ramp never leaps
+  // to a target that has jumped past it".)
+  const double before = value;
   value += rate * dt;
-  if ((rate > 0 && value > target) || (rate < 0 && value < target)) {
+  if ((before <= target && value > target) || (before >= target && value < target)) {
     value = target;
     rate = 0;
   }

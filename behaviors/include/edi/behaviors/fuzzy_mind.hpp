@@ -40,6 +40,13 @@ struct FuzzyMindDef {
   bool plan_round_sensed = true;
 };
 
+/// A set point that follows its target with bounded rate of change and bounded change of
+/// that rate (acceleration and jerk, for a speed): the velocity layer's speed and turn.
+struct SmoothRamp {
+  double value = 0.0, rate = 0.0;
+  double step(double target, double max_rate, double max_jerk, double dt);
+};
+
 class FuzzyMind final : public Mind {
 public:
   /// Without a plan in the task, the planner makes one (planner.hpp) and the executive
@@ -148,12 +155,6 @@ private:
   std::size_t step_reached_ = 0;  ///< the furthest step of the current leg that has been in charge
   Desirability des_;
   MindView view_;
-  /// A set point that follows its target with bounded rate of change and bounded change of
-  /// that rate (acceleration and jerk, for a speed).
-  struct SmoothRamp {
-    double value = 0.0, rate = 0.0;
-    double step(double target, double max_rate, double max_jerk, double dt);
-  };
   SmoothRamp speed_ramp_, turn_ramp_;
   // The way out of a stall (fuzzy_mind_escape.cpp): where the robot has been lately, and
   // the escape under way, if any.
