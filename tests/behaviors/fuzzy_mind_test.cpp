@@ -94,17 +94,25 @@ TEST_CASE("mind: a spot the robot starts on, its pose known, is where it stands,
   CHECK(FuzzyMind(s).descriptors()->place("Desk")->rect.center().x() == Approx(1.5));
 }
 
-TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and not served the robot stands elsewhere",
-          "[mind]") {
+namespace {
+// A fetch in one 8 x 8 m room: the Bar a metre square at (4..5, 4..5), the Desk at `desk`.
+MindSetup coffee_room(const Rect& desk, double handoff_s) {
   MindSetup s;
   s.map.size = {8, 8};
   s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});
   s.map.places.push_back({"Bar", PlaceKind::spot, {4, 4, 5, 5}, 0});
-  s.map.places.push_back({"Desk", PlaceKind::spot, {1, 1, 2, 2}, 0});
+  s.map.places.push_back({"Desk", PlaceKind::spot, desk, 0});
   s.task.kind = TaskSpec::Kind::fetch;
   s.task.pickup = "Bar";
   s.task.deliver = "Desk";
-  s.task.handoff_s = 5;
+  s.task.handoff_s = handoff_s;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and not served the robot stands elsewhere",
+          "[mind]") {
+  MindSetup s = coffee_room({1, 1, 2, 2}, 5);
   start_at(s, {4.4, 4.5, 0});  // on the Bar, short of its centre coming from the west
   auto wait = [&](FuzzyMind& m, std::optional<bool> full, double seconds) {
     for (int k = 0; k < static_cast<int>(seconds * 10); ++k) {
@@ -141,15 +149,7 @@ TEST_CASE(
   // The Desk lies over the Bar, so that the robot, standing still, is served and then at
   // the delivery. Taken, the cup goes light; still heavy two seconds on, the robot is not
   // where it believes, and tries a spot a third of a metre further on.
-  MindSetup s;
-  s.map.size = {8, 8};
-  s.map.places.push_back({"A", PlaceKind::room, {0, 0, 8, 8}, 0});
-  s.map.places.push_back({"Bar", PlaceKind::spot, {4, 4, 5, 5}, 0});
-  s.map.places.push_back({"Desk", PlaceKind::spot, {4, 4, 5, 5}, 0});
-  s.task.kind = TaskSpec::Kind::fetch;
-  s.task.pickup = "Bar";
-  s.task.deliver = "Desk";
-  s.task.handoff_s = 1;
+  MindSetup s = coffee_room({4, 4, 5, 5}, 1);
   start_at(s, {4.4, 4.5, 0});  // on both, short of their centre coming from the west
   // The load cell: heavy from the pour (at 1 s) until `taken_at_s`; none at all if unset.
   auto run_for = [&](FuzzyMind& m, bool cell, double taken_at_s, double seconds) {
