@@ -253,14 +253,7 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     }
     if (p.time_s - handing_since_s_ < kTakeWait_s) return;
     handing_since_s_ = -1.0;
-    const auto next = next_spot(deliver_search_);
-    if (!next) return;  // every spot about it tried: stay, it may yet be taken
-    descriptors_.recenter_spot(deliver, *next);
-    note("not taken at " + deliver + ": trying " +
-         std::to_string(static_cast<int>(std::lround(100 * (*next - deliver_search_.base).norm()))) +
-         " cm from where it was believed");
-    progress_best_m_ = 1e9;
-    progress_since_s_ = p.time_s;
+    stand_elsewhere(deliver_search_, deliver, "not taken", p.time_s);  // (all tried: stay, it may yet be taken)
     return;
   }
   if (phase_ != Phase::waiting) return;
@@ -272,15 +265,8 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     // map's uncertainty, and the estimate too; stand elsewhere about it and wait again.
     // Pinned by "mind: at the pickup, the load cell says whether the pour came, and not
     // served the robot stands elsewhere".
-    const auto next = next_spot(pickup_search_);
-    if (!next) return;  // every spot about it tried: wait on here, the pour may yet come
-    descriptors_.recenter_spot(pickup, *next);
-    note("not served at " + pickup + ": trying " +
-         std::to_string(static_cast<int>(std::lround(100 * (*next - pickup_search_.base).norm()))) +
-         " cm from where it was believed");
-    phase_ = Phase::fetching;
-    progress_best_m_ = 1e9;
-    progress_since_s_ = p.time_s;
+    // (Every spot about it tried: wait on here, the pour may yet come.)
+    if (stand_elsewhere(pickup_search_, pickup, "not served", p.time_s)) phase_ = Phase::fetching;
     return;
   }
   if (served) {
@@ -299,6 +285,18 @@ void FuzzyMind::begin_search(SpotSearch& search, const std::string& place) {
   const Vec2 d = search.base - odometry_.pose().position();
   search.dir = d.norm() > 0.03 ? Vec2(d.normalized())
                                : Vec2(std::cos(odometry_.pose().theta_rad), std::sin(odometry_.pose().theta_rad));
+}
+
+bool FuzzyMind::stand_elsewhere(SpotSearch& search, const std::string& place, const char* why, double t) {
+  const auto next = next_spot(search);
+  if (!next) return false;
+  descriptors_.recenter_spot(place, *next);
+  note(std::string(why) + " at " + place + ": trying " +
+       std::to_string(static_cast<int>(std::lround(100 * (*next - search.base).norm()))) +
+       " cm from where it was believed");
+  progress_best_m_ = 1e9;
+  progress_since_s_ = t;
+  return true;
 }
 
 std::optional<Vec2> FuzzyMind::next_spot(SpotSearch& search) {

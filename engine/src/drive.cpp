@@ -47,7 +47,7 @@ void drive_system(World& w) {
     const double w_cmd = std::clamp(d.command.turn_rps, -d.max_turn_rps, d.max_turn_rps);
     // A robot asleep (Box2D's: at rest, untouched) with nothing asked of it and its wheels
     // still would get forces of zero, which wake nothing: it is left as it is.
-    if (!body->IsAwake() && d.speed_mps == 0 && d.turn_rps == 0 && !(v_cmd != 0) && !(w_cmd != 0)) continue;
+    if (!body->IsAwake() && d.speed_mps == 0 && d.turn_rps == 0 && v_cmd == 0 && w_cmd == 0) continue;
     d.speed_mps = approach(d.speed_mps, std::isfinite(v_cmd) ? v_cmd : 0.0, d.max_accel_mps2 * kPhysicsDt_s);
     d.turn_rps = approach(d.turn_rps, std::isfinite(w_cmd) ? w_cmd : 0.0, d.max_turn_accel_rps2 * kPhysicsDt_s);
     d.wheel_left_mps = d.speed_mps - d.turn_rps * d.half_track_m;

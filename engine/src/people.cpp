@@ -224,7 +224,7 @@ double reach_of(const b2Body& body) {
 void gather_movers(World& w, std::vector<Mover>& out) {
   out.clear();
   for (BodyComp& b : w.bodies) {
-    if (b.kind != BodyKind::robot && b.kind != BodyKind::cart && b.kind != BodyKind::person) continue;
+    if (!moves(b.kind)) continue;
     const b2Body* body = b.body;
     if (b.reach_m < 0) b.reach_m = reach_of(*body);  // (its shapes never change)
     const b2Vec2 p = body->GetPosition(), v = body->GetLinearVelocity();

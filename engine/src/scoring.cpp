@@ -5,7 +5,6 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
-#include <cmath>
 
 namespace edi::engine {
 
@@ -17,11 +16,7 @@ void scoring_system(World& w) {
   const double r = w.level().robot.radius_m;
   for (std::size_t i = 0; i < w.walkers.size(); ++i) {
     const b2Body* b = w.bodies.get(w.walkers.owner(i)).body;
-    const double radii = r + w.walkers.at(i).def.radius_m;
-    const double dist2 = (Vec2(b->GetPosition().x, b->GetPosition().y) - at).squaredNorm();
-    // (Farther than the nearest so far, by the squares: no square root.)
-    if (const double beat = s.min_clearance_people_m + radii; beat > 0 && dist2 > beat * beat) continue;
-    const double d = std::sqrt(dist2) - r - w.walkers.at(i).def.radius_m;  // (in the order it always was)
+    const double d = (Vec2(b->GetPosition().x, b->GetPosition().y) - at).norm() - r - w.walkers.at(i).def.radius_m;
     if (d < s.min_clearance_people_m) {
       s.min_clearance_people_m = d;
       s.closest_person = w.walkers.at(i).def.id;

@@ -159,7 +159,7 @@ void World::build() {
     const Entity e = entities.create();
     b2Body* body = create_body(e, true, p.at, 0.0, BodyKind::person, p.id);
     body->SetFixedRotation(true);
-    body->SetSleepingAllowed(false);  // (pushed toward where they want to be each step: never at rest for long)
+    body->SetSleepingAllowed(false);  // (stepped off the solver with no sleep timer: people.cpp)
     b2CircleShape shape;
     shape.m_radius = static_cast<float>(p.radius_m);
     add_fixture(body, shape, kPersonMass_kg, std::numbers::pi * p.radius_m * p.radius_m, 0.2f);
@@ -297,7 +297,7 @@ void World::choose_continuous() {
   const double safe_mps = 0.25 * thinnest_m_ / kPhysicsDt_s;
   bool any = false;
   for (BodyComp& c : bodies) {  // (the moving ones, without a look at the static)
-    if (c.kind != BodyKind::robot && c.kind != BodyKind::cart && c.kind != BodyKind::person) continue;
+    if (!moves(c.kind)) continue;
     b2Body* b = c.body;
     if (c.corner_reach_m < 0) c.corner_reach_m = corner_reach(*b);  // (its shapes never change)
     // How fast any point of the body moves: its centre's speed plus its corners' turn.

@@ -190,6 +190,9 @@ private:
   void begin_search(SpotSearch& search, const std::string& place);
   /// The spot the robot tries next, about the one first believed; nothing once all are tried.
   [[nodiscard]] std::optional<Vec2> next_spot(SpotSearch& search);
+  /// Moves `place` to the search's next spot, saying `why` ("not served"), and starts the
+  /// watch for progress afresh; false once every spot is tried.
+  bool stand_elsewhere(SpotSearch& search, const std::string& place, const char* why, double t);
 };
 
 }  // namespace edi::behaviors

@@ -19,6 +19,11 @@ namespace edi::engine {
 
 enum class BodyKind { wall, door, furniture, cart, person, robot };
 
+/// Whether a body of this kind moves (a dynamic body): carts, people, robots.
+[[nodiscard]] constexpr bool moves(BodyKind k) {
+  return k == BodyKind::cart || k == BodyKind::person || k == BodyKind::robot;
+}
+
 [[nodiscard]] const char* to_string(BodyKind k);
 
 /// A Box2D body owned by the world.
