@@ -12,6 +12,12 @@
 namespace edi::behaviors {
 namespace {
 
+// What a door crossing adds to a route's length: lining up, the doorway at a crawl, and
+// picking up the way beyond take some 15 s over the 2 m the crossing covers, as long as
+// another 2 m along a corridor. Without it, routes wound through a room's side doors to
+// save a metre of corridor.
+constexpr double kCrossing_m = 2.0;
+
 void vars_of(const Atom& a, std::set<std::string>& out) {
   for (const auto& x : a.args)
     if (!x.empty() && x.front() == '?') out.insert(x);
@@ -158,36 +164,60 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
     double cost = std::numeric_limits<double>::infinity();
     Instance step;  // achieves the next proposition on the way to the goal
     std::string next;
+    Vec2 at{0, 0};    // where the robot heads from here: the place itself, or an area's way out
+    std::string out;  // that place's proposition
   };
   std::map<std::string, Via> best;
   using Item = std::pair<double, std::string>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   std::map<std::string, Atom> atoms;
   best[plan.goal].cost = 0;
+  best[plan.goal].at = facts.location(goal);
+  best[plan.goal].out = plan.goal;
   atoms[plan.goal] = goal;
   queue.push({0.0, plan.goal});
   std::string reached_start;
+  // A route costs the way the robot drives it: from door to door across an area, not by
+  // the area's centre (a long corridor's centre is nowhere near the doors it joins, and a
+  // route by it took a room's far door over the one onto the corridor beside the goal).
+  // An area is a state per way out of it (the place the robot heads for there); the start
+  // adds the way from the robot to the first place; and each crossing adds kCrossing_m.
+  // Pinned by "planner: across a long corridor, the route is the shortest from door to
+  // door, not by the corridor's middle".
+  constexpr char kStart = '\x01';  // marks a start reached, with the way to it paid
   while (!queue.empty()) {
     const auto [cost, key] = queue.top();
     queue.pop();
-    if (cost > best[key].cost) continue;
-    if (start_facts.count(key)) {
-      reached_start = key;
+    if (key[0] == kStart) {
+      reached_start = key.substr(1);
       break;
     }
+    if (cost > best[key].cost) continue;
+    if (start_facts.count(atoms.at(key).str())) {
+      queue.push({cost + (start - best[key].at).norm(), kStart + key});
+      continue;
+    }
     const Atom here = atoms.at(key);
+    const Vec2 here_at = best[key].at;
+    const std::string here_out = best[key].out;
     for (auto& inst : achievers(schemas_, facts, here)) {
       const Atom* need = inst.place_need();
       if (!need) continue;  // perceptual behaviors do not move the robot anywhere
-      const std::string nk = need->str();
-      const double c = cost + (facts.location(*need) - facts.location(here)).norm() + 0.01;
+      const bool area = need->pred == "in" && facts.holds({"area", {need->args.front()}});
+      const std::string nk = area ? need->str() + "@" + here_out : need->str();
+      const Vec2 need_at = area ? here_at : facts.location(*need);
+      const bool crossing =
+          inst.effect.pred == "in" && std::any_of(inst.binding.begin(), inst.binding.end(), [&](const auto& b) {
+            return facts.holds({"door", {b.second}});
+          });
+      const double c = cost + (need_at - here_at).norm() + 0.01 + (crossing ? kCrossing_m : 0.0);
       if (c >= best[nk].cost) continue;
       atoms[nk] = *need;
-      best[nk] = {c, inst, key};
+      best[nk] = {c, inst, key, need_at, area ? here_out : nk};
       queue.push({c, nk});
     }
   }
-  plan.start = reached_start;
+  plan.start = reached_start.empty() ? reached_start : atoms.at(reached_start).str();
   if (reached_start.empty())
     throw NoPlan("no plan: '" + target + "' cannot be reached over the doors the map believes open (goal " + plan.goal +
                  ")");

@@ -147,6 +147,32 @@ TEST_CASE("planner: a blocked route yields a different plan, and no route no pla
   CHECK_THROWS_WITH(planner().plan(m, t, {2, 1}, goal_of("Room-9")), Catch::Contains("no place 'Room-9'"));
 }
 
+TEST_CASE("planner: across a long corridor, the route is the shortest from door to door, not by the corridor's middle",
+          "[planner]") {
+  // A corridor C 24 m long (y 4.6..6.5). North of it R1 (x 0..4.8) and R2 (x 4.8..10),
+  // each with a door onto C (D1 at x 1.5, D2 at x 7.5) and a door between them (D12);
+  // south of it R5 (x 0..3.8), its door D5 at x 2. From R1 to R5 the way is D1, across C,
+  // D5: 5 m. Costed by C's centre (x 12), D2 is 4.5 m nearer it than D1, and the route ran
+  // through R2: three doors and 13 m.
+  PriorMap m;
+  m.places.push_back({"C", PlaceKind::corridor, {0, 4.6, 24, 6.5}, 0});
+  m.places.push_back({"R1", PlaceKind::room, {0, 6.5, 4.8, 12}, 0});
+  m.places.push_back({"R2", PlaceKind::room, {4.8, 6.5, 10, 12}, 0});
+  m.places.push_back({"R5", PlaceKind::room, {0, 0, 3.8, 4.6}, 0});
+  m.doors.push_back(door("D1", {1.5, 6.5}, {"R1", "C"}));
+  m.doors.push_back(door("D2", {7.5, 6.5}, {"R2", "C"}));
+  m.doors.push_back(door("D12", {4.8, 8.5}, {"R1", "R2"}));
+  m.doors.push_back(door("D5", {2.0, 4.6}, {"C", "R5"}));
+  TopologicalMap t(m);
+  CHECK(planner().plan(m, t, {2.4, 8.85}, goal_of("R5")).doors() == std::vector<std::string>{"D1", "D5"});
+  // From the middle of R2, its own door onto C is the way, not D12 and D1: 0.8 m shorter,
+  // and a door more.
+  CHECK(planner().plan(m, t, {7.0, 9.5}, goal_of("R5")).doors() == std::vector<std::string>{"D2", "D5"});
+  // D1 shut, the way round is through R2.
+  t.set_door_state("D1", DoorState::closed);
+  CHECK(planner().plan(m, t, {2.4, 8.85}, goal_of("R5")).doors() == std::vector<std::string>{"D12", "D2", "D5"});
+}
+
 TEST_CASE("planner: fetch is there, wait, and back", "[planner]") {
   PriorMap m = fig9();
   m.doors[0].position_known = true;

@@ -65,8 +65,8 @@ public:
   [[nodiscard]] bool holds(const Atom& ground) const;
   /// Every id the facts talk about (places and doors).
   [[nodiscard]] const std::vector<std::string>& objects() const { return objects_; }
-  /// Where a ground fuzzy proposition is achieved, for the cost of a route: an area's or a
-  /// spot's centre, a door's believed place.
+  /// Where a ground fuzzy proposition is achieved: an area's or a spot's centre, a door's
+  /// believed place. (A route's cost takes an area at the door it is left by, not here.)
   [[nodiscard]] Vec2 location(const Atom& ground) const;
 
 private:
