@@ -48,6 +48,14 @@ struct Instance {
   }
 };
 
+// The door a step goes through: one it binds, when what it achieves is being in an area.
+std::string door_crossed(const Instance& inst, const Facts& facts) {
+  if (inst.effect.pred != "in") return {};
+  for (const auto& [var, id] : inst.binding)
+    if (facts.holds({"door", {id}})) return id;
+  return {};
+}
+
 // Every instance of every schema whose effect is `goal`.
 std::vector<Instance> achievers(const std::vector<Schema>& schemas, const Facts& facts, const Atom& goal) {
   std::vector<Instance> out;
@@ -198,29 +206,25 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
       continue;
     }
     const Atom here = atoms.at(key);
-    const Vec2 here_at = best[key].at;
-    const std::string here_out = best[key].out;
+    const Via& from = best.at(key);  // (a std::map's elements stay put as others are added)
     for (auto& inst : achievers(schemas_, facts, here)) {
       const Atom* need = inst.place_need();
       if (!need) continue;  // perceptual behaviors do not move the robot anywhere
       const bool area = need->pred == "in" && facts.holds({"area", {need->args.front()}});
-      const std::string nk = area ? need->str() + "@" + here_out : need->str();
-      const Vec2 need_at = area ? here_at : facts.location(*need);
-      const bool crossing =
-          inst.effect.pred == "in" && std::any_of(inst.binding.begin(), inst.binding.end(), [&](const auto& b) {
-            return facts.holds({"door", {b.second}});
-          });
-      const double c = cost + (need_at - here_at).norm() + 0.01 + (crossing ? kCrossing_m : 0.0);
+      const std::string nk = area ? need->str() + "@" + from.out : need->str();
+      const Vec2 need_at = area ? from.at : facts.location(*need);
+      const double c =
+          cost + (need_at - from.at).norm() + 0.01 + (door_crossed(inst, facts).empty() ? 0.0 : kCrossing_m);
       if (c >= best[nk].cost) continue;
       atoms[nk] = *need;
-      best[nk] = {c, inst, key, need_at, area ? here_out : nk};
+      best[nk] = {c, inst, key, need_at, area ? from.out : nk};
       queue.push({c, nk});
     }
   }
-  plan.start = reached_start.empty() ? reached_start : atoms.at(reached_start).str();
   if (reached_start.empty())
     throw NoPlan("no plan: '" + target + "' cannot be reached over the doors the map believes open (goal " + plan.goal +
                  ")");
+  plan.start = atoms.at(reached_start).str();
 
   // Forwards from the start: a step per instance, context = needs AND NOT effect.
   std::vector<std::string> perceived;
@@ -265,8 +269,7 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
     for (const auto& n : inst->needs)
       if (n.pred == "anchored") perceive(n);
     for (const auto& p : inst->perceives) perceive(p);
-    for (const auto& [var, id] : inst->binding)
-      if (inst->effect.pred == "in" && facts.holds({"door", {id}})) step.door = id;
+    step.door = door_crossed(*inst, facts);
     for (const auto& n : inst->needs)
       if (n.pred == "in") area_in = n.str();
     plan.steps.push_back(std::move(step));
