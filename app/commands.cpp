@@ -2,6 +2,7 @@
 
 #include "edi/behaviors/planner.hpp"
 #include "edi/engine/atomic_file.hpp"
+#include "edi/engine/batch.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
 #include "edi/engine/generator.hpp"
@@ -83,9 +84,9 @@ void parse_frame_size(const std::string& text, RunArgs& args) {
   args.height = h;
 }
 
-behaviors::MindFactory mind_factory(const std::string& name) {
+MindType mind_type(const std::string& name) {
   try {
-    return behaviors::resolve_mind(name);
+    return edi::resolve_mind_type(name);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -179,12 +180,14 @@ int run_command(const RunArgs& args) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const auto loaded = engine::load_level(args.level);
+  const MindType mind = mind_type(args.mind);
+  engine::check_for_mind(loaded, mind);
   for (const auto& w : loaded.warnings) std::cerr << w << "\n";
   const engine::Level level = args.as_drawn ? engine::as_drawn(loaded.level) : loaded.level;
 
   engine::EpisodeOptions opt;
   opt.seed = args.seed.value_or(level.seed);
-  opt.mind_factory = mind_factory(args.mind);
+  opt.mind_factory = mind.build;
   opt.mind_name = args.mind;
   std::unique_ptr<render::Recorder> recorder;
   Progress progress(engine::episode_end_s(level), !args.record_dir.empty() && !args.quiet);
@@ -281,7 +284,7 @@ int transform_command(const TransformArgs& args) {
         : *args.rotate == 180 ? engine::LevelTransform::rotate_180
                               : engine::LevelTransform::rotate_270;
   }
-  (void)engine::load_level(args.level);  // bad input fails here, with its pointer
+  engine::check_for_mind(engine::load_level(args.level), default_mind_type());  // bad input fails here
   std::ifstream in(args.level, std::ios::binary);
   const auto doc = nlohmann::ordered_json::parse(in);
   namespace fs = std::filesystem;
@@ -294,7 +297,7 @@ int transform_command(const TransformArgs& args) {
   // plan file is looked for).
   if (!to_stdout && !fs::path(args.output).parent_path().empty())
     engine::ensure_directory(fs::path(args.output).parent_path().string());
-  (void)engine::load_level_text(text, to_stdout ? "-" : args.output);
+  engine::check_for_mind(engine::load_level_text(text, to_stdout ? "-" : args.output), default_mind_type());
   engine::write_file_atomic(args.output, text);
   return 0;
 }
@@ -308,6 +311,7 @@ int check_command(const CheckArgs& args) {
     }
     try {
       const auto loaded = engine::load_level(file);
+      engine::check_for_mind(loaded, default_mind_type());
       for (const auto& w : loaded.warnings) std::cout << w << "\n";
       if (!args.quiet) std::cout << file << ": ok\n";
     } catch (const InputError& e) {
@@ -412,8 +416,12 @@ int batch_command(const BatchArgs& args) {
       from = comma + 1;
     }
   if (minds.empty()) minds.push_back("fuzzy");
-  std::vector<behaviors::MindFactory> factories;
-  for (const auto& m : minds) factories.push_back(mind_factory(m));
+  std::vector<engine::BatchMind> batch_minds;
+  for (const auto& m : minds) {
+    const MindType type = mind_type(m);
+    for (const auto& l : levels) engine::check_for_mind(l, type);
+    batch_minds.push_back({m, type.build});
+  }
   if (!args.out.empty()) {
     const auto parent = std::filesystem::path(args.out).parent_path();
     if (!parent.empty()) engine::ensure_directory(parent.string());
@@ -426,16 +434,12 @@ int batch_command(const BatchArgs& args) {
     if (!engine::is_json_schema_file(f))
       level_hash.push_back(hex64(fnv1a(args.as_drawn ? "as-drawn" : "", fnv1a(file_bytes(f)))));
 
-  struct Job {
-    std::size_t level, mind;
-    std::uint64_t seed;
-  };
-  std::vector<Job> jobs;
-  std::uint64_t k = 0;
-  for (std::size_t l = 0; l < levels.size(); ++l)
-    for (std::size_t m = 0; m < minds.size(); ++m)
-      for (std::uint64_t s = first; s <= last; ++s, ++k)
-        if (k % shard_n == shard_i - 1) jobs.push_back({l, m, s});
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
+  const auto all_jobs = engine::batch_jobs(levels.size(), minds.size(), seeds);
+  std::vector<engine::BatchJob> jobs;
+  for (std::size_t k = 0; k < all_jobs.size(); ++k)
+    if (k % shard_n == shard_i - 1) jobs.push_back(all_jobs[k]);
   // What --resume knows an episode by: the level's content, the mind and the seed.
   auto key_of = [](const std::string& hash, const std::string& mind, std::uint64_t seed) {
     return hash + "/" + mind + "/" + std::to_string(seed);
@@ -467,61 +471,35 @@ int batch_command(const BatchArgs& args) {
     out_fd = ::open(args.out.c_str(), O_WRONLY | O_CREAT | O_APPEND | (args.resume || !regular ? 0 : O_TRUNC), 0644);
     if (out_fd < 0) throw InputError(args.out, "", std::string("cannot write: ") + std::strerror(errno));
   }
+  engine::Batch batch;
+  for (const auto& l : levels) batch.levels.push_back(&l.level);
+  batch.minds = batch_minds;
+  batch.threads = args.jobs;
   std::vector<std::size_t> todo;  // the jobs to run, in order
   for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (!have[i]) todo.push_back(i);
-  std::mutex out_mutex;
-  std::size_t flushed = 0;  // todo[0..flushed) are in the file
-  auto flush_ready = [&] {  // under out_mutex
+    if (!have[i]) {
+      todo.push_back(i);
+      batch.jobs.push_back(jobs[i]);
+    }
+  std::size_t flushed = 0, done = 0;  // todo[0..flushed) are in the file
+  const bool tty = ::isatty(STDERR_FILENO);
+  batch.finished = [&](std::size_t t, engine::EpisodeResult&& r) {
+    const std::size_t i = todo[t];
+    lines_of[i] = line_of(r, jobs[i].level);
+    have[i] = 1;
     for (; flushed < todo.size() && have[todo[flushed]]; ++flushed) {
       const std::string text = lines_of[todo[flushed]].dump() + "\n";
       if (out_fd >= 0 && ::write(out_fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
         throw InputError(args.out, "", std::string("cannot write: ") + std::strerror(errno));
     }
+    if (tty) std::fprintf(stderr, "\r%zu/%zu episodes", ++done, todo.size());
   };
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex progress_mutex;
   std::exception_ptr failure;
-  const bool tty = ::isatty(STDERR_FILENO);
-  auto worker = [&] {
-    for (std::size_t t; (t = next.fetch_add(1)) < todo.size();) {
-      const std::size_t i = todo[t];
-      engine::EpisodeOptions opt;
-      opt.seed = jobs[i].seed;
-      opt.mind_factory = factories[jobs[i].mind];
-      opt.mind_name = minds[jobs[i].mind];
-      nlohmann::ordered_json line;
-      try {
-        line = line_of(engine::run_episode(levels[jobs[i].level].level, opt), jobs[i].level);
-      } catch (...) {  // a mind that failed (a Python controller's error): the batch stops
-        std::lock_guard lock(out_mutex);
-        if (!failure) failure = std::current_exception();
-        next = todo.size();
-        return;
-      }
-      {
-        std::lock_guard lock(out_mutex);
-        lines_of[i] = std::move(line);
-        have[i] = 1;
-        try {
-          flush_ready();
-        } catch (...) {
-          if (!failure) failure = std::current_exception();
-          next = todo.size();
-        }
-      }
-      const std::size_t n = ++done;
-      if (tty) {
-        std::lock_guard lock(progress_mutex);
-        std::fprintf(stderr, "\r%zu/%zu episodes", n, todo.size());
-      }
-    }
-  };
-
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min<int>(args.jobs, static_cast<int>(std::max<std::size_t>(1, todo.size()))); ++t)
-    pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  try {
+    engine::run_batch(batch);
+  } catch (...) {
+    failure = std::current_exception();
+  }
   if (tty) std::fprintf(stderr, "\n");
   if (out_fd >= 0 && !out_stdout) ::close(out_fd);
   if (failure) std::rethrow_exception(failure);

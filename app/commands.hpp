@@ -2,7 +2,7 @@
 // The `edi` subcommands, free of CLI parsing so that the heavy CLI11 header stays in
 // main.cpp. Each returns the process exit code: 0 pass/valid, 1 failed level, 2 bad input.
 
-#include "edi/behaviors/mind_registry.hpp"
+#include "edi/core/mind_registry.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -30,7 +30,7 @@ struct RunArgs {
   bool json = false;
   bool video = false;
   bool as_drawn = false;       ///< without the level's per-seed disturbances
-  std::string mind = "fuzzy";  ///< a registered mind (behaviors::resolve_mind)
+  std::string mind = "fuzzy";  ///< a registered mind (edi::resolve_mind)
 };
 int run_command(const RunArgs& args);
 /// `--size WxH` into args' width and height; throws engine::InputError naming what it found.
@@ -82,8 +82,8 @@ struct BatchArgs {
   std::vector<std::string> minds{"fuzzy"};  ///< each level and seed is run with each
 };
 
-/// The factory of a --mind name; InputError naming --mind when there is no such mind.
-[[nodiscard]] behaviors::MindFactory mind_factory(const std::string& name);
+/// The mind a --mind name names; InputError naming --mind when there is no such mind.
+[[nodiscard]] edi::MindType mind_type(const std::string& name);
 int batch_command(const BatchArgs& args);
 
 }  // namespace edi::app

@@ -48,8 +48,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--video", run.video,
                     "With --record and ffmpeg installed, also write episode.mp4 (H.264, yuv420p, at --fps)");
   run_cmd->add_flag("--as-drawn", run.as_drawn, "Run the level as drawn, without its per-seed disturbances");
-  run_cmd->add_option("--mind", run.mind, "The mind to run: " + edi::behaviors::mind_names_expected())
-      ->default_str("fuzzy");
+  run_cmd->add_option("--mind", run.mind, "The mind to run: " + edi::mind_names_expected())->default_str("fuzzy");
 
   PlanArgs plan;
   auto* plan_cmd = app.add_subcommand("plan", "Print the context-rule plan the planner builds for the level's task");
@@ -91,9 +90,9 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--shard", batch.shard, "Run only shard I of N (1-based), for array jobs");
   batch_cmd->add_option("--out", batch.out, "Write the JSON lines to this file instead of stdout");
   batch_cmd
-      ->add_option("--mind", batch.minds,
-                   "The minds to run, each on every level and seed (a comma list, or repeated): " +
-                       edi::behaviors::mind_names_expected())
+      ->add_option(
+          "--mind", batch.minds,
+          "The minds to run, each on every level and seed (a comma list, or repeated): " + edi::mind_names_expected())
       ->default_str("fuzzy");
   batch_cmd->add_flag("--as-drawn", batch.as_drawn, "Run the levels as drawn, without their per-seed disturbances");
   batch_cmd->add_flag("--resume", batch.resume,
@@ -140,7 +139,7 @@ int main(int argc, char** argv) {
   } catch (const edi::behaviors::RuleError& e) {  // a bad rule file in the rules directory
     std::cerr << e.what() << "\n";
     return 2;
-  } catch (const edi::behaviors::MindError& e) {  // a controller that failed mid-episode
+  } catch (const edi::MindError& e) {  // a controller that failed mid-episode
     std::cerr << "edi: " << e.what() << "\n";
     return 2;
   } catch (const edi::render::RenderError& e) {

@@ -1,5 +1,6 @@
-# edi_behaviors: the robot's mind. It may depend on Eigen and the standard library only:
-# never on Box2D, the engine or rendering.
+# edi_behaviors: the robot's mind, the fuzzy controller of the paper, and the crisp wanderer.
+# It may depend on edi_core, Eigen and the standard library only: never on Box2D, the
+# engine or rendering.
 add_library(edi_behaviors
   src/behavior_registry.cpp
   src/blending.cpp
@@ -21,7 +22,6 @@ add_library(edi_behaviors
   src/defuzzify.cpp
   src/formula.cpp
   src/fuzzy_set.cpp
-  src/mind_registry.cpp
   src/reactive_wanderer.cpp
   src/rule_parser.cpp
   src/rule_set.cpp
@@ -33,7 +33,11 @@ target_sources(edi_behaviors PRIVATE ${EDI_BEHAVIOR_SOURCES})
 # The behaviors' own headers (src/behaviors/NAME.hpp) are the library's: the mind reaches
 # them through the registry, the tests include them directly.
 target_include_directories(edi_behaviors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(edi_behaviors PUBLIC Eigen3::Eigen)
+target_link_libraries(edi_behaviors PUBLIC edi_core Eigen3::Eigen)
+# The built-in minds' registration (fuzzy, wander), compiled into every program that links
+# the library, so that each has them before main (a static library's unreferenced object
+# would be dropped by the linker).
+target_sources(edi_behaviors INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/builtin_minds.cpp)
 edi_target_warnings(edi_behaviors)
 # Rule files are data loaded at start (tuning needs no rebuild); $EDI_RULES_DIR overrides.
 target_compile_definitions(edi_behaviors PRIVATE EDI_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules")

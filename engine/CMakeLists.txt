@@ -1,6 +1,6 @@
 # edi_engine: the office world (Box2D), sensors, level loading and episodes.
-# It may depend on edi_behaviors (the mind it hosts), Box2D, Eigen, nlohmann-json and
-# valijson; never on rendering or the app (app/).
+# It may depend on edi_core (the mind interface it hosts minds through), Box2D, Eigen,
+# nlohmann-json and valijson; never on a mind (behaviors/), rendering or the app (app/).
 
 # The level schema is compiled in, so `edi` validates levels from any directory.
 set(EDI_SCHEMA_FILE ${PROJECT_SOURCE_DIR}/levels/level.schema.json)
@@ -10,6 +10,7 @@ configure_file(src/level_schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/level_sc
 
 add_library(edi_engine
   src/atomic_file.cpp
+  src/batch.cpp
   src/cup.cpp
   src/doors.cpp
   src/drive.cpp
@@ -40,7 +41,7 @@ target_include_directories(edi_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Box2D is private: nothing above the engine (render, the app) sees its types.
 target_link_libraries(edi_engine
-  PUBLIC edi_behaviors nlohmann_json::nlohmann_json
+  PUBLIC edi_core nlohmann_json::nlohmann_json
   PRIVATE box2d::box2d valijson)
 edi_target_warnings(edi_engine)
 # Box2D's profiling timer, made free (see the file): in every program that links the engine.

@@ -1,6 +1,6 @@
-# edi_render: pictures of episodes. It only reads the world (edi_engine) and the mind's
-# state (edi_behaviors); it may use OSMesa, libpng, libdeflate and FreeType. Nothing depends on it but
-# the app and the tests.
+# edi_render: pictures of episodes. It only reads the world (edi_engine) and a mind through
+# the core's read-only view (MindView, MindInspection), never a concrete mind; it may use
+# OSMesa, libpng, libdeflate and FreeType. Nothing depends on it but the app and the tests.
 
 # The episode player, assets/viewer/episode.html, built into the library as a string.
 set(EDI_VIEWER_SOURCE ${PROJECT_SOURCE_DIR}/assets/viewer/episode.html)

@@ -6,6 +6,8 @@ add_executable(edi_tests
   main.cpp
   support/test_world.cpp
   support/fuzzylite_bridge.cpp
+  core/mind_event_test.cpp
+  core/mind_registry_test.cpp
   behaviors/anchoring_test.cpp
   behaviors/blending_test.cpp
   behaviors/features_test.cpp
@@ -21,7 +23,6 @@ add_executable(edi_tests
   behaviors/reactive_wanderer_test.cpp
   behaviors/localization_test.cpp
   behaviors/localization_levels_test.cpp
-  behaviors/mind_registry_test.cpp
   behaviors/path_grid_test.cpp
   behaviors/planner_test.cpp
   behaviors/plan_levels_test.cpp
@@ -29,6 +30,7 @@ add_executable(edi_tests
   behaviors/topology_test.cpp
   engine/cup_test.cpp
   engine/atomic_file_test.cpp
+  engine/batch_test.cpp
   engine/determinism_test.cpp
   engine/golden_test.cpp
   engine/disturbances_test.cpp
@@ -57,7 +59,7 @@ target_compile_definitions(edi_tests PRIVATE
 # fuzzylite is GPL: it is linked into tests and benchmarks only, never into edi.
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
 # The engine tests look into its Box2D world (sonar, timers): the one place outside engine/.
-target_link_libraries(edi_tests PRIVATE edi_engine edi_render box2d::box2d Catch2::Catch2 PkgConfig::FUZZYLITE)
+target_link_libraries(edi_tests PRIVATE edi_engine edi_behaviors edi_render box2d::box2d Catch2::Catch2 PkgConfig::FUZZYLITE)
 add_dependencies(edi_tests edi)
 edi_target_warnings(edi_tests)
 catch_discover_tests(edi_tests
@@ -69,18 +71,18 @@ if(EDI_BENCH)
   add_executable(edi_bench bench/bench_main.cpp bench/engine_bench.cpp bench/fuzzy_bench.cpp bench/render_bench.cpp bench/scale_bench.cpp support/scale_level.cpp support/test_world.cpp support/fuzzylite_bridge.cpp)
   target_include_directories(edi_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/behaviors/src)
   target_compile_definitions(edi_bench PRIVATE EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(edi_bench PRIVATE edi_engine edi_render box2d::box2d benchmark::benchmark PkgConfig::FUZZYLITE)
+  target_link_libraries(edi_bench PRIVATE edi_engine edi_behaviors edi_render box2d::box2d benchmark::benchmark PkgConfig::FUZZYLITE)
   edi_target_warnings(edi_bench)
   # The scaling curves, as a table and a PNG (make bench).
   add_executable(edi_scale bench/scale_plot.cpp support/scale_level.cpp)
   target_include_directories(edi_scale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(edi_scale PRIVATE edi_engine edi_render)
+  target_link_libraries(edi_scale PRIVATE edi_engine edi_behaviors edi_render)
   edi_target_warnings(edi_scale)
   # Soak and reset (make soak): minutes, not a ctest.
   add_executable(edi_soak bench/soak.cpp support/test_world.cpp)
   target_include_directories(edi_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(edi_soak PRIVATE EDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(edi_soak PRIVATE edi_engine)
+  target_link_libraries(edi_soak PRIVATE edi_engine edi_behaviors)
   edi_target_warnings(edi_soak)
   # Edi and Enki side by side (make bench). Enki is GPL, like fuzzylite: linked here only.
   # (Enki's own enkiConfig.cmake also looks for Qt for its viewer: found here directly.)
@@ -89,7 +91,7 @@ if(EDI_BENCH)
   if(ENKI_INCLUDE_DIR AND ENKI_LIBRARY)
     add_executable(edi_vs_enki bench/enki_side_by_side.cpp)
     target_include_directories(edi_vs_enki SYSTEM PRIVATE ${ENKI_INCLUDE_DIR})
-    target_link_libraries(edi_vs_enki PRIVATE edi_engine box2d::box2d ${ENKI_LIBRARY})
+    target_link_libraries(edi_vs_enki PRIVATE edi_engine edi_behaviors box2d::box2d ${ENKI_LIBRARY})
     edi_target_warnings(edi_vs_enki)
     # Both simulators' robots must wander (a few seconds, 2 and 10 robots).
     add_test(NAME bench.edi_vs_enki_robots_move COMMAND edi_vs_enki --robots 2,10 --seconds 10 --check)

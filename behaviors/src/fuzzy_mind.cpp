@@ -85,7 +85,7 @@ FuzzyMind::FuzzyMind(const MindSetup& setup, FuzzyMindDef def)
     task_plan_ = planner_->plan_task(setup.map, topo_, setup.belief.pose.position(), setup.task);
     install_plan(task_plan_.text);
   } catch (const NoPlan& e) {
-    note(e.what());
+    note(e.event());
     install_plan("IF 1 THEN STILL\n");  // no way on the map: wait rather than wander
     no_plan_since_s_ = 0.0;
   }
@@ -465,11 +465,55 @@ std::string FuzzyMind::rule_for(const std::string& behavior) const {
   return rule;
 }
 
+std::vector<SeenCorridor> FuzzyMind::seen_corridors() const {
+  std::vector<SeenCorridor> out;
+  for (const auto& c : descriptors_.corridors())
+    out.push_back({c.point, c.axis_rad, c.width_m, c.area, c.anchor.degree});
+  return out;
+}
+
+std::vector<SeenDoor> FuzzyMind::seen_doors() const {
+  std::vector<SeenDoor> out;
+  for (const auto& d : descriptors_.doors()) out.push_back({d.center, d.wall_angle_rad, d.width_m, d.anchor.degree});
+  return out;
+}
+
+std::vector<Segment> FuzzyMind::seen_walls() const {
+  std::vector<Segment> out;
+  for (const auto& w : percepts_.walls) out.push_back({w.a, w.b});
+  return out;
+}
+
+std::optional<GridView> FuzzyMind::occupancy_grid() const {
+  return GridView{grid_.def().cells, grid_.def().cell_m, grid_.origin(), grid_.cells().data()};
+}
+
 std::optional<double> FuzzyMind::location_possibility(const Pose2& pose) const {
   if (!location_) return std::nullopt;
   return location_->membership(pose);
 }
 
 std::unique_ptr<Mind> make_mind(const MindSetup& setup) { return std::make_unique<FuzzyMind>(setup); }
+
+void check_fuzzy_setup(const MindSetup& setup) {
+  const TaskSpec& spec = setup.task;
+  if (spec.plan_file.empty()) {
+    // The planner's plan: a goal the map offers no way to is "no plan", now (a bad rule
+    // file of the rules directory is the RuleError the caller reports as it is).
+    try {
+      (void)make_plan(setup.map, setup.belief.pose, spec);
+    } catch (const NoPlan& e) {
+      throw MindCheckError(MindCheckError::Kind::no_way, "", 0, 0, e.what());
+    }
+    return;
+  }
+  // A hand-written plan: the mind is built once, so that a bad plan is an input error with
+  // its line and column, not a failure halfway into a run.
+  try {
+    (void)FuzzyMind(setup);
+  } catch (const RuleError& e) {
+    throw MindCheckError(MindCheckError::Kind::bad_file, e.file(), e.line(), e.col(), e.message());
+  }
+}
 
 }  // namespace edi::behaviors

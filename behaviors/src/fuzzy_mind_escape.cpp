@@ -57,7 +57,7 @@ std::optional<Command> FuzzyMind::escape(const Perception& p) {
     }
     if ((aim - here).norm() < 0.05) return std::nullopt;
     escape_ = Escape{aim, here, p.time_s, false};
-    note("stalled: turning on the spot to the free way");
+    note({MindEvent::Kind::stalled, {}, {}});
   }
   const Vec2 to = escape_->aim - here;
   const double err = wrap_angle(std::atan2(to.y(), to.x()) - odometry_.pose().theta_rad);

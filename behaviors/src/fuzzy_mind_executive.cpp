@@ -103,16 +103,15 @@ void FuzzyMind::replan(double t) {
       text = task_plan_.text;
     } catch (const NoPlan& e) {
       task_plan_ = {};
-      note(e.what());
+      note(e.event());
       install_plan("IF 1 THEN STILL\n");
       no_plan_since_s_ = t;
       return;
     }
   }
-  std::string via;
-  if (const Plan* leg = current_leg())
-    for (const auto& d : leg->doors()) via += (via.empty() ? " via " : ", ") + d;
-  note("replan" + via);
+  MindEvent replanned{MindEvent::Kind::replan, {}, {}};
+  if (const Plan* leg = current_leg()) replanned.ids = leg->doors();
+  note(std::move(replanned));
   install_plan(text);
 }
 
@@ -153,7 +152,7 @@ void FuzzyMind::monitor(double t) {
   }
   if (covered > 0.1) covered_since_s_ = t;
   if (t - covered_since_s_ > kUncovered_s) {
-    note("no rule of the plan holds here");
+    note({MindEvent::Kind::uncovered, {}, {}});
     replan(t);
     return;
   }
@@ -167,7 +166,7 @@ void FuzzyMind::monitor(double t) {
     const auto at = descriptors_.door_center(d);
     if (const auto n = into(d, leg->steps[k].target); at && n && n->dot(here - *at) > -0.35) continue;
     if (believed_open(d) && descriptors_.closed(d) > 0.5) {
-      note("door " + d + " seen closed");
+      note({MindEvent::Kind::door_seen_closed, {d}, {}});
       topo_.set_door_state(d, DoorState::closed);
       replan(t);
       return;
@@ -193,7 +192,7 @@ void FuzzyMind::monitor(double t) {
       const Vec2 u = (d->span_b - d->span_a).norm() > 1e-6 ? Vec2((d->span_b - d->span_a).normalized()) : Vec2(1, 0);
       if (std::abs(u.dot(here - search_->sweep.front())) < 0.3) search_->sweep.erase(search_->sweep.begin());
       if (search_->sweep.empty()) {
-        note("no opening found for " + d->id + " along its wall");
+        note({MindEvent::Kind::no_opening, {d->id}, {}});
         topo_.set_door_state(d->id, DoorState::closed);
         replan(t);
         return;
@@ -216,8 +215,8 @@ void FuzzyMind::monitor(double t) {
     // ... but only when stuck at it: a robot stuck elsewhere has learned nothing of doors.
     const auto at = door.empty() ? std::nullopt : descriptors_.door_center(door);
     if (!at || (*at - here).norm() > 2.0) door.clear();
-    note("no progress for " + std::to_string(static_cast<int>(kNoProgress_s)) + " s" +
-         (door.empty() ? "" : " at " + door));
+    note(
+        {MindEvent::Kind::no_progress, door.empty() ? std::vector<std::string>{} : std::vector{door}, {kNoProgress_s}});
     if (!door.empty()) topo_.set_door_state(door, DoorState::closed);
     replan(t);
   }
@@ -253,7 +252,8 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     }
     if (p.time_s - handing_since_s_ < kTakeWait_s) return;
     handing_since_s_ = -1.0;
-    stand_elsewhere(deliver_search_, deliver, "not taken", p.time_s);  // (all tried: stay, it may yet be taken)
+    stand_elsewhere(deliver_search_, deliver, MindEvent::Kind::not_taken,
+                    p.time_s);  // (all tried: stay, it may yet be taken)
     return;
   }
   if (phase_ != Phase::waiting) return;
@@ -266,7 +266,7 @@ void FuzzyMind::update_task_phase(const Perception& p) {
     // Pinned by "mind: at the pickup, the load cell says whether the pour came, and not
     // served the robot stands elsewhere".
     // (Every spot about it tried: wait on here, the pour may yet come.)
-    if (stand_elsewhere(pickup_search_, pickup, "not served", p.time_s)) phase_ = Phase::fetching;
+    if (stand_elsewhere(pickup_search_, pickup, MindEvent::Kind::not_served, p.time_s)) phase_ = Phase::fetching;
     return;
   }
   if (served) {
@@ -287,13 +287,11 @@ void FuzzyMind::begin_search(SpotSearch& search, const std::string& place) {
                                : Vec2(std::cos(odometry_.pose().theta_rad), std::sin(odometry_.pose().theta_rad));
 }
 
-bool FuzzyMind::stand_elsewhere(SpotSearch& search, const std::string& place, const char* why, double t) {
+bool FuzzyMind::stand_elsewhere(SpotSearch& search, const std::string& place, MindEvent::Kind why, double t) {
   const auto next = next_spot(search);
   if (!next) return false;
   descriptors_.recenter_spot(place, *next);
-  note(std::string(why) + " at " + place + ": trying " +
-       std::to_string(static_cast<int>(std::lround(100 * (*next - search.base).norm()))) +
-       " cm from where it was believed");
+  note({why, {place}, {100 * (*next - search.base).norm()}});
   progress_best_m_ = 1e9;
   progress_since_s_ = t;
   return true;

@@ -153,7 +153,7 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
   const PlanStep hold{plan.goal, holder_->behavior, "", ""};
   const std::string target = goal.args.empty() ? "" : goal.args.front();
   const int goal_node = topo.node(target);
-  if (goal_node < 0 && !map.place(target)) throw NoPlan("no plan: the map has no place '" + target + "'");
+  if (goal_node < 0 && !map.place(target)) throw NoPlan({MindEvent::Kind::no_place, {target}, {}});
   std::set<std::string> start_facts;
   for (const auto& n : topo.nodes())
     if (n.kind != PlaceKind::spot && n.rect.contains(start)) start_facts.insert(Atom{"in", {n.id}}.str());
@@ -221,9 +221,7 @@ Plan Planner::plan(const PriorMap& map, const TopologicalMap& topo, const Vec2& 
       queue.push({c, nk});
     }
   }
-  if (reached_start.empty())
-    throw NoPlan("no plan: '" + target + "' cannot be reached over the doors the map believes open (goal " + plan.goal +
-                 ")");
+  if (reached_start.empty()) throw NoPlan({MindEvent::Kind::no_way, {target, plan.goal}, {}});
   plan.start = atoms.at(reached_start).str();
 
   // Forwards from the start: a step per instance, context = needs AND NOT effect.

@@ -50,7 +50,7 @@ void cup_system(World& w) {
       c.spill_peak_m = 0.0;
       char buf[64];
       std::snprintf(buf, sizeof buf, "spill %.1f ml", ml);
-      w.log(buf);
+      w.log("spill", buf);
     }
   }
 }

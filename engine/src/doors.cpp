@@ -15,7 +15,8 @@ void door_system(World& w) {
       d.state = s;
       w.bodies.get(w.doors.owner(i)).body->SetEnabled(s == DoorState::closed);
       w.static_changed();
-      w.log("door " + d.def.id + (s == DoorState::closed ? " closed" : " opened"));
+      w.log(s == DoorState::closed ? "door_closed" : "door_opened",
+            "door " + d.def.id + (s == DoorState::closed ? " closed" : " opened"));
     }
   }
 }

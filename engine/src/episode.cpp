@@ -13,7 +13,7 @@ constexpr double kStoppedSpeed_mps = 0.05;
 constexpr double kStoppedTurn_rps = 0.15;
 constexpr double kCenterlineWarmup_s = 3.0;
 
-using TaskKind = behaviors::TaskSpec::Kind;
+using TaskKind = edi::TaskSpec::Kind;
 
 // `slack` > 1 widens the thresholds: once the pour has begun, a robot settling on its
 // wheels has not left.
@@ -41,7 +41,7 @@ struct TaskMonitor {
   }
   int phase_shown = -1;  ///< the phase (and whether done) World::task_phase says
 
-  [[nodiscard]] std::string phase_text(const behaviors::TaskSpec& task) const {
+  [[nodiscard]] std::string phase_text(const edi::TaskSpec& task) const {
     switch (task.kind) {
       case TaskKind::wander: return done_at_s ? "wandered" : "wandering";
       case TaskKind::localize: return done_at_s ? "localized" : "localizing";
@@ -70,7 +70,7 @@ struct TaskMonitor {
       case TaskKind::go_to:
         if (!done_at_s && L.place(task.place)->rect.contains(p) && stopped(w)) {
           done_at_s = t;
-          w.log("arrived at " + task.place);
+          w.log("arrived", "arrived at " + task.place);
         }
         return;
       case TaskKind::fetch: break;
@@ -83,19 +83,19 @@ struct TaskMonitor {
         if (at_pickup) {
           phase = Phase::handoff;
           handoff_started_s = t;
-          w.log("waiting at " + task.pickup + " for the coffee");
+          w.log("waiting", "waiting at " + task.pickup + " for the coffee");
         }
         break;
       case Phase::handoff:
         if (!L.place(task.pickup)->rect.contains(p) || !stopped(w, 2.0)) {
           phase = Phase::to_pickup;  // left before the pour finished: start over
-          w.log("left " + task.pickup + " before the coffee was poured");
+          w.log("left_early", "left " + task.pickup + " before the coffee was poured");
         } else if (t - handoff_started_s + 1e-9 >= task.handoff_s) {
           phase = Phase::to_deliver;
           cup->filled = true;
           cup->filled_at_s = t;
           cup->temperature_c = cup->def.poured_c;
-          w.log("coffee loaded");
+          w.log("coffee_loaded", "coffee loaded");
         }
         break;
       case Phase::to_deliver:
@@ -106,7 +106,7 @@ struct TaskMonitor {
           // Taken: the load cell goes light, as it went heavy at the pour.
           cup->filled = false;
           cup->taken = true;
-          w.log("delivered to " + task.deliver);
+          w.log("delivered", "delivered to " + task.deliver);
         }
         break;
       case Phase::done: break;
@@ -445,7 +445,7 @@ nlohmann::ordered_json to_json(const EpisodeResult& r) {
   j["wall_time_s"] = r.wall_time_s;
   if (r.interrupted) j["interrupted"] = true;
   j["events"] = nlohmann::ordered_json::array();
-  for (const auto& e : r.events) j["events"].push_back({{"t", e.t_s}, {"what", e.what}});
+  for (const auto& e : r.events) j["events"].push_back({{"t", e.t_s}, {"what", e.what}, {"kind", e.kind}});
   j["metrics"] = r.metrics;
   return j;
 }

@@ -67,7 +67,7 @@ RobotDef robot(const json& j) {
   read(odo, "noise_rel", r.odometry.noise_rel);
   read_deg(odo, "heading_noise_deg_per_m", r.odometry.heading_noise_rad_per_m);
 
-  using K = behaviors::Belief::Kind;
+  using K = edi::Belief::Kind;
   r.belief.pose = {r.at.x(), r.at.y(), r.heading_rad};
   if (j.contains("belief")) {
     const json& b = j["belief"];
@@ -89,7 +89,7 @@ RobotDef robot(const json& j) {
     const json& l = j["localization"];
     const std::string kind =
         l.is_string() ? l.get<std::string>() : l.value("kind", "grid");  // the object form defaults to the grid
-    using LK = behaviors::LocalizationSpec::Kind;
+    using LK = edi::LocalizationSpec::Kind;
     r.localization.kind = kind == "triangular" ? LK::triangular : kind == "none" ? LK::none : LK::grid;
     if (l.is_object()) read(l, "cell_m", r.localization.cell_m);
   }
@@ -98,7 +98,7 @@ RobotDef robot(const json& j) {
 
 TaskDef task(const json& j) {
   TaskDef t;
-  using K = behaviors::TaskSpec::Kind;
+  using K = edi::TaskSpec::Kind;
   const std::string kind = j["kind"].get<std::string>();
   t.spec.kind = kind == "goto" ? K::go_to : kind == "fetch" ? K::fetch : kind == "localize" ? K::localize : K::wander;
   read(j, "place", t.spec.place);

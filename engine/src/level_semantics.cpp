@@ -4,9 +4,6 @@
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_geometry.hpp"
 
-#include "edi/behaviors/mind.hpp"
-#include "edi/behaviors/planner.hpp"
-#include "edi/behaviors/rule_set.hpp"
 #include "edi/engine/prior_map.hpp"
 
 #include <cmath>
@@ -228,7 +225,7 @@ struct Checker {
   const PlaceDef& task_place(const std::string& id, const char* key) const {
     if (id.empty())
       fail("/task", std::string("missing required key '") + key + "' for a " +
-                        (L.task.spec.kind == behaviors::TaskSpec::Kind::go_to ? "goto" : "fetch") + " task");
+                        (L.task.spec.kind == edi::TaskSpec::Kind::go_to ? "goto" : "fetch") + " task");
     const PlaceDef* p = L.place(id);
     if (!p) {
       std::string known;
@@ -258,7 +255,7 @@ struct Checker {
   }
 
   void task() {
-    using K = behaviors::TaskSpec::Kind;
+    using K = edi::TaskSpec::Kind;
     const auto& t = L.task.spec;
     for (std::size_t k = 0; k < t.route.size(); ++k)
       check_on_floor(t.route[k], 0, "/task/route/" + std::to_string(k), "the route point");
@@ -288,28 +285,17 @@ struct Checker {
     attach_doors();
     door_connections();
     bodies_start_free();
-    if (L.robot.belief.kind == behaviors::Belief::Kind::uncertain)
+    if (L.robot.belief.kind == edi::Belief::Kind::uncertain)
       check_on_floor(L.robot.belief.pose.position(), 0, "/robot/belief/at", "the believed position");
     task();
     plan();
   }
 
-  // A hand-written plan: read it now and build the mind once, so that a bad plan is an
-  // input error with its line and column, not a failure halfway into a run.
+  // A hand-written plan: read now, beside the level, into the task. Whether it parses
+  // against the map is the mind's to say (check_for_mind, MindType::check).
   void plan() {
     auto& spec = L.task.spec;
-    if (spec.plan_file.empty()) {
-      // The planner's plan: a goal the map offers no way to is "no plan", now.
-      // Unless a door event opens the way later (then it is the warning given above, and
-      // the robot waits for a plan).
-      try {
-        const auto setup = build_mind_setup(L, L.seed);
-        (void)behaviors::make_plan(setup.map, setup.belief.pose, spec);
-      } catch (const behaviors::NoPlan& e) {
-        if (warnings.empty()) fail(spec.kind == behaviors::TaskSpec::Kind::go_to ? "/task/place" : "/task", e.what());
-      }
-      return;
-    }
+    if (spec.plan_file.empty()) return;
     const std::string path = (std::filesystem::path(L.file).parent_path() / spec.plan_file).string();
     std::ifstream in(path, std::ios::binary);
     if (!in)
@@ -318,12 +304,6 @@ struct Checker {
     ss << in.rdbuf();
     spec.plan_file = path;
     spec.plan_text = ss.str();
-    try {
-      (void)behaviors::make_mind(build_mind_setup(L, L.seed));
-    } catch (const behaviors::RuleError& e) {
-      throw InputError(e.file(), "line " + std::to_string(e.line()) + ", column " + std::to_string(e.col()),
-                       e.message());
-    }
   }
 };
 

@@ -3,12 +3,12 @@
 // returns a Command. Nothing else.
 #include "edi/engine/world.hpp"
 
-#include <string_view>
+#include <string>
 
 namespace edi::engine {
 
-behaviors::Perception World::perception_of(Entity e) const {
-  behaviors::Perception p;
+edi::Perception World::perception_of(Entity e) const {
+  edi::Perception p;
   p.time_s = time_s();
   if (const auto* s = sonars.find(e)) p.sonar = s->pending;
   if (const auto* o = odometries.find(e)) p.odometry = o->increment;
@@ -20,22 +20,19 @@ void mind_system(World& w) {
   for (std::size_t i = 0; i < w.minds.size(); ++i) {
     MindComp& m = w.minds.at(i);
     const Entity e = w.minds.owner(i);
-    behaviors::Perception p = w.perception_of(e);
+    edi::Perception p = w.perception_of(e);
     if (auto* s = w.sonars.find(e)) s->pending.clear();
-    const behaviors::Command cmd = m.mind->step(p);
+    const edi::Command cmd = m.mind->step(p);
     if (auto* d = w.drives.find(e)) d->command = cmd;
     // What the mind noticed (a door found closed, a replan) goes into the episode's log.
     const auto& events = m.mind->view().events;
     for (; m.events_logged < events.size(); ++m.events_logged) {
-      const std::string& what = events[m.events_logged];
-      // "door D seen closed" of a door open now: the mind was wrong (scoring only).
-      constexpr std::string_view kDoor = "door ", kClosed = " seen closed";
-      if (e == w.robot() && what.size() > kDoor.size() + kClosed.size() && what.starts_with(kDoor) &&
-          what.ends_with(kClosed)) {
-        const std::string id = what.substr(kDoor.size(), what.size() - kDoor.size() - kClosed.size());
-        if (const DoorComp* d = w.door(id); d && d->state == DoorState::open) ++w.scoring().doors_seen_closed_open;
-      }
-      w.log(what);
+      const MindEvent& event = events[m.events_logged];
+      // A door seen closed that is open now: the mind was wrong (scoring only).
+      if (e == w.robot() && event.kind == MindEvent::Kind::door_seen_closed && !event.ids.empty())
+        if (const DoorComp* d = w.door(event.ids.front()); d && d->state == DoorState::open)
+          ++w.scoring().doors_seen_closed_open;
+      w.log(std::string(kind_name(event.kind)), describe(event));
     }
     m.last_perception = std::move(p);
   }

@@ -38,9 +38,9 @@ Vec2 centroid(const std::vector<Vec2>& pts) {
 
 }  // namespace
 
-behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
+edi::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
   Rng rng(seed, "map");
-  behaviors::PriorMap map;
+  edi::PriorMap map;
   map.size = level.size;
   for (const auto& w : level.walls) {
     if (!w.map.known) continue;
@@ -56,7 +56,7 @@ behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
   for (const auto& d : level.doors) {
     if (!d.map.known) continue;
     const MapError e = error_for(d.map, d.at, level.map_noise, rng);
-    behaviors::MapDoor m;
+    edi::MapDoor m;
     m.id = d.id;
     m.at = e.apply(d.at);
     m.width_m = d.width_m;
@@ -84,13 +84,12 @@ behaviors::PriorMap build_prior_map(const Level& level, std::uint64_t seed) {
   return map;
 }
 
-behaviors::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
-  behaviors::MindSetup s;
+edi::MindSetup build_mind_setup(const Level& level, std::uint64_t seed) {
+  edi::MindSetup s;
   s.map = build_prior_map(level, seed);
   s.belief = level.robot.belief;
   // Total ignorance: the mind is not told where the robot starts, not even by accident.
-  if (s.belief.kind == behaviors::Belief::Kind::ignorance)
-    s.belief.pose = {level.size.x() / 2, level.size.y() / 2, 0.0};
+  if (s.belief.kind == edi::Belief::Kind::ignorance) s.belief.pose = {level.size.x() / 2, level.size.y() / 2, 0.0};
   s.body.radius_m = level.robot.radius_m;
   s.body.max_speed_mps = level.robot.max_speed_mps;
   s.body.max_turn_rps = level.robot.max_turn_rps;

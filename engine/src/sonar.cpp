@@ -58,7 +58,7 @@ RayEcho cast_sonar_ray(const b2World& physics, const Vec2& origin, double angle_
 }
 
 void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m,
-                     std::vector<behaviors::SonarReading>& out) {
+                     std::vector<edi::SonarReading>& out) {
   const SonarDef& def = sonar.def;
   const int n = sonar.rays_per_cone;
   const std::size_t count = def.transducers.size();
@@ -103,7 +103,7 @@ void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radi
     for (int k = 0; k < n; ++k)
       if (const ConeRayHit& h = hits[static_cast<std::size_t>(k)]; h.hit && h.cos_incidence >= sonar.cos_specular)
         nearest = std::min(nearest, h.range_m);
-    behaviors::SonarReading r;
+    edi::SonarReading r;
     r.mount_x_m = mount.x();
     r.mount_y_m = mount.y();
     r.angle_rad = def.transducers[i].beam_rad;
@@ -121,8 +121,8 @@ void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radi
   scene.end_ring();
 }
 
-std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m) {
-  std::vector<behaviors::SonarReading> out;
+std::vector<edi::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m) {
+  std::vector<edi::SonarReading> out;
   fire_sonar_ring(w, sonar, robot_body, radius_m, out);
   return out;
 }

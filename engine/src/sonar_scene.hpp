@@ -16,7 +16,7 @@
 // the sonar's noise, pinned by "sonar: each cone's rays, cast against the flat segment
 // index, read what b2World::RayCast reads" (tests/engine/sonar_test.cpp).
 
-#include "edi/behaviors/geometry.hpp"
+#include "edi/core/geometry.hpp"
 
 #include <cstdint>
 #include <vector>

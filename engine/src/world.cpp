@@ -1,5 +1,6 @@
 #include "edi/engine/world.hpp"
 
+#include "edi/core/mind_registry.hpp"
 #include "edi/engine/level_geometry.hpp"
 #include "edi/engine/prior_map.hpp"
 #include "sonar_scene.hpp"
@@ -52,7 +53,7 @@ public:
       what += std::string(" with ") + to_string(body->kind);
       if (!body->id.empty()) what += " " + body->id;
     }
-    world_.log(what);
+    world_.log("collision", what);
   }
 
 private:
@@ -190,13 +191,13 @@ void World::build() {
 
   // The robot.
   const RobotDef& R = level_.robot;
-  std::unique_ptr<behaviors::Mind> mind;
+  std::unique_ptr<edi::Mind> mind;
   if (def_.with_mind) {
     const auto setup = build_mind_setup(level_, seed_);
-    mind = def_.mind_factory ? def_.mind_factory(setup) : behaviors::make_mind(setup);
+    mind = def_.mind_factory ? def_.mind_factory(setup) : default_mind_type().build(setup);
   }
   robot_ = spawn_robot(R.at, R.heading_rad, std::move(mind), "");
-  if (level_.task.spec.kind == behaviors::TaskSpec::Kind::fetch) {
+  if (level_.task.spec.kind == edi::TaskSpec::Kind::fetch) {
     CupComp cup;
     cup.def = level_.task.coffee;
     cup.temperature_c = cup.def.ambient_c;
@@ -207,7 +208,7 @@ void World::build() {
 
 // A robot as the level defines it: body, sonar, drive, odometry and, when given, a mind.
 // `streams` tells its random streams apart from the first robot's (which has "").
-Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind,
+Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<edi::Mind> mind,
                           const std::string& streams) {
   const RobotDef& R = level_.robot;
   const Entity e = entities.create();
@@ -237,7 +238,7 @@ Entity World::spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<be
   return e;
 }
 
-Entity World::add_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind) {
+Entity World::add_robot(const Vec2& at, double heading_rad, std::unique_ptr<edi::Mind> mind) {
   return spawn_robot(at, heading_rad, std::move(mind), "#" + std::to_string(++extra_robots_));
 }
 
@@ -383,7 +384,7 @@ void body_shapes(const BodyComp& b, std::vector<BodyShape>& out) {
 
 bool body_solid(const BodyComp& b) { return b.body->IsEnabled(); }
 
-void World::command_robot(const behaviors::Command& cmd) { drives.get(robot_).command = cmd; }
+void World::command_robot(const edi::Command& cmd) { drives.get(robot_).command = cmd; }
 
 std::uint64_t World::state_hash() const {
   std::uint64_t h = 0xcbf29ce484222325ULL;

@@ -1,12 +1,12 @@
 // Bring your own mind, in C++: a controller written against the public Mind interface
-// (behaviors/include/edi/behaviors/mind.hpp), registered by name and run on a level as
+// (core/include/edi/core/mind.hpp), registered by name and run on a level as
 // `edi run --mind` runs a built-in one. See docs/minds.md.
 //
 //   build/examples/own_mind levels/wander.json [seed]
 //
 // The mind is a right-hand wall follower: it keeps the nearest echo on its right at
 // 0.6 m, and turns left on the spot when the way ahead closes.
-#include "edi/behaviors/mind_registry.hpp"
+#include "edi/core/mind_registry.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_loader.hpp"
@@ -20,11 +20,11 @@ namespace {
 
 using namespace edi;
 
-class WallFollower final : public behaviors::Mind {
+class WallFollower final : public edi::Mind {
 public:
-  explicit WallFollower(const behaviors::MindSetup& setup) : body_(setup.body) {}
+  explicit WallFollower(const edi::MindSetup& setup) : body_(setup.body) {}
 
-  behaviors::Command step(const behaviors::Perception& p) override {
+  edi::Command step(const edi::Perception& p) override {
     // Only what the sonars say now: each reading carries its transducer's beam axis.
     double front = body_.sonar_range_m, right = body_.sonar_range_m;
     for (const auto& r : p.sonar) {
@@ -32,7 +32,7 @@ public:
       if (std::abs(a) < 0.4) front = std::min(front, r.range_m);
       if (a < -0.8 && a > -2.3) right = std::min(right, r.range_m);
     }
-    behaviors::Command c;
+    edi::Command c;
     if (front < 0.6) {
       c.turn_rps = 0.6 * body_.max_turn_rps;  // blocked: turn left on the spot
       return c;
@@ -41,12 +41,12 @@ public:
     c.turn_rps = std::clamp(1.5 * (0.6 - right), -0.5, 0.5) * body_.max_turn_rps;
     return c;
   }
-  [[nodiscard]] const behaviors::MindView& view() const override { return view_; }
+  [[nodiscard]] const edi::MindView& view() const override { return view_; }
   [[nodiscard]] std::string name() const override { return "wall-follower"; }
 
 private:
-  behaviors::BodySpec body_;
-  behaviors::MindView view_;
+  edi::BodySpec body_;
+  edi::MindView view_;
 };
 
 }  // namespace
@@ -56,14 +56,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: own_mind LEVEL.json [SEED]\n");
     return 2;
   }
-  behaviors::add_mind_type({"wall-follower", "keeps a wall on its right",
-                            [](const behaviors::MindSetup& s) { return std::make_unique<WallFollower>(s); }});
+  edi::add_mind_type({"wall-follower", "keeps a wall on its right",
+                      [](const edi::MindSetup& s) { return std::make_unique<WallFollower>(s); }});
   try {
     const engine::Level level = engine::load_level(argv[1]).level;
     engine::EpisodeOptions opt;
     opt.seed = argc > 2 ? std::stoull(argv[2]) : level.seed;
     opt.mind_name = "wall-follower";
-    opt.mind_factory = behaviors::resolve_mind(opt.mind_name);
+    opt.mind_factory = edi::resolve_mind(opt.mind_name);
     const engine::EpisodeResult r = engine::run_episode(level, opt);
     std::printf("%s seed %llu, mind %s: %s, %.1f m driven, %d collisions\n", r.level.c_str(),
                 static_cast<unsigned long long>(r.seed), r.mind.c_str(), r.passed ? "PASSED" : "FAILED",

@@ -1,6 +1,6 @@
 #include "edi/python/controller.hpp"
 
-#include "edi/behaviors/mind_registry.hpp"
+#include "edi/core/mind_registry.hpp"
 
 #include <pybind11/embed.h>
 #include <pybind11/stl.h>
@@ -12,14 +12,14 @@
 
 namespace edi::python {
 
-using behaviors::MindSetup;
+using edi::MindSetup;
 
 Observer::Observer(const MindSetup& setup)
     : mounts_(setup.body.sonars),
       ranges_(setup.body.sonars.size(), setup.body.sonar_range_m),
       odometry_(setup.belief.pose) {}
 
-void Observer::update(const behaviors::Perception& p) {
+void Observer::update(const edi::Perception& p) {
   t_s_ = p.time_s;
   odometry_.apply(p.odometry);
   cup_ = p.cup_full;
@@ -55,8 +55,8 @@ py::dict Observer::obs() const {
 namespace {
 py::tuple xy(const Vec2& v) { return py::make_tuple(v.x(), v.y()); }
 
-const char* task_kind(behaviors::TaskSpec::Kind k) {
-  using K = behaviors::TaskSpec::Kind;
+const char* task_kind(edi::TaskSpec::Kind k) {
+  using K = edi::TaskSpec::Kind;
   switch (k) {
     case K::go_to: return "goto";
     case K::fetch: return "fetch";
@@ -73,16 +73,14 @@ py::dict setup_info(const MindSetup& s) {
   if (!s.task.place.empty()) task["place"] = s.task.place;
   if (!s.task.pickup.empty()) task["pickup"] = s.task.pickup;
   if (!s.task.deliver.empty()) task["deliver"] = s.task.deliver;
-  if (s.task.kind == behaviors::TaskSpec::Kind::fetch) task["handoff_s"] = s.task.handoff_s;
-  if (s.task.kind == behaviors::TaskSpec::Kind::wander || s.task.kind == behaviors::TaskSpec::Kind::localize)
+  if (s.task.kind == edi::TaskSpec::Kind::fetch) task["handoff_s"] = s.task.handoff_s;
+  if (s.task.kind == edi::TaskSpec::Kind::wander || s.task.kind == edi::TaskSpec::Kind::localize)
     task["duration_s"] = s.task.duration_s;
 
   py::dict places;
   for (const auto& p : s.map.places) {
     py::dict pl;
-    pl["kind"] = p.kind == behaviors::PlaceKind::room       ? "room"
-                 : p.kind == behaviors::PlaceKind::corridor ? "corridor"
-                                                            : "spot";
+    pl["kind"] = p.kind == edi::PlaceKind::room ? "room" : p.kind == edi::PlaceKind::corridor ? "corridor" : "spot";
     pl["center"] = xy(p.rect.center());
     pl["rect"] = py::make_tuple(p.rect.x0, p.rect.y0, p.rect.x1, p.rect.y1);
     places[py::str(p.id)] = pl;
@@ -95,11 +93,11 @@ py::dict setup_info(const MindSetup& s) {
     dd["id"] = d.id;
     dd["at"] = xy(d.at);
     dd["width_m"] = d.width_m;
-    dd["open"] = d.state == behaviors::DoorState::open;
+    dd["open"] = d.state == edi::DoorState::open;
     dd["position_known"] = d.position_known;
     // Where along its wall the door may be: its width about `at`, or, when the map does not
     // place it, the stretch the areas it joins share.
-    const auto [a, b] = behaviors::door_stretch(s.map, d);
+    const auto [a, b] = edi::door_stretch(s.map, d);
     dd["stretch"] = py::make_tuple(xy(a), xy(b));
     dd["connects"] = d.connects;
     doors.append(dd);
@@ -139,11 +137,11 @@ py::dict setup_info(const MindSetup& s) {
   info["map"] = map;
   info["body"] = body;
   info["start"] = py::make_tuple(s.belief.pose.x_m, s.belief.pose.y_m, s.belief.pose.theta_rad);
-  info["start_known"] = s.belief.kind != behaviors::Belief::Kind::ignorance;
+  info["start_known"] = s.belief.kind != edi::Belief::Kind::ignorance;
   return info;
 }
 
-behaviors::Command command_of(py::handle action, const behaviors::BodySpec& body, const std::string& who) {
+edi::Command command_of(py::handle action, const edi::BodySpec& body, const std::string& who) {
   const std::string expected = "; expected two finite numbers (forward m/s, turn rad/s)";
   double v[2] = {0, 0};
   bool ok = !py::isinstance<py::str>(action) && !py::isinstance<py::bytes>(action) && py::hasattr(action, "__len__") &&
@@ -202,14 +200,14 @@ PythonMind::PythonMind(const MindSetup& setup, py::object controller, std::strin
     controller_ = std::move(controller);
     act_ = py::hasattr(controller_, "act") ? controller_.attr("act") : controller_;
     if (!PyCallable_Check(act_.ptr()))
-      throw behaviors::MindError(who_ + ": has no act(obs); expected a function act(obs) -> (v, w)");
-    view_.has_estimate = setup.belief.kind != behaviors::Belief::Kind::ignorance;
+      throw edi::MindError(who_ + ": has no act(obs); expected a function act(obs) -> (v, w)");
+    view_.has_estimate = setup.belief.kind != edi::Belief::Kind::ignorance;
     view_.estimate = observer_.pose();
     if (py::hasattr(controller_, "reset")) {
       try {
         controller_.attr("reset")(setup_info(setup));
       } catch (py::error_already_set& e) {
-        throw behaviors::MindError(describe(e, who_, "reset(info)"));
+        throw edi::MindError(describe(e, who_, "reset(info)"));
       }
     }
   } catch (...) {
@@ -226,7 +224,7 @@ PythonMind::~PythonMind() {
   controller_ = py::object();
 }
 
-behaviors::Command PythonMind::step(const behaviors::Perception& perception) {
+edi::Command PythonMind::step(const edi::Perception& perception) {
   observer_.update(perception);
   view_.estimate = observer_.pose();
   py::gil_scoped_acquire gil;
@@ -234,9 +232,9 @@ behaviors::Command PythonMind::step(const behaviors::Perception& perception) {
     const py::object action = act_(observer_.obs());
     return command_of(action, body_, who_ + ": act(obs)");
   } catch (py::error_already_set& e) {
-    throw behaviors::MindError(describe(e, who_, "act(obs)"));
+    throw edi::MindError(describe(e, who_, "act(obs)"));
   } catch (const std::invalid_argument& e) {
-    throw behaviors::MindError(e.what());
+    throw edi::MindError(e.what());
   }
 }
 
@@ -278,30 +276,30 @@ void ensure_interpreter() {
 }  // namespace
 
 void register_python_minds() {
-  behaviors::add_mind_scheme("python",
-                             "python:FILE.py runs the act(obs) -> (v, w) of a Python file, loaded afresh each episode",
-                             [](const std::string& path) -> behaviors::MindFactory {
-                               ensure_interpreter();
-                               {
-                                 py::gil_scoped_acquire gil;
-                                 (void)load_controller(path);  // fails now, before any episode runs, if it cannot load
-                               }
-                               return [path](const MindSetup& setup) -> std::unique_ptr<behaviors::Mind> {
-                                 py::object controller;
-                                 {
-                                   py::gil_scoped_acquire gil;
-                                   try {
-                                     controller = load_controller(path);
-                                   } catch (const std::invalid_argument& e) {
-                                     throw behaviors::MindError(e.what());
-                                   }
-                                 }
-                                 auto mind = std::make_unique<PythonMind>(setup, std::move(controller), path);
-                                 py::gil_scoped_acquire gil;
-                                 controller = py::object();
-                                 return mind;
-                               };
-                             });
+  edi::add_mind_scheme("python",
+                       "python:FILE.py runs the act(obs) -> (v, w) of a Python file, loaded afresh each episode",
+                       [](const std::string& path) -> edi::MindFactory {
+                         ensure_interpreter();
+                         {
+                           py::gil_scoped_acquire gil;
+                           (void)load_controller(path);  // fails now, before any episode runs, if it cannot load
+                         }
+                         return [path](const MindSetup& setup) -> std::unique_ptr<edi::Mind> {
+                           py::object controller;
+                           {
+                             py::gil_scoped_acquire gil;
+                             try {
+                               controller = load_controller(path);
+                             } catch (const std::invalid_argument& e) {
+                               throw edi::MindError(e.what());
+                             }
+                           }
+                           auto mind = std::make_unique<PythonMind>(setup, std::move(controller), path);
+                           py::gil_scoped_acquire gil;
+                           controller = py::object();
+                           return mind;
+                         };
+                       });
 }
 
 }  // namespace edi::python

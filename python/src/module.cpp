@@ -1,7 +1,8 @@
 // `import edi`: levels, episodes, batches and a Gymnasium-style Env, from Python.
 // The contract (observations, actions, the reward, errors) is docs/minds.md.
-#include "edi/behaviors/mind_registry.hpp"
 #include "edi/behaviors/rule_set.hpp"
+#include "edi/core/mind_registry.hpp"
+#include "edi/engine/batch.hpp"
 #include "edi/engine/episode.hpp"
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_loader.hpp"
@@ -28,8 +29,8 @@
 namespace edi::python {
 namespace {
 
-using behaviors::MindFactory;
-using behaviors::MindSetup;
+using edi::MindFactory;
+using edi::MindSetup;
 using engine::InputError;
 
 py::object to_python(const nlohmann::ordered_json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
@@ -55,7 +56,7 @@ ChosenMind choose_mind(const py::handle& mind) {
   if (py::isinstance<py::str>(mind)) {
     const std::string name = mind.cast<std::string>();
     try {
-      return {behaviors::resolve_mind(name), name};
+      return {edi::resolve_mind(name), name};
     } catch (const std::exception& e) {
       throw InputError("edi", "mind", e.what());
     }
@@ -63,15 +64,23 @@ ChosenMind choose_mind(const py::handle& mind) {
   const bool has_act = py::hasattr(mind, "act");
   if (!has_act && !PyCallable_Check(mind.ptr()))
     throw InputError("edi", "mind",
-                     "found " + py::repr(mind).cast<std::string>() + ", expected " + behaviors::mind_names_expected() +
+                     "found " + py::repr(mind).cast<std::string>() + ", expected " + edi::mind_names_expected() +
                          ", an object with act(obs) or a function act(obs)");
   const std::string who = py::repr(mind).cast<std::string>();
   auto held = hold(py::reinterpret_borrow<py::object>(mind));
-  return {[held, who](const MindSetup& setup) -> std::unique_ptr<behaviors::Mind> {
+  return {[held, who](const MindSetup& setup) -> std::unique_ptr<edi::Mind> {
             py::gil_scoped_acquire gil;
             return std::make_unique<PythonMind>(setup, *held, who);
           },
           "python"};
+}
+
+// A level, checked by the default mind as well as the world (its plan parses, its planner
+// finds a way): the mind is chosen only when the level runs.
+engine::LoadedLevel load_checked(const std::string& path) {
+  engine::LoadedLevel loaded = engine::load_level(path);
+  engine::check_for_mind(loaded, edi::default_mind_type());
+  return loaded;
 }
 
 // One episode, with its recording (frames, summary.png, episode.json, episode.html) when `record` is set.
@@ -153,7 +162,7 @@ void with_interrupts(Interrupts& interrupts, Work work) {
 
 class PyLevel {
 public:
-  PyLevel(const std::string& path, bool as_drawn) : path_(path), loaded_(engine::load_level(path)) {
+  PyLevel(const std::string& path, bool as_drawn) : path_(path), loaded_(load_checked(path)) {
     if (as_drawn) loaded_.level = engine::as_drawn(loaded_.level);
   }
   [[nodiscard]] const engine::Level& level() const { return loaded_.level; }
@@ -213,61 +222,39 @@ py::list batch(const py::handle& levels, const py::handle& seeds, int jobs, cons
     mv.push_back(choose_mind(minds));
   else
     for (const auto& m : minds) mv.push_back(choose_mind(m));
-  struct Job {
-    std::size_t level, mind;
-    std::uint64_t seed;
-  };
-  std::vector<Job> todo;
-  for (std::size_t l = 0; l < lv.size(); ++l)
-    for (std::size_t m = 0; m < mv.size(); ++m)
-      for (const auto s : sv) todo.push_back({l, m, s});
-  std::vector<engine::EpisodeResult> results(todo.size());
+  engine::Batch run;
+  for (const auto& l : lv) run.levels.push_back(&l->level());
+  for (const auto& m : mv) run.minds.push_back({m.name, m.factory});
+  run.jobs = engine::batch_jobs(lv.size(), mv.size(), sv);
+  run.threads = jobs;
+  std::vector<engine::EpisodeResult> results(run.jobs.size());
+  run.finished = [&](std::size_t i, engine::EpisodeResult&& r) { results[i] = std::move(r); };
   Interrupts interrupts;
-  with_interrupts(interrupts, [&] {
-    std::atomic<std::size_t> next{0};
-    std::mutex failure_mutex;
-    std::exception_ptr failure;
-    auto worker = [&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < todo.size() && !interrupts.stop();) {
-        try {
-          results[i] = run_one(lv[todo[i].level]->level(), todo[i].seed, mv[todo[i].mind], "",
-                               [&] { return interrupts.stop(); });
-        } catch (...) {
-          std::lock_guard lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-          next = todo.size();
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, todo.size()))); ++t)
-      pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-  });
+  run.stop = [&] { return interrupts.stop(); };
+  with_interrupts(interrupts, [&] { engine::run_batch(run); });
   py::list out;
   for (const auto& r : results) out.append(to_python(engine::to_json(r)));
   return out;
 }
 
 // The mind of an Env: it answers what the Python loop gave step().
-class ExternalMind final : public behaviors::Mind {
+class ExternalMind final : public edi::Mind {
 public:
   explicit ExternalMind(const Observer& observer, bool has_estimate) : observer_(observer) {
     view_.has_estimate = has_estimate;
     view_.estimate = observer.pose();
   }
-  behaviors::Command step(const behaviors::Perception&) override {
+  edi::Command step(const edi::Perception&) override {
     view_.estimate = observer_.pose();
     return next;
   }
-  [[nodiscard]] const behaviors::MindView& view() const override { return view_; }
+  [[nodiscard]] const edi::MindView& view() const override { return view_; }
   [[nodiscard]] std::string name() const override { return "python"; }
-  behaviors::Command next;
+  edi::Command next;
 
 private:
   const Observer& observer_;
-  behaviors::MindView view_;
+  edi::MindView view_;
 };
 
 // A Gymnasium-style environment over one level. reset(seed) -> (obs, info);
@@ -276,10 +263,7 @@ private:
 class Env {
 public:
   Env(const std::string& path, std::optional<std::string> record, std::string render_mode, bool as_drawn, double fps)
-      : level_(engine::load_level(path).level),
-        record_(std::move(record)),
-        render_mode_(std::move(render_mode)),
-        fps_(fps) {
+      : level_(load_checked(path).level), record_(std::move(record)), render_mode_(std::move(render_mode)), fps_(fps) {
     if (as_drawn) level_ = engine::as_drawn(level_);
     if (render_mode_ != "png" && render_mode_ != "rgb_array")
       throw InputError("edi", "render_mode", "found '" + render_mode_ + "', expected 'png' or 'rgb_array'");
@@ -304,10 +288,10 @@ public:
     engine::EpisodeOptions opt;
     opt.seed = seed_;
     opt.mind_name = "python";
-    opt.mind_factory = [this](const MindSetup& setup) -> std::unique_ptr<behaviors::Mind> {
+    opt.mind_factory = [this](const MindSetup& setup) -> std::unique_ptr<edi::Mind> {
       setup_ = setup;
       observer_ = std::make_unique<Observer>(setup);
-      auto mind = std::make_unique<ExternalMind>(*observer_, setup.belief.kind != behaviors::Belief::Kind::ignorance);
+      auto mind = std::make_unique<ExternalMind>(*observer_, setup.belief.kind != edi::Belief::Kind::ignorance);
       mind_ = mind.get();
       return mind;
     };
@@ -353,7 +337,7 @@ public:
       if (target == target_) reward += target_distance_m_ - d;
       target_ = target;
       target_distance_m_ = d;
-    } else if (level_.task.spec.kind == behaviors::TaskSpec::Kind::wander) {
+    } else if (level_.task.spec.kind == edi::TaskSpec::Kind::wander) {
       reward += w.scoring().path_length_m - path_m_;
     }
     path_m_ = w.scoring().path_length_m;
@@ -449,7 +433,7 @@ double control_cycle_seconds(const std::string& path, std::uint64_t seed, int cy
   ExternalMind* mind = nullptr;
   engine::EpisodeOptions opt;
   opt.seed = seed;
-  opt.mind_factory = [&](const MindSetup& setup) -> std::unique_ptr<behaviors::Mind> {
+  opt.mind_factory = [&](const MindSetup& setup) -> std::unique_ptr<edi::Mind> {
     observer = std::make_unique<Observer>(setup);
     auto m = std::make_unique<ExternalMind>(*observer, true);
     mind = m.get();
@@ -477,13 +461,13 @@ PYBIND11_MODULE(edi, m) {
 
   static py::exception<engine::InputError> input_error(m, "InputError", PyExc_ValueError);
   m.attr("LevelError") = input_error;
-  static py::exception<edi::behaviors::MindError> mind_error(m, "MindError", PyExc_RuntimeError);
+  static py::exception<edi::MindError> mind_error(m, "MindError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const engine::InputError& e) {
       PyErr_SetString(input_error.ptr(), e.what());
-    } catch (const edi::behaviors::MindError& e) {
+    } catch (const edi::MindError& e) {
       PyErr_SetString(mind_error.ptr(), e.what());
     } catch (const edi::behaviors::RuleError& e) {
       PyErr_SetString(input_error.ptr(), e.what());
@@ -497,7 +481,7 @@ PYBIND11_MODULE(edi, m) {
       "minds",
       [] {
         std::vector<std::string> names;
-        for (const auto& t : edi::behaviors::mind_types()) names.push_back(t.name);
+        for (const auto& t : edi::mind_types()) names.push_back(t.name);
         names.emplace_back("python:FILE.py");
         return names;
       },

@@ -12,7 +12,7 @@
 
 namespace edi::render {
 namespace {
-const behaviors::MindView* mind_view(const engine::World& w) {
+const edi::MindView* mind_view(const engine::World& w) {
   const auto* m = w.minds.find(w.robot());
   return m ? &m->mind->view() : nullptr;
 }

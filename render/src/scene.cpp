@@ -1,8 +1,5 @@
 #include "edi/render/scene.hpp"
 
-#include "edi/behaviors/descriptors.hpp"
-#include "edi/behaviors/features.hpp"
-#include "edi/behaviors/sensing_memory.hpp"
 #include "edi/engine/level_geometry.hpp"
 #include "edi/render/canvas.hpp"
 
@@ -398,17 +395,17 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
   const double ppm = v.px_per_m;
   const Pose2 truth = world.robot_pose();
   const auto* host = world.minds.find(world.robot());
-  const behaviors::Mind* mind = host ? host->mind.get() : nullptr;
-  const behaviors::OccupancyGrid* grid = mind ? mind->occupancy() : nullptr;
+  const edi::Mind* mind = host ? host->mind.get() : nullptr;
+  const std::optional<GridView> grid = mind ? mind->occupancy_grid() : std::nullopt;
   if (overlay.mind && grid) {
     // The occupancy grid, faintly, in the mind's frame (drawn as if that were the world's):
     // a row's neighbouring cells of the same shade (tenths) are one rectangle.
-    const auto& g = *grid;
-    const int n = g.def().cells;
-    const double cm = g.def().cell_m;
-    const Vec2 o = g.origin();
+    const GridView& g = *grid;
+    const int n = g.cells;
+    const double cm = g.cell_m;
+    const Vec2 o = g.origin;
     auto shade = [&](int i, int j) {
-      const float val = g.cells()[static_cast<std::size_t>(j) * n + i];
+      const float val = g.values[static_cast<std::size_t>(j) * n + i];
       return val < 0.15f ? 0 : static_cast<int>(std::lround(10 * val));
     };
     for (int j = 0; j < n; ++j)
@@ -427,7 +424,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     // Cones with an echo filled to the echo, cones without one as their two edges, the
     // echoes as dots.
     const auto& s = world.sonars.get(world.robot());
-    auto edge = [&](const behaviors::SonarReading& r, double side) {
+    auto edge = [&](const edi::SonarReading& r, double side) {
       const Vec2 mount = truth.position() + rotate({r.mount_x_m, r.mount_y_m}, truth.theta_rad);
       const double a = truth.theta_rad + r.angle_rad + side * s.def.cone_rad / 2;
       return std::pair<Vec2, Vec2>{mount, mount + r.range_m * Vec2(std::cos(a), std::sin(a))};
@@ -454,31 +451,29 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
   if (overlay.mind && mind) {
     const Pose2 est = mind->view().estimate;
     // Descriptors as double lines (Fig. 5): a corridor's two walls as the mind places them.
-    if (const behaviors::Descriptors* descriptors = mind->descriptors()) {
-      for (const auto& c : descriptors->corridors()) {
+    {
+      for (const auto& c : mind->seen_corridors()) {
         const Vec2 dir{std::cos(c.axis_rad), std::sin(c.axis_rad)}, n{-dir.y(), dir.x()};
         const double half_len = std::max(c.area.width(), c.area.height()) / 2;
         const Vec2 mid = c.point + dir * dir.dot(c.area.center() - c.point);
         for (double side : {-1.0, 1.0}) {
           const Vec2 e = mid + side * n * (c.width_m / 2);
           layer.line(v.to_pixel(e - dir * half_len), v.to_pixel(e + dir * half_len), 2, {26, 140, 64},
-                     0.5 + 0.5 * c.anchor.degree);
+                     0.5 + 0.5 * c.degree);
         }
       }
-      for (const auto& d : descriptors->doors()) {
+      for (const auto& d : mind->seen_doors()) {
         const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, n{-dir.y(), dir.x()};
         for (double side : {-1.0, 1.0}) {
           const Vec2 jamb = d.center + side * dir * (d.width_m / 2);
-          layer.line(v.to_pixel(jamb - n * 0.3), v.to_pixel(jamb + n * 0.3), 2, {26, 140, 64},
-                     0.5 + 0.5 * d.anchor.degree);
+          layer.line(v.to_pixel(jamb - n * 0.3), v.to_pixel(jamb + n * 0.3), 2, {26, 140, 64}, 0.5 + 0.5 * d.degree);
         }
       }
     }
     // Walls it perceives now, placed through its own pose estimate.
-    if (const behaviors::Percepts* percepts = mind->percepts())
-      for (const auto& w : percepts->walls)
-        layer.line(v.to_pixel(est.position() + rotate(w.a, est.theta_rad)),
-                   v.to_pixel(est.position() + rotate(w.b, est.theta_rad)), 3, {0, 153, 230}, 0.9);
+    for (const Segment& w : mind->seen_walls())
+      layer.line(v.to_pixel(est.position() + rotate(w.a, est.theta_rad)),
+                 v.to_pixel(est.position() + rotate(w.b, est.theta_rad)), 3, {0, 153, 230}, 0.9);
     // The fuzzy location (Figs. 12-13): its core as an ellipse, and a cone for the heading.
     const auto& loc = mind->view().location;
     if (loc.present && !loc.vacuous) {
@@ -520,7 +515,7 @@ void SceneRenderer::draw_into(Image& img, const engine::World& world, const Over
   compose(frame(world, overlay), img);
 }
 
-Image SceneRenderer::draw_level(const engine::World& world, const behaviors::PriorMap& map) {
+Image SceneRenderer::draw_level(const engine::World& world, const edi::PriorMap& map) {
   Overlay o;
   o.sonar = false;
   o.mind = false;

@@ -3,7 +3,7 @@
 // recommendation defuzzified, a sensing memory from points, and a map with one door.
 #include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
-#include "edi/behaviors/prior_map.hpp"
+#include "edi/core/mind_setup.hpp"
 #include "support/test_world.hpp"
 
 #include <cmath>

@@ -124,7 +124,7 @@ TEST_CASE("mind: at the pickup, the load cell says whether the pour came, and no
   };
   auto tried_elsewhere = [](const FuzzyMind& m) {
     return std::any_of(m.view().events.begin(), m.view().events.end(),
-                       [](const std::string& e) { return e.rfind("not served at Bar", 0) == 0; });
+                       [](const MindEvent& e) { return describe(e).rfind("not served at Bar", 0) == 0; });
   };
   {
     FuzzyMind m(s);
@@ -162,7 +162,7 @@ TEST_CASE(
   };
   auto tried_elsewhere = [](const FuzzyMind& m) {
     return std::any_of(m.view().events.begin(), m.view().events.end(),
-                       [](const std::string& e) { return e.rfind("not taken at Desk", 0) == 0; });
+                       [](const MindEvent& e) { return describe(e).rfind("not taken at Desk", 0) == 0; });
   };
   {
     FuzzyMind m(s);
@@ -192,7 +192,7 @@ TEST_CASE("mind: with no way to the goal, the robot waits and then plans again",
   FuzzyMind m(s);
   auto no_plans = [&] {
     return std::count_if(m.view().events.begin(), m.view().events.end(),
-                         [](const std::string& e) { return e.rfind("no plan", 0) == 0; });
+                         [](const MindEvent& e) { return describe(e).rfind("no plan", 0) == 0; });
   };
   CHECK(no_plans() == 1);
   for (int k = 1; k <= 250; ++k) {
@@ -251,7 +251,7 @@ TEST_CASE("mind: a replan starts from the area the robot was last surely in, not
   for (int k = 0; k < 650; ++k) step(0.0);     // no progress for 60 s: replan
   std::string last;
   for (const auto& e : m.view().events)
-    if (e.rfind("replan", 0) == 0) last = e;
+    if (e.kind == MindEvent::Kind::replan) last = describe(e);
   CHECK(last == "replan via E");
 }
 
@@ -284,7 +284,7 @@ TEST_CASE("mind: a robot that strays through an open door out of its plan's area
   std::vector<std::string> replans;
   for (int k = 0; k < 60; ++k) step(0.0);  // 6 s, well short of the 60 s of no progress
   for (const auto& e : m.view().events)
-    if (e.rfind("replan", 0) == 0) replans.push_back(e);
+    if (e.kind == MindEvent::Kind::replan) replans.push_back(describe(e));
   REQUIRE_FALSE(replans.empty());
   CHECK(replans.front() == "replan via DA, DB");
 }
@@ -398,10 +398,14 @@ TEST_CASE("mind: the fuzzy mind shows its descriptors, grid, rules and H through
   s.belief.pose = {1, 1, 0};
   const FuzzyMind fuzzy(s);
   const Mind& m = fuzzy;  // what the engine and render hold
-  REQUIRE(m.descriptors() != nullptr);
-  CHECK(m.descriptors()->place("A") != nullptr);
-  CHECK(m.percepts() != nullptr);
-  CHECK(m.occupancy() != nullptr);
+  // The corridors and doors of the map, as anchored (none here: one room), the walls seen
+  // (none yet) and the grid, as plain data.
+  CHECK(m.seen_corridors().empty());
+  CHECK(m.seen_doors().empty());
+  CHECK(m.seen_walls().empty());
+  REQUIRE(m.occupancy_grid().has_value());
+  CHECK(m.occupancy_grid()->cells == fuzzy.occupancy()->def().cells);
+  CHECK(m.occupancy_grid()->values == fuzzy.occupancy()->cells().data());
   CHECK(m.rule_for("KEEP-OFF") == "IF obstacle THEN KEEP-OFF");
   CHECK_THAT(m.rule_for("REACH(A)"), Catch::StartsWith("IF ") && Catch::EndsWith(" THEN REACH(A)"));
   CHECK(m.rule_for("CROSS(nowhere)").empty());

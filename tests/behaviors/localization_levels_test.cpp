@@ -77,9 +77,9 @@ TEST_CASE("levels: wet_corridor: dead reckoning drifts, the fuzzy location does 
           "[levels][localization]") {
   const auto lvl = level("wet_corridor.json");
   engine::EpisodeOptions dead;
-  dead.mind_factory = [](const behaviors::MindSetup& s) {
-    behaviors::MindSetup d = s;
-    d.localization.kind = behaviors::LocalizationSpec::Kind::none;
+  dead.mind_factory = [](const edi::MindSetup& s) {
+    edi::MindSetup d = s;
+    d.localization.kind = edi::LocalizationSpec::Kind::none;
     return std::make_unique<behaviors::FuzzyMind>(d);
   };
   int dead_failed = 0;

@@ -10,7 +10,7 @@ using namespace edi;
 using behaviors::PathGrid;
 
 namespace {
-behaviors::PriorMap coffee_map() {
+edi::PriorMap coffee_map() {
   return engine::build_prior_map(engine::load_level(test::source_path("levels/coffee_run.json")).level, 1);
 }
 // How near the way from `from` comes to something, by `distance` from a point of it
@@ -33,7 +33,7 @@ double nearest_to(const Vec2& from, const std::vector<Vec2>& way, const std::vec
     return d;
   });
 }
-const behaviors::MapObstacle* desk_of(const behaviors::PriorMap& map) {
+const edi::MapObstacle* desk_of(const edi::PriorMap& map) {
   for (const auto& f : map.furniture)
     if (f.id == "desk") return &f;
   return nullptr;
@@ -103,7 +103,7 @@ TEST_CASE("path grid: through a door the map puts a little off its wall, for eve
 
 TEST_CASE("path grid: no way through a door the map believes closed", "[path]") {
   auto map = coffee_map();
-  for (auto& d : map.doors) d.state = behaviors::DoorState::closed;
+  for (auto& d : map.doors) d.state = edi::DoorState::closed;
   const PathGrid grid(map, 0.25);
   CHECK(grid.path({4.1, 3.95}, {3.0, 7.8}).empty());
 }
@@ -112,7 +112,7 @@ TEST_CASE("path grid: the way home round the desk keeps the furniture margin off
   // From the office door to the Desk spot, round the desk's west end: the way's corners
   // keep the furniture margin more off the desk (as the map has it) than the walls'.
   const auto map = coffee_map();
-  const behaviors::MapObstacle* desk = desk_of(map);
+  const edi::MapObstacle* desk = desk_of(map);
   REQUIRE(desk);
   auto nearest = [&](const PathGrid& grid) {
     const Vec2 from{3.0, 6.6}, to{4.1, 3.95};
@@ -135,7 +135,7 @@ TEST_CASE("path grid: round what the sonars found where the map does not have it
   // The desk's outline as the sonars found it, 0.35 m west of where the map has it: the
   // way home round the map's desk passes nearer its real corner than the robot's radius.
   const auto map = coffee_map();
-  const behaviors::MapObstacle* desk = desk_of(map);
+  const edi::MapObstacle* desk = desk_of(map);
   REQUIRE(desk);
   std::vector<Vec2> sensed;
   const Vec2 c = desk->center + Vec2(-0.35, 0), h = desk->size / 2;
@@ -153,7 +153,7 @@ TEST_CASE("path grid: round what the sonars found where the map does not have it
   CHECK(nearest_to(from, round, sensed) >= 0.25);
   // Echoes on the map's walls are those walls: the cones' smear narrows Door-Office's
   // opening to 0.4 m in the grid, and taken for obstacles those echoes would close it.
-  const behaviors::MapDoor* door = nullptr;
+  const edi::MapDoor* door = nullptr;
   for (const auto& d : map.doors)
     if (d.id == "Door-Office") door = &d;
   REQUIRE(door);

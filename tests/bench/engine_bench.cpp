@@ -17,7 +17,7 @@ namespace {
 // A mind factory that builds the fuzzy mind and keeps a pointer to it, so that a benchmark
 // can read its parts without casting the world's Mind.
 auto keeping(const behaviors::FuzzyMind*& kept) {
-  return [&kept](const behaviors::MindSetup& setup) -> std::unique_ptr<behaviors::Mind> {
+  return [&kept](const edi::MindSetup& setup) -> std::unique_ptr<edi::Mind> {
     auto mind = std::make_unique<behaviors::FuzzyMind>(setup);
     kept = mind.get();
     return mind;
@@ -60,7 +60,7 @@ static void BM_FuzzyMindCycle_Corridor(benchmark::State& state) {
   const Level L = load_level(test::source_path("levels/corridor_follow.json")).level;
   World w(L, {1, true});
   for (int i = 0; i < 10 * 60; ++i) w.step();  // 10 s in: memories full, corridor anchored
-  const behaviors::Perception p = w.minds.at(0).last_perception;
+  const edi::Perception p = w.minds.at(0).last_perception;
   behaviors::FuzzyMind mind(build_mind_setup(L, 1));
   for (auto _ : state) benchmark::DoNotOptimize(mind.step(p));
 }

@@ -14,7 +14,7 @@
 // --seconds: simulated time of each run; beyond 100 robots, shortened to as many robot-steps.
 // --repeat: runs of each simulator, in turns, of which the fastest counts.
 // --check (the ctest): exits 1 unless every robot of both simulators moved.
-#include "edi/behaviors/mind.hpp"
+#include "edi/core/mind.hpp"
 #include "edi/engine/level_loader.hpp"
 #include "edi/engine/world.hpp"
 
@@ -67,9 +67,9 @@ Twist braitenberg(const std::array<double, 8>& prox) {
 
 // ---- Edi ----
 
-class BraitenbergMind final : public behaviors::Mind {
+class BraitenbergMind final : public edi::Mind {
 public:
-  behaviors::Command step(const behaviors::Perception& p) override {
+  edi::Command step(const edi::Perception& p) override {
     // The latest reading of each transducer since the last cycle. A ring's readings come in
     // the layout's order (fire_sonar_ring), so reading k is transducer k % 8: as cheap as
     // Enki's controller reading its eight sensors, so that what is compared is the worlds.
@@ -80,12 +80,12 @@ public:
     const Twist t = braitenberg(prox_);
     return {t.v_mps, t.w_rps};
   }
-  [[nodiscard]] const behaviors::MindView& view() const override { return view_; }
+  [[nodiscard]] const edi::MindView& view() const override { return view_; }
   [[nodiscard]] std::string name() const override { return "braitenberg"; }
 
 private:
   std::array<double, 8> prox_{};
-  behaviors::MindView view_;
+  edi::MindView view_;
 };
 
 std::vector<std::array<double, 3>> placements(int n) {
@@ -133,7 +133,7 @@ Result run_edi(int n, int steps) {
   const auto at = placements(n);
   const engine::Level L = arena_level(arena_m(n), at[0]);
   engine::WorldDef def;
-  def.mind_factory = [](const behaviors::MindSetup&) { return std::make_unique<BraitenbergMind>(); };
+  def.mind_factory = [](const edi::MindSetup&) { return std::make_unique<BraitenbergMind>(); };
   engine::World w(L, def);
   std::vector<engine::Entity> robots{w.robot()};
   for (int k = 1; k < n; ++k)

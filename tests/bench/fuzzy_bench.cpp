@@ -97,7 +97,7 @@ BENCHMARK(BM_Fuzzylite_KeepOffCross)->Arg(100)->Arg(1000);
 #include "edi/behaviors/localization.hpp"
 
 namespace {
-edi::behaviors::PriorMap office_40x25() {
+edi::PriorMap office_40x25() {
   using namespace edi::behaviors;
   PriorMap m;
   m.size = {40, 25};

@@ -141,17 +141,19 @@ TEST_CASE("episode: the task's target place follows the fetch's phases", "[episo
 
 namespace {
 // A mind that says, at its first cycle, that both doors of the level are closed.
-class SaysDoorsClosed final : public behaviors::Mind {
+class SaysDoorsClosed final : public edi::Mind {
 public:
-  behaviors::Command step(const behaviors::Perception&) override {
-    if (view_.events.empty()) view_.events = {"door Open-door seen closed", "door Shut-door seen closed"};
+  edi::Command step(const edi::Perception&) override {
+    using K = edi::MindEvent::Kind;
+    if (view_.events.empty())
+      view_.events = {{K::door_seen_closed, {"Open-door"}, {}}, {K::door_seen_closed, {"Shut-door"}, {}}};
     return {};
   }
-  [[nodiscard]] const behaviors::MindView& view() const override { return view_; }
+  [[nodiscard]] const edi::MindView& view() const override { return view_; }
   [[nodiscard]] std::string name() const override { return "says-doors-closed"; }
 
 private:
-  behaviors::MindView view_;
+  edi::MindView view_;
 };
 }  // namespace
 
@@ -163,7 +165,7 @@ TEST_CASE("episode: a door the mind sees closed while it stands open is counted 
               {"id": "Shut-door", "at": [5, 4.5], "width": 0.9, "state": "closed"}],
     "robot": {"at": [2, 3]}, "task": {"kind": "wander", "duration_s": 2}})");
   EpisodeOptions opt;
-  opt.mind_factory = [](const behaviors::MindSetup&) { return std::make_unique<SaysDoorsClosed>(); };
+  opt.mind_factory = [](const edi::MindSetup&) { return std::make_unique<SaysDoorsClosed>(); };
   const EpisodeResult r = run_episode(L, opt);
   CHECK(r.metrics["doors_seen_closed_open"] == 1);  // the open one; the shut one was right
 }

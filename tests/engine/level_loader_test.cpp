@@ -123,7 +123,7 @@ TEST_CASE("loader: defaults follow the level format", "[loader]") {
   CHECK(L.robot.sonar.transducers.size() == 16);
   CHECK(L.robot.sonar.range_m == 5.0);
   CHECK(L.robot.sonar.specular_rad == Approx(deg_to_rad(60)));
-  CHECK(L.robot.belief.kind == behaviors::Belief::Kind::exact);
+  CHECK(L.robot.belief.kind == edi::Belief::Kind::exact);
   CHECK(L.pass.time_limit_s == 900);
   CHECK(L.pass.max_collisions == 0);
   CHECK(L.pass.min_clearance_people_m == 0.1);
@@ -230,8 +230,8 @@ TEST_CASE("level format: the schema's defaults are the values a level without th
       {"robot/radius", R.radius_m},
       {"robot/max_speed_mps", R.max_speed_mps},
       {"robot/max_turn_dps", deg(R.max_turn_rps)},
-      {"robot/belief", R.belief.kind == behaviors::Belief::Kind::exact ? "exact" : "other"},
-      {"robot/localization", R.localization.kind == behaviors::LocalizationSpec::Kind::grid ? "grid" : "other"},
+      {"robot/belief", R.belief.kind == edi::Belief::Kind::exact ? "exact" : "other"},
+      {"robot/localization", R.localization.kind == edi::LocalizationSpec::Kind::grid ? "grid" : "other"},
       {"disturbances/people_m", L.disturbances.people_m},
       {"disturbances/carts_m", L.disturbances.carts_m},
       {"disturbances/map_m", L.map_noise.max_offset_m},

@@ -19,11 +19,11 @@ TEST_CASE("prior map: offsets, rotations, unknown objects and believed door stat
 
   const Level C = load_level(test::source_path("levels/coffee_run.json")).level;
   const auto cm = build_prior_map(C, 1);
-  const behaviors::MapDoor* main_door = nullptr;
+  const edi::MapDoor* main_door = nullptr;
   for (const auto& d : cm.doors)
     if (d.id == "Door-Main") main_door = &d;
   REQUIRE(main_door);
-  CHECK(main_door->state == behaviors::DoorState::open);  // closed in truth
+  CHECK(main_door->state == edi::DoorState::open);  // closed in truth
   // Furniture is in the map only when the level says so; the tables are not.
   CHECK(cm.furniture.size() == 4);
 }

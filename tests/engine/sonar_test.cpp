@@ -18,7 +18,7 @@ namespace {
 
 const char* kOneBeam = R"("sonar": {"layout": [{"angle_deg": 0}], "noise_m": 0, "noise_rel": 0, "cone_deg": 10)";
 
-behaviors::SonarReading fire_once(World& w) {
+edi::SonarReading fire_once(World& w) {
   auto& sonar = w.sonars.get(w.robot());
   return fire_sonar_ring(w, sonar, w.bodies.get(w.robot()).body, w.level().robot.radius_m).at(0);
 }

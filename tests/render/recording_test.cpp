@@ -26,29 +26,30 @@ std::string slurp(const std::filesystem::path& p) {
 
 // A mind with many behaviors whose activations wax and wane, and that says something now
 // and then: the summary's and the HUD's worst case.
-class Busy final : public behaviors::Mind {
+class Busy final : public edi::Mind {
 public:
   explicit Busy(int behaviors) {
     for (int i = 0; i < behaviors; ++i)
       view_.activations.push_back({"BEHAVIOR-" + std::to_string(i) + "(Corridor-" + std::to_string(i % 3) + ")", 0});
   }
-  behaviors::Command step(const behaviors::Perception&) override {
+  edi::Command step(const edi::Perception&) override {
     ++cycle_;
     // Thirty events, one every 0.4 s: several close together, the rest along its circle.
     if (cycle_ % 4 == 0 && view_.events.size() < 30)
-      view_.events.push_back("event number " + std::to_string(view_.events.size() + 1) + " of the busy mind");
+      view_.events.push_back(
+          {edi::MindEvent::Kind::door_seen_closed, {"event-number-" + std::to_string(view_.events.size() + 1)}, {}});
     for (std::size_t i = 0; i < view_.activations.size(); ++i)
       view_.activations[i].degree = ((cycle_ / 10 + static_cast<int>(i)) % 7 == 0) ? 0.8 : 0.0;
-    behaviors::Command c;
+    edi::Command c;
     c.speed_mps = 0.3;
     c.turn_rps = 0.25;
     return c;
   }
-  [[nodiscard]] const behaviors::MindView& view() const override { return view_; }
+  [[nodiscard]] const edi::MindView& view() const override { return view_; }
   [[nodiscard]] std::string name() const override { return "busy"; }
 
 private:
-  behaviors::MindView view_;
+  edi::MindView view_;
   int cycle_ = 0;
 };
 }  // namespace
@@ -263,7 +264,7 @@ TEST_CASE("summary: with 24 behaviors and 30 events every label lies inside the 
   std::filesystem::remove_all(dir);
   Recorder rec(L, {dir, 1.0});
   engine::EpisodeOptions opt;
-  opt.mind_factory = [](const behaviors::MindSetup&) { return std::make_unique<Busy>(24); };
+  opt.mind_factory = [](const edi::MindSetup&) { return std::make_unique<Busy>(24); };
   opt.observer = [&](const engine::World& w) { rec.observe(w); };
   auto level = L;
   level.pass.time_limit_s = 25;
@@ -276,7 +277,7 @@ TEST_CASE("summary: with 24 behaviors and 30 events every label lies inside the 
   const auto& labels = rec.summary_labels();
   int events = 0, behaviors = 0;
   for (const auto& l : labels) {
-    if (l.text.find("event number") != std::string::npos) ++events;
+    if (l.text.find("event-number") != std::string::npos) ++events;
     if (l.text.find("BEHAVIOR-") != std::string::npos) ++behaviors;
   }
   CHECK(events == 30);         // on the map or in the list below

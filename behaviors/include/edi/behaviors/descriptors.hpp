@@ -6,7 +6,7 @@
 // between anchorings.
 
 #include "edi/behaviors/features.hpp"
-#include "edi/behaviors/prior_map.hpp"
+#include "edi/core/mind_setup.hpp"
 
 #include <optional>
 #include <string>

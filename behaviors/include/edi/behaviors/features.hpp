@@ -3,8 +3,8 @@
 // fitted to the echoes by a Hough vote refined by least squares), corridors (two
 // parallel walls with the robot between them) and door openings (gaps in a wall).
 
-#include "edi/behaviors/geometry.hpp"
 #include "edi/behaviors/sensing_memory.hpp"
+#include "edi/core/geometry.hpp"
 
 #include <array>
 #include <cstdint>

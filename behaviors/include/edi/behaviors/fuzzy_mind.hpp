@@ -5,13 +5,14 @@
 // inputs and the plan's predicates, blend (eq. 4), defuzzify once at the top, and pass the
 // result through a velocity layer that caps speed by the clearance ahead.
 
-#include "edi/behaviors/dead_reckoning.hpp"
 #include "edi/behaviors/defuzzify.hpp"
 #include "edi/behaviors/fuzzy_behaviors.hpp"
 #include "edi/behaviors/jump_gate.hpp"
 #include "edi/behaviors/localization.hpp"
-#include "edi/behaviors/mind.hpp"
 #include "edi/behaviors/planner.hpp"
+#include "edi/core/dead_reckoning.hpp"
+#include "edi/core/mind.hpp"
+#include "edi/core/mind_registry.hpp"
 
 #include <deque>
 #include <memory>
@@ -60,13 +61,17 @@ public:
   [[nodiscard]] std::string name() const override { return "fuzzy"; }
 
   // MindInspection: what pictures, traces and metrics read.
-  [[nodiscard]] const Descriptors* descriptors() const override { return &descriptors_; }
-  [[nodiscard]] const Percepts* percepts() const override { return &percepts_; }
-  [[nodiscard]] const OccupancyGrid* occupancy() const override { return &grid_; }
+  [[nodiscard]] std::vector<SeenCorridor> seen_corridors() const override;
+  [[nodiscard]] std::vector<SeenDoor> seen_doors() const override;
+  [[nodiscard]] std::vector<Segment> seen_walls() const override;
+  [[nodiscard]] std::optional<GridView> occupancy_grid() const override;
   [[nodiscard]] std::string rule_for(const std::string& behavior) const override;
   [[nodiscard]] std::optional<double> location_possibility(const Pose2& pose) const override;
 
   // Read-only state, for tests.
+  [[nodiscard]] const Descriptors* descriptors() const { return &descriptors_; }
+  [[nodiscard]] const Percepts* percepts() const { return &percepts_; }
+  [[nodiscard]] const OccupancyGrid* occupancy() const { return &grid_; }
   [[nodiscard]] const SensingMemory& recent() const { return recent_; }
   /// The side echoes walls are fitted to (extract_features' input).
   [[nodiscard]] const SensingMemory& trail() const { return trail_; }
@@ -105,7 +110,7 @@ private:
   void install_plan(const std::string& text);
   void replan(double t);
   void monitor(double t);
-  void note(const std::string& what) { view_.events.push_back(what); }
+  void note(MindEvent event) { view_.events.push_back(std::move(event)); }
   [[nodiscard]] const Plan* current_leg() const;
   [[nodiscard]] bool believed_open(const std::string& door) const;
   /// The normal of a door (as anchored) that points into one of the places it joins.
@@ -190,9 +195,18 @@ private:
   void begin_search(SpotSearch& search, const std::string& place);
   /// The spot the robot tries next, about the one first believed; nothing once all are tried.
   [[nodiscard]] std::optional<Vec2> next_spot(SpotSearch& search);
-  /// Moves `place` to the search's next spot, saying `why` ("not served"), and starts the
+  /// Moves `place` to the search's next spot, saying `why` (not_served), and starts the
   /// watch for progress afresh; false once every spot is tried.
-  bool stand_elsewhere(SpotSearch& search, const std::string& place, const char* why, double t);
+  bool stand_elsewhere(SpotSearch& search, const std::string& place, MindEvent::Kind why, double t);
 };
+
+/// The controller Edi runs with: the fuzzy behavior-based mind (FuzzyMind). Throws
+/// RuleError when a rule file or the plan is bad.
+[[nodiscard]] std::unique_ptr<Mind> make_mind(const MindSetup& setup);
+
+/// The fuzzy mind's MindType::check: the level's plan parses against the map (a bad one is
+/// MindCheckError bad_file, with its line and column), or, without one, the planner finds a
+/// way for the task (else MindCheckError no_way).
+void check_fuzzy_setup(const MindSetup& setup);
 
 }  // namespace edi::behaviors

@@ -15,7 +15,7 @@
 // a settled robot does not follow H's jump to the far end of the corridor, turned round"
 // (tests/behaviors/jump_gate_test.cpp).
 
-#include "edi/behaviors/geometry.hpp"
+#include "edi/core/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

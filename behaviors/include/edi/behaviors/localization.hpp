@@ -11,8 +11,8 @@
 //    X, Y and Θ. Compact, and blind to ambiguity.
 
 #include "edi/behaviors/features.hpp"
-#include "edi/behaviors/perception.hpp"
-#include "edi/behaviors/prior_map.hpp"
+#include "edi/core/mind_setup.hpp"
+#include "edi/core/perception.hpp"
 
 #include <memory>
 #include <string>

@@ -7,7 +7,7 @@
 // real desk where the map has it 0.3 m off, a table the map does not know), is gone round
 // too; what is close, moving or in a doorway is KEEP-OFF's business, as ever.
 
-#include "edi/behaviors/prior_map.hpp"
+#include "edi/core/mind_setup.hpp"
 
 #include <vector>
 

@@ -12,6 +12,7 @@
 
 #include "edi/behaviors/schema.hpp"
 #include "edi/behaviors/topology.hpp"
+#include "edi/core/mind_event.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -19,9 +20,15 @@
 namespace edi::behaviors {
 
 /// The goal cannot be reached over the doors believed open.
+/// No way to the goal. Its text is its event's sentence (describe), the event what the mind
+/// notes when it finds itself without a plan.
 class NoPlan : public std::runtime_error {
 public:
-  using std::runtime_error::runtime_error;
+  explicit NoPlan(MindEvent event) : std::runtime_error(describe(event)), event_(std::move(event)) {}
+  [[nodiscard]] const MindEvent& event() const { return event_; }
+
+private:
+  MindEvent event_;
 };
 
 struct PlanStep {

@@ -3,8 +3,8 @@
 // slow down as the front closes in, turn toward the freer side. It is what Edi runs until
 // the fuzzy behaviors replace it, and it stays as a baseline to compare them against.
 
-#include "edi/behaviors/dead_reckoning.hpp"
-#include "edi/behaviors/mind.hpp"
+#include "edi/core/dead_reckoning.hpp"
+#include "edi/core/mind.hpp"
 
 namespace edi::behaviors {
 

@@ -16,8 +16,8 @@
 // beside(A, B) (areas joined without a door), within(X, A) (spot X lies in area A; an area
 // lies within itself). Fuzzy propositions: in(A), near(D), reached(X), anchored(X), stopped.
 
-#include "edi/behaviors/prior_map.hpp"
 #include "edi/behaviors/topology.hpp"
+#include "edi/core/mind_setup.hpp"
 
 #include <map>
 #include <set>

@@ -3,8 +3,8 @@
 // along by odometry each cycle (the paper keeps the last 50 for KEEP-OFF; perception keeps
 // a longer trail to fit walls to).
 
-#include "edi/behaviors/geometry.hpp"
-#include "edi/behaviors/perception.hpp"
+#include "edi/core/geometry.hpp"
+#include "edi/core/perception.hpp"
 
 #include <cstdint>
 #include <deque>

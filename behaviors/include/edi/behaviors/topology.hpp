@@ -4,7 +4,7 @@
 // direct connections between areas that touch or overlap with no wall between them. A
 // spot hangs off the area that contains it.
 
-#include "edi/behaviors/prior_map.hpp"
+#include "edi/core/mind_setup.hpp"
 
 #include <optional>
 #include <set>

@@ -1,7 +1,7 @@
 #pragma once
 // The components of the office world. Each lives in a Pool of the World.
 
-#include "edi/behaviors/mind.hpp"
+#include "edi/core/mind.hpp"
 #include "edi/engine/level.hpp"
 #include "edi/engine/rng.hpp"
 
@@ -58,8 +58,8 @@ struct SonarComp {
   SonarDef def;
   Rng rng;
   double next_fire_s = 0.0;
-  std::vector<behaviors::SonarReading> pending;  ///< fired since the mind last read them
-  std::vector<behaviors::SonarReading> latest;   ///< the last full ring, for rendering
+  std::vector<edi::SonarReading> pending;  ///< fired since the mind last read them
+  std::vector<edi::SonarReading> latest;   ///< the last full ring, for rendering
   int rays_per_cone = 6;
   /// Worked out at the first firing (fire_sonar_ring): each transducer's mount, and its
   /// rays' directions (rays_per_cone each, transducer after transducer), robot frame.
@@ -75,7 +75,7 @@ struct DriveComp {
   double max_turn_rps = 1.745;
   double max_accel_mps2 = 0.8;       ///< speed ramp
   double max_turn_accel_rps2 = 3.5;  ///< turn-rate ramp
-  behaviors::Command command;        ///< what the mind asked for
+  edi::Command command;              ///< what the mind asked for
   double speed_mps = 0.0;            ///< ramped set point
   double turn_rps = 0.0;
   double wheel_left_mps = 0.0;  ///< wheel surface speeds (what encoders measure)
@@ -90,15 +90,15 @@ struct OdometryComp {
   double travel_right_m = 0.0;
   double last_wheel_left_mps = 0.0;  ///< wheel speeds during the previous step
   double last_wheel_right_mps = 0.0;
-  Pose2 pose;                              ///< pure dead-reckoned pose, for metrics
-  behaviors::OdometryIncrement increment;  ///< the last control cycle's, robot frame
+  Pose2 pose;                        ///< pure dead-reckoned pose, for metrics
+  edi::OdometryIncrement increment;  ///< the last control cycle's, robot frame
 };
 
 /// The robot's mind, hosted as a component.
 struct MindComp {
-  std::unique_ptr<behaviors::Mind> mind;
-  behaviors::Perception last_perception;  ///< what it was given last cycle (for rendering)
-  std::size_t events_logged = 0;          ///< the mind's events already in the world's log
+  std::unique_ptr<edi::Mind> mind;
+  edi::Perception last_perception;  ///< what it was given last cycle (for rendering)
+  std::size_t events_logged = 0;    ///< the mind's events already in the world's log
 };
 
 /// A person who walks a path or stands and sways.

@@ -1,7 +1,7 @@
 #pragma once
 // The wheels' contact forces of a differential drive (drive_system, drive.cpp).
 
-#include "edi/behaviors/geometry.hpp"
+#include "edi/core/geometry.hpp"
 
 namespace edi::engine {
 

@@ -41,7 +41,7 @@ struct EpisodeOptions {
   /// Called after every physics step (recording, progress). May be empty.
   std::function<void(const World&)> observer;
   /// The mind to run (empty: Edi's own). See WorldDef::mind_factory.
-  std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
+  std::function<std::unique_ptr<edi::Mind>(const edi::MindSetup&)> mind_factory = {};
   /// The name it was chosen by (`--mind`), for episode.json and batch tables.
   std::string mind_name = "fuzzy";
   /// Asked after every physics step: true stops the episode there (an interrupted run, Ctrl-C).

@@ -13,8 +13,8 @@
 // robot.belief, robot.localization and task.spec go to the mind, through the prior map
 // and MindSetup (prior_map.hpp); pass and task.coffee are scoring's and the cup's.
 
-#include "edi/behaviors/geometry.hpp"
-#include "edi/behaviors/prior_map.hpp"
+#include "edi/core/geometry.hpp"
+#include "edi/core/mind_setup.hpp"
 
 #include <optional>
 #include <string>
@@ -22,8 +22,8 @@
 
 namespace edi::engine {
 
-using behaviors::DoorState;
-using behaviors::PlaceKind;
+using edi::DoorState;
+using edi::PlaceKind;
 
 /// What the robot's prior map says about one object (the per-object `map` key).
 struct MapNote {
@@ -136,8 +136,8 @@ struct RobotDef {
   double max_turn_rps = deg_to_rad(100.0);
   SonarDef sonar;
   OdometryDef odometry;
-  behaviors::Belief belief;  ///< pose is the true start unless the level says otherwise
-  behaviors::LocalizationSpec localization;
+  edi::Belief belief;  ///< pose is the true start unless the level says otherwise
+  edi::LocalizationSpec localization;
 };
 
 struct MapNoiseDef {
@@ -166,7 +166,7 @@ struct CoffeeDef {
 };
 
 struct TaskDef {
-  behaviors::TaskSpec spec;
+  edi::TaskSpec spec;
   CoffeeDef coffee;
   // The format's defaults for what `spec` holds (TaskSpec is the mind's type, with none).
   static constexpr double kHandoff_s = 5.0;

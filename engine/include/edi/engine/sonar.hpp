@@ -21,10 +21,10 @@ struct RayEcho {
 /// Fires every transducer once at the robot's current pose and returns the readings
 /// (robot frame), noise included. The rays are cast against the world's SonarScene, not
 /// through Box2D (cast_sonar_ray is that reference): to well under the noise the same.
-[[nodiscard]] std::vector<behaviors::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body,
-                                                                   double radius_m);
+[[nodiscard]] std::vector<edi::SonarReading> fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body,
+                                                             double radius_m);
 /// The same into `out` (cleared first), so that a ring reuses the last one's storage.
 void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radius_m,
-                     std::vector<behaviors::SonarReading>& out);
+                     std::vector<edi::SonarReading>& out);
 
 }  // namespace edi::engine

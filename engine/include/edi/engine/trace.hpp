@@ -19,9 +19,9 @@ public:
     double t_s = 0;
     Pose2 truth, estimate;
     double speed_mps = 0, turn_rps = 0;
-    behaviors::MindView::Location location;  ///< H, if the mind localizes itself
-    double truth_possibility = -1;           ///< the true pose's degree in H (scoring only); -1 if none
-    std::vector<double> activation;          ///< by behavior index; behaviors added later are missing
+    edi::MindView::Location location;  ///< H, if the mind localizes itself
+    double truth_possibility = -1;     ///< the true pose's degree in H (scoring only); -1 if none
+    std::vector<double> activation;    ///< by behavior index; behaviors added later are missing
   };
   [[nodiscard]] const std::vector<Row>& rows() const { return rows_; }
   [[nodiscard]] const std::vector<std::string>& behaviors() const { return behaviors_; }

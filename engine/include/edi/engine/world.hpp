@@ -26,9 +26,12 @@ inline constexpr int kStepsPerControl = 6;                         ///< control 
 inline constexpr double kGravity_mps2 = 9.81;                      ///< for wheel normal forces, m/s^2
 inline constexpr double kFloorFriction = ZoneDef::kFloorFriction;  ///< friction off any zone
 
+/// A line of the episode's log: when, what kind (a stable name: the world's own, such as
+/// "door_closed" or "spill", or a mind event's kind_name), and the sentence.
 struct Event {
   double t_s = 0.0;
   std::string what;
+  std::string kind;
 };
 
 /// Ground-truth scores the mind never sees.
@@ -48,8 +51,9 @@ struct WorldDef {
   std::uint64_t seed = 1;
   /// Host a mind built from the level. Tests that drive the robot by hand turn this off.
   bool with_mind = true;
-  /// Builds the mind; empty means behaviors::make_mind. Tests and comparisons plug in others.
-  std::function<std::unique_ptr<behaviors::Mind>(const behaviors::MindSetup&)> mind_factory = {};
+  /// Builds the mind; empty means the registry's default mind (default_mind_type: `fuzzy` in
+  /// every program that links edi_behaviors). Tests and comparisons plug in others.
+  std::function<std::unique_ptr<edi::Mind>(const edi::MindSetup&)> mind_factory = {};
   /// Step a person touching nothing outside Box2D's solver, as Box2D would (people.cpp). The
   /// same episode either way; a test turns it off to show that.
   bool people_off_solver = true;
@@ -74,7 +78,7 @@ public:
   bool step_sense();
   void step_act();
   /// What the robot's mind will be given at this control cycle, without consuming it.
-  [[nodiscard]] behaviors::Perception perception_of(Entity robot) const;
+  [[nodiscard]] edi::Perception perception_of(Entity robot) const;
 
   [[nodiscard]] double time_s() const { return static_cast<double>(steps_) * kPhysicsDt_s; }
   [[nodiscard]] std::int64_t steps() const { return steps_; }
@@ -95,11 +99,11 @@ public:
   /// `mind` (none: it stands still unless driven). Its random streams are its own. The
   /// scores, the cup and robot() stay the level's robot's; the others are obstacles to it
   /// and it to them (many-robot arenas, the side-by-side with Enki).
-  Entity add_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind);
+  Entity add_robot(const Vec2& at, double heading_rad, std::unique_ptr<edi::Mind> mind);
 
   /// Drives the robot directly, bypassing the mind (tests and tools).
-  void command_robot(const behaviors::Command& cmd);
-  void log(std::string what) { events_.push_back({time_s(), std::move(what)}); }
+  void command_robot(const edi::Command& cmd);
+  void log(std::string kind, std::string what) { events_.push_back({time_s(), std::move(what), std::move(kind)}); }
 
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
   [[nodiscard]] const Scoring& scoring() const { return scoring_; }
@@ -138,8 +142,7 @@ private:
   void choose_continuous();
   b2Body* create_body(Entity e, bool dynamic, const Vec2& at, double angle_rad, BodyKind kind, const std::string& id);
   Entity add_static_piece(const Vec2& a, const Vec2& b, double thickness, BodyKind kind, const std::string& id);
-  Entity spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<behaviors::Mind> mind,
-                     const std::string& streams);
+  Entity spawn_robot(const Vec2& at, double heading_rad, std::unique_ptr<edi::Mind> mind, const std::string& streams);
 
   Level level_;
   std::uint64_t seed_;

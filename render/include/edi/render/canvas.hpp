@@ -2,7 +2,7 @@
 // Drawing on an Image on the CPU, for what sits over the GL scene: text (FreeType, DejaVu
 // Sans from fonts-dejavu-core), filled rectangles and dots with alpha.
 
-#include "edi/behaviors/geometry.hpp"
+#include "edi/core/geometry.hpp"
 #include "edi/render/layout.hpp"
 #include "edi/render/png.hpp"
 

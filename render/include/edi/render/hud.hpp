@@ -4,7 +4,7 @@
 // activation, those in context first, in as many columns and as small rows as the panel
 // needs, so that no number of behaviors pushes anything off it.
 
-#include "edi/behaviors/mind.hpp"
+#include "edi/core/mind.hpp"
 #include "edi/render/canvas.hpp"
 #include "edi/render/layout.hpp"
 #include "edi/render/scene.hpp"
@@ -21,7 +21,7 @@ namespace edi::render {
 struct Hud {
   double t_s = 0;
   std::string phase;  ///< the task's phase
-  std::vector<behaviors::Activation> activations;
+  std::vector<edi::Activation> activations;
   std::string rule;  ///< the active context rule
   bool cup = false, filled = false;
   double coffee_c = 0, slosh = 0, spilled_ml = 0;

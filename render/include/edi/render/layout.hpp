@@ -2,7 +2,7 @@
 // Laying out what a picture says in pixels: boxes, and labels placed beside the points they
 // name so that no two overlap and none leaves the picture (the summary's events).
 
-#include "edi/behaviors/geometry.hpp"
+#include "edi/core/geometry.hpp"
 
 #include <string>
 #include <vector>

@@ -146,7 +146,7 @@ public:
   [[nodiscard]] Frame frame(const engine::World& world, const Overlay& overlay);
   /// A still of a level for authors: the true world at t = 0, with the robot's prior map
   /// drawn dashed where it differs.
-  [[nodiscard]] Image draw_level(const engine::World& world, const behaviors::PriorMap& map);
+  [[nodiscard]] Image draw_level(const engine::World& world, const edi::PriorMap& map);
 
   // Colours, shared with tests.
   static constexpr Rgba kFloor{0.93f, 0.92f, 0.89f, 1}, kWall{0.22f, 0.22f, 0.25f, 1},

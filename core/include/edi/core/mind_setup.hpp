@@ -2,7 +2,7 @@
 // The robot's prior knowledge: its map of the office (often wrong), its own body, its
 // initial belief about where it is, and its task. Built once by the engine from the level.
 
-#include "edi/behaviors/geometry.hpp"
+#include "edi/core/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace edi::behaviors {
+namespace edi {
 
 struct MapWall {
   Vec2 a, b;  ///< segment end points, meters
@@ -167,4 +167,4 @@ struct MindSetup {
   LocalizationSpec localization;
 };
 
-}  // namespace edi::behaviors
+}  // namespace edi

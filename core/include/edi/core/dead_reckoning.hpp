@@ -1,10 +1,10 @@
 #pragma once
 // Integrates odometry increments into a pose in the map frame.
 
-#include "edi/behaviors/geometry.hpp"
-#include "edi/behaviors/perception.hpp"
+#include "edi/core/geometry.hpp"
+#include "edi/core/perception.hpp"
 
-namespace edi::behaviors {
+namespace edi {
 
 class DeadReckoning {
 public:
@@ -18,4 +18,4 @@ private:
   Pose2 pose_;
 };
 
-}  // namespace edi::behaviors
+}  // namespace edi

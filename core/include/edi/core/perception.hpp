@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-namespace edi::behaviors {
+namespace edi {
 
 /// One sonar transducer's reading. The geometry is the mount in the robot frame.
 struct SonarReading {
@@ -44,4 +44,4 @@ struct Command {
   double turn_rps = 0.0;   ///< turn rate, positive counter-clockwise
 };
 
-}  // namespace edi::behaviors
+}  // namespace edi

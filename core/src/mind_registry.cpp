@@ -1,10 +1,8 @@
-#include "edi/behaviors/mind_registry.hpp"
-
-#include "edi/behaviors/reactive_wanderer.hpp"
+#include "edi/core/mind_registry.hpp"
 
 #include <mutex>
 
-namespace edi::behaviors {
+namespace edi {
 namespace {
 
 struct Scheme {
@@ -13,12 +11,7 @@ struct Scheme {
 };
 
 struct Registry {
-  std::vector<MindType> types{
-      {"fuzzy", "the paper's fuzzy behavior-based controller: behaviors, anchoring, blending, plans, localization",
-       [](const MindSetup& s) { return make_mind(s); }},
-      {"wander", "a crisp reactive (Braitenberg-style) wanderer: the baseline, with no map and no task",
-       [](const MindSetup& s) { return std::make_unique<ReactiveWanderer>(s); }},
-  };
+  std::vector<MindType> types;
   std::vector<Scheme> schemes;
   std::mutex mutex;
 };
@@ -66,14 +59,23 @@ std::string mind_names_expected() {
   return out;
 }
 
-MindFactory resolve_mind(const std::string& name) {
+const MindType& default_mind_type() {
+  const auto& types = registry().types;
+  if (types.empty()) throw UnknownMind("found no mind registered; expected a program linked with a mind library");
+  return types.front();
+}
+
+MindType resolve_mind_type(const std::string& name) {
   auto& r = registry();
   for (const auto& t : r.types)
-    if (t.name == name) return t.build;
+    if (t.name == name) return t;
   if (const auto colon = name.find(':'); colon != std::string::npos)
     for (const auto& s : r.schemes)
-      if (name.compare(0, colon, s.name) == 0 && colon == s.name.size()) return s.resolve(name.substr(colon + 1));
+      if (name.compare(0, colon, s.name) == 0 && colon == s.name.size())
+        return {name, s.summary, s.resolve(name.substr(colon + 1))};
   throw UnknownMind("found '" + name + "', expected " + mind_names_expected());
 }
 
-}  // namespace edi::behaviors
+MindFactory resolve_mind(const std::string& name) { return resolve_mind_type(name).build; }
+
+}  // namespace edi

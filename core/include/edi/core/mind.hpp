@@ -3,8 +3,9 @@
 // It never sees ground truth. What it believes can be read (for rendering, traces and
 // metrics) through MindView and MindInspection, which are output only.
 
-#include "edi/behaviors/perception.hpp"
-#include "edi/behaviors/prior_map.hpp"
+#include "edi/core/mind_event.hpp"
+#include "edi/core/mind_setup.hpp"
+#include "edi/core/perception.hpp"
 
 #include <memory>
 #include <optional>
@@ -12,11 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace edi::behaviors {
-
-class Descriptors;
-struct Percepts;
-class OccupancyGrid;
+namespace edi {
 
 /// A named activation level, e.g. a behavior's context degree this cycle.
 struct Activation {
@@ -29,7 +26,7 @@ struct MindView {
   Pose2 estimate;                       ///< the mind's own point estimate of its pose (map frame)
   bool has_estimate = false;            ///< false while the mind has no idea where it is
   std::vector<Activation> activations;  ///< every behavior the mind has built, in order; a replan may add some
-  std::vector<std::string> events;      ///< what the executive noticed, oldest first (never shrinks)
+  std::vector<MindEvent> events;        ///< what the mind noticed, oldest first (never shrinks)
   /// The fuzzy location H, if the mind localizes itself: its point estimate and the
   /// half-extents of its core, for the ellipse and heading cone of Figs. 12-13.
   struct Location {
@@ -40,21 +37,48 @@ struct MindView {
   } location;
 };
 
-/// What a mind shows of its workings beyond MindView, read-only. The engine and render
-/// read a mind through this and MindView alone, never by casting to a concrete mind
-/// (compare Box2D's b2Draw and nav2_core's plugin interfaces). Every part is optional: a
-/// mind without it returns nothing, and pictures and metrics then leave it out.
+/// A corridor as a mind has anchored it: its axis through `point`, its width, and the area
+/// of the map it stands for; `degree` in [0, 1] is how well it is anchored.
+struct SeenCorridor {
+  Vec2 point{0, 0};
+  double axis_rad = 0, width_m = 0;
+  Rect area;
+  double degree = 0;
+};
+
+/// A door as a mind has anchored it: its centre, the direction of its wall, its width.
+struct SeenDoor {
+  Vec2 center{0, 0};
+  double wall_angle_rad = 0, width_m = 0;
+  double degree = 0;
+};
+
+/// A mind's local occupancy grid: `cells` x `cells` values in [0, 1], row by row from
+/// `origin` (its lowest corner), in the mind's frame. `values` lives as long as the mind's
+/// next step.
+struct GridView {
+  int cells = 0;
+  double cell_m = 0;
+  Vec2 origin{0, 0};
+  const float* values = nullptr;
+};
+
+/// What a mind shows of its workings beyond MindView, read-only and as plain data. The
+/// engine and render read a mind through this and MindView alone, never by casting to a
+/// concrete mind (compare Box2D's b2Draw and nav2_core's plugin interfaces). Every part is
+/// optional: a mind without it returns nothing, and pictures and metrics then leave it out.
 /// Pinned by "mind: the fuzzy mind shows its descriptors, grid, rules and H through
 /// MindInspection" (tests/behaviors/fuzzy_mind_test.cpp).
 class MindInspection {
 public:
   virtual ~MindInspection() = default;
-  /// The descriptors (corridors, doors, places) as anchored now, in the mind's frame.
-  [[nodiscard]] virtual const Descriptors* descriptors() const { return nullptr; }
-  /// What perception extracted this cycle (walls, doors), robot frame.
-  [[nodiscard]] virtual const Percepts* percepts() const { return nullptr; }
+  /// The corridors and doors as anchored now, in the mind's frame.
+  [[nodiscard]] virtual std::vector<SeenCorridor> seen_corridors() const { return {}; }
+  [[nodiscard]] virtual std::vector<SeenDoor> seen_doors() const { return {}; }
+  /// The walls perception extracted this cycle, robot frame.
+  [[nodiscard]] virtual std::vector<Segment> seen_walls() const { return {}; }
   /// The local occupancy grid, in the mind's frame.
-  [[nodiscard]] virtual const OccupancyGrid* occupancy() const { return nullptr; }
+  [[nodiscard]] virtual std::optional<GridView> occupancy_grid() const { return std::nullopt; }
   /// The context rule that blends `behavior` in, in the paper's notation
   /// ("IF ... THEN B"), or "" when no rule names it.
   [[nodiscard]] virtual std::string rule_for(const std::string& /*behavior*/) const { return {}; }
@@ -80,8 +104,4 @@ public:
   [[nodiscard]] virtual std::string name() const = 0;
 };
 
-/// The controller Edi runs with: the fuzzy behavior-based mind (FuzzyMind). Throws
-/// RuleError when a rule file or the plan is bad.
-[[nodiscard]] std::unique_ptr<Mind> make_mind(const MindSetup& setup);
-
-}  // namespace edi::behaviors
+}  // namespace edi
