@@ -530,11 +530,11 @@ int batch_command(const BatchArgs& args) {
   for (const auto& name : order) {
     const auto& [passed, failing] = by_row[name];
     const int total = passed + static_cast<int>(failing.size());
-    std::string seeds;
-    for (std::size_t i = 0; i < failing.size(); ++i) seeds += (i ? "," : "") + std::to_string(failing[i]);
+    std::string failing_seeds;
+    for (std::size_t i = 0; i < failing.size(); ++i) failing_seeds += (i ? "," : "") + std::to_string(failing[i]);
     char row[512];
     std::snprintf(row, sizeof row, "%-*s %3d/%-3d %8.1f%%  %s\n", static_cast<int>(width), name.c_str(), passed, total,
-                  100.0 * passed / total, seeds.empty() ? "-" : seeds.c_str());
+                  100.0 * passed / total, failing_seeds.empty() ? "-" : failing_seeds.c_str());
     table << row;
     all = all && failing.empty();
   }

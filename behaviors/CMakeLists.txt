@@ -7,9 +7,14 @@ add_library(edi_behaviors
   src/descriptors.cpp
   src/features.cpp
   src/fuzzy_behaviors.cpp
+  src/executive.cpp
+  src/fetch_sequencer.cpp
+  src/fuzzy_localizer.cpp
   src/fuzzy_mind.cpp
-  src/fuzzy_mind_executive.cpp
-  src/fuzzy_mind_escape.cpp
+  src/plan_blend.cpp
+  src/senses.cpp
+  src/stall_escape.cpp
+  src/velocity_layer.cpp
   src/localization.cpp
   src/localization_motion.cpp
   src/localization_triangular.cpp

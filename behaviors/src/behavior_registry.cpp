@@ -16,11 +16,16 @@ namespace {
 
 std::vector<BehaviorType>& registry() {
   static std::vector<BehaviorType> types = {
-      {"KEEP-OFF", BehaviorArg::none, &KeepOff::build},   {"STILL", BehaviorArg::none, &Still::build},
-      {"FOLLOW", BehaviorArg::corridor, &Follow::build},  {"CROSS", BehaviorArg::door, &Cross::build},
-      {"SENSE", BehaviorArg::corridor, &Sense::build},    {"FIND", BehaviorArg::door, &Find::build},
-      {"FACE", BehaviorArg::target, &Face::build},        {"REACH", BehaviorArg::target, &Reach::build},
-      {"GOTO", BehaviorArg::target, &Reach::build, true}, {"GO-TO", BehaviorArg::target, &Reach::build, true},
+      {"KEEP-OFF", BehaviorArg::none, &KeepOff::build, false, BehaviorRole::reactive},
+      {"STILL", BehaviorArg::none, &Still::build, false, BehaviorRole::holding},
+      {"FOLLOW", BehaviorArg::corridor, &Follow::build},
+      {"CROSS", BehaviorArg::door, &Cross::build, false, BehaviorRole::goal_directed, false},
+      {"SENSE", BehaviorArg::corridor, &Sense::build, false, BehaviorRole::perceptual},
+      {"FIND", BehaviorArg::door, &Find::build, false, BehaviorRole::perceptual},
+      {"FACE", BehaviorArg::target, &Face::build},
+      {"REACH", BehaviorArg::target, &Reach::build},
+      {"GOTO", BehaviorArg::target, &Reach::build, true},
+      {"GO-TO", BehaviorArg::target, &Reach::build, true},
   };
   return types;
 }

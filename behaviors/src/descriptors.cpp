@@ -86,19 +86,19 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       const Vec2 n_robot{-std::sin(pc.axis_rad), std::cos(pc.axis_rad)};
       const Vec2 point = pose.position() + rotate(pc.offset_m * n_robot, pose.theta_rad);
       const Vec2 n{-std::sin(c.axis_rad), std::cos(c.axis_rad)};
-      bool agrees = line_angle_diff(axis, c.axis_rad) < def_.corridor_angle_rad &&
-                    std::abs((point - c.point).dot(n)) < def_.corridor_offset_m;
+      bool agrees = line_angle_diff(axis, c.axis_rad) < def_.corridor.angle_rad &&
+                    std::abs((point - c.point).dot(n)) < def_.corridor.offset_m;
       if (known) {
         const Vec2 mn{-std::sin(c.map_axis_rad), std::cos(c.map_axis_rad)};
         agrees =
             line_angle_diff(axis, c.map_axis_rad) <
-                std::min(def_.corridor_angle_rad, known->half_theta_rad + deg_to_rad(2)) &&
-            std::abs((point - c.map_point).dot(mn)) < std::min(def_.corridor_offset_m, known->half_position_m + 0.3);
+                std::min(def_.corridor.angle_rad, known->half_theta_rad + deg_to_rad(2)) &&
+            std::abs((point - c.map_point).dot(mn)) < std::min(def_.corridor.offset_m, known->half_position_m + 0.3);
       }
       // As wide as the map has it, give or take its errors: not as wide as the last match
       // (a person standing in the corridor makes a narrower one with the far wall, and
       // match by match the descriptor had narrowed to 1.4 m of a 2.4 m corridor).
-      if (agrees && std::abs(pc.width_m - c.map_width_m) < def_.corridor_width_m &&
+      if (agrees && std::abs(pc.width_m - c.map_width_m) < def_.corridor.width_m &&
           c.area.distance(pose.position()) < 1.0) {
         // Keep the descriptor's point near the robot so the area test stays meaningful.
         c.point = point;
@@ -123,10 +123,10 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       if (!def_.enabled) break;
       const Vec2 center = pose.position() + rotate(pd.center, pose.theta_rad);
       const double angle = pose.theta_rad + pd.wall_angle_rad;
-      if (line_angle_diff(angle, d.map_wall_angle_rad) > def_.door_angle_rad)
+      if (line_angle_diff(angle, d.map_wall_angle_rad) > def_.door.angle_rad)
         continue;  // the map's wall, not a drifted one
       const double dist = (center - d.center).norm();
-      if (dist > def_.door_distance_m && (d.position_known || d.found)) continue;  // once found, a door stays put
+      if (dist > def_.door.distance_m && (d.position_known || d.found)) continue;  // once found, a door stays put
       if (!d.position_known) {
         // On its stretch of wall: along it within the stretch, across it as near as the
         // estimate's drift allows.
@@ -134,7 +134,7 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
         const double len = s.norm();
         const Vec2 u = len > 1e-9 ? Vec2(s / len) : Vec2(std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad));
         const double t = u.dot(center - d.span_a);
-        if (t < -0.3 || t > len + 0.3 || std::abs(Vec2(-u.y(), u.x()).dot(center - d.span_a)) > def_.door_distance_m)
+        if (t < -0.3 || t > len + 0.3 || std::abs(Vec2(-u.y(), u.x()).dot(center - d.span_a)) > def_.door.distance_m)
           continue;
       }
       d.center = center;
@@ -147,12 +147,12 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
       hit = true;
       break;
     }
-    if (!hit) d.anchor.unmatched(def_.door_grace_cycles, def_.door_decay);
+    if (!hit) d.anchor.unmatched(def_.door.grace_cycles, def_.door.decay);
     // Believed closed on evidence that lasts a second: a person walking through the opening
     // looks like a leaf for a cycle or two. Pinned by "anchoring: wall where the map has a
     // door is a door seen closed, when it lasts".
     if (def_.enabled && d.position_known && seen_closed(d, percepts, pose))
-      d.closed.seen(def_.closed_rise);
+      d.closed.seen(def_.door.closed_rise);
     else
       d.closed.unmatched(def_);
   }
@@ -185,8 +185,8 @@ void Descriptors::hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, 
   if (std::abs(robot_l) > half) return;
   std::optional<double> best;  // the shift across that puts the centerline half the width off the wall
   for (const auto& w : percepts.walls) {
-    if (line_angle_diff(pose.theta_rad + w.angle_rad, c.axis_rad) > def_.one_wall_angle_rad) continue;
-    if ((w.b - w.a).norm() < def_.one_wall_length_m) continue;
+    if (line_angle_diff(pose.theta_rad + w.angle_rad, c.axis_rad) > def_.corridor.one_wall_angle_rad) continue;
+    if ((w.b - w.a).norm() < def_.corridor.one_wall_length_m) continue;
     const Vec2 mid = pose.position() + rotate((w.a + w.b) / 2, pose.theta_rad);
     const double l = n.dot(mid - c.point);
     // A wall the robot has room to stand off: the far side of a person passed close is not.
@@ -196,9 +196,9 @@ void Descriptors::hold_to_wall(CorridorDescriptor& c, const Percepts& percepts, 
     // a row of people and a cart some way before the far wall is not the wall. Pinned by
     // "anchoring: one wall alone holds the centerline across, without anchoring the
     // corridor".
-    if (std::abs(shift) > def_.one_wall_offset_m) continue;
+    if (std::abs(shift) > def_.corridor.one_wall_offset_m) continue;
     if (known &&
-        std::abs(n.dot(mid - c.map_point) - expected) > std::min(def_.corridor_offset_m, known->half_position_m + 0.3))
+        std::abs(n.dot(mid - c.map_point) - expected) > std::min(def_.corridor.offset_m, known->half_position_m + 0.3))
       continue;
     if (!best || std::abs(shift) < std::abs(*best)) best = shift;
   }
@@ -214,15 +214,15 @@ bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts,
   const Vec2 c = rotate(d.center + d.onto_wall - pose.position(), -pose.theta_rad);  // robot frame
   const double wall_angle = d.wall_angle_rad - pose.theta_rad;
   for (const auto& w : percepts.walls) {
-    if (line_angle_diff(w.angle_rad, wall_angle) > def_.door_angle_rad) continue;
+    if (line_angle_diff(w.angle_rad, wall_angle) > def_.door.angle_rad) continue;
     const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)}, n{-dir.y(), dir.x()};
-    if (std::abs(c.dot(n) - w.rho_m) > def_.leaf_offset_m) continue;
+    if (std::abs(c.dot(n) - w.rho_m) > def_.door.leaf_offset_m) continue;
     // Echoes across the opening on both sides of its middle: a leaf spans it, while an open
     // door believed a little off its place (a drifting estimate) shows wall on one side only.
     // Only where no jamb's echo can be smeared to from here (half a cone's width at the
     // door's range, in from each jamb): from further, an open door looks shut. Pinned by
     // "anchoring: an open door seen from across the room is not seen closed".
-    const double smear = c.norm() * std::tan(def_.sonar_cone_rad / 2);
+    const double smear = c.norm() * std::tan(def_.door.sonar_cone_rad / 2);
     const double t = c.dot(dir), half = d.width_m / 2 - std::max(0.1, smear);
     if (half < 0.1) continue;
     int before = 0, after = 0;

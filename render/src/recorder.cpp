@@ -206,8 +206,10 @@ void Recorder::observe(const engine::World& world) {
   const auto* view = mind_view(world);
   // A replan may build behaviors the first plan did not have: their strips start then.
   if (view)
-    for (std::size_t i = behaviors_.size(); i < view->activations.size(); ++i)
+    for (std::size_t i = behaviors_.size(); i < view->activations.size(); ++i) {
       behaviors_.push_back(view->activations[i].name);
+      perceptual_.push_back(view->activations[i].perceptual);
+    }
   if (view && world.steps() % engine::kStepsPerControl == 0) {
     Sample s{t, {}};
     for (const auto& a : view->activations) s.activation.push_back(a.degree);
@@ -218,13 +220,14 @@ void Recorder::observe(const engine::World& world) {
     marks_.push_back({here, world.events()[events_seen_].t_s, world.events()[events_seen_].what});
   if (t + 1e-9 >= next_dot_s_) {
     next_dot_s_ += 1.0;
-    // The dot's colour is the behavior steering: a perceptual one (SENSE, FIND) only slows
-    // the robot or picks where to look, so it colours a dot only when nothing else is active.
+    // The dot's colour is the behavior steering: a perceptual one (Activation::perceptual)
+    // only slows the robot or picks where to look, so it colours a dot only when nothing
+    // else is active.
     int dominant = -1, steering = -1;
     if (!samples_.empty()) {
       const auto& a = samples_.back().activation;
-      for (std::size_t i = 0; i < a.size() && i < behaviors_.size(); ++i) {
-        const bool perceptual = behaviors_[i].rfind("SENSE(", 0) == 0 || behaviors_[i].rfind("FIND(", 0) == 0;
+      for (std::size_t i = 0; i < a.size() && i < perceptual_.size(); ++i) {
+        const bool perceptual = perceptual_[i];
         if (dominant < 0 || a[i] > a[static_cast<std::size_t>(dominant)]) dominant = static_cast<int>(i);
         if (!perceptual && (steering < 0 || a[i] > a[static_cast<std::size_t>(steering)]))
           steering = static_cast<int>(i);

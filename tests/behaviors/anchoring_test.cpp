@@ -247,7 +247,7 @@ TEST_CASE("anchoring: a closed door's leaf is sought as far off the map's wall a
   CHECK(strict.closed("D") == 0.0);
   // With the map declared 0.3 m uncertain, the leaf is there.
   AnchoringDef def;
-  def.leaf_offset_m += 0.3;
+  def.door.leaf_offset_m += 0.3;
   Descriptors loose(corridor_map(), def);
   anchor_for(loose, p, {10, 3.5, 0}, 20);
   CHECK(loose.closed("D") == 1.0);

@@ -15,36 +15,42 @@
 namespace edi::behaviors {
 
 struct AnchoringDef {
-  bool enabled = true;               ///< off: descriptors stay where the map put them (for comparison)
-  int grace_cycles = 3;              ///< cycles without a match before the degree decays
-  double decay = 0.025;              ///< per cycle after that
-  double corridor_angle_rad = 0.44;  ///< 25 deg
-  double corridor_offset_m = 1.2;
-  double corridor_width_m = 0.8;
-  /// One wall alone (the other hidden) holds a corridor's centerline across: a wall this
-  /// long, within this angle of the corridor's axis and this far off where the descriptor
-  /// has that side.
-  double one_wall_length_m = 1.5;
-  double one_wall_angle_rad = 0.17;  ///< 10 deg
-  double one_wall_offset_m = 0.35;
-  double door_distance_m = 1.0;
-  double door_angle_rad = 0.35;
-  /// How far from the map's wall line a wall percept may lie and still be the wall a closed
-  /// door's leaf stands in: the estimate's error across the wall, plus the map's own.
-  double leaf_offset_m = 0.2;
-  /// The sonars' cone (full width): an echo off a jamb is placed on the beam's axis, up to
-  /// half a cone's width at its range into the opening, so from afar an open door's gap
-  /// fills with its jambs' echoes. Only the part of the opening no jamb's echo can reach
-  /// from where the robot is tells a leaf.
-  double sonar_cone_rad = 0.436;
-  /// A door is seen as a gap only from the side: once the robot turns to cross it, no
-  /// percept matches. Its anchoring lasts longer, so the crossing can finish.
-  int door_grace_cycles = 20;
-  double door_decay = 0.01;
-  /// A closed door is believed on evidence that lasts: its degree grows by this a cycle
-  /// seen closed (past one half after a second), so a person walking through the opening
-  /// is not a leaf.
-  double closed_rise = 0.05;
+  bool enabled = true;   ///< off: descriptors stay where the map put them (for comparison)
+  int grace_cycles = 3;  ///< cycles without a match before the degree decays
+  double decay = 0.025;  ///< per cycle after that
+  /// How a corridor's walls are matched to its descriptor.
+  struct Corridor {
+    double angle_rad = 0.44;  ///< 25 deg
+    double offset_m = 1.2;
+    double width_m = 0.8;
+    /// One wall alone (the other hidden) holds a corridor's centerline across: a wall this
+    /// long, within this angle of the corridor's axis and this far off where the descriptor
+    /// has that side.
+    double one_wall_length_m = 1.5;
+    double one_wall_angle_rad = 0.17;  ///< 10 deg
+    double one_wall_offset_m = 0.35;
+  } corridor;
+  /// How a door's gap, or its leaf, is matched to its descriptor.
+  struct Door {
+    double distance_m = 1.0;
+    double angle_rad = 0.35;
+    /// How far from the map's wall line a wall percept may lie and still be the wall a
+    /// closed door's leaf stands in: the estimate's error across the wall, plus the map's own.
+    double leaf_offset_m = 0.2;
+    /// The sonars' cone (full width): an echo off a jamb is placed on the beam's axis, up
+    /// to half a cone's width at its range into the opening, so from afar an open door's gap
+    /// fills with its jambs' echoes. Only the part of the opening no jamb's echo can reach
+    /// from where the robot is tells a leaf.
+    double sonar_cone_rad = 0.436;
+    /// A door is seen as a gap only from the side: once the robot turns to cross it, no
+    /// percept matches. Its anchoring lasts longer, so the crossing can finish.
+    int grace_cycles = 20;
+    double decay = 0.01;
+    /// A closed door is believed on evidence that lasts: its degree grows by this a cycle
+    /// seen closed (past one half after a second), so a person walking through the opening
+    /// is not a leaf.
+    double closed_rise = 0.05;
+  } door;
 };
 
 struct Anchor {

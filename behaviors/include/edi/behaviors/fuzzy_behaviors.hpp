@@ -38,6 +38,16 @@ struct BehaviorInputs {
   bool plan_round_sensed = true;        ///< REACH's way goes round what the grid holds as well as the map
 };
 
+/// What a behavior is for, as its type declares it (BehaviorType::role). The mind's parts
+/// read the role, never the name: what counts as progress along a plan, what covers where
+/// the robot is, what a stall may be escaped from, how the summary colours it.
+enum class BehaviorRole {
+  goal_directed,  ///< takes the robot somewhere: FOLLOW, CROSS, REACH, FACE
+  perceptual,     ///< moves so as to see what it anchors: SENSE (a corridor), FIND (a door)
+  reactive,       ///< answers what is near, wherever the robot is: KEEP-OFF
+  holding,        ///< holds the robot at its goal: STILL (no progress, nothing to escape)
+};
+
 class FuzzyBehavior : public BlendNode {
 public:
   FuzzyBehavior(std::string name, RuleSet rules) : name_(std::move(name)), rules_(std::move(rules)) {}
@@ -60,6 +70,17 @@ public:
   /// Its debug view: each input and predicate of its rules with this cycle's value.
   [[nodiscard]] std::vector<std::pair<std::string, double>> debug() const;
 
+  /// What its type says it is for, and whether, in a hand-written plan, it heads for the
+  /// task's goal (BehaviorType); the id it was built for (NAME(id)). Set once, as it is built.
+  void bind(BehaviorRole role, bool heads_for_goal, std::string id) {
+    role_ = role;
+    heads_for_goal_ = heads_for_goal;
+    id_ = std::move(id);
+  }
+  [[nodiscard]] BehaviorRole role() const { return role_; }
+  [[nodiscard]] bool heads_for_goal() const { return heads_for_goal_; }
+  [[nodiscard]] const std::string& id() const { return id_; }
+
 protected:
   void set(const char* input, double value);
   RuleSet& rules_mut() { return rules_; }
@@ -67,6 +88,9 @@ protected:
 private:
   std::string name_;
   RuleSet rules_;
+  BehaviorRole role_ = BehaviorRole::goal_directed;
+  bool heads_for_goal_ = true;
+  std::string id_;
 };
 
 /// Where a target named by id is now: a place descriptor's centre, a door descriptor's
@@ -105,6 +129,10 @@ struct BehaviorType {
   BehaviorArg arg;
   std::unique_ptr<FuzzyBehavior> (*make)(const BehaviorArgs&);
   bool alias = false;  ///< another spelling of one listed before it ("GOTO" for "REACH"); not offered in errors
+  BehaviorRole role = BehaviorRole::goal_directed;
+  /// In a hand-written fetch plan, it is led toward the task's current goal (the pickup, then
+  /// the delivery). Not CROSS: the goal need not be on the far side of every door it crosses.
+  bool heads_for_goal = true;
 };
 
 /// Every behavior a plan may name, in the order errors list them

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -29,6 +30,12 @@ struct Pose2 {
   return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
 
+/// The unit vector at angle `a` (counter-clockwise from +x).
+[[nodiscard]] inline Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
+
+/// `v` turned a quarter counter-clockwise: the left normal of a direction.
+[[nodiscard]] inline Vec2 left_normal(const Vec2& v) { return {-v.y(), v.x()}; }
+
 [[nodiscard]] inline Vec2 rotate(const Vec2& v, double a) {
   const double c = std::cos(a), s = std::sin(a);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
@@ -51,6 +58,14 @@ struct Segment {
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + t * ab - p).norm();
+}
+
+/// The four corners of a box of `size` (width, height) centred on `center` and turned by
+/// `angle_rad`, counter-clockwise from the (-w/2, -h/2) corner.
+[[nodiscard]] inline std::array<Vec2, 4> box_corners(const Vec2& center, const Vec2& size, double angle_rad) {
+  const Vec2 h = size / 2;
+  return {center + rotate({-h.x(), -h.y()}, angle_rad), center + rotate({h.x(), -h.y()}, angle_rad),
+          center + rotate({h.x(), h.y()}, angle_rad), center + rotate({-h.x(), h.y()}, angle_rad)};
 }
 
 /// An axis-aligned rectangle [x0, x1] x [y0, y1].

@@ -19,6 +19,9 @@ namespace edi {
 struct Activation {
   std::string name;
   double degree = 0.0;  ///< in [0, 1]
+  /// A perceptual behavior (it moves the robot so as to see, as SENSE and FIND do): pictures
+  /// colour the way by the behavior steering, and such a one only when nothing else is.
+  bool perceptual = false;
 };
 
 /// Read-only view of the mind's state after a cycle.

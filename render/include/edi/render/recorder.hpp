@@ -95,6 +95,7 @@ private:
   Image background_;  ///< the map at t = 0, for the summary
   bool have_background_ = false;
   std::vector<std::string> behaviors_;
+  std::vector<bool> perceptual_;  ///< by behavior: Activation::perceptual
   std::vector<Sample> samples_;
   std::vector<std::pair<Vec2, int>> dots_;  ///< a dot a second, with its dominant behavior
   std::vector<Mark> marks_;
