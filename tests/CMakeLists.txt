@@ -15,6 +15,11 @@ add_executable(edi_tests
   behaviors/cross_test.cpp
   behaviors/doorway_situations_test.cpp
   behaviors/fuzzy_mind_test.cpp
+  behaviors/fuzzy_localizer_test.cpp
+  behaviors/executive_test.cpp
+  behaviors/fetch_sequencer_test.cpp
+  behaviors/stall_escape_test.cpp
+  behaviors/velocity_layer_test.cpp
   behaviors/defuzzify_test.cpp
   behaviors/formula_test.cpp
   behaviors/fuzzy_set_test.cpp

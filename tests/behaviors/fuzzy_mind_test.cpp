@@ -469,25 +469,3 @@ TEST_CASE("mind: a behavior added by the recipe (rule file, schema, class, regis
   CHECK(find_behavior_type("SPIN") == nullptr);
   fs::remove_all(dir);
 }
-
-TEST_CASE("mind: the velocity layer's ramp never leaps to a target that has jumped past it", "[mind]") {
-  // Braking toward a low speed (a rate still falling) when the target jumps back up: the
-  // ramp turns back at its bounded jerk, it does not snap up to the new target. Over a run
-  // of random targets, no step changes the set point by more than the rate bound allows.
-  SmoothRamp r{0.0633, -0.2};
-  const double before = r.value;
-  r.step(0.15, 0.35, 1.0, 0.1);
-  CHECK(r.value < before);  // still falling, a little less fast
-  CHECK(r.value > before - 0.035);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> target(-0.2, 0.6);
-  SmoothRamp q;
-  double worst = 0, t = 0.2;
-  for (int k = 0; k < 5000; ++k) {
-    if (k % 7 == 0) t = target(rng);
-    const double v = q.value;
-    q.step(t, 0.35, 1.0, 0.1);
-    worst = std::max(worst, std::abs(q.value - v));
-  }
-  CHECK(worst <= 0.035 + 1e-12);
-}
