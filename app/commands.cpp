@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include "edi/behaviors/planner.hpp"
+#include "edi/core/files.hpp"
 #include "edi/engine/atomic_file.hpp"
 #include "edi/engine/batch.hpp"
 #include "edi/engine/episode.hpp"
@@ -335,12 +336,7 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325
   return h;
 }
 
-std::string file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string file_bytes(const std::string& path) { return read_file(path).value_or(""); }
 
 // What makes two batch lines the same episode: the level's content (and whether it ran as
 // drawn), the seed, and the build that ran it (the executable's own bytes).

@@ -3,6 +3,7 @@
 # events, and the registry of minds. It may depend on Eigen and the standard library only:
 # never on the engine, the behaviors, rendering or the app.
 add_library(edi_core
+  src/files.cpp
   src/mind_event.cpp
   src/mind_registry.cpp
 )

@@ -132,7 +132,7 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
         // estimate's drift allows.
         const Vec2 s = d.span_b - d.span_a;
         const double len = s.norm();
-        const Vec2 u = len > 1e-9 ? Vec2(s / len) : Vec2(std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad));
+        const Vec2 u = len > 1e-9 ? Vec2(s / len) : unit(d.wall_angle_rad);
         const double t = u.dot(center - d.span_a);
         if (t < -0.3 || t > len + 0.3 || std::abs(Vec2(-u.y(), u.x()).dot(center - d.span_a)) > def_.door.distance_m)
           continue;
@@ -160,7 +160,7 @@ void Descriptors::anchor(const Percepts& percepts, const Pose2& pose, const std:
 
 void Descriptors::carry_spots(const CorridorDescriptor& c, const Pose2& pose) {
   // Spots in this corridor keep their place across it: onto the anchored centerline.
-  const Vec2 dir{std::cos(c.axis_rad), std::sin(c.axis_rad)}, left{-dir.y(), dir.x()};
+  const Vec2 dir = unit(c.axis_rad), left = left_normal(dir);
   for (auto& p : places_) {
     if (p.corridor != c.id) continue;
     // Only near the robot: a wall fitted over a few metres says little of where the
@@ -215,7 +215,7 @@ bool Descriptors::seen_closed(const DoorDescriptor& d, const Percepts& percepts,
   const double wall_angle = d.wall_angle_rad - pose.theta_rad;
   for (const auto& w : percepts.walls) {
     if (line_angle_diff(w.angle_rad, wall_angle) > def_.door.angle_rad) continue;
-    const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)}, n{-dir.y(), dir.x()};
+    const Vec2 dir = unit(w.angle_rad), n = left_normal(dir);
     if (std::abs(c.dot(n) - w.rho_m) > def_.door.leaf_offset_m) continue;
     // Echoes across the opening on both sides of its middle: a leaf spans it, while an open
     // door believed a little off its place (a drifting estimate) shows wall on one side only.

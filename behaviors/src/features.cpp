@@ -189,7 +189,7 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
     double near_rho = 0;
     for (int pass = 0; pass < (origins ? 10 : 2); ++pass) {
       const double tol = pass == 0 ? std::max(def.inlier_m, kRhoBin_m) : def.inlier_m;
-      const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
+      const Vec2 nn = unit(normal), dd = left_normal(nn);
       const bool use_near =
           pass >= 2 && have_near && far_m * (nn - near_n).norm() + std::abs(rho - near_rho) + 1e-6 < kSlack_m;
       const bool build = pass >= 2 && !use_near;
@@ -279,7 +279,7 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
   // The askew echoes left out of the fit are still this wall's: not to be fitted again as
   // a line of their own.
   if (origins) {
-    const Vec2 nn{std::cos(normal), std::sin(normal)}, dd{-nn.y(), nn.x()};
+    const Vec2 nn = unit(normal), dd = left_normal(nn);
     for (std::size_t k = 0; k < pts.size(); ++k) {
       if (used[k]) continue;
       if (const double t = pts[k].dot(dd); t < lo || t > hi) continue;
@@ -290,7 +290,7 @@ std::optional<WallPercept> best_line(const std::vector<Vec2>& pts, const Rays* o
   }
   WallPercept w;
   w.angle_rad = std::fmod(normal + std::numbers::pi / 2 + 2 * std::numbers::pi, std::numbers::pi);
-  const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)};
+  const Vec2 dir = unit(w.angle_rad);
   const Vec2 n = normal_of(w.angle_rad);
   w.rho_m = 0;
   for (const auto& p : in) w.rho_m += p.dot(n);
@@ -384,7 +384,7 @@ Percepts fit(const std::vector<Vec2>& pts, const std::vector<Vec2>* from, const 
   // Doors: gaps of door width between echoes along a wall, with wall on both sides (and,
   // given the beams, one seen through).
   for (const auto& w : out.walls) {
-    const Vec2 dir{std::cos(w.angle_rad), std::sin(w.angle_rad)};
+    const Vec2 dir = unit(w.angle_rad);
     const Vec2 n = normal_of(w.angle_rad);
     for (std::size_t k = 0; k + 1 < w.along.size(); ++k) {
       const double gap = w.along[k + 1] - w.along[k];

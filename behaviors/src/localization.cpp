@@ -61,7 +61,7 @@ std::optional<double> implied_shift(const WallPercept& w, const Pose2& est, cons
   std::optional<double> best;
   for (const auto& mw : map.walls) {
     if (std::abs(std::remainder(mw.angle_rad - angle, kPi)) > tol_rad) continue;
-    const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, nm{-dir.y(), dir.x()};
+    const Vec2 dir = unit(mw.angle_rad), nm = left_normal(dir);
     const double t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)), t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
     const double s0 = std::min(dir.dot(a), dir.dot(b)), s1 = std::max(dir.dot(a), dir.dot(b));
     if (t1 + tol < s0 || t0 - tol > s1) continue;
@@ -135,7 +135,8 @@ GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, cons
   nx_ = std::max(1, static_cast<int>(std::ceil((map.size.x() + 2.0) / def_.cell_m)));
   ny_ = std::max(1, static_cast<int>(std::ceil((map.size.y() + 2.0) / def_.cell_m)));
   const std::size_t n = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-  h_.assign(n, 0.0f), th_.assign(n, static_cast<float>(belief.pose.theta_rad)), tw_.assign(n, 0.0f);
+  height_.assign(n, 0.0f), heading_.assign(n, static_cast<float>(belief.pose.theta_rad)),
+      heading_width_.assign(n, 0.0f);
   rx_.assign(n, 0.0f);
   ry_.assign(n, 0.0f);
   if (belief.kind == Belief::Kind::ignorance) {
@@ -154,11 +155,11 @@ GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, cons
         const double u = std::max(0.0, std::abs(c.x() - belief.pose.x_m) - ex),
                      v = std::max(0.0, std::abs(c.y() - belief.pose.y_m) - ey);
         const double mu = std::max(0.0, 1.0 - std::max(u, v) / fall);
-        h_[idx(i, j)] = static_cast<float>(std::max(def_.bias, mu));
-        tw_[idx(i, j)] = static_cast<float>(et);
+        height_[idx(i, j)] = static_cast<float>(std::max(def_.bias, mu));
+        heading_width_[idx(i, j)] = static_cast<float>(et);
       }
-    const float top = *std::max_element(h_.begin(), h_.end());
-    for (auto& v : h_) v = std::max(static_cast<float>(def_.bias), v / top);
+    const float top = *std::max_element(height_.begin(), height_.end());
+    for (auto& v : height_) v = std::max(static_cast<float>(def_.bias), v / top);
     act_ = full();
     recompute_box();
   }
@@ -166,9 +167,9 @@ GridLocation::GridLocation(const ApproximateMap& map, const Belief& belief, cons
 }
 
 void GridLocation::set_vacuous() {
-  std::fill(h_.begin(), h_.end(), 1.0f);
-  std::fill(th_.begin(), th_.end(), 0.0f);
-  std::fill(tw_.begin(), tw_.end(), static_cast<float>(kPi));
+  std::fill(height_.begin(), height_.end(), 1.0f);
+  std::fill(heading_.begin(), heading_.end(), 0.0f);
+  std::fill(heading_width_.begin(), heading_width_.end(), static_cast<float>(kPi));
   std::fill(rx_.begin(), rx_.end(), 0.0f);
   std::fill(ry_.begin(), ry_.end(), 0.0f);
   act_ = full();
@@ -194,7 +195,7 @@ void GridLocation::recompute_box() {
   Box b{nx_, -1, ny_, -1};
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) {
-      float& v = h_[idx(i, j)];
+      float& v = height_[idx(i, j)];
       const Vec2 c = cell_center(i, j) + carry_;
       if (c.x() < 0 || c.y() < 0 || c.x() > map_.size.x() || c.y() > map_.size.y())
         v = bias;  // the robot is on the floor
@@ -206,7 +207,7 @@ void GridLocation::recompute_box() {
         b.j1 = std::max(b.j1, j);
       }
     }
-  if (b.i1 < 0 && !h_.empty()) {
+  if (b.i1 < 0 && !height_.empty()) {
     // Nothing on the floor is possible any more: H had the robot where it cannot be (dead
     // reckoning carried a wrong mode through a wall and off the floor). Start again from
     // ignorance, as when no wall fits.
@@ -265,7 +266,7 @@ void GridLocation::wall_matches(const WallPercept& w, Localizer& l, Pass pass) c
   // the true pose".
   const auto ends = !one_heading() ? std::make_pair(w.a, w.b) : detail::surface_ends(w, def_.sonar_cone_rad);
   for (const auto& mw : map_.walls) {
-    const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
+    const Vec2 dir = unit(mw.angle_rad), n = left_normal(dir);
     const double dw = n.dot(mw.a), t0 = std::min(dir.dot(mw.a), dir.dot(mw.b)),
                  t1 = std::max(dir.dot(mw.a), dir.dot(mw.b));
     for (int k = 0; k < 2; ++k) {
@@ -307,8 +308,9 @@ void GridLocation::wall_matches(const WallPercept& w, Localizer& l, Pass pass) c
           const std::size_t q = idx(i, j), r = l.at(i, j);
           // Several walls may explain the percept: their union, each with its heading,
           // weighed by how well that heading fits the cell's.
-          const auto fit = static_cast<float>(
-              mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
+          const auto fit =
+              static_cast<float>(mu * heading_fit(wrap_angle(theta - heading_[q]),
+                                                  heading_width_[q] + def_.theta_core_rad, def_.theta_support_rad));
           match(l, r, fit, theta, pass);
         }
     }
@@ -347,8 +349,9 @@ void GridLocation::door_matches(const DoorPercept& p, Localizer& l, Pass pass) c
         for (int i = i0; i <= i1; ++i) {
           const std::size_t q = idx(i, j), k2 = l.at(i, j);
           const double mu = band((cell_center(i, j) - r).norm(), core, slope);
-          const auto fit = static_cast<float>(
-              mu * heading_fit(wrap_angle(theta - th_[q]), tw_[q] + def_.theta_core_rad, def_.theta_support_rad));
+          const auto fit =
+              static_cast<float>(mu * heading_fit(wrap_angle(theta - heading_[q]),
+                                                  heading_width_[q] + def_.theta_core_rad, def_.theta_support_rad));
           match(l, k2, fit, theta, pass);
         }
     }
@@ -361,7 +364,7 @@ void GridLocation::fuse(const Localizer& l) {
   // wall of boxes the map does not have) is not used.
   float match = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
-    for (int i = act_.i0; i <= act_.i1; ++i) match = std::max(match, std::min(h_[idx(i, j)], lh(i, j)));
+    for (int i = act_.i0; i <= act_.i1; ++i) match = std::max(match, std::min(height_[idx(i, j)], lh(i, j)));
   if (match < kMinMatch) {
     if (l.floor < 0.1f) rejected_now_ = true;
     return;
@@ -378,17 +381,21 @@ void GridLocation::fuse(const Localizer& l) {
         // A heading not known at all (from ignorance) is the percept's: pulled part of the
         // way from the 0 it holds, it would lean towards 0, a preference for one direction
         // of the floor over the others (the symmetry test of localize_ignorance).
-        const double pull = tw_[q] >= kPi * 0.999f ? 1.0 : tw_[q] / (tw_[q] + def_.theta_core_rad + deg_to_rad(20));
-        th_[q] = static_cast<float>(wrap_angle(th_[q] + pull * wrap_angle(l.theta[l.at(i, j)] - th_[q])));
-        tw_[q] = std::max(static_cast<float>(deg_to_rad(2.0)),
-                          std::min(tw_[q], 0.5f * tw_[q] + static_cast<float>(deg_to_rad(2.5))));
+        const double pull = heading_width_[q] >= kPi * 0.999f
+                                ? 1.0
+                                : heading_width_[q] / (heading_width_[q] + def_.theta_core_rad + deg_to_rad(20));
+        heading_[q] =
+            static_cast<float>(wrap_angle(heading_[q] + pull * wrap_angle(l.theta[l.at(i, j)] - heading_[q])));
+        heading_width_[q] =
+            std::max(static_cast<float>(deg_to_rad(2.0)),
+                     std::min(heading_width_[q], 0.5f * heading_width_[q] + static_cast<float>(deg_to_rad(2.5))));
       }
-      h_[q] = std::min(h_[q], v);
-      top = std::max(top, h_[q]);
+      height_[q] = std::min(height_[q], v);
+      top = std::max(top, height_[q]);
     }
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i)
-      h_[idx(i, j)] = std::max(static_cast<float>(def_.bias), h_[idx(i, j)] / top);
+      height_[idx(i, j)] = std::max(static_cast<float>(def_.bias), height_[idx(i, j)] / top);
   estimate_.reliability = 0.8 * estimate_.reliability + 0.2 * (match - def_.bias);
   recompute_box();
   update_estimate();
@@ -485,7 +492,7 @@ void GridLocation::update_estimate() {
   // reckoning's dilation and a fresh blob need not reach 1 everywhere).
   float top = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
-    for (int i = act_.i0; i <= act_.i1; ++i) top = std::max(top, h_[idx(i, j)]);
+    for (int i = act_.i0; i <= act_.i1; ++i) top = std::max(top, height_[idx(i, j)]);
   const float cut = 0.8f * top;
   double sw = 0, sx = 0, sy = 0, ss = 0, sc = 0, stw = 0;
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
@@ -493,16 +500,16 @@ void GridLocation::update_estimate() {
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) {
       const std::size_t q = idx(i, j);
-      if (h_[q] >= 0.5f) ++above_half;
-      if (h_[q] < cut) continue;
+      if (height_[q] >= 0.5f) ++above_half;
+      if (height_[q] < cut) continue;
       const Vec2 c = cell_center(i, j);
-      const double w = h_[q];
+      const double w = height_[q];
       sw += w;
       sx += w * c.x();
       sy += w * c.y();
-      ss += w * std::sin(th_[q]);
-      sc += w * std::cos(th_[q]);
-      stw += w * tw_[q];
+      ss += w * std::sin(heading_[q]);
+      sc += w * std::cos(heading_[q]);
+      stw += w * heading_width_[q];
       x0 = std::min(x0, c.x());
       y0 = std::min(y0, c.y());
       x1 = std::max(x1, c.x());
@@ -515,7 +522,7 @@ void GridLocation::update_estimate() {
   estimate_.half_y_m = (y1 - y0 + def_.cell_m) / 2;
   estimate_.half_theta_rad = stw / sw;
   estimate_.heading_resultant = std::hypot(ss, sc) / sw;
-  estimate_.vacuous = above_half > h_.size() / 2 && estimate_.half_theta_rad > kPi / 2;
+  estimate_.vacuous = above_half > height_.size() / 2 && estimate_.half_theta_rad > kPi / 2;
   if (estimate_.vacuous) estimate_.reliability = 0;
 }
 
@@ -524,18 +531,18 @@ double GridLocation::membership(const Pose2& p) const {
   const int j = static_cast<int>(std::floor((p.y_m - carry_.y() - origin_.y()) / def_.cell_m));
   if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return 0.0;
   const std::size_t q = idx(i, j);
-  return h_[q] * heading_fit(wrap_angle(p.theta_rad - th_[q]), tw_[q], deg_to_rad(10.0));
+  return height_[q] * heading_fit(wrap_angle(p.theta_rad - heading_[q]), heading_width_[q], deg_to_rad(10.0));
 }
 
 Vec2 GridLocation::nearest_core(const Vec2& p) const {
   float top = 0.0f;
   for (int j = act_.j0; j <= act_.j1; ++j)
-    for (int i = act_.i0; i <= act_.i1; ++i) top = std::max(top, h_[idx(i, j)]);
+    for (int i = act_.i0; i <= act_.i1; ++i) top = std::max(top, height_[idx(i, j)]);
   Vec2 best = p;
   double d2 = 1e18;
   for (int j = act_.j0; j <= act_.j1; ++j)
     for (int i = act_.i0; i <= act_.i1; ++i) {
-      if (h_[idx(i, j)] < 0.8f * top) continue;
+      if (height_[idx(i, j)] < 0.8f * top) continue;
       // The cell as a square: the nearest point of it.
       const Vec2 c = cell_center(i, j) + carry_, h{def_.cell_m / 2, def_.cell_m / 2};
       const Vec2 q{std::clamp(p.x(), c.x() - h.x(), c.x() + h.x()), std::clamp(p.y(), c.y() - h.y(), c.y() + h.y())};
@@ -550,12 +557,12 @@ Vec2 GridLocation::nearest_core(const Vec2& p) const {
 
 int GridLocation::modes() const {
   // Connected groups (8-neighbourhood) of cells at or above 0.5.
-  std::vector<char> seen(h_.size(), 0);
+  std::vector<char> seen(height_.size(), 0);
   int groups = 0;
   std::vector<std::pair<int, int>> stack;
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i) {
-      if (seen[idx(i, j)] || h_[idx(i, j)] < 0.5f) continue;
+      if (seen[idx(i, j)] || height_[idx(i, j)] < 0.5f) continue;
       ++groups;
       stack.push_back({i, j});
       seen[idx(i, j)] = 1;
@@ -565,7 +572,7 @@ int GridLocation::modes() const {
         for (int dj = -1; dj <= 1; ++dj)
           for (int di = -1; di <= 1; ++di) {
             const int u = a + di, v = b + dj;
-            if (u < 0 || v < 0 || u >= nx_ || v >= ny_ || seen[idx(u, v)] || h_[idx(u, v)] < 0.5f) continue;
+            if (u < 0 || v < 0 || u >= nx_ || v >= ny_ || seen[idx(u, v)] || height_[idx(u, v)] < 0.5f) continue;
             seen[idx(u, v)] = 1;
             stack.push_back({u, v});
           }

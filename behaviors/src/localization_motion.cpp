@@ -22,8 +22,9 @@ void GridLocation::shift(int di, int dj) {
   for (int j = from.j0; j <= from.j1; ++j)
     for (int i = from.i0; i <= from.i1; ++i) {
       const std::size_t q = idx(i, j);
-      h.push_back(h_[q]), th.push_back(th_[q]), tw.push_back(tw_[q]), rx.push_back(rx_[q]), ry.push_back(ry_[q]);
-      h_[q] = static_cast<float>(def_.bias);
+      h.push_back(height_[q]), th.push_back(heading_[q]), tw.push_back(heading_width_[q]), rx.push_back(rx_[q]),
+          ry.push_back(ry_[q]);
+      height_[q] = static_cast<float>(def_.bias);
       rx_[q] = ry_[q] = 0.0f;
     }
   Box to{nx_, -1, ny_, -1};
@@ -33,9 +34,9 @@ void GridLocation::shift(int di, int dj) {
       const int u = i + di, v = j + dj;
       if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
       const std::size_t q = idx(u, v);
-      h_[q] = h[k];
-      th_[q] = th[k];
-      tw_[q] = tw[k];
+      height_[q] = h[k];
+      heading_[q] = th[k];
+      heading_width_[q] = tw[k];
       rx_[q] = rx[k];
       ry_[q] = ry[k];
       to.i0 = std::min(to.i0, u);
@@ -58,7 +59,7 @@ void GridLocation::dilate(float w) {
   std::vector<float> src;
   src.reserve(static_cast<std::size_t>(b.width()) * static_cast<std::size_t>(b.height()));
   for (int j = b.j0; j <= b.j1; ++j)
-    for (int i = b.i0; i <= b.i1; ++i) src.push_back(h_[idx(i, j)]);
+    for (int i = b.i0; i <= b.i1; ++i) src.push_back(height_[idx(i, j)]);
   auto at = [&](int i, int j) {
     return src[static_cast<std::size_t>(j - b.j0) * static_cast<std::size_t>(b.width()) +
                static_cast<std::size_t>(i - b.i0)];
@@ -79,7 +80,8 @@ void GridLocation::dilate(float w) {
           }
         }
       if (fi != i || fj != j) {
-        h_[idx(i, j)] = best, th_[idx(i, j)] = th_[idx(fi, fj)], tw_[idx(i, j)] = tw_[idx(fi, fj)];
+        height_[idx(i, j)] = best, heading_[idx(i, j)] = heading_[idx(fi, fj)],
+                       heading_width_[idx(i, j)] = heading_width_[idx(fi, fj)];
         rx_[idx(i, j)] = ry_[idx(i, j)] = 0.0f;  // possible through a neighbour: anywhere in it
       }
     }
@@ -100,34 +102,34 @@ void GridLocation::apply_motion() {
       // them). Pinned by "localization: headings apart, each cell moves its own way at the
       // speed driven".
       Vec2 c = cell_center(i, j) + Vec2(rx_[q], ry_[q]);
-      if (tw_[q] <= kPi / 2) c += rotate({pending_.x_m, pending_.y_m}, th_[q]);
+      if (heading_width_[q] <= kPi / 2) c += rotate({pending_.x_m, pending_.y_m}, heading_[q]);
       const int u = static_cast<int>(std::floor((c.x() - origin_.x()) / def_.cell_m)),
                 v = static_cast<int>(std::floor((c.y() - origin_.y()) / def_.cell_m));
       const Vec2 rest = c - cell_center(u, v);
-      h.push_back(h_[q]), th.push_back(static_cast<float>(wrap_angle(th_[q] + pending_.theta_rad))),
-          tw.push_back(tw_[q]), ti.push_back(u), tj.push_back(v);
+      h.push_back(height_[q]), th.push_back(static_cast<float>(wrap_angle(heading_[q] + pending_.theta_rad))),
+          tw.push_back(heading_width_[q]), ti.push_back(u), tj.push_back(v);
       rx.push_back(static_cast<float>(rest.x()));
       ry.push_back(static_cast<float>(rest.y()));
       off.push_back(static_cast<float>(rest.norm()));
-      h_[q] = static_cast<float>(def_.bias);
+      height_[q] = static_cast<float>(def_.bias);
       rx_[q] = ry_[q] = 0.0f;
     }
   // Of two cells as possible that land in one, the one that lands nearer its middle is
   // kept, never the first in the scan's order: that would favour one direction of the floor
   // (a mirrored floor is scanned the other way round). Pinned by "levels: localize_ignorance
   // mirrored and turned is localized as often as drawn".
-  std::vector<float> landed(h_.size(), INFINITY);
+  std::vector<float> landed(height_.size(), INFINITY);
   Box to{nx_, -1, ny_, -1};
   for (std::size_t k = 0; k < h.size(); ++k) {
     if (ti[k] < 0 || tj[k] < 0 || ti[k] >= nx_ || tj[k] >= ny_) continue;
     const std::size_t q = idx(ti[k], tj[k]);
-    if (h[k] < h_[q] || (h[k] == h_[q] && !(off[k] < landed[q]))) continue;
+    if (h[k] < height_[q] || (h[k] == height_[q] && !(off[k] < landed[q]))) continue;
     landed[q] = off[k];
     rx_[q] = rx[k];
     ry_[q] = ry[k];
-    h_[q] = h[k];
-    th_[q] = th[k];
-    tw_[q] = tw[k];
+    height_[q] = h[k];
+    heading_[q] = th[k];
+    heading_width_[q] = tw[k];
     to.i0 = std::min(to.i0, ti[k]);
     to.i1 = std::max(to.i1, ti[k]);
     to.j0 = std::min(to.j0, tj[k]);
@@ -151,7 +153,7 @@ void GridLocation::predict(const OdometryIncrement& inc) {
     if (di != 0 || dj != 0) recompute_box();  // off the floor, nothing is possible
     for (int j = act_.j0; j <= act_.j1; ++j)
       for (int i = act_.i0; i <= act_.i1; ++i)
-        th_[idx(i, j)] = static_cast<float>(wrap_angle(th_[idx(i, j)] + inc.dtheta_rad));
+        heading_[idx(i, j)] = static_cast<float>(wrap_angle(heading_[idx(i, j)] + inc.dtheta_rad));
   } else {
     // Headings differ from cell to cell (from ignorance): each cell moves its own way, in
     // steps of half a cell.
@@ -163,7 +165,8 @@ void GridLocation::predict(const OdometryIncrement& inc) {
   const float widen =
       static_cast<float>(def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d);
   for (int j = act_.j0; j <= act_.j1; ++j)
-    for (int i = act_.i0; i <= act_.i1; ++i) tw_[idx(i, j)] = std::min(static_cast<float>(kPi), tw_[idx(i, j)] + widen);
+    for (int i = act_.i0; i <= act_.i1; ++i)
+      heading_width_[idx(i, j)] = std::min(static_cast<float>(kPi), heading_width_[idx(i, j)] + widen);
   // A cell of widening per cell / growth travelled (from ignorance: whatever it was, it
   // stays possible).
   const float w = estimate_.vacuous ? 1.0f : static_cast<float>(def_.dilation);

@@ -51,24 +51,24 @@ TriangularLocation::TriangularLocation(const ApproximateMap& map, const Belief& 
   }
   x_ = {p.x_m, ex, ex};
   y_ = {p.y_m, ey, ey};
-  th_ = {p.theta_rad, et, et};
+  heading_ = {p.theta_rad, et, et};
 }
 
 void TriangularLocation::predict(const OdometryIncrement& inc) {
   const double d = std::hypot(inc.dx_m, inc.dy_m);
-  const Vec2 w = rotate({inc.dx_m, inc.dy_m}, th_.c + inc.dtheta_rad / 2);
+  const Vec2 w = rotate({inc.dx_m, inc.dy_m}, heading_.c + inc.dtheta_rad / 2);
   x_.c += w.x();
   y_.c += w.y();
-  th_.c = wrap_angle(th_.c + inc.dtheta_rad);
+  heading_.c = wrap_angle(heading_.c + inc.dtheta_rad);
   // Widening: a share of the distance, plus what the heading's uncertainty sweeps.
-  const double grow = d * def_.growth + d * std::sin(std::min(kPi / 2, (th_.l + th_.r) / 4));
+  const double grow = d * def_.growth + d * std::sin(std::min(kPi / 2, (heading_.l + heading_.r) / 4));
   x_.l += grow;
   x_.r += grow;
   y_.l += grow;
   y_.r += grow;
   const double tgrow = def_.heading_widen_per_rad * std::abs(inc.dtheta_rad) + def_.heading_widen_per_m * d;
-  th_.l = std::min(kPi, th_.l + tgrow);
-  th_.r = std::min(kPi, th_.r + tgrow);
+  heading_.l = std::min(kPi, heading_.l + tgrow);
+  heading_.r = std::min(kPi, heading_.r + tgrow);
 }
 
 void TriangularLocation::observe(const Percepts& percepts) {
@@ -84,11 +84,11 @@ void TriangularLocation::observe(const Percepts& percepts) {
       const bool horizontal = std::abs(std::sin(mw.angle_rad)) < std::sin(axis_tol);
       const bool vertical = std::abs(std::cos(mw.angle_rad)) < std::sin(axis_tol);
       if (!horizontal && !vertical) continue;
-      const Vec2 dir{std::cos(mw.angle_rad), std::sin(mw.angle_rad)}, n{-dir.y(), dir.x()};
+      const Vec2 dir = unit(mw.angle_rad), n = left_normal(dir);
       for (int k = 0; k < 2; ++k) {
         const double theta = wrap_angle(mw.angle_rad - w.angle_rad + k * kPi);
-        const double mt =
-            heading_fit(wrap_angle(theta - th_.c), (th_.l + th_.r) / 2 + def_.theta_core_rad, def_.theta_support_rad);
+        const double mt = heading_fit(wrap_angle(theta - heading_.c),
+                                      (heading_.l + heading_.r) / 2 + def_.theta_core_rad, def_.theta_support_rad);
         if (mt <= 0) continue;
         const double target = (n.dot(mw.a) - (k == 0 ? 1.0 : -1.0) * w.rho_m);
         // n is (0, +-1) for a horizontal wall: the line fixes y; (+-1, 0): x.
@@ -112,9 +112,9 @@ void TriangularLocation::observe(const Percepts& percepts) {
     }
     if (!found) continue;  // the faithful variant keeps only the best match: no ambiguity
     Tri lt = bt;
-    lt.c = th_.c + wrap_angle(bt.c - th_.c);
-    intersect(th_, lt);
-    th_.c = wrap_angle(th_.c);
+    lt.c = heading_.c + wrap_angle(bt.c - heading_.c);
+    intersect(heading_, lt);
+    heading_.c = wrap_angle(heading_.c);
     reliability_ = 0.8 * reliability_ + 0.2 * (on_x ? intersect(x_, bx) : intersect(y_, by));
   }
   for (const auto& p : percepts.doors) {
@@ -123,7 +123,7 @@ void TriangularLocation::observe(const Percepts& percepts) {
     for (const auto& d : map_.doors)
       for (int k = 0; k < 2; ++k) {
         const double theta = wrap_angle(d.wall_angle_rad - p.wall_angle_rad + k * kPi);
-        if (std::abs(wrap_angle(theta - th_.c)) > (th_.l + th_.r) / 2 + def_.theta_core_rad) continue;
+        if (std::abs(wrap_angle(theta - heading_.c)) > (heading_.l + heading_.r) / 2 + def_.theta_core_rad) continue;
         const Vec2 r = d.at - rotate(p.center, theta);
         const double m = std::min(x_.mu(r.x()), y_.mu(r.y()));
         if (m > best) {
@@ -140,13 +140,13 @@ void TriangularLocation::observe(const Percepts& percepts) {
 
 LocationEstimate TriangularLocation::estimate() const {
   LocationEstimate e;
-  e.pose = {x_.c, y_.c, th_.c};
+  e.pose = {x_.c, y_.c, heading_.c};
   // The 0.8-cut of a triangle is a fifth of its support.
   e.half_x_m = 0.2 * (x_.l + x_.r) / 2;
   e.half_y_m = 0.2 * (y_.l + y_.r) / 2;
-  e.half_theta_rad = 0.2 * (th_.l + th_.r) / 2;
+  e.half_theta_rad = 0.2 * (heading_.l + heading_.r) / 2;
   e.reliability = reliability_;
-  e.vacuous = th_.l >= kPi && x_.l >= map_.size.x();
+  e.vacuous = heading_.l >= kPi && x_.l >= map_.size.x();
   return e;
 }
 
@@ -157,8 +157,8 @@ Vec2 TriangularLocation::nearest_core(const Vec2& p) const {
 }
 
 double TriangularLocation::membership(const Pose2& p) const {
-  Tri t = th_;
-  const double a = th_.c + wrap_angle(p.theta_rad - th_.c);
+  Tri t = heading_;
+  const double a = heading_.c + wrap_angle(p.theta_rad - heading_.c);
   return std::min({x_.mu(p.x_m), y_.mu(p.y_m), t.mu(a)});
 }
 

@@ -25,7 +25,7 @@ PathGrid::PathGrid(const PriorMap& map, double radius_m, double cell_m, double f
   std::vector<Cut> cuts;
   for (const auto& d : map.doors) {
     if (!d.position_known || d.state != DoorState::open) continue;
-    const Vec2 along{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, across{-along.y(), along.x()};
+    const Vec2 along = unit(d.wall_angle_rad), across = left_normal(along);
     double thickness = 0.15;
     const Vec2 at = door_on_wall(map, d, &thickness);
     cuts.push_back({at, along, across, d.width_m / 2 - radius_m + 0.03, thickness / 2 + radius_m + margin + 0.05});

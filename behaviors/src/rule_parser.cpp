@@ -1,6 +1,7 @@
 // The rule language: a small hand-written lexer and recursive-descent parser, so that every
 // error can say file:line:col, what was found, and what was expected.
 #include "edi/behaviors/rule_set.hpp"
+#include "edi/core/files.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -404,11 +405,9 @@ private:
   }
 
   static std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("no such readable file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    auto text = edi::read_file(path);
+    if (!text) throw std::runtime_error("no such readable file");
+    return *text;
   }
 
   // formula := conj { OR conj };  conj := unary { AND unary };  unary := NOT unary | ( formula ) | atom
@@ -517,14 +516,12 @@ private:
 };
 
 std::vector<ControlVariable> load_outputs(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RuleError(path, 1, 1, "cannot read the rule file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const auto text = read_file(path);
+  if (!text) throw RuleError(path, 1, 1, "cannot read the rule file");
   const ControlSpace none{std::vector<ControlVariable>{}};
   RuleSet unused;
   std::vector<ControlVariable> vars;
-  RuleParser(ss.str(), path, none, RuleParseOptions{}, unused, 0).parse_outputs(vars);
+  RuleParser(*text, path, none, RuleParseOptions{}, unused, 0).parse_outputs(vars);
   if (vars.size() != 2 || vars[0].name != "turn" || vars[1].name != "speed")
     throw RuleError(path, 1, 1,
                     "found " + std::to_string(vars.size()) + " output statements; expected two: turn, then speed");
@@ -541,11 +538,9 @@ RuleSet parse_rules(const std::string& text, const std::string& file, const Cont
 }
 
 RuleSet load_rules(const std::string& path, const ControlSpace& space, const RuleParseOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RuleError(path, 1, 1, "cannot read the rule file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_rules(ss.str(), path, space, options);
+  const auto text = read_file(path);
+  if (!text) throw RuleError(path, 1, 1, "cannot read the rule file");
+  return parse_rules(*text, path, space, options);
 }
 
 }  // namespace edi::behaviors

@@ -1,4 +1,5 @@
 #include "edi/behaviors/schema.hpp"
+#include "edi/core/files.hpp"
 
 #include "edi/behaviors/rule_set.hpp"
 
@@ -193,11 +194,9 @@ std::vector<Schema> load_schemas(const std::string& dir) {
   std::sort(files.begin(), files.end());
   std::vector<Schema> out;
   for (const auto& f : files) {
-    std::ifstream in(f);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (!in) throw RuleError(f.string(), 1, 1, "cannot read the file; expected a readable schema");
-    out.push_back(parse_schema(text.str(), f.string()));
+    const auto text = read_file(f.string());
+    if (!text) throw RuleError(f.string(), 1, 1, "cannot read the file; expected a readable schema");
+    out.push_back(parse_schema(*text, f.string()));
   }
   return out;
 }

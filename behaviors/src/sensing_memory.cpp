@@ -20,8 +20,7 @@ void SensingMemory::update(const Perception& p) {
   for (const auto& r : p.sonar) {
     const double beam = std::abs(wrap_angle(r.angle_rad));
     if (beam < min_beam_ || beam > max_beam_) continue;
-    const Vec2 mount(r.mount_x_m, r.mount_y_m),
-        end = mount + r.range_m * Vec2(std::cos(r.angle_rad), std::sin(r.angle_rad));
+    const Vec2 mount(r.mount_x_m, r.mount_y_m), end = mount + r.range_m * unit(r.angle_rad);
     beams_.push_back({mount, end});
     if (beams_.size() > capacity_) beams_.pop_front();
     if (!r.has_echo()) continue;
@@ -77,7 +76,7 @@ void OccupancyGrid::update(const Pose2& pose, const std::vector<SonarReading>& r
   for (auto& c : cells_) c = std::max(0.0f, c - static_cast<float>(def_.decay));
   for (const auto& r : readings) {
     const Vec2 mount = rotate({r.mount_x_m, r.mount_y_m}, pose.theta_rad) + pose.position();
-    const Vec2 dir{std::cos(pose.theta_rad + r.angle_rad), std::sin(pose.theta_rad + r.angle_rad)};
+    const Vec2 dir = unit(pose.theta_rad + r.angle_rad);
     const double free_to = r.has_echo() ? r.range_m - def_.cell_m : std::min(r.range_m, 3.0);
     for (const double off : {0.0, -0.35 * def_.cone_rad, 0.35 * def_.cone_rad}) {
       if (off != 0.0 && def_.cone_rad <= 0.0) break;

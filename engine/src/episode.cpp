@@ -195,7 +195,7 @@ struct Metrics {
     }
     // Jerk from the forward speed and turn rate at the control rate.
     const double dt = kPhysicsDt_s * kStepsPerControl;
-    const Vec2 fwd{std::cos(truth.theta_rad), std::sin(truth.theta_rad)};
+    const Vec2 fwd = unit(truth.theta_rad);
     const double speed = w.robot_velocity().dot(fwd), turn = w.robot_turn_rate();
     const double accel = (speed - prev_speed) / dt, turn_accel = (turn - prev_turn) / dt;
     if (samples >= 2) {

@@ -76,41 +76,45 @@ private:
   void draw_layout() {
     const double x = rng_.uniform();
     shape_ = x < 0.25 ? Shape::straight : x < 0.45 ? Shape::L : x < 0.75 ? Shape::T : Shape::cross;
-    W_ = std::round(u(18, 30));
-    cw_ = std::round(u(1.8, 2.8) * 10) / 10;
-    db_ = std::round(u(4.0, 5.5) * 10) / 10;
-    yt_ = db_ + cw_;
-    H_ = std::round((yt_ + u(4.0, 6.0)) * 2) / 2;
-    xb_ = shape_ == Shape::L ? W_ - cw_ : std::round(u(0.35, 0.65) * W_ * 10) / 10;
+    width_m_ = std::round(u(18, 30));
+    corridor_width_m_ = std::round(u(1.8, 2.8) * 10) / 10;
+    corridor_south_m_ = std::round(u(4.0, 5.5) * 10) / 10;
+    corridor_north_m_ = corridor_south_m_ + corridor_width_m_;
+    height_m_ = std::round((corridor_north_m_ + u(4.0, 6.0)) * 2) / 2;
+    branch_x_m_ = shape_ == Shape::L ? width_m_ - corridor_width_m_ : std::round(u(0.35, 0.65) * width_m_ * 10) / 10;
     overlap_ = chance(0.5);
-    walls_.push_back({{"points", Json::array({pt(0, 0), pt(W_, 0), pt(W_, H_), pt(0, H_)})}, {"closed", true}});
+    walls_.push_back({{"points", Json::array({pt(0, 0), pt(width_m_, 0), pt(width_m_, height_m_), pt(0, height_m_)})},
+                      {"closed", true}});
     auto wall = [&](double ax, double ay, double bx, double by) {
       walls_.push_back({{"points", Json::array({pt(ax, ay), pt(bx, by)})}});
     };
     // The main corridor's walls, with gaps where a branch joins it.
     if (shape_ == Shape::cross) {
-      wall(0, db_, xb_, db_);
-      wall(xb_ + cw_, db_, W_, db_);
+      wall(0, corridor_south_m_, branch_x_m_, corridor_south_m_);
+      wall(branch_x_m_ + corridor_width_m_, corridor_south_m_, width_m_, corridor_south_m_);
     } else {
-      wall(0, db_, W_, db_);
+      wall(0, corridor_south_m_, width_m_, corridor_south_m_);
     }
     if (shape_ == Shape::straight) {
-      wall(0, yt_, W_, yt_);
+      wall(0, corridor_north_m_, width_m_, corridor_north_m_);
     } else {
-      wall(0, yt_, xb_, yt_);
-      if (shape_ != Shape::L) wall(xb_ + cw_, yt_, W_, yt_);
-      wall(xb_, yt_, xb_, H_);
-      if (shape_ != Shape::L) wall(xb_ + cw_, yt_, xb_ + cw_, H_);
+      wall(0, corridor_north_m_, branch_x_m_, corridor_north_m_);
+      if (shape_ != Shape::L) wall(branch_x_m_ + corridor_width_m_, corridor_north_m_, width_m_, corridor_north_m_);
+      wall(branch_x_m_, corridor_north_m_, branch_x_m_, height_m_);
+      if (shape_ != Shape::L)
+        wall(branch_x_m_ + corridor_width_m_, corridor_north_m_, branch_x_m_ + corridor_width_m_, height_m_);
     }
     if (shape_ == Shape::cross) {
-      wall(xb_, 0, xb_, db_);
-      wall(xb_ + cw_, 0, xb_ + cw_, db_);
+      wall(branch_x_m_, 0, branch_x_m_, corridor_south_m_);
+      wall(branch_x_m_ + corridor_width_m_, 0, branch_x_m_ + corridor_width_m_, corridor_south_m_);
     }
-    places_.push_back(place("Corr-main", "corridor", 0, db_, W_, yt_));
+    places_.push_back(place("Corr-main", "corridor", 0, corridor_south_m_, width_m_, corridor_north_m_));
     if (shape_ != Shape::straight)
-      places_.push_back(place("Corr-north", "corridor", xb_, overlap_ ? db_ : yt_, xb_ + cw_, H_));
+      places_.push_back(place("Corr-north", "corridor", branch_x_m_, overlap_ ? corridor_south_m_ : corridor_north_m_,
+                              branch_x_m_ + corridor_width_m_, height_m_));
     if (shape_ == Shape::cross)
-      places_.push_back(place("Corr-south", "corridor", xb_, 0, xb_ + cw_, overlap_ ? yt_ : db_));
+      places_.push_back(place("Corr-south", "corridor", branch_x_m_, 0, branch_x_m_ + corridor_width_m_,
+                              overlap_ ? corridor_north_m_ : corridor_south_m_));
   }
 
   static Json place(const std::string& id, const char* kind, double x0, double y0, double x1, double y1) {
@@ -140,18 +144,18 @@ private:
   void draw_rooms() {
     // Below the main corridor, then above it.
     if (shape_ == Shape::cross) {
-      band(0, xb_, 0, db_, true, +1);
-      band(xb_ + cw_, W_, 0, db_, true, -1);
+      band(0, branch_x_m_, 0, corridor_south_m_, true, +1);
+      band(branch_x_m_ + corridor_width_m_, width_m_, 0, corridor_south_m_, true, -1);
     } else {
-      band(0, W_, 0, db_, true, 0);
+      band(0, width_m_, 0, corridor_south_m_, true, 0);
     }
     switch (shape_) {
-      case Shape::straight: band(0, W_, yt_, H_, false, 0); break;
-      case Shape::L: band(0, xb_, yt_, H_, false, +1); break;
+      case Shape::straight: band(0, width_m_, corridor_north_m_, height_m_, false, 0); break;
+      case Shape::L: band(0, branch_x_m_, corridor_north_m_, height_m_, false, +1); break;
       case Shape::T:
       case Shape::cross:
-        band(0, xb_, yt_, H_, false, +1);
-        band(xb_ + cw_, W_, yt_, H_, false, -1);
+        band(0, branch_x_m_, corridor_north_m_, height_m_, false, +1);
+        band(branch_x_m_ + corridor_width_m_, width_m_, corridor_north_m_, height_m_, false, -1);
         break;
     }
     for (const auto& r : rooms_) places_.push_back(place(r.id, "room", r.x0, r.y0, r.x1, r.y1));
@@ -171,7 +175,7 @@ private:
           std::find(branch_room_.begin(), branch_room_.end(), k) != branch_room_.end() && chance(0.5);
       if (onto_branch) {
         // On the branch's wall: the room's side that is the branch's.
-        const double x = std::abs(r.x1 - xb_) < 0.05 ? r.x1 : r.x0;
+        const double x = std::abs(r.x1 - branch_x_m_) < 0.05 ? r.x1 : r.x0;
         add_door(r, x, u(r.y0 + 1.0, r.y1 - 1.0), false, true);
       } else {
         add_door(r, u(r.x0 + 1.0, r.x1 - 1.0), r.corridor_above ? r.y1 : r.y0, true, true);
@@ -227,7 +231,7 @@ private:
     if (a >= start_room) ++a;
     in_corridor_ = chance(0.3);
     if (in_corridor_) {
-      start_ = {u(1.5, W_ - 1.5), (db_ + yt_) / 2};
+      start_ = {u(1.5, width_m_ - 1.5), (corridor_south_m_ + corridor_north_m_) / 2};
     } else {
       start_ = room_spot(rooms_[static_cast<std::size_t>(start_room)]);
     }
@@ -265,9 +269,10 @@ private:
   [[nodiscard]] std::vector<std::array<double, 4>> area_rects() const {
     std::vector<std::array<double, 4>> out;
     for (const auto& r : rooms_) out.push_back({r.x0, r.y0, r.x1, r.y1});
-    out.push_back({0, db_, W_, yt_});
-    if (shape_ != Shape::straight) out.push_back({xb_, yt_, xb_ + cw_, H_});
-    if (shape_ == Shape::cross) out.push_back({xb_, 0, xb_ + cw_, db_});
+    out.push_back({0, corridor_south_m_, width_m_, corridor_north_m_});
+    if (shape_ != Shape::straight)
+      out.push_back({branch_x_m_, corridor_north_m_, branch_x_m_ + corridor_width_m_, height_m_});
+    if (shape_ == Shape::cross) out.push_back({branch_x_m_, 0, branch_x_m_ + corridor_width_m_, corridor_south_m_});
     return out;
   }
 
@@ -286,8 +291,8 @@ private:
       pts.push_back({d.x - ox, d.y - oy, static_cast<int>(k)});
       pts.push_back({d.x + ox, d.y + oy, static_cast<int>(k)});
     }
-    if (shape_ != Shape::straight) pts.push_back({xb_ + cw_ / 2, yt_});
-    if (shape_ == Shape::cross) pts.push_back({xb_ + cw_ / 2, db_});
+    if (shape_ != Shape::straight) pts.push_back({branch_x_m_ + corridor_width_m_ / 2, corridor_north_m_});
+    if (shape_ == Shape::cross) pts.push_back({branch_x_m_ + corridor_width_m_ / 2, corridor_south_m_});
     return pts;
   }
 
@@ -380,19 +385,20 @@ private:
   }
 
   void draw_people_and_things() {
-    const double yc = (db_ + yt_) / 2;
+    const double yc = (corridor_south_m_ + corridor_north_m_) / 2;
     // People standing by a corridor's wall, a walker along it.
     const int standing = pick(4);
     for (int k = 0; k < standing; ++k) {
       const bool north = chance(0.5);
-      const double x = u(1.0, W_ - 1.0), y = north ? yt_ - 0.35 : db_ + 0.35;
+      const double x = u(1.0, width_m_ - 1.0), y = north ? corridor_north_m_ - 0.35 : corridor_south_m_ + 0.35;
       if (!clear_of(x, y, 0.25)) continue;
       taken_.emplace_back(x, y);
       people_.push_back(
           {{"id", "p" + std::to_string(people_.size() + 1)}, {"at", pt(x, y)}, {"sway_m", r2(u(0.03, 0.12))}});
     }
     if (shape_ != Shape::straight && chance(0.3)) {
-      const double x = xb_ + cw_ / 2 + (chance(0.5) ? -1 : 1) * (cw_ / 2 - 0.35), y = u(yt_ + 1.0, H_ - 1.0);
+      const double x = branch_x_m_ + corridor_width_m_ / 2 + (chance(0.5) ? -1 : 1) * (corridor_width_m_ / 2 - 0.35),
+                   y = u(corridor_north_m_ + 1.0, height_m_ - 1.0);
       if (clear_of(x, y, 0.25)) {
         taken_.emplace_back(x, y);
         people_.push_back({{"id", "p" + std::to_string(people_.size() + 1)}, {"at", pt(x, y)}, {"sway_m", 0.05}});
@@ -400,7 +406,7 @@ private:
     }
     if (chance(0.4)) {
       const bool from_left = chance(0.5);
-      const double x0 = from_left ? 1.5 : W_ - 1.5, x1 = from_left ? W_ - 1.5 : 1.5;
+      const double x0 = from_left ? 1.5 : width_m_ - 1.5, x1 = from_left ? width_m_ - 1.5 : 1.5;
       if (std::hypot(x0 - start_.first, yc - start_.second) > 3.0) {
         taken_.emplace_back(x0, yc);
         people_.push_back({{"id", "walker"},
@@ -413,16 +419,16 @@ private:
     }
     if (chance(0.4)) {
       const bool north = chance(0.5);
-      const double x = u(2.0, W_ - 2.0), y = north ? yt_ - 0.35 : db_ + 0.35;
+      const double x = u(2.0, width_m_ - 2.0), y = north ? corridor_north_m_ - 0.35 : corridor_south_m_ + 0.35;
       if (clear_of(x, y, 0.55)) {
         taken_.emplace_back(x, y);
         carts_.push_back({{"id", "cart"}, {"center", pt(x, y)}, {"size", Json::array({0.9, 0.5})}});
       }
     }
     if (chance(0.4)) {
-      const double len = u(2.0, 4.0), x = u(1.0, W_ - 1.0 - len);
+      const double len = u(2.0, 4.0), x = u(1.0, width_m_ - 1.0 - len);
       zones_.push_back({{"kind", "wet"},
-                        {"rect", Json::array({r2(x), r2(db_), r2(x + len), r2(yt_)})},
+                        {"rect", Json::array({r2(x), r2(corridor_south_m_), r2(x + len), r2(corridor_north_m_)})},
                         {"friction", r2(u(0.15, 0.3))}});
     }
   }
@@ -442,8 +448,8 @@ private:
     std::vector<const Door*> south, north;  // open doors on the main corridor's two walls
     for (const auto& d : doors_) {
       if (!d.to_corridor || !d.horizontal || shut(d)) continue;
-      if (std::abs(d.y - db_) < 0.05) south.push_back(&d);
-      if (std::abs(d.y - yt_) < 0.05) north.push_back(&d);
+      if (std::abs(d.y - corridor_south_m_) < 0.05) south.push_back(&d);
+      if (std::abs(d.y - corridor_north_m_) < 0.05) north.push_back(&d);
     }
     // A person standing beside a doorway, in the corridor: the way in is narrower there.
     if (chance2(0.35)) {
@@ -451,8 +457,8 @@ private:
       if (!side.empty()) {
         const Door& d = *side[std::min(side.size() - 1, static_cast<std::size_t>(traffic_.uniform() * side.size()))];
         const double x = d.x + (chance2(0.5) ? -1 : 1) * (d.width / 2 + 0.4);
-        const double y = std::abs(d.y - db_) < 0.05 ? db_ + 0.35 : yt_ - 0.35;
-        if (x > 0.6 && x < W_ - 0.6 && clear(x, y)) {
+        const double y = std::abs(d.y - corridor_south_m_) < 0.05 ? corridor_south_m_ + 0.35 : corridor_north_m_ - 0.35;
+        if (x > 0.6 && x < width_m_ - 0.6 && clear(x, y)) {
           taken_.emplace_back(x, y);
           people_.push_back({{"id", "p" + std::to_string(people_.size() + 1)}, {"at", pt(x, y)}, {"sway_m", 0.05}});
         }
@@ -467,10 +473,10 @@ private:
       for (const Door* n : north)
         if (std::abs(n->x - a.x) < 6.0 && (!b || std::abs(n->x - a.x) < std::abs(b->x - a.x))) b = n;
       if (b) {
-        const Json in_a = pt(a.x, db_ - 0.8), out_a = pt(a.x, db_ + 0.45), out_b = pt(b->x, yt_ - 0.45),
-                   in_b = pt(b->x, yt_ + 0.8);
-        if (clear(a.x, db_ - 0.8) && clear(b->x, yt_ + 0.8)) {
-          taken_.emplace_back(a.x, db_ - 0.8);
+        const Json in_a = pt(a.x, corridor_south_m_ - 0.8), out_a = pt(a.x, corridor_south_m_ + 0.45),
+                   out_b = pt(b->x, corridor_north_m_ - 0.45), in_b = pt(b->x, corridor_north_m_ + 0.8);
+        if (clear(a.x, corridor_south_m_ - 0.8) && clear(b->x, corridor_north_m_ + 0.8)) {
+          taken_.emplace_back(a.x, corridor_south_m_ - 0.8);
           people_.push_back({{"id", "crosser"},
                              {"at", in_a},
                              {"path", Json::array({in_a, out_a, out_b, in_b, out_b, out_a, in_a})},
@@ -492,7 +498,7 @@ private:
                    std::to_string(rooms_.size()) + " rooms, " + kind;
     doc["description"] = "edi generate --seed " + std::to_string(seed_) + " --kind " + kind;
     doc["seed"] = 1;
-    doc["size"] = Json::array({W_, H_});
+    doc["size"] = Json::array({width_m_, height_m_});
     // Map errors: interior walls off by up to 0.3 m, doors misplaced along their wall by up
     // to 0.4 m.
     for (std::size_t k = 1; k < walls_.size(); ++k)
@@ -541,7 +547,11 @@ private:
   std::uint64_t seed_;
   GenerateKind kind_;
   Shape shape_ = Shape::straight;
-  double W_ = 20, H_ = 12, cw_ = 2, db_ = 4, yt_ = 6, xb_ = 10;
+  double width_m_ = 20, height_m_ = 12;  ///< the floor
+  double corridor_width_m_ = 2;          ///< the corridors' width
+  /// The main corridor runs along x between these two walls (its south and north sides).
+  double corridor_south_m_ = 4, corridor_north_m_ = 6;
+  double branch_x_m_ = 10;  ///< the west wall of the branch corridor (the L's, the T's, the crossing's)
   bool overlap_ = false, in_corridor_ = false;
   Json walls_ = Json::array(), places_ = Json::array(), furniture_ = Json::array(), people_ = Json::array(),
        carts_ = Json::array(), zones_ = Json::array(), task_;

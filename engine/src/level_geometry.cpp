@@ -62,7 +62,7 @@ double distance_to_box(const Vec2& p, const Vec2& center, const Vec2& size, doub
 }
 
 WallPiece door_leaf(const DoorDef& door) {
-  const Vec2 dir{std::cos(door.wall_angle_rad), std::sin(door.wall_angle_rad)};
+  const Vec2 dir = unit(door.wall_angle_rad);
   return {door.at - dir * (door.width_m / 2), door.at + dir * (door.width_m / 2), door.wall_thickness_m * 0.6};
 }
 

@@ -1,6 +1,7 @@
 // The semantic checks of the level format (see README "Authoring a level").
 #include "level_semantics.hpp"
 
+#include "edi/core/files.hpp"
 #include "edi/engine/errors.hpp"
 #include "edi/engine/level_geometry.hpp"
 
@@ -297,13 +298,11 @@ struct Checker {
     auto& spec = L.task.spec;
     if (spec.plan_file.empty()) return;
     const std::string path = (std::filesystem::path(L.file).parent_path() / spec.plan_file).string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
+    auto text = read_file(path);
+    if (!text)
       fail("/task/plan", "cannot read the plan file '" + path + "'; expected a context-rule file beside the level");
-    std::ostringstream ss;
-    ss << in.rdbuf();
     spec.plan_file = path;
-    spec.plan_text = ss.str();
+    spec.plan_text = std::move(*text);
   }
 };
 

@@ -48,7 +48,7 @@ RayEcho echo_of(const Vec2& dir, double range_m, double specular_rad, float frac
 
 RayEcho cast_sonar_ray(const b2World& physics, const Vec2& origin, double angle_rad, double range_m,
                        double specular_rad, const b2Body* self) {
-  const Vec2 dir{std::cos(angle_rad), std::sin(angle_rad)};
+  const Vec2 dir = unit(angle_rad);
   const Vec2 end = origin + range_m * dir;
   NearestHit cb(self);
   physics.RayCast(&cb, {static_cast<float>(origin.x()), static_cast<float>(origin.y())},
@@ -68,7 +68,7 @@ void fire_sonar_ring(World& w, SonarComp& sonar, b2Body* robot_body, double radi
     sonar.mounts.clear(), sonar.ray_dirs.clear();
     sonar.mounts_radius_m = radius_m;
     for (const auto& t : def.transducers) {
-      sonar.mounts.push_back(radius_m * Vec2(std::cos(t.mount_rad), std::sin(t.mount_rad)));
+      sonar.mounts.push_back(radius_m * unit(t.mount_rad));
       for (int k = 0; k < n; ++k) {
         const double a = t.beam_rad + def.cone_rad * (static_cast<double>(k) / (n - 1) - 0.5);
         sonar.ray_dirs.emplace_back(std::cos(a), std::sin(a));

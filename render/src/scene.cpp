@@ -427,7 +427,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     auto edge = [&](const edi::SonarReading& r, double side) {
       const Vec2 mount = truth.position() + rotate({r.mount_x_m, r.mount_y_m}, truth.theta_rad);
       const double a = truth.theta_rad + r.angle_rad + side * s.def.cone_rad / 2;
-      return std::pair<Vec2, Vec2>{mount, mount + r.range_m * Vec2(std::cos(a), std::sin(a))};
+      return std::pair<Vec2, Vec2>{mount, mount + r.range_m * unit(a)};
     };
     for (const auto& r : s.latest) {
       const auto [m, e0] = edge(r, -1);
@@ -444,8 +444,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
       if (r.has_echo()) {
         const Vec2 mount = truth.position() + rotate({r.mount_x_m, r.mount_y_m}, truth.theta_rad);
         const double a = truth.theta_rad + r.angle_rad;
-        layer.disc(v.to_pixel(mount + r.range_m * Vec2(std::cos(a), std::sin(a))), std::max(1.2, 0.035 * ppm),
-                   {217, 26, 26});
+        layer.disc(v.to_pixel(mount + r.range_m * unit(a)), std::max(1.2, 0.035 * ppm), {217, 26, 26});
       }
   }
   if (overlay.mind && mind) {
@@ -453,7 +452,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
     // Descriptors as double lines (Fig. 5): a corridor's two walls as the mind places them.
     {
       for (const auto& c : mind->seen_corridors()) {
-        const Vec2 dir{std::cos(c.axis_rad), std::sin(c.axis_rad)}, n{-dir.y(), dir.x()};
+        const Vec2 dir = unit(c.axis_rad), n = left_normal(dir);
         const double half_len = std::max(c.area.width(), c.area.height()) / 2;
         const Vec2 mid = c.point + dir * dir.dot(c.area.center() - c.point);
         for (double side : {-1.0, 1.0}) {
@@ -463,7 +462,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
         }
       }
       for (const auto& d : mind->seen_doors()) {
-        const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, n{-dir.y(), dir.x()};
+        const Vec2 dir = unit(d.wall_angle_rad), n = left_normal(dir);
         for (double side : {-1.0, 1.0}) {
           const Vec2 jamb = d.center + side * dir * (d.width_m / 2);
           layer.line(v.to_pixel(jamb - n * 0.3), v.to_pixel(jamb + n * 0.3), 2, {26, 140, 64}, 0.5 + 0.5 * d.degree);
@@ -488,7 +487,7 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
       const double half = std::max(deg_to_rad(2.0), loc.half_theta_rad), len = 0.8;
       for (double side : {-1.0, 1.0}) {
         const double a = loc.pose.theta_rad + side * half;
-        layer.line(v.to_pixel(c), v.to_pixel(c + len * Vec2(std::cos(a), std::sin(a))), 2, {242, 115, 13}, 0.9);
+        layer.line(v.to_pixel(c), v.to_pixel(c + len * unit(a)), 2, {242, 115, 13}, 0.9);
       }
     }
   }
@@ -549,7 +548,7 @@ Image SceneRenderer::draw_level(const engine::World& world, const edi::PriorMap&
     const bool moved = !real || (real->at - d.at).norm() > 0.02;
     const bool state = real && real->state != d.state;
     if (!moved && !state && d.position_known) continue;
-    const Vec2 dir{std::cos(d.wall_angle_rad), std::sin(d.wall_angle_rad)}, n{-dir.y(), dir.x()};
+    const Vec2 dir = unit(d.wall_angle_rad), n = left_normal(dir);
     const Vec2 a = d.at - dir * (d.width_m / 2), b = d.at + dir * (d.width_m / 2);
     dashed(a + n * 0.15, b + n * 0.15, 0.1);
     dashed(a - n * 0.15, b - n * 0.15, 0.1);

@@ -32,7 +32,7 @@ MindSetup two_rooms(DoorState door_state) {
 
 }  // namespace
 
-TEST_CASE("executive: a plan through the open door; with none, STILL and the no-way event, and again 20 s on",
+TEST_CASE("executive: a plan through the open door, and with none STILL and the no-way event, and again 20 s on",
           "[mind][executive]") {
   const ControlSpace space = ControlSpace::from_file(default_rules_dir() + "/terms.rules");
   {

@@ -6,7 +6,7 @@
 using namespace edi;
 using namespace edi::behaviors;
 
-TEST_CASE("fetch: stopped at the pickup it waits; the cup full, it delivers; the coffee not taken, it stands elsewhere",
+TEST_CASE("fetch: stopped at the pickup it waits, the cup full it delivers, the coffee not taken it stands elsewhere",
           "[mind][fetch]") {
   MindSetup s;
   s.map.size = {10, 5};
@@ -26,8 +26,12 @@ TEST_CASE("fetch: stopped at the pickup it waits; the cup full, it delivers; the
   FetchSequencer fetch(s.task);
   auto cycle = [&] {
     p.time_s += 0.1;
-    return fetch.update({p, {1.3, 2.3, 0}, [&](const std::string& place) { return place == at ? 1.0 : 0.0; },
-                         descriptors, paths, events});
+    return fetch.update({p,
+                         {1.3, 2.3, 0},
+                         [&](const std::string& place) { return place == at ? 1.0 : 0.0; },
+                         descriptors,
+                         paths,
+                         events});
   };
   CHECK(cycle() == FetchSequencer::Change::none);
   CHECK(cycle() == FetchSequencer::Change::none);

@@ -9,7 +9,7 @@
 using namespace edi;
 using namespace edi::behaviors;
 
-TEST_CASE("localizer: from a known start it has an estimate and H about it; from ignorance none; off, nothing",
+TEST_CASE("localizer: from a known start it has an estimate and H about it, from ignorance none, and off nothing",
           "[mind][localization]") {
   const engine::Level L = engine::load_level(test::source_path("levels/empty_room.json")).level;
   MindSetup s = engine::build_mind_setup(L, 1);

@@ -8,8 +8,9 @@
 using namespace edi;
 using namespace edi::behaviors;
 
-TEST_CASE("stall escape: five seconds on the spot is a stall, turning round is not; then turn to the way and go along",
-          "[mind][escape]") {
+TEST_CASE(
+    "stall escape: five seconds on the spot is a stall and turning round is not, then turn to the way and go along",
+    "[mind][escape]") {
   StallEscape e;
   for (int k = 0; k < 49; ++k) CHECK_FALSE(e.stalled({1.0 + 0.001 * (k % 3), 1.0}));
   CHECK(e.stalled({1.0, 1.0}));  // the 50th cycle within 12 cm

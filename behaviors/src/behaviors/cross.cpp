@@ -51,8 +51,7 @@ void Cross::update(const BehaviorInputs& in) {
   // robot into the jamb. Pinned by "CROSS: in the doorway, keeps to the opening it saw
   // rather than the map's door".
   if (before < -0.5 || before > 2.5) opening_.reset();
-  if (in.grid && before > 0.2 && before < 2.0 &&
-      n.dot(Vec2(std::cos(in.pose.theta_rad), std::sin(in.pose.theta_rad))) > std::cos(deg_to_rad(50))) {
+  if (in.grid && before > 0.2 && before < 2.0 && n.dot(unit(in.pose.theta_rad)) > std::cos(deg_to_rad(50))) {
     // The wall's line is looked for as far either side of the descriptor's as the map's
     // error and the estimate's together may put it (kWallBand_m): the jambs are the cells
     // on the line most of them lie on, near their median depth. Pinned by "CROSS: finds

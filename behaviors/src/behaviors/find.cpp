@@ -22,7 +22,7 @@ void Find::update(const BehaviorInputs& in) {
     // Alongside: the distance along the wall beyond the stretch's ends.
     const Vec2 dir = d->span_b - d->span_a;
     const double len = dir.norm();
-    const Vec2 u = len > 1e-9 ? Vec2(dir / len) : Vec2(std::cos(d->wall_angle_rad), std::sin(d->wall_angle_rad));
+    const Vec2 u = len > 1e-9 ? Vec2(dir / len) : unit(d->wall_angle_rad);
     const double t = u.dot(p - d->span_a);
     set("stretch_distance_m", std::max({0.0, -t, t - len}));
     set("wall_distance_m", std::abs(Vec2(-u.y(), u.x()).dot(p - d->span_a)));

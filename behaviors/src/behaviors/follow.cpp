@@ -101,7 +101,7 @@ double Follow::free_lane(const BehaviorInputs& in, const CorridorDescriptor& c, 
 void Follow::update(const BehaviorInputs& in) {
   const CorridorDescriptor* c = in.descriptors->corridor(corridor_);
   double axis = c ? c->axis_rad : in.pose.theta_rad;
-  Vec2 dir{std::cos(axis), std::sin(axis)};
+  Vec2 dir = unit(axis);
   if (dir.dot(toward_ - in.pose.position()) < 0) {
     axis += std::numbers::pi;
     dir = -dir;

@@ -149,7 +149,7 @@ public:
   [[nodiscard]] Vec2 cell_center(int i, int j) const {
     return origin_ + Vec2((i + 0.5) * def_.cell_m, (j + 0.5) * def_.cell_m);
   }
-  [[nodiscard]] float height(int i, int j) const { return h_[idx(i, j)]; }
+  [[nodiscard]] float height(int i, int j) const { return height_[idx(i, j)]; }
   /// The number of separate groups of cells above the 0.5-cut (2 for Fig. 11d's ambiguity).
   [[nodiscard]] int modes() const override;
   /// How many cells an update works on now (the active box).
@@ -189,7 +189,7 @@ private:
   LocalizationDef def_;
   Vec2 origin_{0, 0};
   int nx_ = 0, ny_ = 0;
-  std::vector<float> h_, th_, tw_;  ///< height, heading centre, heading core half-width
+  std::vector<float> height_, heading_, heading_width_;  ///< height, heading centre, heading core half-width
   /// Where in its cell each cell's pose has got to while headings differ (apply_motion):
   /// the part of its own motion not yet a whole cell, kept rather than rounded away.
   std::vector<float> rx_, ry_;
@@ -223,7 +223,7 @@ public:
   [[nodiscard]] int modes() const override { return 1; }  // the projections cannot hold more
   [[nodiscard]] const Tri& x() const { return x_; }
   [[nodiscard]] const Tri& y() const { return y_; }
-  [[nodiscard]] const Tri& theta() const { return th_; }
+  [[nodiscard]] const Tri& theta() const { return heading_; }
   /// H ∧ L on one axis, normalised: the intersection's peak, and the overlap of supports.
   /// Returns the height of the intersection (the matching degree).
   static double intersect(Tri& h, const Tri& l);
@@ -231,7 +231,7 @@ public:
 private:
   ApproximateMap map_;
   LocalizationDef def_;
-  Tri x_, y_, th_;
+  Tri x_, y_, heading_;
   double reliability_ = 0;
 };
 
