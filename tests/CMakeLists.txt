@@ -6,6 +6,7 @@ add_executable(edi_tests
   main.cpp
   support/test_world.cpp
   support/fuzzylite_bridge.cpp
+  core/geometry_test.cpp
   core/mind_event_test.cpp
   core/mind_registry_test.cpp
   behaviors/anchoring_test.cpp

@@ -101,8 +101,7 @@ ApproximateMap ApproximateMap::from(const PriorMap& map, double uncertainty_m) {
   // walls to the sonars: matched to nothing, they would be matched to a wall a metre off.
   for (const auto& f : map.furniture) {
     if (f.circle) continue;
-    const Vec2 hx = rotate({f.size.x() / 2, 0}, f.angle_rad), hy = rotate({0, f.size.y() / 2}, f.angle_rad);
-    const Vec2 c[4] = {f.center - hx - hy, f.center + hx - hy, f.center + hx + hy, f.center - hx + hy};
+    const auto c = box_corners(f.center, f.size, f.angle_rad);
     for (int k = 0; k < 4; ++k) {
       const Vec2 a = c[k], b = c[(k + 1) % 4], d = b - a;
       if (d.norm() >= 1.0) m.walls.push_back({a, b, std::atan2(d.y(), d.x()), 0.0});

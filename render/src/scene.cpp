@@ -24,10 +24,8 @@ void color(const Rgba& c) {
 }
 
 void quad(const Vec2& center, const Vec2& size, double angle) {
-  const Vec2 hx = rotate({size.x() / 2, 0}, angle), hy = rotate({0, size.y() / 2}, angle);
   glBegin(GL_QUADS);
-  const Vec2 corners[4] = {center - hx - hy, center + hx - hy, center + hx + hy, center - hx + hy};
-  for (const Vec2& p : corners) glVertex2d(p.x(), p.y());
+  for (const Vec2& p : box_corners(center, size, angle)) glVertex2d(p.x(), p.y());
   glEnd();
 }
 
@@ -558,9 +556,9 @@ Image SceneRenderer::draw_level(const engine::World& world, const edi::PriorMap&
       f.layer.disc(v.to_pixel(fu.center), fu.radius_m * v.px_per_m, blue, 0.3);
       continue;
     }
-    const Vec2 hx = rotate({fu.size.x() / 2, 0}, fu.angle_rad), hy = rotate({0, fu.size.y() / 2}, fu.angle_rad);
-    const Vec2 c[4] = {v.to_pixel(fu.center - hx - hy), v.to_pixel(fu.center + hx - hy),
-                       v.to_pixel(fu.center + hx + hy), v.to_pixel(fu.center - hx + hy)};
+    Vec2 c[4];
+    const auto corners = box_corners(fu.center, fu.size, fu.angle_rad);
+    for (int k = 0; k < 4; ++k) c[k] = v.to_pixel(corners[static_cast<std::size_t>(k)]);
     f.layer.polygon(c, 4, blue, 0.3);
   }
   Image img(view_.width, view_.height);

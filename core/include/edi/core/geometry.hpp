@@ -61,11 +61,11 @@ struct Segment {
 }
 
 /// The four corners of a box of `size` (width, height) centred on `center` and turned by
-/// `angle_rad`, counter-clockwise from the (-w/2, -h/2) corner.
+/// `angle_rad`, counter-clockwise from the (-w/2, -h/2) corner: the centre plus or minus its
+/// two turned half-sides.
 [[nodiscard]] inline std::array<Vec2, 4> box_corners(const Vec2& center, const Vec2& size, double angle_rad) {
-  const Vec2 h = size / 2;
-  return {center + rotate({-h.x(), -h.y()}, angle_rad), center + rotate({h.x(), -h.y()}, angle_rad),
-          center + rotate({h.x(), h.y()}, angle_rad), center + rotate({-h.x(), h.y()}, angle_rad)};
+  const Vec2 hx = rotate({size.x() / 2, 0}, angle_rad), hy = rotate({0, size.y() / 2}, angle_rad);
+  return {center - hx - hy, center + hx - hy, center + hx + hy, center - hx + hy};
 }
 
 /// An axis-aligned rectangle [x0, x1] x [y0, y1].
