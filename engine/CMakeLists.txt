@@ -8,35 +8,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${EDI_SCHEMA_FILE
 file(READ ${EDI_SCHEMA_FILE} EDI_SCHEMA_TEXT)
 configure_file(src/level_schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/level_schema_text.cpp @ONLY)
 
-add_library(edi_engine
-  src/atomic_file.cpp
-  src/batch.cpp
-  src/cup.cpp
-  src/doors.cpp
-  src/drive.cpp
-  src/episode.cpp
-  src/json_source.cpp
-  src/level_geometry.cpp
-  src/disturbances.cpp
-  src/level_loader.cpp
-  src/level_parse.cpp
-  src/level_schema.cpp
-  src/level_semantics.cpp
-  src/level_transform.cpp
-  src/generator.cpp
-  src/mind_host.cpp
-  src/odometry.cpp
-  src/people.cpp
-  src/prior_map.cpp
-  src/reachability.cpp
-  src/rng.cpp
-  src/scoring.cpp
-  src/sonar.cpp
-  src/sonar_scene.cpp
-  src/trace.cpp
-  src/world.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/level_schema_text.cpp
-)
+# One file a system or a concept (src/NAME.cpp): a new one is picked up without an edit here
+# (docs/recipes.md). Box2D's timer is not the library's own: see below.
+file(GLOB EDI_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM EDI_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/box2d_timer.cpp)
+add_library(edi_engine ${EDI_ENGINE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/level_schema_text.cpp)
 target_include_directories(edi_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Box2D is private: nothing above the engine (render, the app) sees its types.
