@@ -168,4 +168,13 @@ TEST_CASE("episode: a door the mind sees closed while it stands open is counted 
   opt.mind_factory = [](const edi::MindSetup&) { return std::make_unique<SaysDoorsClosed>(); };
   const EpisodeResult r = run_episode(L, opt);
   CHECK(r.metrics["doors_seen_closed_open"] == 1);  // the open one; the shut one was right
+  // The log holds the mind's events as their sentences, each with its kind's name.
+  const auto j = to_json(r);
+  int seen = 0;
+  for (const auto& e : j["events"])
+    if (e["kind"] == "door_seen_closed") {
+      CHECK((e["what"] == "door Open-door seen closed" || e["what"] == "door Shut-door seen closed"));
+      ++seen;
+    }
+  CHECK(seen == 2);
 }
