@@ -1,6 +1,8 @@
 // The minds a level can be run with, by name.
 #include "edi/core/mind_registry.hpp"
 
+#include "support/test_world.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace edi;
@@ -15,15 +17,6 @@ MindSetup a_setup() {
   return s;
 }
 
-class Still final : public Mind {
-public:
-  Command step(const Perception&) override { return {}; }
-  [[nodiscard]] const MindView& view() const override { return view_; }
-  [[nodiscard]] std::string name() const override { return "still"; }
-
-private:
-  MindView view_;
-};
 }  // namespace
 
 TEST_CASE("minds: --mind resolves the registered names and schemes, and an unknown one is an error listing them",
@@ -33,13 +26,13 @@ TEST_CASE("minds: --mind resolves the registered names and schemes, and an unkno
   CHECK_THROWS_WITH(resolve_mind("nope"),
                     Catch::StartsWith("found 'nope', expected fuzzy") && Catch::Contains("wander"));
 
-  add_mind_type({"test-still", "stands still", [](const MindSetup&) { return std::make_unique<Still>(); }});
+  add_mind_type({"test-still", "stands still", [](const MindSetup&) { return std::make_unique<test::StillMind>(); }});
   CHECK(resolve_mind("test-still")(a_setup())->name() == "still");
   std::string seen;
   add_mind_scheme("test", "a scheme", [&](const std::string& arg) -> MindFactory {
     if (arg.empty()) throw UnknownMind("found 'test:', expected test:NAME");
     seen = arg;
-    return [](const MindSetup&) { return std::make_unique<Still>(); };
+    return [](const MindSetup&) { return std::make_unique<test::StillMind>(); };
   });
   CHECK(resolve_mind("test:abc")(a_setup())->name() == "still");
   CHECK(seen == "abc");

@@ -13,17 +13,7 @@ using namespace edi::engine;
 
 namespace {
 
-// A mind that stands still, and one that fails at its first cycle.
-class Still final : public Mind {
-public:
-  Command step(const Perception&) override { return {}; }
-  [[nodiscard]] const MindView& view() const override { return view_; }
-  [[nodiscard]] std::string name() const override { return "still"; }
-
-private:
-  MindView view_;
-};
-
+// A mind that fails at its first cycle.
 class Fails final : public Mind {
 public:
   Command step(const Perception&) override { throw MindError("the controller failed"); }
@@ -41,7 +31,7 @@ TEST_CASE("batch: every job runs once, results come back by job, and a failing e
   Level level = load_level(test::source_path("levels/empty_room.json")).level;
   level.task.spec.duration_s = 2;  // a short wander
   level.task.spec.kind = TaskSpec::Kind::wander;
-  const MindFactory still = [](const MindSetup&) { return std::make_unique<Still>(); };
+  const MindFactory still = [](const MindSetup&) { return std::make_unique<test::StillMind>(); };
   Batch batch;
   batch.levels = {&level};
   batch.minds = {{"still", still}, {"still-too", still}};

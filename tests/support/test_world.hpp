@@ -19,6 +19,17 @@ namespace edi::test {
 [[nodiscard]] std::string room_json(double w, double h, double x, double y, double heading_deg,
                                     const std::string& robot_extra = "", const std::string& extra = "");
 
+/// A mind that stands still and notices nothing: for tests of what hosts minds.
+class StillMind final : public Mind {
+public:
+  Command step(const Perception&) override { return {}; }
+  [[nodiscard]] const MindView& view() const override { return view_; }
+  [[nodiscard]] std::string name() const override { return "still"; }
+
+private:
+  MindView view_;
+};
+
 /// Steps the world for `seconds` with a fixed command to the velocity layer.
 void drive_for(engine::World& world, double seconds, double speed_mps, double turn_rps);
 
