@@ -448,23 +448,21 @@ void SceneRenderer::draw_mind(const engine::World& world, const Overlay& overlay
   if (overlay.mind && mind) {
     const Pose2 est = mind->view().estimate;
     // Descriptors as double lines (Fig. 5): a corridor's two walls as the mind places them.
-    {
-      for (const auto& c : mind->seen_corridors()) {
-        const Vec2 dir = unit(c.axis_rad), n = left_normal(dir);
-        const double half_len = std::max(c.area.width(), c.area.height()) / 2;
-        const Vec2 mid = c.point + dir * dir.dot(c.area.center() - c.point);
-        for (double side : {-1.0, 1.0}) {
-          const Vec2 e = mid + side * n * (c.width_m / 2);
-          layer.line(v.to_pixel(e - dir * half_len), v.to_pixel(e + dir * half_len), 2, {26, 140, 64},
-                     0.5 + 0.5 * c.degree);
-        }
+    for (const auto& c : mind->seen_corridors()) {
+      const Vec2 dir = unit(c.axis_rad), n = left_normal(dir);
+      const double half_len = std::max(c.area.width(), c.area.height()) / 2;
+      const Vec2 mid = c.point + dir * dir.dot(c.area.center() - c.point);
+      for (double side : {-1.0, 1.0}) {
+        const Vec2 e = mid + side * n * (c.width_m / 2);
+        layer.line(v.to_pixel(e - dir * half_len), v.to_pixel(e + dir * half_len), 2, {26, 140, 64},
+                   0.5 + 0.5 * c.degree);
       }
-      for (const auto& d : mind->seen_doors()) {
-        const Vec2 dir = unit(d.wall_angle_rad), n = left_normal(dir);
-        for (double side : {-1.0, 1.0}) {
-          const Vec2 jamb = d.center + side * dir * (d.width_m / 2);
-          layer.line(v.to_pixel(jamb - n * 0.3), v.to_pixel(jamb + n * 0.3), 2, {26, 140, 64}, 0.5 + 0.5 * d.degree);
-        }
+    }
+    for (const auto& d : mind->seen_doors()) {
+      const Vec2 dir = unit(d.wall_angle_rad), n = left_normal(dir);
+      for (double side : {-1.0, 1.0}) {
+        const Vec2 jamb = d.center + side * dir * (d.width_m / 2);
+        layer.line(v.to_pixel(jamb - n * 0.3), v.to_pixel(jamb + n * 0.3), 2, {26, 140, 64}, 0.5 + 0.5 * d.degree);
       }
     }
     // Walls it perceives now, placed through its own pose estimate.
